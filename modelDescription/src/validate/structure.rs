@@ -149,9 +149,8 @@ fn dependencies(
                 });
             }
         }
-        if let Some(kinds) = &unknown.dependencies_kind
-            && kinds.len() != deps.len()
-        {
+        let kinds = unknown.dependencies_kind.as_deref();
+        if let Some(kinds) = kinds.filter(|k| k.len() != deps.len()) {
             errors.push(E::DependenciesKindMismatch {
                 list: list_name,
                 name: var.name.clone(),

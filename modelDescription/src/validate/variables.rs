@@ -85,9 +85,8 @@ fn causality_variability(v: &ScalarVariable, errors: &mut Vec<E>) -> bool {
 
 fn initial_and_start(v: &ScalarVariable, errors: &mut Vec<E>) {
     let variability = v.variability();
-    if let Some(initial) = v.initial
-        && !Initial::allowed_for(v.causality, variability).contains(&initial)
-    {
+    let allowed = Initial::allowed_for(v.causality, variability);
+    if let Some(initial) = v.initial.filter(|i| !allowed.contains(i)) {
         errors.push(E::IllegalInitial {
             name: v.name.clone(),
             initial,
@@ -127,9 +126,8 @@ fn initial_and_start(v: &ScalarVariable, errors: &mut Vec<E>) {
 }
 
 fn units_and_types(md: &ModelDescription, v: &ScalarVariable, errors: &mut Vec<E>) {
-    if let Some(declared) = v.kind.declared_type()
-        && md.type_definitions.get(declared).is_none()
-    {
+    let declared = v.kind.declared_type();
+    if let Some(declared) = declared.filter(|d| md.type_definitions.get(d).is_none()) {
         errors.push(E::UndeclaredType {
             name: v.name.clone(),
             declared_type: declared.to_owned(),
@@ -155,9 +153,8 @@ fn units_and_types(md: &ModelDescription, v: &ScalarVariable, errors: &mut Vec<E
         });
         return;
     };
-    if let Some(display) = real.display_unit.as_deref()
-        && !unit.display_units.iter().any(|d| d.name == display)
-    {
+    let display = real.display_unit.as_deref();
+    if let Some(display) = display.filter(|d| !unit.display_units.iter().any(|u| u.name == *d)) {
         errors.push(E::UndeclaredDisplayUnit {
             name: v.name.clone(),
             unit: unit_name.to_owned(),
