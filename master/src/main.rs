@@ -1,1 +1,35 @@
-fn main() {}
+//! `pgnn`: the command-line front of the toolkit.
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+mod commands;
+
+/// Learned feedforward for linear motors, delivered as FMI 2.0 co-simulation FMUs.
+#[derive(Debug, Parser)]
+#[command(name = "pgnn", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Identify the baseline feedforwards and print their test MSE and tracking MAE.
+    Baseline(commands::baseline::Args),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Baseline(args) => commands::baseline::run(&args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(err) => {
+            eprintln!("pgnn: error: {err}");
+            ExitCode::FAILURE
+        }
+    }
+}
