@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# All tests: installs what they need, then the Rust workspace tests (release build:
+# the convergence and closed-loop tests integrate millions of samples) and the
+# Python tests that check the FMUs in independent FMI tools.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+cargo test --workspace --release
+if compgen -G "tests/test_*.py" >/dev/null; then
+    .venv/bin/python -m pytest -q tests
+fi
