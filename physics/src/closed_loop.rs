@@ -6,9 +6,10 @@
 //! 3. `u[k] = u_fb + u_ff + d` (optionally saturated), held over the sample (ZOH);
 //! 4. the plant advances to `y[k+1]`.
 
+use crate::controller::Controller;
 use crate::dither::Dither;
 use crate::feedback::FeedbackController;
-use crate::feedforward::{InverseModel, RecursiveFeedforward, Window};
+use crate::feedforward::{InverseModel, Window};
 use crate::plant::Plant;
 
 /// What happened at one sample.
@@ -127,37 +128,26 @@ impl Reference {
 #[derive(Debug, Clone)]
 pub struct ClosedLoop<M> {
     plant: Plant,
-    feedback: FeedbackController,
-    feedforward: RecursiveFeedforward<M>,
+    controller: Controller<M>,
     reference: Reference,
-    dither: Option<Dither>,
-    force_limit: f64,
     k: i64,
 }
 
 impl<M: InverseModel> ClosedLoop<M> {
     /// A loop at sample 0.
     pub fn new(plant: Plant, feedback: FeedbackController, feedforward: M, reference: Reference) -> Self {
-        Self {
-            plant,
-            feedback,
-            feedforward: RecursiveFeedforward::new(feedforward),
-            reference,
-            dither: None,
-            force_limit: f64::INFINITY,
-            k: 0,
-        }
+        Self { plant, controller: Controller::new(feedback, feedforward), reference, k: 0 }
     }
 
     /// Adds dither to the plant input.
     pub fn with_dither(mut self, dither: Dither) -> Self {
-        self.dither = Some(dither);
+        self.controller = self.controller.with_dither(dither);
         self
     }
 
     /// Saturates the total force at `+/- limit` [N].
     pub fn with_force_limit(mut self, limit: f64) -> Self {
-        self.force_limit = limit;
+        self.controller = self.controller.with_force_limit(limit);
         self
     }
 
@@ -171,16 +161,13 @@ impl<M: InverseModel> ClosedLoop<M> {
     pub fn step(&mut self) -> LoopSample {
         let k = self.k;
         let ts = self.plant.ts();
-        let r = self.reference.at(k);
+        let w = self.reference.window(k);
         let y = self.plant.y();
-        let e = r - y;
-        let u_fb = self.feedback.step(e);
-        let u_ff = self.feedforward.step(&self.reference.window(k));
-        let dither = self.dither.as_mut().map_or(0.0, Dither::next_value);
-        let u = (u_fb + u_ff + dither).clamp(-self.force_limit, self.force_limit);
-        self.plant.step(u);
+        let out = self.controller.output(&w, y);
+        self.controller.advance(&out);
+        self.plant.step(out.u);
         self.k += 1;
-        LoopSample { t: k as f64 * ts, r, y, e, u_ff, u_fb, dither, u }
+        LoopSample { t: k as f64 * ts, r: w.now, y, e: out.e, u_ff: out.u_ff, u_fb: out.u_fb, dither: out.dither, u: out.u }
     }
 
     /// Runs `n` samples and records them.

@@ -27,8 +27,9 @@ impl DitherConfig {
     }
 }
 
-/// A running dither signal.
-#[derive(Debug, Clone)]
+/// A running dither signal: [`Dither::value`] is the value of the current sample,
+/// [`Dither::advance`] moves to the next one (the controller reads before it commits).
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Dither {
     normal: Normal<f64>,
     rng: ChaCha8Rng,
@@ -44,24 +45,34 @@ impl Dither {
         if config.hold_samples == 0 {
             return Err(ParameterError::new("dither_hold_samples", 0.0, "must be >= 1"));
         }
-        Ok(Self {
-            normal: Normal::new(0.0, sd).expect("finite non-negative standard deviation"),
-            rng: ChaCha8Rng::seed_from_u64(config.seed),
-            hold: config.hold_samples,
-            left: 0,
-            value: 0.0,
-        })
+        let normal = Normal::new(0.0, sd).expect("finite non-negative standard deviation");
+        let mut rng = ChaCha8Rng::seed_from_u64(config.seed);
+        let value = normal.sample(&mut rng);
+        Ok(Self { normal, rng, hold: config.hold_samples, left: config.hold_samples, value })
     }
 
-    /// The dither value of the next sample [N].
+    /// The dither of the current sample [N].
     #[inline]
-    pub fn next_value(&mut self) -> f64 {
+    pub fn value(&self) -> f64 {
+        self.value
+    }
+
+    /// Moves to the next sample, drawing a new value when the hold time is over.
+    #[inline]
+    pub fn advance(&mut self) {
+        self.left -= 1;
         if self.left == 0 {
             self.value = self.normal.sample(&mut self.rng);
             self.left = self.hold;
         }
-        self.left -= 1;
-        self.value
+    }
+
+    /// The current value, then advances: the signal as a sequence.
+    #[inline]
+    pub fn next_value(&mut self) -> f64 {
+        let v = self.value;
+        self.advance();
+        v
     }
 }
 

@@ -177,12 +177,23 @@ impl FeedbackController {
         &self.sys
     }
 
+    /// Controller output for the error `e` at this sample, without advancing.
+    #[inline]
+    pub fn output(&self, e: f64) -> f64 {
+        self.sys.c.dot(&self.x) + self.sys.d * e
+    }
+
+    /// Advances the state with the error `e` of this sample.
+    #[inline]
+    pub fn advance(&mut self, e: f64) {
+        self.x = self.sys.a * self.x + self.sys.b * e;
+    }
+
     /// Controller output for the error `e` at this sample; advances the state.
     #[inline]
     pub fn step(&mut self, e: f64) -> f64 {
-        let s = &self.sys;
-        let u = s.c.dot(&self.x) + s.d * e;
-        self.x = s.a * self.x + s.b * e;
+        let u = self.output(e);
+        self.advance(e);
         u
     }
 

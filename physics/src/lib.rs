@@ -19,6 +19,7 @@
 //! 0.1 N (see the README for the measurements behind the choice).
 
 pub mod closed_loop;
+pub mod controller;
 pub mod dither;
 pub mod error;
 pub mod evaluation;

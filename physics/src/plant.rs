@@ -84,7 +84,7 @@ pub struct PlantState {
 }
 
 /// The simulated motor. Owns its state; `step` advances one sample.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Plant {
     params: PlantParams,
     config: IntegratorConfig,

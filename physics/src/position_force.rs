@@ -8,6 +8,8 @@
 //! the cost of four or more `sin` calls per sub-step. This is what lets the closed
 //! loop run at tens of millions of samples per second.
 
+use serde::{Deserialize, Serialize};
+
 use crate::params::PlantParams;
 
 /// Increments `|k*dy|` above this fall back to a direct `sin` evaluation. Below it the
@@ -20,7 +22,7 @@ const TAYLOR_LIMIT: f64 = 0.05;
 /// still covers the drift plus the travel of one sample.
 const REBASE_PHASE: f64 = 0.02;
 
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 struct Term {
     amplitude: f64,
     wavenumber: f64,
@@ -28,7 +30,7 @@ struct Term {
 }
 
 /// The sinusoidal terms of a plant, with their `sin`/`cos` at a base position.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PositionForce {
     terms: Vec<Term>,
     base_y: f64,
