@@ -1,1 +1,35 @@
-//! placeholder
+//! One generic FMI 2.0 co-simulation export layer for the project's FMUs, modelled on the
+//! Reference FMUs' `fmi2Functions.c`.
+//!
+//! A model implements [`Model`] (a static variable table in [`ModelInfo`] plus a few hooks,
+//! no FFI) and its cdylib crate says `fmu_export::export_fmi2!(MyModel);`. This crate does the
+//! rest: every `fmi2*` function, the call-state machine, argument and set-rule checks
+//! (naming the variable in the logged message), logging with category filters, FMU states,
+//! and catching panics. The modelDescription is generated from the table by
+//! [`model_description_xml`], with a GUID derived from it that `fmi2Instantiate` checks.
+//!
+//! Status rules: usage errors (illegal call sequence, NULL pointers, unknown value
+//! references, illegal set, non-finite or out-of-range value, bad step arguments) return
+//! `fmi2Error` with a logged reason and leave the instance unchanged; model failures (a
+//! hook's error or panic) return `fmi2Error` and move the instance to the Error state, from
+//! which only get, free, reset and restoring an FMU state are legal.
+
+pub mod api;
+pub mod call_state;
+mod describe;
+mod export_macro;
+pub mod ffi_types;
+mod guard;
+mod instance;
+mod logger;
+mod model;
+mod resource_uri;
+mod variables;
+
+pub use describe::{guid, model_description, model_description_xml};
+pub use instance::Instance;
+pub use logger::{Logger, STANDARD_CATEGORIES};
+pub use model::{DefaultExperimentDef, InstantiateContext, Model, ModelInfo, StepError};
+pub use model_description::{Causality, Initial, Variability};
+pub use resource_uri::resources_path;
+pub use variables::{UnitDef, VarKind, Variable};

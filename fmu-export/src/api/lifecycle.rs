@@ -1,0 +1,320 @@
+//! Creating, configuring, initializing, terminating, resetting and freeing an instance.
+
+use std::ffi::c_char;
+
+use crate::call_state::{CallState, mask};
+use crate::describe::guid;
+use crate::ffi_types::*;
+use crate::guard::{catch_or, log_panic_to, with_instance};
+use crate::instance::{ERROR_CATEGORY, Instance};
+use crate::logger::{Logger, STANDARD_CATEGORIES};
+use crate::model::{InstantiateContext, Model};
+use crate::resource_uri::resources_path;
+use crate::variables::VarKind;
+
+use super::c_str;
+
+pub fn get_types_platform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+pub fn get_version() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// `fmi2Instantiate`. NULL when `functions` or its logger is NULL (nobody to tell why), and,
+/// with a logged reason, for a missing instance name, a type other than co-simulation, a
+/// GUID other than this build's, or a failing `Model::instantiate`.
+///
+/// # Safety
+/// See the module contract; strings are NULL or NUL-terminated.
+pub unsafe fn instantiate<M: Model>(
+    instance_name: Fmi2String,
+    fmu_type: Fmi2Type,
+    fmu_guid: Fmi2String,
+    resource_location: Fmi2String,
+    functions: *const Fmi2CallbackFunctions,
+    _visible: Fmi2Boolean,
+    logging_on: Fmi2Boolean,
+) -> Fmi2Component {
+    if functions.is_null() {
+        return std::ptr::null_mut();
+    }
+    // SAFETY: non-null and, per the contract, a valid struct.
+    let functions = unsafe { *functions };
+    if functions.logger.is_none() {
+        return std::ptr::null_mut();
+    }
+    // SAFETY: per the contract.
+    let (name, given_guid, location) = unsafe {
+        (
+            c_str(instance_name),
+            c_str(fmu_guid),
+            c_str(resource_location),
+        )
+    };
+    let declared = STANDARD_CATEGORIES
+        .iter()
+        .chain(M::INFO.log_categories)
+        .map(|(c, _)| *c);
+    let log = Logger::new(
+        functions.logger,
+        functions.component_environment,
+        name.as_deref().unwrap_or(""),
+        declared,
+        logging_on != FMI2_FALSE,
+    );
+    let prepared = catch_or(
+        None,
+        |m| log_panic_to(&log, "fmi2Instantiate", m),
+        || match prepare::<M>(name, fmu_type, given_guid, location, &log) {
+            Ok(prepared) => Some(prepared),
+            Err(why) => {
+                log.error(ERROR_CATEGORY, &format!("fmi2Instantiate: {why}"));
+                None
+            }
+        },
+    );
+    let Some((model, ctx, guid)) = prepared else {
+        return std::ptr::null_mut();
+    };
+    let instance = Instance {
+        model,
+        state: CallState::Instantiated,
+        time: 0.0,
+        start_time: 0.0,
+        stop_time: None,
+        tolerance: None,
+        terminate_requested: false,
+        log,
+        ctx,
+        guid,
+        strings: Vec::new(),
+    };
+    Box::into_raw(Box::new(instance)).cast()
+}
+
+/// The checks of `fmi2Instantiate` and the model's creation with its start values.
+fn prepare<M: Model>(
+    name: Option<String>,
+    fmu_type: Fmi2Type,
+    given_guid: Option<String>,
+    location: Option<String>,
+    log: &Logger,
+) -> Result<(M, InstantiateContext, String), String> {
+    let name = name
+        .filter(|n| !n.is_empty())
+        .ok_or("instanceName is missing")?;
+    if fmu_type != FMI2_CO_SIMULATION {
+        return Err(format!(
+            "fmuType {fmu_type} is not fmi2CoSimulation ({FMI2_CO_SIMULATION})"
+        ));
+    }
+    let expected = guid::<M>();
+    if given_guid.as_deref() != Some(expected.as_str()) {
+        let given = given_guid.as_deref().unwrap_or("NULL");
+        return Err(format!(
+            "GUID {given} does not match this FMU's GUID {expected}"
+        ));
+    }
+    let resources = match location.as_deref().map(resources_path) {
+        Some(Ok(path)) => Some(path),
+        Some(Err(why)) => {
+            log.warning(
+                "logStatusWarning",
+                &format!("fmi2Instantiate: {why}; no resources"),
+            );
+            None
+        }
+        None => None,
+    };
+    let ctx = InstantiateContext {
+        instance_name: name,
+        resources,
+    };
+    let mut model = M::instantiate(&ctx)?;
+    apply_start_values(&mut model)?;
+    Ok((model, ctx, expected))
+}
+
+/// Applies the table's start value of every parameter and input through the set hooks.
+fn apply_start_values<M: Model>(model: &mut M) -> Result<(), String> {
+    use model_description::Causality::{Input, Parameter};
+    for v in M::INFO
+        .variables
+        .iter()
+        .filter(|v| matches!(v.causality, Parameter | Input))
+    {
+        let vr = v.value_reference;
+        let result = match v.kind {
+            VarKind::Real { start: Some(x), .. } => model.set_real(vr, x),
+            VarKind::Integer { start: Some(x), .. } => model.set_integer(vr, x),
+            VarKind::Boolean { start: Some(x) } => model.set_boolean(vr, x),
+            VarKind::String { start: Some(x) } => model.set_string(vr, x),
+            _ => Ok(()),
+        };
+        result.map_err(|e| format!("start value of \"{}\" rejected: {e}", v.name))?;
+    }
+    Ok(())
+}
+
+/// `fmi2FreeInstance`: legal in every state; NULL is ignored.
+///
+/// # Safety
+/// See the module contract; `c` is not used afterwards.
+pub unsafe fn free_instance<M: Model>(c: Fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    // SAFETY: per the contract, `c` came from Box::into_raw in `instantiate`.
+    let instance = unsafe { Box::from_raw(c.cast::<Instance<M>>()) };
+    let _ = std::panic::catch_unwind(std::panic::AssertUnwindSafe(move || drop(instance)));
+}
+
+/// `fmi2SetDebugLogging`.
+///
+/// # Safety
+/// See the module contract.
+pub unsafe fn set_debug_logging<M: Model>(
+    c: Fmi2Component,
+    logging_on: Fmi2Boolean,
+    n_categories: usize,
+    categories: *const Fmi2String,
+) -> Fmi2Status {
+    const F: &str = "fmi2SetDebugLogging";
+    // SAFETY: per the contract.
+    unsafe {
+        with_instance::<M>(c, F, mask::SET_DEBUG_LOGGING, |inst| {
+            if n_categories > 0 && categories.is_null() {
+                return inst.reject(F, "categories is NULL but nCategories > 0");
+            }
+            let names: Option<Vec<String>> = (0..n_categories)
+                .map(|i| c_str(*categories.add(i)))
+                .collect();
+            let Some(names) = names else {
+                return inst.reject(F, "a category is NULL");
+            };
+            match inst.log.set_debug_logging(logging_on != FMI2_FALSE, &names) {
+                Ok(()) => Fmi2Status::Ok,
+                Err(why) => inst.reject(F, &why),
+            }
+        })
+    }
+}
+
+/// `fmi2SetupExperiment`: records tolerance, start and stop time; the start time becomes
+/// the instance time.
+///
+/// # Safety
+/// See the module contract.
+pub unsafe fn setup_experiment<M: Model>(
+    c: Fmi2Component,
+    tolerance_defined: Fmi2Boolean,
+    tolerance: Fmi2Real,
+    start_time: Fmi2Real,
+    stop_time_defined: Fmi2Boolean,
+    stop_time: Fmi2Real,
+) -> Fmi2Status {
+    const F: &str = "fmi2SetupExperiment";
+    // SAFETY: per the contract.
+    unsafe {
+        with_instance::<M>(c, F, mask::SETUP_EXPERIMENT, |inst| {
+            let stop = (stop_time_defined != FMI2_FALSE).then_some(stop_time);
+            if !start_time.is_finite() {
+                return inst.reject(F, &format!("startTime {start_time} is not finite"));
+            }
+            if let Some(stop) = stop.filter(|s| !(s.is_finite() && *s >= start_time)) {
+                return inst.reject(
+                    F,
+                    &format!("stopTime {stop} is before startTime {start_time}"),
+                );
+            }
+            inst.tolerance = (tolerance_defined != FMI2_FALSE).then_some(tolerance);
+            inst.start_time = start_time;
+            inst.time = start_time;
+            inst.stop_time = stop;
+            Fmi2Status::Ok
+        })
+    }
+}
+
+/// `fmi2EnterInitializationMode`.
+///
+/// # Safety
+/// See the module contract.
+pub unsafe fn enter_initialization_mode<M: Model>(c: Fmi2Component) -> Fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        with_instance::<M>(
+            c,
+            "fmi2EnterInitializationMode",
+            mask::ENTER_INITIALIZATION_MODE,
+            |inst| {
+                inst.state = CallState::InitializationMode;
+                Fmi2Status::Ok
+            },
+        )
+    }
+}
+
+/// `fmi2ExitInitializationMode`: runs `Model::exit_initialization`; its error moves the
+/// instance to Error.
+///
+/// # Safety
+/// See the module contract.
+pub unsafe fn exit_initialization_mode<M: Model>(c: Fmi2Component) -> Fmi2Status {
+    const F: &str = "fmi2ExitInitializationMode";
+    // SAFETY: per the contract.
+    unsafe {
+        with_instance::<M>(c, F, mask::EXIT_INITIALIZATION_MODE, |inst| {
+            match inst.model.exit_initialization(&inst.log) {
+                Ok(()) => {
+                    inst.state = CallState::StepComplete;
+                    Fmi2Status::Ok
+                }
+                Err(why) => inst.fail(F, &why),
+            }
+        })
+    }
+}
+
+/// `fmi2Terminate`.
+///
+/// # Safety
+/// See the module contract.
+pub unsafe fn terminate<M: Model>(c: Fmi2Component) -> Fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        with_instance::<M>(c, "fmi2Terminate", mask::TERMINATE, |inst| {
+            inst.state = CallState::Terminated;
+            Fmi2Status::Ok
+        })
+    }
+}
+
+/// `fmi2Reset`: `Model::reset`, start values re-applied, back to Instantiated at time 0.
+///
+/// # Safety
+/// See the module contract.
+pub unsafe fn reset<M: Model>(c: Fmi2Component) -> Fmi2Status {
+    const F: &str = "fmi2Reset";
+    // SAFETY: per the contract.
+    unsafe {
+        with_instance::<M>(c, F, mask::RESET, |inst| {
+            let result = inst
+                .model
+                .reset(&inst.ctx)
+                .and_then(|()| apply_start_values(&mut inst.model));
+            if let Err(why) = result {
+                return inst.fail(F, &why);
+            }
+            inst.state = CallState::Instantiated;
+            inst.time = 0.0;
+            inst.start_time = 0.0;
+            inst.stop_time = None;
+            inst.tolerance = None;
+            inst.terminate_requested = false;
+            Fmi2Status::Ok
+        })
+    }
+}

@@ -1,0 +1,319 @@
+//! `fmi2Get*`/`fmi2Set*` for the four base types. One generic getter and one generic setter
+//! do the checks; the eight exported functions only say how to convert and which hook to
+//! call.
+//!
+//! A set call is checked completely (known value reference, settable now, legal value)
+//! before any value is written, so a rejected call changes nothing.
+
+use std::ffi::{CString, c_char};
+
+use model_description::BaseType;
+
+use crate::call_state::mask;
+use crate::ffi_types::*;
+use crate::guard::with_instance;
+use crate::instance::Instance;
+use crate::model::Model;
+use crate::variables::find;
+
+use super::c_str;
+use super::set_rules::{check_integer, check_real, no_check, settable};
+
+/// # Safety
+/// See the module contract of [`crate::api`].
+unsafe fn get_values<M: Model, T>(
+    c: Fmi2Component,
+    function: &str,
+    base: BaseType,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    out: *mut T,
+    mut read: impl FnMut(&mut Instance<M>, u32) -> Result<T, String>,
+) -> Fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        with_instance::<M>(c, function, mask::GET, |inst| {
+            if nvr == 0 {
+                return Fmi2Status::Ok;
+            }
+            if vr.is_null() || out.is_null() {
+                return inst.reject(function, "vr[] or value[] is NULL but nvr > 0");
+            }
+            let vrs = std::slice::from_raw_parts(vr, nvr);
+            for (i, &r) in vrs.iter().enumerate() {
+                if find(M::INFO.variables, base, r).is_none() {
+                    return inst.reject(function, &format!("unknown {base} value reference {r}"));
+                }
+                match read(inst, r) {
+                    Ok(value) => out.add(i).write(value),
+                    Err(why) => return inst.reject(function, &why),
+                }
+            }
+            Fmi2Status::Ok
+        })
+    }
+}
+
+/// # Safety
+/// See the module contract of [`crate::api`].
+#[allow(clippy::too_many_arguments)]
+unsafe fn set_values<M: Model, R: Copy, T>(
+    c: Fmi2Component,
+    function: &str,
+    base: BaseType,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    values: *const R,
+    convert: impl Fn(R) -> Option<T>,
+    check: impl Fn(&crate::variables::Variable, &T) -> Result<(), String>,
+    write: impl Fn(&mut M, u32, T) -> Result<(), String>,
+) -> Fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        with_instance::<M>(c, function, mask::SET, |inst| {
+            if nvr == 0 {
+                return Fmi2Status::Ok;
+            }
+            if vr.is_null() || values.is_null() {
+                return inst.reject(function, "vr[] or value[] is NULL but nvr > 0");
+            }
+            let vrs = std::slice::from_raw_parts(vr, nvr);
+            let raw = std::slice::from_raw_parts(values, nvr);
+            let mut checked = Vec::with_capacity(nvr);
+            for (&r, &raw) in vrs.iter().zip(raw) {
+                let Some(var) = find(M::INFO.variables, base, r) else {
+                    return inst.reject(function, &format!("unknown {base} value reference {r}"));
+                };
+                let Some(value) = convert(raw) else {
+                    return inst.reject(
+                        function,
+                        &format!("variable \"{}\": value is NULL", var.name),
+                    );
+                };
+                if let Err(why) = settable(var, inst.state).and_then(|()| check(var, &value)) {
+                    return inst.reject(function, &why);
+                }
+                checked.push((r, value));
+            }
+            for (r, value) in checked {
+                if let Err(why) = write(&mut inst.model, r, value) {
+                    return inst.reject(function, &why);
+                }
+            }
+            Fmi2Status::Ok
+        })
+    }
+}
+
+/// `fmi2GetReal`.
+///
+/// # Safety
+/// See the module contract of [`crate::api`].
+pub unsafe fn get_real<M: Model>(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut Fmi2Real,
+) -> Fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        get_values::<M, _>(c, "fmi2GetReal", BaseType::Real, vr, nvr, value, |i, r| {
+            i.model.get_real(r)
+        })
+    }
+}
+
+/// `fmi2GetInteger`.
+///
+/// # Safety
+/// See the module contract of [`crate::api`].
+pub unsafe fn get_integer<M: Model>(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut Fmi2Integer,
+) -> Fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        get_values::<M, _>(
+            c,
+            "fmi2GetInteger",
+            BaseType::Integer,
+            vr,
+            nvr,
+            value,
+            |i, r| i.model.get_integer(r),
+        )
+    }
+}
+
+/// `fmi2GetBoolean`.
+///
+/// # Safety
+/// See the module contract of [`crate::api`].
+pub unsafe fn get_boolean<M: Model>(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut Fmi2Boolean,
+) -> Fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        get_values::<M, _>(
+            c,
+            "fmi2GetBoolean",
+            BaseType::Boolean,
+            vr,
+            nvr,
+            value,
+            |i, r| {
+                i.model
+                    .get_boolean(r)
+                    .map(|b| if b { FMI2_TRUE } else { FMI2_FALSE })
+            },
+        )
+    }
+}
+
+/// `fmi2GetString`: the returned pointers stay valid until the next `fmi2GetString` call on
+/// the instance (or its freeing).
+///
+/// # Safety
+/// See the module contract of [`crate::api`].
+pub unsafe fn get_string<M: Model>(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut Fmi2String,
+) -> Fmi2Status {
+    let mut first = true;
+    // SAFETY: per the contract.
+    unsafe {
+        get_values::<M, _>(
+            c,
+            "fmi2GetString",
+            BaseType::String,
+            vr,
+            nvr,
+            value,
+            |i, r| {
+                if std::mem::take(&mut first) {
+                    i.strings.clear();
+                }
+                let s = i.model.get_string(r)?;
+                let s = CString::new(s.replace('\0', "\\0")).unwrap_or_default();
+                let ptr: *const c_char = s.as_ptr();
+                i.strings.push(s);
+                Ok(ptr)
+            },
+        )
+    }
+}
+
+/// `fmi2SetReal`.
+///
+/// # Safety
+/// See the module contract of [`crate::api`].
+pub unsafe fn set_real<M: Model>(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const Fmi2Real,
+) -> Fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        set_values::<M, _, _>(
+            c,
+            "fmi2SetReal",
+            BaseType::Real,
+            vr,
+            nvr,
+            value,
+            Some,
+            check_real,
+            M::set_real,
+        )
+    }
+}
+
+/// `fmi2SetInteger`.
+///
+/// # Safety
+/// See the module contract of [`crate::api`].
+pub unsafe fn set_integer<M: Model>(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const Fmi2Integer,
+) -> Fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        set_values::<M, _, _>(
+            c,
+            "fmi2SetInteger",
+            BaseType::Integer,
+            vr,
+            nvr,
+            value,
+            Some,
+            check_integer,
+            M::set_integer,
+        )
+    }
+}
+
+/// `fmi2SetBoolean`.
+///
+/// # Safety
+/// See the module contract of [`crate::api`].
+pub unsafe fn set_boolean<M: Model>(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const Fmi2Boolean,
+) -> Fmi2Status {
+    let convert = |b: Fmi2Boolean| Some(b != FMI2_FALSE);
+    // SAFETY: per the contract.
+    unsafe {
+        set_values::<M, _, _>(
+            c,
+            "fmi2SetBoolean",
+            BaseType::Boolean,
+            vr,
+            nvr,
+            value,
+            convert,
+            no_check,
+            M::set_boolean,
+        )
+    }
+}
+
+/// `fmi2SetString`.
+///
+/// # Safety
+/// See the module contract of [`crate::api`]; each string is NULL or NUL-terminated.
+pub unsafe fn set_string<M: Model>(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const Fmi2String,
+) -> Fmi2Status {
+    // SAFETY: per the contract, each pointer is NULL or a valid C string.
+    let convert = |p: Fmi2String| unsafe { c_str(p) };
+    let write = |m: &mut M, r: u32, s: String| m.set_string(r, &s);
+    // SAFETY: per the contract.
+    unsafe {
+        set_values::<M, _, _>(
+            c,
+            "fmi2SetString",
+            BaseType::String,
+            vr,
+            nvr,
+            value,
+            convert,
+            no_check,
+            write,
+        )
+    }
+}

@@ -1,0 +1,209 @@
+//! Generates the modelDescription of a [`Model`] from its static table, so the XML is never
+//! kept by hand, and derives the GUID from it.
+//!
+//! The GUID is the SHA-256 of the description written with an empty guid, shaped like a
+//! UUID. The same code computes it when the FMU is packaged (from the XML function) and in
+//! `fmi2Instantiate`, so a modelDescription from another build of the model is rejected.
+
+use model_description::{
+    BaseUnit, BooleanVariable, Category, Causality, CoSimulation, DefaultExperiment, Initial,
+    IntegerVariable, LogCategories, ModelDescription, ModelStructure, ModelVariables, RealVariable,
+    ScalarVariable, StringVariable, Unit, UnitDefinitions, Unknown, UnknownList, VariableType,
+};
+use sha2::{Digest, Sha256};
+
+use crate::logger::STANDARD_CATEGORIES;
+use crate::model::Model;
+use crate::variables::{VarKind, Variable};
+
+/// The model's full description, GUID included.
+pub fn model_description<M: Model>() -> ModelDescription {
+    let mut md = without_guid::<M>();
+    md.guid = guid_of(&md);
+    md
+}
+
+/// The `modelDescription.xml` text to put into the FMU.
+pub fn model_description_xml<M: Model>() -> String {
+    model_description::<M>()
+        .to_xml()
+        .expect("a generated description always serializes")
+}
+
+/// The GUID `fmi2Instantiate` expects.
+pub fn guid<M: Model>() -> String {
+    guid_of(&without_guid::<M>())
+}
+
+fn guid_of(md_without_guid: &ModelDescription) -> String {
+    let xml = md_without_guid
+        .to_xml()
+        .expect("a generated description always serializes");
+    let h = Sha256::digest(xml.as_bytes());
+    let hex: String = h.iter().take(16).map(|b| format!("{b:02x}")).collect();
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &hex[0..8],
+        &hex[8..12],
+        &hex[12..16],
+        &hex[16..20],
+        &hex[20..32]
+    )
+}
+
+fn without_guid<M: Model>() -> ModelDescription {
+    let info = &M::INFO;
+    let de = info.default_experiment;
+    ModelDescription {
+        fmi_version: "2.0".into(),
+        model_name: info.model_name.into(),
+        guid: String::new(),
+        description: non_empty(info.description),
+        author: non_empty(info.author),
+        version: non_empty(info.version),
+        generation_tool: Some(concat!("fmu-export ", env!("CARGO_PKG_VERSION")).into()),
+        number_of_event_indicators: Some(0),
+        co_simulation: Some(CoSimulation {
+            model_identifier: info.model_identifier.into(),
+            can_handle_variable_communication_step_size: true,
+            // Rust's allocator is used, never the importer's.
+            can_not_use_memory_management_functions: true,
+            // Both are implemented generically from Model: Clone + Serialize.
+            can_get_and_set_fmu_state: true,
+            can_serialize_fmu_state: true,
+            ..Default::default()
+        }),
+        unit_definitions: UnitDefinitions {
+            units: info.units.iter().map(unit).collect(),
+        },
+        log_categories: LogCategories {
+            categories: STANDARD_CATEGORIES
+                .iter()
+                .chain(info.log_categories)
+                .map(|(name, description)| Category {
+                    name: (*name).into(),
+                    description: non_empty(description),
+                })
+                .collect(),
+        },
+        default_experiment: Some(DefaultExperiment {
+            start_time: de.start_time,
+            stop_time: de.stop_time,
+            tolerance: de.tolerance,
+            step_size: de.step_size,
+        }),
+        model_variables: ModelVariables {
+            variables: info.variables.iter().map(scalar_variable).collect(),
+        },
+        model_structure: structure(info.variables),
+        ..Default::default()
+    }
+}
+
+fn non_empty(s: &str) -> Option<String> {
+    (!s.is_empty()).then(|| s.to_owned())
+}
+
+fn unit(u: &crate::variables::UnitDef) -> Unit {
+    let e = |i: usize| (u.exponents[i] != 0).then_some(u.exponents[i]);
+    Unit::new(
+        u.name,
+        BaseUnit {
+            kg: e(0),
+            m: e(1),
+            s: e(2),
+            a: e(3),
+            k: e(4),
+            mol: e(5),
+            cd: e(6),
+            rad: e(7),
+            ..Default::default()
+        },
+    )
+}
+
+fn scalar_variable(v: &Variable) -> ScalarVariable {
+    let kind = match v.kind {
+        VarKind::Real {
+            start,
+            unit,
+            min,
+            max,
+            nominal,
+        } => VariableType::Real(RealVariable {
+            start,
+            unit: unit.map(Into::into),
+            min,
+            max,
+            nominal,
+            ..Default::default()
+        }),
+        VarKind::Integer { start, min, max } => VariableType::Integer(IntegerVariable {
+            start,
+            min,
+            max,
+            ..Default::default()
+        }),
+        VarKind::Boolean { start } => VariableType::Boolean(BooleanVariable {
+            start,
+            ..Default::default()
+        }),
+        VarKind::String { start } => VariableType::String(StringVariable {
+            start: start.map(Into::into),
+            ..Default::default()
+        }),
+    };
+    ScalarVariable {
+        name: v.name.into(),
+        value_reference: v.value_reference,
+        description: non_empty(v.description),
+        causality: v.causality,
+        variability: Some(v.variability),
+        initial: v.initial,
+        can_handle_multiple_set_per_time_instant: None,
+        kind,
+    }
+}
+
+/// Outputs (with their direct input dependencies) and InitialUnknowns (outputs that are
+/// not `exact`, and calculated parameters; their dependencies are left out, meaning "all").
+///
+/// Panics on a `depends_on` name that is not a variable: a bug in the model's table that
+/// the model's own description test finds.
+fn structure(table: &[Variable]) -> ModelStructure {
+    let index_of = |name: &str| -> u32 {
+        let pos = table.iter().position(|v| v.name == name);
+        let pos = pos.unwrap_or_else(|| panic!("depends_on names unknown variable \"{name}\""));
+        u32::try_from(pos + 1).expect("fewer than 2^32 variables")
+    };
+    let mut outputs = Vec::new();
+    let mut initial_unknowns = Vec::new();
+    for (index, v) in (1u32..).zip(table) {
+        let initial = v
+            .initial
+            .or_else(|| Initial::default_for(v.causality, v.variability));
+        let not_exact = matches!(initial, Some(Initial::Approx | Initial::Calculated));
+        if v.causality == Causality::Output {
+            outputs.push(Unknown::new(
+                index,
+                v.depends_on.iter().map(|n| index_of(n)).collect(),
+            ));
+        }
+        if v.causality == Causality::CalculatedParameter
+            || (v.causality == Causality::Output && not_exact)
+        {
+            initial_unknowns.push(Unknown {
+                index,
+                dependencies: None,
+                dependencies_kind: None,
+            });
+        }
+    }
+    ModelStructure {
+        outputs: UnknownList { unknowns: outputs },
+        derivatives: UnknownList::default(),
+        initial_unknowns: UnknownList {
+            unknowns: initial_unknowns,
+        },
+    }
+}

@@ -1,0 +1,110 @@
+//! The [`Model`] trait: the few hooks a model implements. Everything FMI (call sequence,
+//! argument checks, logging filters, FMU states, panics) is the generic layer's job.
+
+use std::path::PathBuf;
+
+use serde::{Serialize, de::DeserializeOwned};
+
+use crate::logger::Logger;
+use crate::variables::{UnitDef, Variable};
+
+/// Static facts about a model, from which its modelDescription is generated.
+#[derive(Debug, Clone, Copy)]
+pub struct ModelInfo {
+    pub model_name: &'static str,
+    /// The `modelIdentifier`: the cdylib must be named after it inside the FMU.
+    pub model_identifier: &'static str,
+    pub description: &'static str,
+    pub author: &'static str,
+    pub version: &'static str,
+    pub units: &'static [UnitDef],
+    /// Categories in addition to the standard ones of [`crate::logger::STANDARD_CATEGORIES`]:
+    /// `(name, description)`.
+    pub log_categories: &'static [(&'static str, &'static str)],
+    pub default_experiment: DefaultExperimentDef,
+    /// The variable table; its order is the order of `<ModelVariables>`.
+    pub variables: &'static [Variable],
+}
+
+/// `<DefaultExperiment>` attributes; `None` leaves one out.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct DefaultExperimentDef {
+    pub start_time: Option<f64>,
+    pub stop_time: Option<f64>,
+    pub tolerance: Option<f64>,
+    pub step_size: Option<f64>,
+}
+
+/// What `fmi2Instantiate` tells the model.
+#[derive(Debug, Clone)]
+pub struct InstantiateContext {
+    pub instance_name: String,
+    /// The FMU's `resources` folder, from the `fmuResourceLocation` URI; `None` when the
+    /// importer gave none or it is not a `file:` URI.
+    pub resources: Option<PathBuf>,
+}
+
+/// Why a step failed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepError {
+    /// The step cannot be done (e.g. a solver limit); `fmi2Discard`, the instance enters
+    /// StepFailed and its time stays at the start of the step.
+    Discard(String),
+    /// The model is broken; `fmi2Error`, the instance enters Error.
+    Error(String),
+}
+
+/// A model exported as an FMI 2.0 co-simulation FMU by [`crate::export_fmi2!`].
+///
+/// Value references passed to the get/set hooks are always ones the table declares for that
+/// base type, and set values have passed the table's rules (causality, variability, state,
+/// finite, in range), so the hooks only map references to fields. A set hook may still
+/// reject a value with `Err` (e.g. a malformed file name); it must then leave `self`
+/// unchanged.
+///
+/// `Clone` gives `fmi2GetFMUstate`/`fmi2SetFMUstate`; `Serialize + DeserializeOwned` gives
+/// the serialized FMU states (JSON; a NaN stored in a model field cannot be restored and
+/// makes `fmi2DeSerializeFMUstate` fail with a logged error).
+pub trait Model: Clone + Serialize + DeserializeOwned + 'static {
+    const INFO: ModelInfo;
+
+    /// Creates the model. The layer then applies every parameter's and input's `start`
+    /// from the table through the set hooks, so start values are written only there.
+    fn instantiate(ctx: &InstantiateContext) -> Result<Self, String>;
+
+    fn get_real(&self, vr: u32) -> Result<f64, String>;
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String>;
+
+    fn get_integer(&self, vr: u32) -> Result<i32, String> {
+        Err(format!("model has no Integer variable {vr}"))
+    }
+    fn set_integer(&mut self, vr: u32, _value: i32) -> Result<(), String> {
+        Err(format!("model has no Integer variable {vr}"))
+    }
+    fn get_boolean(&self, vr: u32) -> Result<bool, String> {
+        Err(format!("model has no Boolean variable {vr}"))
+    }
+    fn set_boolean(&mut self, vr: u32, _value: bool) -> Result<(), String> {
+        Err(format!("model has no Boolean variable {vr}"))
+    }
+    fn get_string(&self, vr: u32) -> Result<String, String> {
+        Err(format!("model has no String variable {vr}"))
+    }
+    fn set_string(&mut self, vr: u32, _value: &str) -> Result<(), String> {
+        Err(format!("model has no String variable {vr}"))
+    }
+
+    /// `fmi2ExitInitializationMode`: build the model from its parameters (load files,
+    /// precompute). `Err` puts the instance into the Error state.
+    fn exit_initialization(&mut self, log: &Logger) -> Result<(), String>;
+
+    /// Advances from `t` to `t + h` (`h > 0`, `t` checked against the instance time).
+    fn do_step(&mut self, t: f64, h: f64, log: &Logger) -> Result<(), StepError>;
+
+    /// `fmi2Reset`: back to the freshly instantiated state; the layer re-applies the start
+    /// values afterwards. The default re-instantiates.
+    fn reset(&mut self, ctx: &InstantiateContext) -> Result<(), String> {
+        *self = Self::instantiate(ctx)?;
+        Ok(())
+    }
+}
