@@ -1,0 +1,159 @@
+//! `FirstOrder`: dx/dt = (k*u - x)/T, the smallest model that exercises every part of
+//! fmu-export, with an exact step solution so tests can check values to the last digits:
+//!
+//! x(t+h) = k*u + (x(t) - k*u) * exp(-h/T)
+//!
+//! Test hooks (documented, not hidden by obscurity): a gain of exactly
+//! [`PANIC_TRIGGER_GAIN`] makes `do_step` panic, to test that the layer catches panics; a
+//! step whose result overflows to infinity is discarded (`fmi2Discard`).
+
+use fmu_export::{
+    Causality, DefaultExperimentDef, InstantiateContext, Logger, Model, ModelInfo, StepError,
+    UnitDef, Variability, Variable,
+};
+use serde::{Deserialize, Serialize};
+
+pub const VR_K: u32 = 0;
+pub const VR_T: u32 = 1;
+pub const VR_X0: u32 = 2;
+pub const VR_U: u32 = 3;
+pub const VR_X: u32 = 4;
+/// String value reference of `resourcesDir`.
+pub const VR_RESOURCES: u32 = 0;
+
+/// `k` equal to this makes `do_step` panic (test hook for the layer's panic handling).
+pub const PANIC_TRIGGER_GAIN: f64 = -7777.0;
+
+const VARIABLES: &[Variable] = &[
+    Variable::real("k", VR_K, Causality::Parameter, Variability::Fixed)
+        .start(1.0)
+        .describe("Gain"),
+    Variable::real("T", VR_T, Causality::Parameter, Variability::Fixed)
+        .start(1.0)
+        .unit("s")
+        .describe("Time constant, > 0"),
+    Variable::real("x0", VR_X0, Causality::Parameter, Variability::Fixed)
+        .start(0.0)
+        .describe("Initial state"),
+    Variable::real("u", VR_U, Causality::Input, Variability::Continuous)
+        .start(0.0)
+        .describe("Input"),
+    Variable::real("x", VR_X, Causality::Output, Variability::Continuous)
+        .describe("State and output"),
+    Variable::string(
+        "resourcesDir",
+        VR_RESOURCES,
+        Causality::Local,
+        Variability::Fixed,
+    )
+    .describe("The resources folder the FMU was given (empty if none)"),
+];
+
+/// The model: parameters, input and state.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FirstOrder {
+    k: f64,
+    t_const: f64,
+    x0: f64,
+    u: f64,
+    x: f64,
+    resources: String,
+}
+
+impl Model for FirstOrder {
+    const INFO: ModelInfo = ModelInfo {
+        model_name: "FirstOrder",
+        model_identifier: "FirstOrder",
+        description: "First-order lag dx/dt = (k*u - x)/T with exact steps",
+        author: "pgnn-fmu",
+        version: env!("CARGO_PKG_VERSION"),
+        units: &[UnitDef::new("s", [0, 0, 1, 0, 0, 0, 0, 0])],
+        log_categories: &[],
+        default_experiment: DefaultExperimentDef {
+            start_time: Some(0.0),
+            stop_time: Some(5.0),
+            tolerance: None,
+            step_size: Some(1e-2),
+        },
+        variables: VARIABLES,
+    };
+
+    fn instantiate(ctx: &InstantiateContext) -> Result<Self, String> {
+        // Parameter and input values come from the table's start values, applied next.
+        let resources = ctx
+            .resources
+            .as_ref()
+            .map(|p| p.display().to_string())
+            .unwrap_or_default();
+        Ok(FirstOrder {
+            k: 0.0,
+            t_const: 0.0,
+            x0: 0.0,
+            u: 0.0,
+            x: 0.0,
+            resources,
+        })
+    }
+
+    fn get_real(&self, vr: u32) -> Result<f64, String> {
+        Ok(match vr {
+            VR_K => self.k,
+            VR_T => self.t_const,
+            VR_X0 => self.x0,
+            VR_U => self.u,
+            VR_X => self.x,
+            _ => return Err(format!("no Real {vr}")),
+        })
+    }
+
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
+        match vr {
+            VR_K => self.k = value,
+            VR_T => self.t_const = value,
+            // Only settable before initialization: x starts from it.
+            VR_X0 => (self.x0, self.x) = (value, value),
+            VR_U => self.u = value,
+            _ => return Err(format!("Real {vr} is not settable")),
+        }
+        Ok(())
+    }
+
+    fn get_string(&self, vr: u32) -> Result<String, String> {
+        match vr {
+            VR_RESOURCES => Ok(self.resources.clone()),
+            _ => Err(format!("no String {vr}")),
+        }
+    }
+
+    fn exit_initialization(&mut self, log: &Logger) -> Result<(), String> {
+        if self.t_const <= 0.0 {
+            return Err(format!("time constant T must be > 0, is {}", self.t_const));
+        }
+        self.x = self.x0;
+        log.info(
+            "logEvents",
+            &format!(
+                "initialized: k={} T={} x0={}",
+                self.k, self.t_const, self.x0
+            ),
+        );
+        Ok(())
+    }
+
+    fn do_step(&mut self, _t: f64, h: f64, _log: &Logger) -> Result<(), StepError> {
+        if self.k == PANIC_TRIGGER_GAIN {
+            panic!("test hook: k = {PANIC_TRIGGER_GAIN} makes do_step panic");
+        }
+        let target = self.k * self.u;
+        let x = target + (self.x - target) * (-h / self.t_const).exp();
+        if !x.is_finite() {
+            return Err(StepError::Discard(format!(
+                "state overflows: k*u = {target}"
+            )));
+        }
+        self.x = x;
+        Ok(())
+    }
+}
+
+fmu_export::export_fmi2!(FirstOrder);

@@ -1,0 +1,219 @@
+//! A full run through the C API with exact expected values, and the positive paths:
+//! exports, version, start values, resources, reset, logging.
+
+mod common;
+
+use common::*;
+use fmu_export::ffi_types::*;
+use std::ffi::CStr;
+
+#[test]
+fn every_fmi2_function_is_exported() {
+    let missing: Vec<&str> = ALL_SYMBOLS
+        .iter()
+        .copied()
+        .filter(|s| !has_symbol(s))
+        .collect();
+    assert!(missing.is_empty(), "missing exports: {missing:?}");
+    assert_eq!(ALL_SYMBOLS.len(), 34);
+}
+
+#[test]
+fn version_and_platform() {
+    unsafe {
+        assert_eq!(
+            CStr::from_ptr((fmi().get_version)()).to_str().unwrap(),
+            "2.0"
+        );
+        assert_eq!(
+            CStr::from_ptr((fmi().get_types_platform)())
+                .to_str()
+                .unwrap(),
+            "default"
+        );
+    }
+}
+
+#[test]
+fn full_run_matches_the_exact_solution() {
+    let (k, t_const, x0, u, h, start) = (2.0, 0.5, 0.25, 1.5, 0.01, 1.0);
+    let inst = Instance::initialized(
+        "run",
+        start,
+        &[(VR_K, k), (VR_T, t_const), (VR_X0, x0), (VR_U, u)],
+    );
+    assert_eq!(inst.get(VR_X), x0);
+    let mut expected = x0;
+    let mut t = start;
+    for n in 0..100 {
+        assert_eq!(
+            inst.step(t, h),
+            Fmi2Status::Ok,
+            "step {n}: {:?}",
+            inst.messages()
+        );
+        expected = exact(expected, k, t_const, u, h);
+        // fmpy-style communication points: start + n*h, not accumulated.
+        t = start + f64::from(n + 1) * h;
+        assert!((inst.get(VR_X) - expected).abs() <= 1e-15 * expected.abs().max(1.0));
+    }
+    // After 1 s = 2 T the state is k*u + (x0 - k*u) e^-2.
+    let closed_form = k * u + (x0 - k * u) * (-2.0f64).exp();
+    assert!(
+        (inst.get(VR_X) - closed_form).abs() < 1e-12,
+        "{} vs {closed_form}",
+        inst.get(VR_X)
+    );
+    let mut last = 0.0;
+    assert_eq!(
+        unsafe { (fmi().get_real_status)(inst.c, FMI2_LAST_SUCCESSFUL_TIME, &mut last) },
+        Fmi2Status::Ok
+    );
+    assert!((last - 2.0).abs() < 1e-12);
+    assert_eq!(unsafe { (fmi().terminate)(inst.c) }, Fmi2Status::Ok);
+    assert_eq!(
+        inst.get(VR_X),
+        expected,
+        "outputs stay readable after terminate"
+    );
+    assert!(
+        inst.messages().iter().all(|m| m.status == Fmi2Status::Ok),
+        "{:?}",
+        inst.messages()
+    );
+}
+
+#[test]
+fn start_values_come_from_the_table() {
+    let inst = Instance::initialized("starts", 0.0, &[]);
+    assert_eq!(
+        [
+            inst.get(VR_K),
+            inst.get(VR_T),
+            inst.get(VR_X0),
+            inst.get(VR_U),
+            inst.get(VR_X)
+        ],
+        [1.0, 1.0, 0.0, 0.0, 0.0]
+    );
+}
+
+#[test]
+fn input_changes_between_steps_are_used() {
+    let inst = Instance::initialized("inputs", 0.0, &[(VR_T, 2.0)]);
+    let mut x = 0.0;
+    for (n, u) in [1.0, -3.0, 0.5, 4.0].into_iter().enumerate() {
+        assert_eq!(inst.set(&[(VR_U, u)]), Fmi2Status::Ok);
+        assert_eq!(inst.step(n as f64 * 0.1, 0.1), Fmi2Status::Ok);
+        x = exact(x, 1.0, 2.0, u, 0.1);
+        assert_eq!(inst.get(VR_X), x);
+    }
+}
+
+#[test]
+fn resource_uri_is_percent_decoded() {
+    let inst = Instance::initialized("res", 0.0, &[]);
+    let mut p: Fmi2String = std::ptr::null();
+    assert_eq!(
+        unsafe { (fmi().get_string)(inst.c, &VR_RESOURCES, 1, &mut p) },
+        Fmi2Status::Ok
+    );
+    assert_eq!(
+        unsafe { CStr::from_ptr(p) }.to_str().unwrap(),
+        "/tmp/first order/resources"
+    );
+
+    let one_slash = try_instantiate("res2", &guid(), "file:/a/resources").unwrap();
+    assert_eq!(
+        unsafe { (fmi().enter_initialization_mode)(one_slash.c) },
+        Fmi2Status::Ok
+    );
+    assert_eq!(
+        unsafe { (fmi().get_string)(one_slash.c, &VR_RESOURCES, 1, &mut p) },
+        Fmi2Status::Ok
+    );
+    assert_eq!(
+        unsafe { CStr::from_ptr(p) }.to_str().unwrap(),
+        "/a/resources"
+    );
+}
+
+#[test]
+fn a_non_file_resource_uri_is_a_logged_warning() {
+    let quiet = try_instantiate("http-quiet", &guid(), "http://example.org/resources").unwrap();
+    assert!(
+        quiet.messages().is_empty(),
+        "warnings are debug logging, off by default"
+    );
+    let inst =
+        try_instantiate_logging("http", &guid(), "http://example.org/resources", true).unwrap();
+    let msgs = inst.messages();
+    assert_eq!(msgs.len(), 1, "{msgs:?}");
+    assert_eq!(msgs[0].status, Fmi2Status::Warning);
+    assert!(msgs[0].text.contains("scheme \"http\""), "{}", msgs[0].text);
+}
+
+#[test]
+fn reset_returns_to_start_values() {
+    let inst = Instance::initialized("reset", 0.0, &[(VR_K, 3.0), (VR_U, 1.0)]);
+    assert_eq!(inst.step(0.0, 0.5), Fmi2Status::Ok);
+    assert!(inst.get(VR_X) > 0.0);
+    assert_eq!(unsafe { (fmi().reset)(inst.c) }, Fmi2Status::Ok);
+    assert_eq!(inst.setup(0.0), Fmi2Status::Ok);
+    assert_eq!(
+        unsafe { (fmi().enter_initialization_mode)(inst.c) },
+        Fmi2Status::Ok
+    );
+    assert_eq!(
+        [inst.get(VR_K), inst.get(VR_U), inst.get(VR_X)],
+        [1.0, 0.0, 0.0]
+    );
+}
+
+#[test]
+fn debug_logging_enables_info_messages() {
+    let inst = Instance::new("logging");
+    let cat = c"logEvents";
+    let cats = [cat.as_ptr()];
+    assert_eq!(
+        unsafe { (fmi().set_debug_logging)(inst.c, FMI2_TRUE, 1, cats.as_ptr()) },
+        Fmi2Status::Ok
+    );
+    assert_eq!(inst.set(&[(VR_K, 2.5)]), Fmi2Status::Ok);
+    assert_eq!(
+        unsafe { (fmi().enter_initialization_mode)(inst.c) },
+        Fmi2Status::Ok
+    );
+    assert_eq!(
+        unsafe { (fmi().exit_initialization_mode)(inst.c) },
+        Fmi2Status::Ok
+    );
+    let msgs = inst.messages();
+    assert_eq!(msgs.len(), 1, "{msgs:?}");
+    assert_eq!(
+        (
+            msgs[0].status,
+            msgs[0].category.as_str(),
+            msgs[0].instance.as_str()
+        ),
+        (Fmi2Status::Ok, "logEvents", "logging")
+    );
+    assert_eq!(msgs[0].text, "initialized: k=2.5 T=1 x0=0");
+}
+
+#[test]
+fn info_messages_are_off_by_default_and_unknown_categories_rejected() {
+    let inst = Instance::initialized("quiet", 0.0, &[]);
+    assert!(inst.messages().is_empty(), "{:?}", inst.messages());
+    let cats = [c"noSuchCategory".as_ptr()];
+    assert_eq!(
+        unsafe { (fmi().set_debug_logging)(inst.c, FMI2_TRUE, 1, cats.as_ptr()) },
+        Fmi2Status::Error
+    );
+    assert!(
+        inst.last_error()
+            .contains("unknown log category \"noSuchCategory\""),
+        "{}",
+        inst.last_error()
+    );
+}
