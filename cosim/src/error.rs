@@ -1,0 +1,150 @@
+//! The crate's one error type. Every variant says what failed and where (file, FMU instance,
+//! function, variable, time), so the CLI can print it as is.
+
+use std::fmt;
+use std::path::PathBuf;
+
+use crate::import::{LogMessage, Status};
+
+pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+/// What an FMU logged before a failing call, shown after the error so the user sees the
+/// FMU's own reason.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct FmuLog(pub Vec<LogMessage>);
+
+impl fmt::Display for FmuLog {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.0.is_empty() {
+            return Ok(());
+        }
+        f.write_str("; the FMU logged:")?;
+        for m in &self.0 {
+            write!(f, " [{} {}] {}", m.status, m.category, m.message)?;
+        }
+        Ok(())
+    }
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    #[error("{path}: {source}")]
+    File {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error(transparent)]
+    Io(#[from] std::io::Error),
+    #[error("{path} is not a readable zip archive: {source}")]
+    Zip {
+        path: PathBuf,
+        #[source]
+        source: zip::result::ZipError,
+    },
+    #[error(transparent)]
+    ZipRaw(#[from] zip::result::ZipError),
+    #[error("{archive} holds no {entry}")]
+    MissingEntry { archive: PathBuf, entry: String },
+    #[error("{fmu}: invalid modelDescription.xml: {source}")]
+    ModelDescriptionXml {
+        fmu: PathBuf,
+        #[source]
+        source: model_description::Error,
+    },
+    #[error(transparent)]
+    ModelDescription(#[from] model_description::Error),
+    #[error("{fmu}: modelDescription.xml breaks FMI 2.0 rules: {problems}")]
+    InvalidModelDescription { fmu: PathBuf, problems: String },
+    #[error("{fmu}: not an FMI 2.0 co-simulation FMU ({why})")]
+    NotCoSimulation { fmu: PathBuf, why: String },
+    #[error("{fmu}: no linux64 binary {expected} (the archive's binaries: {available})")]
+    MissingBinary {
+        fmu: PathBuf,
+        expected: String,
+        available: String,
+    },
+    #[error("cannot load {path}: {source}")]
+    LoadLibrary {
+        path: PathBuf,
+        #[source]
+        source: libloading::Error,
+    },
+    #[error("{path} does not export {function}: {source}")]
+    MissingFunction {
+        path: PathBuf,
+        function: String,
+        #[source]
+        source: libloading::Error,
+    },
+    #[error("FMU instance '{instance}': fmi2Instantiate failed (returned NULL){log}")]
+    Instantiate { instance: String, log: FmuLog },
+    #[error("FMU instance '{instance}': {function} returned {status}{log}")]
+    Fmi {
+        instance: String,
+        function: String,
+        status: Status,
+        log: FmuLog,
+    },
+    #[error("FMU instance '{instance}': {function} called in state {state}")]
+    CallSequence {
+        instance: String,
+        function: String,
+        state: String,
+    },
+    #[error("FMU instance '{instance}': {why}")]
+    Usage { instance: String, why: String },
+    #[error("{component} has no variable \"{variable}\"")]
+    UnknownVariable { component: String, variable: String },
+    #[error("no component named \"{0}\"")]
+    UnknownComponent(String),
+    #[error("\"{0}\" is not of the form component.variable")]
+    BadVariableName(String),
+    #[error("invalid value \"{value}\" for {variable}: expected {expected}")]
+    InvalidValue {
+        variable: String,
+        value: String,
+        expected: String,
+    },
+    #[error("connection {connection}: {problem}")]
+    Connection { connection: String, problem: String },
+    #[error("algebraic loop through direct feedthrough: {}", .cycle.join(" -> "))]
+    AlgebraicLoop { cycle: Vec<String> },
+    #[error("{path}: invalid SSP system description: {problem}")]
+    Ssp { path: PathBuf, problem: String },
+    #[error("{path}: cannot parse XML: {source}")]
+    Xml {
+        path: PathBuf,
+        #[source]
+        source: quick_xml::DeError,
+    },
+    #[error(transparent)]
+    XmlWrite(#[from] quick_xml::SeError),
+    #[error(transparent)]
+    Csv(#[from] csv::Error),
+    #[error("invalid experiment: {0}")]
+    Experiment(String),
+    #[error("at t = {time} (step {step}): {source}")]
+    Run {
+        time: f64,
+        step: u64,
+        #[source]
+        source: Box<Error>,
+    },
+}
+
+impl Error {
+    pub(crate) fn file(path: impl Into<PathBuf>) -> impl FnOnce(std::io::Error) -> Error {
+        let path = path.into();
+        move |source| Error::File { path, source }
+    }
+
+    /// The fmi2Status of a failed FMI call, looking through the run context.
+    pub fn status(&self) -> Option<Status> {
+        match self {
+            Error::Fmi { status, .. } => Some(*status),
+            Error::Run { source, .. } => source.status(),
+            _ => None,
+        }
+    }
+}

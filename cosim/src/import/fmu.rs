@@ -1,0 +1,236 @@
+//! An opened FMU: the unpacked archive, its parsed modelDescription and its loaded binary.
+
+use std::fs::File;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use libloading::Library;
+use model_description::ModelDescription;
+use tempfile::TempDir;
+
+use super::ffi::{Functions, string_from};
+use super::instance::Fmu2Instance;
+use crate::error::{Error, Result};
+
+/// The loaded binary and the directory it lives in. Shared by the [`Fmu`] and every
+/// instance, so the library stays loaded (and the files stay on disk) until the last
+/// instance is freed. Fields drop in order: the library is unloaded before the directory
+/// is removed.
+#[derive(Debug)]
+pub(crate) struct Loaded {
+    pub functions: Functions,
+    _library: Library,
+    _unpacked: Option<TempDir>,
+    /// `file:///.../resources/`, percent-encoded, for fmi2Instantiate.
+    pub resources_uri: String,
+    pub description: ModelDescription,
+}
+
+/// How to instantiate: FMI's `loggingOn` and `visible`, and whether to echo the FMU's log
+/// to stderr. Errors are always logged by conforming FMUs, so `logging_on` only adds the
+/// informational categories.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct InstantiateOptions {
+    pub logging_on: bool,
+    pub visible: bool,
+    pub echo_log: bool,
+}
+
+/// An FMI 2.0 co-simulation FMU, opened and loaded.
+#[derive(Debug)]
+pub struct Fmu {
+    path: PathBuf,
+    loaded: Arc<Loaded>,
+    absent_functions: Vec<&'static str>,
+    problems: Vec<String>,
+}
+
+impl Fmu {
+    /// Unpacks `path` into a temporary directory (removed when the FMU and all its
+    /// instances are gone), parses and validates its modelDescription and loads
+    /// `binaries/linux64/<modelIdentifier>.so`.
+    pub fn open(path: impl AsRef<Path>) -> Result<Fmu> {
+        let fmu = Self::open_lenient(path)?;
+        if fmu.problems.is_empty() {
+            Ok(fmu)
+        } else {
+            Err(Error::InvalidModelDescription {
+                fmu: fmu.path.clone(),
+                problems: fmu.problems.join("; "),
+            })
+        }
+    }
+
+    /// Like [`Fmu::open`], but FMI rule violations of the modelDescription (not parse
+    /// errors) are kept in [`Fmu::problems`] instead of failing, for third-party FMUs that
+    /// bend a rule the master does not depend on.
+    pub fn open_lenient(path: impl AsRef<Path>) -> Result<Fmu> {
+        let path = path.as_ref().to_owned();
+        let file = File::open(&path).map_err(Error::file(&path))?;
+        let mut archive = zip::ZipArchive::new(file).map_err(|source| Error::Zip {
+            path: path.clone(),
+            source,
+        })?;
+        let dir = tempfile::Builder::new()
+            .prefix("pgnn-fmu-")
+            .tempdir()
+            .map_err(Error::file(std::env::temp_dir()))?;
+        archive.extract(dir.path()).map_err(|source| Error::Zip {
+            path: path.clone(),
+            source,
+        })?;
+        let root = dir.path().to_owned();
+        Self::load(path, &root, Some(dir))
+    }
+
+    /// Opens an FMU that is already unpacked in `dir` (left in place when dropped).
+    pub fn open_unpacked(dir: impl AsRef<Path>) -> Result<Fmu> {
+        let dir = dir.as_ref().to_owned();
+        Self::load(dir.clone(), &dir, None)
+    }
+
+    fn load(path: PathBuf, root: &Path, unpacked: Option<TempDir>) -> Result<Fmu> {
+        let md_path = root.join("modelDescription.xml");
+        if !md_path.is_file() {
+            return Err(Error::MissingEntry {
+                archive: path,
+                entry: "modelDescription.xml".into(),
+            });
+        }
+        let xml = std::fs::read_to_string(&md_path).map_err(Error::file(&md_path))?;
+        let description = ModelDescription::from_xml(&xml).map_err(|source| {
+            Error::ModelDescriptionXml {
+                fmu: path.clone(),
+                source,
+            }
+        })?;
+        let problems = match description.validate() {
+            Ok(()) => Vec::new(),
+            Err(list) => list.iter().map(ToString::to_string).collect(),
+        };
+        let Some(cs) = &description.co_simulation else {
+            return Err(Error::NotCoSimulation {
+                fmu: path,
+                why: "the modelDescription has no <CoSimulation> element".into(),
+            });
+        };
+        if description.fmi_version != "2.0" {
+            return Err(Error::NotCoSimulation {
+                fmu: path,
+                why: format!("fmiVersion is \"{}\"", description.fmi_version),
+            });
+        }
+        let relative = format!("binaries/linux64/{}.so", cs.model_identifier);
+        let binary = root.join(&relative);
+        if !binary.is_file() {
+            return Err(Error::MissingBinary {
+                fmu: path,
+                expected: relative,
+                available: list_binaries(root),
+            });
+        }
+        // SAFETY: loading runs the library's initializers; an FMU binary is trusted as much
+        // as the functions the master is about to call. libloading loads with RTLD_LOCAL,
+        // so two FMUs exporting the same fmi2 names do not interfere.
+        let library = unsafe { Library::new(&binary) }.map_err(|source| Error::LoadLibrary {
+            path: binary.clone(),
+            source,
+        })?;
+        let functions = Functions::resolve(&library, &binary)?;
+        // SAFETY: fmi2GetVersion takes no arguments and returns a static C string.
+        let version = unsafe { string_from((functions.get_version)()) };
+        if version.as_deref() != Some("2.0") {
+            return Err(Error::NotCoSimulation {
+                fmu: path,
+                why: format!("fmi2GetVersion returned {version:?}"),
+            });
+        }
+        // SAFETY: as above; "default" means the standard header's C types, the only ones
+        // the function table assumes.
+        let platform = unsafe { string_from((functions.get_types_platform)()) };
+        if platform.as_deref() != Some("default") {
+            return Err(Error::NotCoSimulation {
+                fmu: path,
+                why: format!("fmi2GetTypesPlatform returned {platform:?}, not \"default\""),
+            });
+        }
+        let absent_functions = Functions::absent_unused(&library);
+        let resources = root.join("resources");
+        let resources_uri = url::Url::from_directory_path(&resources)
+            .map_err(|()| Error::NotCoSimulation {
+                fmu: path.clone(),
+                why: format!("{} is not an absolute path", resources.display()),
+            })?
+            .to_string();
+        Ok(Fmu {
+            path,
+            loaded: Arc::new(Loaded {
+                functions,
+                _library: library,
+                _unpacked: unpacked,
+                resources_uri,
+                description,
+            }),
+            absent_functions,
+            problems,
+        })
+    }
+
+    /// Where the FMU was opened from.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    pub fn model_description(&self) -> &ModelDescription {
+        &self.loaded.description
+    }
+
+    /// The `fmuResourceLocation` passed to fmi2Instantiate.
+    pub fn resources_uri(&self) -> &str {
+        &self.loaded.resources_uri
+    }
+
+    /// FMI 2.0 functions the binary lacks that this master never calls.
+    pub fn absent_functions(&self) -> &[&'static str] {
+        &self.absent_functions
+    }
+
+    /// FMI rule violations of the modelDescription (only with [`Fmu::open_lenient`]).
+    pub fn problems(&self) -> &[String] {
+        &self.problems
+    }
+
+    /// A new instance named `name`, with the modelDescription's GUID.
+    pub fn instantiate(&self, name: &str) -> Result<Fmu2Instance> {
+        self.instantiate_with(name, InstantiateOptions::default())
+    }
+
+    pub fn instantiate_with(&self, name: &str, options: InstantiateOptions) -> Result<Fmu2Instance> {
+        Fmu2Instance::new(Arc::clone(&self.loaded), name, options)
+    }
+}
+
+/// The files under `binaries/`, for the message of a missing platform binary.
+fn list_binaries(root: &Path) -> String {
+    let mut found = Vec::new();
+    let mut stack = vec![root.join("binaries")];
+    while let Some(dir) = stack.pop() {
+        let Ok(entries) = std::fs::read_dir(&dir) else {
+            continue;
+        };
+        for entry in entries.flatten() {
+            let p = entry.path();
+            if p.is_dir() {
+                stack.push(p);
+            } else if let Ok(rel) = p.strip_prefix(root) {
+                found.push(rel.display().to_string());
+            }
+        }
+    }
+    found.sort();
+    if found.is_empty() {
+        "none".into()
+    } else {
+        found.join(", ")
+    }
+}

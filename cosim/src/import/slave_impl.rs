@@ -1,0 +1,102 @@
+//! [`Slave`] for [`Fmu2Instance`], and the variable list derived from the modelDescription.
+
+use model_description::{Causality, ModelDescription};
+
+use super::instance::Fmu2Instance;
+use crate::error::Result;
+use crate::slave::{Slave, VariableInfo};
+
+/// The variables of a description, with each output's direct-feedthrough inputs from
+/// `<ModelStructure><Outputs>`. An output whose `dependencies` attribute is absent depends
+/// on all inputs (the standard's meaning); an output missing from `<Outputs>` (which the
+/// standard forbids) is treated the same way, the safe assumption for ordering.
+pub(crate) fn variables_of(md: &ModelDescription) -> Vec<VariableInfo> {
+    let all_inputs: Vec<String> = md
+        .variables()
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+        .map(|v| v.name.clone())
+        .collect();
+    md.variables()
+        .iter()
+        .enumerate()
+        .map(|(i, v)| {
+            let feedthrough = if v.causality == Causality::Output {
+                let index = u32::try_from(i + 1).unwrap_or(u32::MAX);
+                let entry = md
+                    .model_structure
+                    .outputs
+                    .unknowns
+                    .iter()
+                    .find(|u| u.index == index);
+                match entry.and_then(|u| u.dependencies.as_ref()) {
+                    Some(deps) => deps
+                        .iter()
+                        .filter_map(|d| md.variable_at(*d))
+                        .filter(|d| d.causality == Causality::Input)
+                        .map(|d| d.name.clone())
+                        .collect(),
+                    None => all_inputs.clone(),
+                }
+            } else {
+                Vec::new()
+            };
+            VariableInfo {
+                name: v.name.clone(),
+                value_reference: v.value_reference,
+                value_type: v.base_type().into(),
+                causality: v.causality,
+                variability: v.variability(),
+                feedthrough,
+            }
+        })
+        .collect()
+}
+
+impl Slave for Fmu2Instance {
+    fn name(&self) -> &str {
+        Fmu2Instance::name(self)
+    }
+    fn variables(&self) -> &[VariableInfo] {
+        &self.variables
+    }
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<()> {
+        Fmu2Instance::setup_experiment(self, start, stop)
+    }
+    fn enter_initialization_mode(&mut self) -> Result<()> {
+        Fmu2Instance::enter_initialization_mode(self)
+    }
+    fn exit_initialization_mode(&mut self) -> Result<()> {
+        Fmu2Instance::exit_initialization_mode(self)
+    }
+    fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
+        Fmu2Instance::do_step(self, t, h)
+    }
+    fn terminate(&mut self) -> Result<()> {
+        Fmu2Instance::terminate(self)
+    }
+    fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
+        Fmu2Instance::get_real(self, vrs, out)
+    }
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
+        Fmu2Instance::set_real(self, vrs, values)
+    }
+    fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
+        Fmu2Instance::get_integer(self, vrs, out)
+    }
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
+        Fmu2Instance::set_integer(self, vrs, values)
+    }
+    fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<()> {
+        Fmu2Instance::get_boolean(self, vrs, out)
+    }
+    fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<()> {
+        Fmu2Instance::set_boolean(self, vrs, values)
+    }
+    fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>> {
+        Fmu2Instance::get_string(self, vrs)
+    }
+    fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<()> {
+        Fmu2Instance::set_string(self, vrs, values)
+    }
+}

@@ -1,0 +1,26 @@
+//! A co-simulation master for FMI 2.0 co-simulation FMUs, after libcosim's architecture.
+//!
+//! - [`import`]: opens a `.fmu`, loads its linux64 binary and wraps one instance in a typed,
+//!   safe [`import::Fmu2Instance`] (all FFI of the crate lives there).
+//! - [`slave`]: the [`Slave`] trait the algorithms drive; FMU instances and test mocks
+//!   implement it.
+//! - [`system`]: slaves plus checked connections between their variables.
+//! - [`ssp`]: reads and writes SSP 1.0 system structure files (`.ssd`, `.ssp`).
+//! - [`algorithm`]: Gauss-Seidel (ordered by declared direct feedthrough) and Jacobi, fixed
+//!   communication step.
+//! - [`observer`]: CSV recording with decimation.
+//! - [`execution`]: the run loop, start values, progress and summary.
+
+
+pub mod error;
+
+pub mod import;
+
+pub mod slave;
+
+
+pub mod value;
+
+pub use error::{Error, FmuLog, Result};
+pub use slave::{Slave, VariableInfo};
+pub use value::{Value, ValueType};
