@@ -7,5 +7,7 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cargo test --workspace --release
 if compgen -G "tests/test_*.py" >/dev/null; then
+    cargo xtask fmu
+    cargo build --release -p pgnn-master
     .venv/bin/python -m pytest -q tests
 fi

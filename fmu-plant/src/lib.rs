@@ -1,1 +1,13 @@
-//! placeholder
+//! `ClmPlant`: the coreless linear motor of `pgnn-physics` as an FMI 2.0 co-simulation
+//! FMU. Model code only: the FMI layer is `fmu-export`, the physics `pgnn-physics`.
+//!
+//! Input `u` [N] is held over each step (ZOH); outputs `y` [m] and `v` [m/s] are the
+//! state at the communication point (no direct feedthrough). A step of any length is
+//! integrated in chunks of at most `ts`, each with the plant's stick/slip integrator.
+
+mod model;
+mod variables;
+
+pub use model::ClmPlant;
+
+fmu_export::export_fmi2!(ClmPlant);

@@ -18,12 +18,15 @@ struct Cli {
 enum Command {
     /// Identify the baseline feedforwards and print their test MSE and tracking MAE.
     Baseline(commands::baseline::Args),
+    /// Run the closed loop in process (no FMI) and write it to CSV.
+    Loop(commands::run_loop::Args),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Baseline(args) => commands::baseline::run(&args),
+        Command::Loop(args) => commands::run_loop::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

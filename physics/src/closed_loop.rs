@@ -6,11 +6,14 @@
 //! 3. `u[k] = u_fb + u_ff + d` (optionally saturated), held over the sample (ZOH);
 //! 4. the plant advances to `y[k+1]`.
 
+use serde::{Deserialize, Serialize};
+
 use crate::controller::Controller;
 use crate::dither::Dither;
 use crate::feedback::FeedbackController;
 use crate::feedforward::{InverseModel, Window};
 use crate::plant::Plant;
+use crate::trajectory::BackAndForth;
 
 /// What happened at one sample.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -87,23 +90,43 @@ impl Trace {
 
 /// A reference known in advance, as the feedforward needs `r[k+1]`; held at its first
 /// value before the start and at its last value after the end.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Reference {
-    r: Vec<f64>,
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum Reference {
+    /// Explicit samples (at least one).
+    Samples(Vec<f64>),
+    /// `cycles` back-and-forth cycles, evaluated on demand (no sample storage: the
+    /// controller FMU's state stays small).
+    Cycles {
+        /// The cycle.
+        cycle: Box<BackAndForth>,
+        /// How many.
+        cycles: u64,
+    },
 }
 
 impl Reference {
     /// A sampled reference (at least one sample).
     pub fn new(r: Vec<f64>) -> Self {
         assert!(!r.is_empty(), "a reference needs at least one sample");
-        Self { r }
+        Self::Samples(r)
+    }
+
+    /// `cycles` (>= 1) back-and-forth cycles; the same values as
+    /// `Reference::new(cycle.positions(cycles))`.
+    pub fn cycles(cycle: BackAndForth, cycles: u64) -> Self {
+        assert!(cycles >= 1, "at least one cycle");
+        Self::Cycles { cycle: Box::new(cycle), cycles }
     }
 
     /// `r[k]` for any `k`, held outside the samples.
     #[inline]
     pub fn at(&self, k: i64) -> f64 {
-        let last = self.r.len() as i64 - 1;
-        self.r[k.clamp(0, last) as usize]
+        let last = self.len() as i64 - 1;
+        let k = k.clamp(0, last) as u64;
+        match self {
+            Self::Samples(r) => r[k as usize],
+            Self::Cycles { cycle, .. } => cycle.at_sample(k).p,
+        }
     }
 
     /// The window `r[k+1], r[k], r[k-1], r[k-2]`.
@@ -114,7 +137,10 @@ impl Reference {
 
     /// Number of samples.
     pub fn len(&self) -> usize {
-        self.r.len()
+        match self {
+            Self::Samples(r) => r.len(),
+            Self::Cycles { cycle, cycles } => (cycle.cycle_samples() * cycles) as usize,
+        }
     }
 
     /// Never empty.

@@ -146,32 +146,6 @@ impl<M: InverseModel + ?Sized> InverseModel for Box<M> {
     }
 }
 
-/// The baseline feedforwards as one serializable value (for FMUs and files).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "lowercase")]
-pub enum Baseline {
-    /// No feedforward.
-    None,
-    /// Mass-acceleration.
-    Mass(MassFeedforward),
-    /// Friction compensator.
-    Friction(FrictionCompensator),
-    /// True mass and friction.
-    Ideal(IdealFeedforward),
-}
-
-impl InverseModel for Baseline {
-    #[inline]
-    fn force(&self, w: &Window, u_prev: f64) -> f64 {
-        match self {
-            Baseline::None => 0.0,
-            Baseline::Mass(m) => m.force(w, u_prev),
-            Baseline::Friction(f) => f.force(w, u_prev),
-            Baseline::Ideal(i) => i.force(w, u_prev),
-        }
-    }
-}
-
 /// An inverse model run as feedforward: fed the reference and its own previous output.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct RecursiveFeedforward<M> {

@@ -54,7 +54,7 @@ impl Preset {
     }
 
     /// The limits of this preset.
-    pub fn limits(self) -> MotionLimits {
+    pub const fn limits(self) -> MotionLimits {
         let nominal = MotionLimits { distance: 0.05, velocity: 0.05, acceleration: 4.0, jerk: 1000.0 };
         let scale = match self {
             Preset::Nominal => 1.0,
@@ -62,9 +62,10 @@ impl Preset {
             Preset::Slow => 0.25,
         };
         MotionLimits {
+            distance: nominal.distance,
             velocity: nominal.velocity * scale,
             acceleration: nominal.acceleration * scale,
-            ..nominal
+            jerk: nominal.jerk,
         }
     }
 }
@@ -81,7 +82,7 @@ impl MotionLimits {
 }
 
 /// Kinematic state on the reference.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Kinematics {
     /// Position [m].
     pub p: f64,
@@ -94,7 +95,7 @@ pub struct Kinematics {
 }
 
 /// A planned point-to-point move from 0 to `distance`, durations in samples.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PointToPoint {
     distance: f64,
     ts: f64,
@@ -211,7 +212,7 @@ fn propagate(k: Kinematics, dt: f64) -> Kinematics {
 
 /// Back-and-forth cycles: move 0 -> p, dwell, move p -> 0, dwell; the dwell makes the
 /// mover spend half of the time at constant velocity (dwell = t3 - 4 t1 - 2 t2).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct BackAndForth {
     motion: PointToPoint,
     dwell: u64,

@@ -1,1 +1,52 @@
-fn main() {}
+//! `cargo xtask fmu`: builds the FMU cdylibs in release mode and packages
+//! `target/fmu/ClmPlant.fmu` and `target/fmu/PgnnController.fmu`.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+
+mod package;
+
+fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask lives in the workspace").to_path_buf()
+}
+
+fn target_dir(root: &Path) -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from)
+}
+
+fn build_cdylibs(root: &Path) -> Result<(), String> {
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let status = Command::new(cargo)
+        .current_dir(root)
+        .args(["build", "--release", "-p", "fmu-plant", "-p", "fmu-controller"])
+        .status()
+        .map_err(|e| format!("cannot run cargo: {e}"))?;
+    if status.success() { Ok(()) } else { Err(format!("cargo build failed: {status}")) }
+}
+
+fn fmu(root: &Path) -> Result<(), String> {
+    build_cdylibs(root)?;
+    let target = target_dir(root);
+    let out = target.join("fmu");
+    std::fs::create_dir_all(&out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+    let release = target.join("release");
+    for path in [package::plant(&release, &out)?, package::controller(&release, &out)?] {
+        println!("wrote {}", path.display());
+    }
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    let task = std::env::args().nth(1);
+    let result = match task.as_deref() {
+        Some("fmu") => fmu(&workspace_root()),
+        _ => Err("usage: cargo xtask fmu   (build and package target/fmu/*.fmu)".into()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("xtask: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,3 +1,4 @@
 //! One module per subcommand.
 
 pub mod baseline;
+pub mod run_loop;

@@ -1,0 +1,289 @@
+//! The `PgnnController` model: parameters until initialization, then a
+//! `pgnn_physics::controller::Controller` stepping sample by sample.
+
+use std::path::PathBuf;
+
+use fmu_export::{DefaultExperimentDef, InstantiateContext, Logger, Model, ModelInfo, StepError};
+use pgnn_physics::closed_loop::Reference;
+use pgnn_physics::controller::{Controller, ControllerOutput};
+use pgnn_physics::dither::{Dither, DitherConfig};
+use pgnn_physics::feedback::FeedbackController;
+use pgnn_models::{FeedforwardModel, KINDS};
+use pgnn_physics::feedforward::Window;
+use pgnn_physics::trajectory::{BackAndForth, MotionLimits, Preset};
+use serde::{Deserialize, Serialize};
+
+use crate::variables::{UNITS, VARIABLES, vr};
+
+/// Trajectory choices of the `trajectory` parameter besides the presets.
+const TRAJECTORIES: &[&str] = &["nominal", "fast", "slow", "custom", "external"];
+
+/// Relative tolerance on `h / ts` being a whole number: fmpy's steps
+/// `start + n*h - t` differ from `h` in the last bits.
+const STEP_TOLERANCE: f64 = 1e-6;
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+struct Parameters {
+    feedforward: String,
+    model_file: String,
+    trajectory: String,
+    distance: f64,
+    max_velocity: f64,
+    max_acceleration: f64,
+    max_jerk: f64,
+    cycles: i32,
+    r0: f64,
+    dither_std: f64,
+    dither_hold: f64,
+    dither_seed: i32,
+    force_limit: f64,
+    ts: f64,
+}
+
+/// Maps the Real parameters' value references to fields, once for get and set.
+macro_rules! real_parameters {
+    ($($vr:ident => $field:ident),* $(,)?) => {
+        fn real(&self, vr: u32) -> Option<f64> {
+            match vr {
+                $(vr::$vr => Some(self.$field),)*
+                _ => None,
+            }
+        }
+
+        fn real_mut(&mut self, vr: u32) -> Option<&mut f64> {
+            match vr {
+                $(vr::$vr => Some(&mut self.$field),)*
+                _ => None,
+            }
+        }
+    };
+}
+
+impl Parameters {
+    real_parameters! {
+        DISTANCE => distance, MAX_VELOCITY => max_velocity, MAX_ACCELERATION => max_acceleration,
+        MAX_JERK => max_jerk, R0 => r0, DITHER_STD => dither_std, DITHER_HOLD => dither_hold,
+        FORCE_LIMIT => force_limit, TS => ts
+    }
+
+    /// The internal reference, or `None` in external mode.
+    fn reference(&self) -> Result<Option<Reference>, String> {
+        let cycles = u64::try_from(self.cycles).ok().filter(|&c| c >= 1).ok_or_else(|| format!("invalid parameter `cycles` = {}: must be >= 1", self.cycles))?;
+        let cycle = match self.trajectory.as_str() {
+            "external" => return Ok(None),
+            "custom" => BackAndForth::with_limits(
+                MotionLimits { distance: self.distance, velocity: self.max_velocity, acceleration: self.max_acceleration, jerk: self.max_jerk },
+                self.ts,
+            )
+            .map_err(|e| e.to_string())?,
+            name => BackAndForth::preset(Preset::from_name(name).ok_or_else(|| format!("unknown trajectory `{name}`; expected one of {TRAJECTORIES:?}"))?, self.ts),
+        };
+        Ok(Some(Reference::cycles(cycle, cycles)))
+    }
+
+    fn dither(&self) -> Result<Option<Dither>, String> {
+        if self.dither_std == 0.0 {
+            return Ok(None);
+        }
+        let hold = (self.dither_hold / self.ts).round();
+        if !(hold >= 1.0 && hold <= f64::from(u32::MAX)) {
+            return Err(format!("invalid parameter `dither_hold` = {} s: must be at least one sample (ts = {} s)", self.dither_hold, self.ts));
+        }
+        let config = DitherConfig { std_dev: self.dither_std, hold_samples: hold as u32, seed: u64::from(self.dither_seed as u32) };
+        Dither::new(config).map(Some).map_err(|e| e.to_string())
+    }
+}
+
+/// Where the reference comes from once running.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+enum ReferenceSource {
+    Internal(Box<Reference>),
+    /// `r(k), r(k-1), r(k-2)`; `r(k+1)` is the input `r_next`.
+    External([f64; 3]),
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct Running {
+    controller: Controller<FeedforwardModel>,
+    reference: ReferenceSource,
+    /// Current sample index.
+    k: i64,
+}
+
+impl Running {
+    fn window(&self, r_next: f64) -> Window {
+        match &self.reference {
+            ReferenceSource::Internal(r) => r.window(self.k),
+            ReferenceSource::External([now, prev, prev2]) => Window { next: r_next, now: *now, prev: *prev, prev2: *prev2 },
+        }
+    }
+
+    /// Commits the current sample.
+    fn advance(&mut self, w: &Window, out: &ControllerOutput) {
+        self.controller.advance(out);
+        if let ReferenceSource::External(hist) = &mut self.reference {
+            *hist = [w.next, w.now, w.prev];
+        }
+        self.k += 1;
+    }
+}
+
+/// The controller FMU's model.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct PgnnController {
+    params: Parameters,
+    resources: Option<PathBuf>,
+    y: f64,
+    r_next: f64,
+    running: Option<Running>,
+}
+
+impl PgnnController {
+    /// The signals of the current sample and its reference window (zero before
+    /// initialization).
+    fn current(&self) -> (Window, ControllerOutput) {
+        match &self.running {
+            Some(run) => {
+                let w = run.window(self.r_next);
+                (w, run.controller.output(&w, self.y))
+            }
+            None => (Window::default(), ControllerOutput::default()),
+        }
+    }
+}
+
+impl Model for PgnnController {
+    const INFO: ModelInfo = ModelInfo {
+        model_name: "PgnnController",
+        model_identifier: "PgnnController",
+        description: "Sampled-data motion controller: corrected PID feedback plus recursive inversion-based \
+                      feedforward (none, mass-acceleration, friction compensator, ideal) and optional dither, \
+                      after Bolderman et al. 2021",
+        author: "pgnn-fmu",
+        version: env!("CARGO_PKG_VERSION"),
+        units: UNITS,
+        log_categories: &[],
+        default_experiment: DefaultExperimentDef {
+            start_time: Some(0.0),
+            stop_time: Some(3.934),
+            tolerance: None,
+            step_size: Some(1e-4),
+        },
+        variables: VARIABLES,
+    };
+
+    fn instantiate(ctx: &InstantiateContext) -> Result<Self, String> {
+        Ok(Self { params: Parameters::default(), resources: ctx.resources.clone(), y: 0.0, r_next: 0.0, running: None })
+    }
+
+    fn get_real(&self, vr: u32) -> Result<f64, String> {
+        let (w, out) = self.current();
+        Ok(match vr {
+            vr::Y => self.y,
+            vr::R_NEXT => self.r_next,
+            vr::U => out.u,
+            vr::U_FF => out.u_ff,
+            vr::U_FB => out.u_fb,
+            vr::R => w.now,
+            vr::E => out.e,
+            vr::DITHER => out.dither,
+            _ => return self.params.real(vr).ok_or_else(|| format!("no Real variable {vr}")),
+        })
+    }
+
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
+        match vr {
+            vr::Y => self.y = value,
+            vr::R_NEXT => self.r_next = value,
+            _ => *self.params.real_mut(vr).ok_or_else(|| format!("no settable Real variable {vr}"))? = value,
+        }
+        Ok(())
+    }
+
+    fn get_integer(&self, vr: u32) -> Result<i32, String> {
+        match vr {
+            vr::CYCLES => Ok(self.params.cycles),
+            vr::DITHER_SEED => Ok(self.params.dither_seed),
+            _ => Err(format!("no Integer variable {vr}")),
+        }
+    }
+
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
+        match vr {
+            vr::CYCLES => self.params.cycles = value,
+            vr::DITHER_SEED => self.params.dither_seed = value,
+            _ => return Err(format!("no Integer variable {vr}")),
+        }
+        Ok(())
+    }
+
+    fn get_string(&self, vr: u32) -> Result<String, String> {
+        match vr {
+            vr::FEEDFORWARD => Ok(self.params.feedforward.clone()),
+            vr::MODEL_FILE => Ok(self.params.model_file.clone()),
+            vr::TRAJECTORY => Ok(self.params.trajectory.clone()),
+            _ => Err(format!("no String variable {vr}")),
+        }
+    }
+
+    fn set_string(&mut self, vr: u32, value: &str) -> Result<(), String> {
+        match vr {
+            vr::FEEDFORWARD if !KINDS.contains(&value) => Err(format!("unknown feedforward `{value}`; expected one of {KINDS:?}")),
+            vr::TRAJECTORY if !TRAJECTORIES.contains(&value) => Err(format!("unknown trajectory `{value}`; expected one of {TRAJECTORIES:?}")),
+            vr::FEEDFORWARD => {
+                self.params.feedforward = value.to_owned();
+                Ok(())
+            }
+            vr::TRAJECTORY => {
+                self.params.trajectory = value.to_owned();
+                Ok(())
+            }
+            vr::MODEL_FILE => {
+                self.params.model_file = value.to_owned();
+                Ok(())
+            }
+            _ => Err(format!("no String variable {vr}")),
+        }
+    }
+
+    fn exit_initialization(&mut self, log: &Logger) -> Result<(), String> {
+        let p = &self.params;
+        if !(p.ts > 0.0) {
+            return Err(format!("invalid parameter `ts` = {}: must be > 0", p.ts));
+        }
+        let model = pgnn_models::load(&p.feedforward, &p.model_file, self.resources.as_deref(), p.ts).map_err(|e| e.to_string())?;
+        let reference = match p.reference()? {
+            Some(r) => ReferenceSource::Internal(Box::new(r)),
+            None => ReferenceSource::External([p.r0; 3]),
+        };
+        let mut controller = Controller::new(FeedbackController::pid(p.ts), model).with_force_limit(p.force_limit);
+        if let Some(d) = p.dither()? {
+            controller = controller.with_dither(d);
+        }
+        log.info("logEvents", &format!("controller initialized: feedforward {}, trajectory {}", p.feedforward, p.trajectory));
+        self.running = Some(Running { controller, reference, k: 0 });
+        Ok(())
+    }
+
+    fn do_step(&mut self, _t: f64, h: f64, _log: &Logger) -> Result<(), StepError> {
+        let ts = self.params.ts;
+        let samples = (h / ts).round();
+        if samples < 1.0 || (h - samples * ts).abs() > STEP_TOLERANCE * ts {
+            return Err(StepError::Error(format!("communication step {h} s is not a whole number of samples of ts = {ts} s")));
+        }
+        let (y, r_next) = (self.y, self.r_next);
+        let run = self.running.as_mut().ok_or_else(|| StepError::Error("doStep before initialization".into()))?;
+        if samples > 1.0 && matches!(run.reference, ReferenceSource::External(_)) {
+            return Err(StepError::Error(format!(
+                "with trajectory = \"external\" every step must be one sample (ts = {ts} s), since r_next is given one sample ahead; got h = {h} s"
+            )));
+        }
+        // Within a longer step the measurement is held at its value at the communication point.
+        for _ in 0..samples as u64 {
+            let w = run.window(r_next);
+            let out = run.controller.output(&w, y);
+            run.advance(&w, &out);
+        }
+        Ok(())
+    }
+}

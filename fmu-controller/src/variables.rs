@@ -1,0 +1,109 @@
+//! The variable table of `PgnnController`: every variable declared once; the
+//! modelDescription is generated from it.
+
+use fmu_export::{Causality, UnitDef, Variability, Variable};
+use pgnn_physics::params::TS;
+use pgnn_physics::trajectory::Preset;
+
+/// Value references, per base type.
+pub mod vr {
+    // Real
+    pub const Y: u32 = 0;
+    pub const R_NEXT: u32 = 1;
+    pub const U: u32 = 2;
+    pub const U_FF: u32 = 3;
+    pub const U_FB: u32 = 4;
+    pub const R: u32 = 5;
+    pub const E: u32 = 6;
+    pub const DITHER: u32 = 7;
+    pub const DISTANCE: u32 = 10;
+    pub const MAX_VELOCITY: u32 = 11;
+    pub const MAX_ACCELERATION: u32 = 12;
+    pub const MAX_JERK: u32 = 13;
+    pub const R0: u32 = 14;
+    pub const DITHER_STD: u32 = 15;
+    pub const DITHER_HOLD: u32 = 16;
+    pub const FORCE_LIMIT: u32 = 17;
+    pub const TS: u32 = 18;
+    // Integer
+    pub const CYCLES: u32 = 0;
+    pub const DITHER_SEED: u32 = 1;
+    // String
+    pub const FEEDFORWARD: u32 = 0;
+    pub const MODEL_FILE: u32 = 1;
+    pub const TRAJECTORY: u32 = 2;
+}
+
+const PARAM: Causality = Causality::Parameter;
+const FIXED: Variability = Variability::Fixed;
+const OUT: Causality = Causality::Output;
+const DISCRETE: Variability = Variability::Discrete;
+
+/// SI exponents `[kg, m, s, A, K, mol, cd, rad]`.
+pub const UNITS: &[UnitDef] = &[
+    UnitDef::new("N", [1, 1, -2, 0, 0, 0, 0, 0]),
+    UnitDef::new("m", [0, 1, 0, 0, 0, 0, 0, 0]),
+    UnitDef::new("m/s", [0, 1, -1, 0, 0, 0, 0, 0]),
+    UnitDef::new("m/s2", [0, 1, -2, 0, 0, 0, 0, 0]),
+    UnitDef::new("m/s3", [0, 1, -3, 0, 0, 0, 0, 0]),
+    UnitDef::new("s", [0, 0, 1, 0, 0, 0, 0, 0]),
+];
+
+const NOMINAL: pgnn_physics::trajectory::MotionLimits = Preset::Nominal.limits();
+
+/// The table, in `<ModelVariables>` order.
+pub const VARIABLES: &[Variable] = &[
+    Variable::real("y", vr::Y, Causality::Input, Variability::Continuous)
+        .start(0.0)
+        .unit("m")
+        .describe("Measured position y(t_k), set at each communication point before reading u"),
+    Variable::real("r_next", vr::R_NEXT, Causality::Input, Variability::Continuous)
+        .start(0.0)
+        .unit("m")
+        .describe("External reference one sample ahead, r(t_k + ts); used only when trajectory = \"external\""),
+    Variable::real("u", vr::U, OUT, DISCRETE)
+        .unit("N")
+        .describe("Total force u = u_fb + u_ff + dither, saturated at force_limit; held over the step")
+        .depends_on(&["y", "r_next"]),
+    Variable::real("u_ff", vr::U_FF, OUT, DISCRETE)
+        .unit("N")
+        .describe("Feedforward force (recursive inverse model, eq. CLMFeedforward of the paper)")
+        .depends_on(&["r_next"]),
+    Variable::real("u_fb", vr::U_FB, OUT, DISCRETE)
+        .unit("N")
+        .describe("Feedback force of the PID (series form of eq. Feedback, Tustin at ts)")
+        .depends_on(&["y"]),
+    Variable::real("r", vr::R, OUT, DISCRETE).unit("m").describe("Reference position r(t_k)"),
+    Variable::real("e", vr::E, OUT, DISCRETE)
+        .unit("m")
+        .describe("Tracking error e = r - y")
+        .depends_on(&["y"]),
+    Variable::real("dither", vr::DITHER, OUT, DISCRETE).unit("N").describe("Dither added to u"),
+    Variable::string("feedforward", vr::FEEDFORWARD, PARAM, FIXED)
+        .start_string("friction")
+        .describe("Feedforward kind: none, mass, friction or ideal"),
+    Variable::string("model_file", vr::MODEL_FILE, PARAM, FIXED)
+        .start_string("")
+        .describe("Feedforward model file (JSON); empty: resources/<feedforward>.json of this FMU; relative paths are looked up in resources/ first"),
+    Variable::string("trajectory", vr::TRAJECTORY, PARAM, FIXED)
+        .start_string("nominal")
+        .describe("Reference: nominal, fast, slow (the paper's presets), custom (the max_* parameters) or external (input r_next)"),
+    Variable::real("distance", vr::DISTANCE, PARAM, FIXED).start(NOMINAL.distance).unit("m").describe("Stroke of the custom trajectory"),
+    Variable::real("max_velocity", vr::MAX_VELOCITY, PARAM, FIXED).start(NOMINAL.velocity).unit("m/s").describe("Velocity limit of the custom trajectory"),
+    Variable::real("max_acceleration", vr::MAX_ACCELERATION, PARAM, FIXED).start(NOMINAL.acceleration).unit("m/s2").describe("Acceleration limit of the custom trajectory"),
+    Variable::real("max_jerk", vr::MAX_JERK, PARAM, FIXED).start(NOMINAL.jerk).unit("m/s3").describe("Jerk limit of the custom trajectory"),
+    Variable::integer("cycles", vr::CYCLES, PARAM, FIXED)
+        .start_integer(1)
+        .integer_range(1, 1_000_000)
+        .describe("Back-and-forth cycles of the internal trajectory; at rest at 0 afterwards"),
+    Variable::real("r0", vr::R0, PARAM, FIXED).start(0.0).unit("m").describe("External mode: reference before the start, r(t_0) = r(t_-1) = r(t_-2)"),
+    Variable::real("dither_std", vr::DITHER_STD, PARAM, FIXED).start(0.0).unit("N").min(0.0).describe("Standard deviation of the white-noise dither (identification: 80 N)"),
+    Variable::real("dither_hold", vr::DITHER_HOLD, PARAM, FIXED).start(0.01).unit("s").min(0.0).describe("Each dither value is held this long (0.01 s: 100 Hz)"),
+    Variable::integer("dither_seed", vr::DITHER_SEED, PARAM, FIXED).start_integer(0).describe("Seed of the dither generator"),
+    Variable::real("force_limit", vr::FORCE_LIMIT, PARAM, FIXED).start(1e6).unit("N").min(0.0).describe("Saturation of the total force |u|"),
+    Variable::real("ts", vr::TS, PARAM, FIXED)
+        .start(TS)
+        .unit("s")
+        .min(0.0)
+        .describe("Sample time; every communication step must be a whole number of samples"),
+];

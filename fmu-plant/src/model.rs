@@ -1,0 +1,165 @@
+//! The `ClmPlant` model: parameters until initialization, then a `pgnn_physics::Plant`.
+
+use fmu_export::{DefaultExperimentDef, InstantiateContext, Logger, Model, ModelInfo, StepError};
+use pgnn_physics::params::{FrictionParams, PlantParams, Ripple, RippleHarmonic};
+use pgnn_physics::plant::{IntegrationMode, IntegratorConfig, Plant, PlantState};
+use serde::{Deserialize, Serialize};
+
+use crate::variables::{UNITS, VARIABLES, vr};
+
+/// Maps the Real parameters' value references to fields, once for get and set.
+macro_rules! real_parameters {
+    ($($vr:ident => $field:ident),* $(,)?) => {
+        fn real(&self, vr: u32) -> Option<f64> {
+            match vr {
+                $(vr::$vr => Some(self.$field),)*
+                _ => None,
+            }
+        }
+
+        fn real_mut(&mut self, vr: u32) -> Option<&mut f64> {
+            match vr {
+                $(vr::$vr => Some(&mut self.$field),)*
+                _ => None,
+            }
+        }
+    };
+}
+
+/// Every parameter of the table, as set before initialization.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+struct Parameters {
+    m: f64,
+    fc: f64,
+    fv: f64,
+    fs: f64,
+    vs: f64,
+    c1: f64,
+    omega: f64,
+    ripple_period: f64,
+    ripple_a1: f64,
+    ripple_phi1: f64,
+    ripple_a2: f64,
+    ripple_phi2: f64,
+    y0: f64,
+    v0: f64,
+    ts: f64,
+    substeps: i32,
+}
+
+impl Parameters {
+    fn plant_params(&self) -> PlantParams {
+        let harmonics = [(1, self.ripple_a1, self.ripple_phi1), (2, self.ripple_a2, self.ripple_phi2)]
+            .into_iter()
+            .filter(|&(_, a, _)| a != 0.0)
+            .map(|(harmonic, amplitude, phase)| RippleHarmonic { harmonic, amplitude, phase })
+            .collect();
+        PlantParams {
+            mass: self.m,
+            friction: FrictionParams { fc: self.fc, fv: self.fv, fs: self.fs, vs: self.vs, c1: self.c1, omega: self.omega },
+            ripple: Ripple { period: self.ripple_period, harmonics },
+        }
+    }
+
+    real_parameters! {
+        M => m, FC => fc, FV => fv, FS => fs, VS => vs, C1 => c1, OMEGA => omega,
+        RIPPLE_PERIOD => ripple_period, RIPPLE_A1 => ripple_a1, RIPPLE_PHI1 => ripple_phi1,
+        RIPPLE_A2 => ripple_a2, RIPPLE_PHI2 => ripple_phi2, Y0 => y0, V0 => v0, TS => ts
+    }
+}
+
+/// The plant FMU's model.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct ClmPlant {
+    params: Parameters,
+    /// The held input force [N].
+    u: f64,
+    /// Built by `exit_initialization`.
+    plant: Option<Plant>,
+}
+
+impl ClmPlant {
+    fn state(&self) -> PlantState {
+        self.plant.as_ref().map_or(PlantState { y: self.params.y0, v: self.params.v0 }, Plant::state)
+    }
+}
+
+impl Model for ClmPlant {
+    const INFO: ModelInfo = ModelInfo {
+        model_name: "ClmPlant",
+        model_identifier: "ClmPlant",
+        description: "Coreless linear motor: m*ddy = u - F_fric(dy, y) - F_rip(y) with Coulomb, viscous, \
+                      Stribeck and position-sinusoid friction (Bolderman et al. 2021, Table I) and a force ripple",
+        author: "pgnn-fmu",
+        version: env!("CARGO_PKG_VERSION"),
+        units: UNITS,
+        log_categories: &[],
+        default_experiment: DefaultExperimentDef {
+            start_time: Some(0.0),
+            stop_time: Some(1.0),
+            tolerance: None,
+            step_size: Some(1e-4),
+        },
+        variables: VARIABLES,
+    };
+
+    fn instantiate(_ctx: &InstantiateContext) -> Result<Self, String> {
+        Ok(Self { params: Parameters::default(), u: 0.0, plant: None })
+    }
+
+    fn get_real(&self, vr: u32) -> Result<f64, String> {
+        match vr {
+            vr::U => Ok(self.u),
+            vr::Y => Ok(self.state().y),
+            vr::V => Ok(self.state().v),
+            _ => self.params.real(vr).ok_or_else(|| format!("no Real variable {vr}")),
+        }
+    }
+
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
+        if vr == vr::U {
+            self.u = value;
+            return Ok(());
+        }
+        let slot = self.params.real_mut(vr).ok_or_else(|| format!("no settable Real variable {vr}"))?;
+        *slot = value;
+        Ok(())
+    }
+
+    fn get_integer(&self, vr: u32) -> Result<i32, String> {
+        match vr {
+            vr::SUBSTEPS => Ok(self.params.substeps),
+            _ => Err(format!("no Integer variable {vr}")),
+        }
+    }
+
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
+        match vr {
+            vr::SUBSTEPS => {
+                self.params.substeps = value;
+                Ok(())
+            }
+            _ => Err(format!("no Integer variable {vr}")),
+        }
+    }
+
+    fn exit_initialization(&mut self, log: &Logger) -> Result<(), String> {
+        let p = &self.params;
+        let substeps = u32::try_from(p.substeps).map_err(|_| format!("invalid parameter `substeps` = {}: must be >= 1", p.substeps))?;
+        let config = IntegratorConfig { substeps, mode: IntegrationMode::Adaptive };
+        let plant = Plant::new(p.plant_params(), config, p.ts, PlantState { y: p.y0, v: p.v0 }).map_err(|e| e.to_string())?;
+        log.info("logEvents", &format!("plant initialized at y = {} m, v = {} m/s", p.y0, p.v0));
+        self.plant = Some(plant);
+        Ok(())
+    }
+
+    fn do_step(&mut self, _t: f64, h: f64, _log: &Logger) -> Result<(), StepError> {
+        let plant = self.plant.as_mut().ok_or_else(|| StepError::Error("doStep before initialization".into()))?;
+        plant.advance(self.u, h);
+        let s = plant.state();
+        if !(s.y.is_finite() && s.v.is_finite()) {
+            return Err(StepError::Error(format!("the state diverged (y = {}, v = {}); is the input force finite and bounded?", s.y, s.v)));
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,221 @@
+//! The feedforward models a controller runs, and their model file.
+//!
+//! A model file is JSON with a `kind` tag and the model's parameters, e.g.
+//! `{"kind": "friction", "m": 19.97, "fv": 39.4, "fc": 8.89, "ts": 0.0001}`. The
+//! controller FMU reads `resources/<kind>.json` of its FMU by default, or the file its
+//! `model_file` parameter names; `pgnn` commands read and write the same files.
+//! Numbers are written so that they read back bit for bit (`float_roundtrip`).
+
+use std::path::{Path, PathBuf};
+
+use pgnn_physics::feedforward::{FrictionCompensator, IdealFeedforward, InverseModel, MassFeedforward, Window};
+use serde::{Deserialize, Serialize};
+
+/// Why a model file was refused.
+#[derive(Debug, thiserror::Error)]
+pub enum ModelFileError {
+    /// The `feedforward` kind is not one this build knows.
+    #[error("unknown feedforward kind `{0}`; expected one of {KINDS:?}")]
+    UnknownKind(String),
+    /// The default file was asked for, but no resources folder is known.
+    #[error("no resources folder is known (fmuResourceLocation), so the default model file cannot be found; set `model_file`")]
+    NoResources,
+    /// Reading failed.
+    #[error("cannot read the feedforward model file {path}: {source}")]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// Not valid JSON of a model.
+    #[error("malformed feedforward model file {path}: {source}")]
+    Malformed {
+        /// The file.
+        path: PathBuf,
+        /// The parse error.
+        source: serde_json::Error,
+    },
+    /// The file holds another kind than asked for.
+    #[error("the model file {path} holds a `{found}` feedforward, but `{wanted}` was asked for")]
+    KindMismatch {
+        /// The file.
+        path: PathBuf,
+        /// Its kind.
+        found: &'static str,
+        /// The kind asked for.
+        wanted: String,
+    },
+    /// The file was made for another sample time.
+    #[error("the model file {path} was made for ts = {file_ts} s, the controller runs at ts = {ts} s")]
+    SampleTime {
+        /// The file.
+        path: PathBuf,
+        /// Its sample time.
+        file_ts: f64,
+        /// The controller's.
+        ts: f64,
+    },
+}
+
+/// The kinds of feedforward, by the names used in files and parameters.
+pub const KINDS: &[&str] = &["none", "mass", "friction", "ideal"];
+
+/// Every feedforward a controller can run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "lowercase")]
+pub enum FeedforwardModel {
+    /// No feedforward.
+    None,
+    /// Mass-acceleration, eq:MassFeedforward.
+    Mass(MassFeedforward),
+    /// Friction compensator, eq:FrictionCompensatorFeedforward.
+    Friction(FrictionCompensator),
+    /// The true plant's mass and friction (ripple excluded).
+    Ideal(IdealFeedforward),
+}
+
+impl FeedforwardModel {
+    /// The kind's name (`none`, `mass`, ...).
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Self::None => "none",
+            Self::Mass(_) => "mass",
+            Self::Friction(_) => "friction",
+            Self::Ideal(_) => "ideal",
+        }
+    }
+
+    /// The sample time the model was made for (`None` for no feedforward).
+    pub fn ts(&self) -> Option<f64> {
+        match self {
+            Self::None => None,
+            Self::Mass(m) => Some(m.ts),
+            Self::Friction(f) => Some(f.ts),
+            Self::Ideal(i) => Some(i.ts),
+        }
+    }
+
+    /// The model as a model file's text.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("models serialize")
+    }
+
+    /// Reads a model file.
+    pub fn read(path: &Path) -> Result<Self, ModelFileError> {
+        let text = std::fs::read_to_string(path).map_err(|source| ModelFileError::Read { path: path.into(), source })?;
+        serde_json::from_str(&text).map_err(|source| ModelFileError::Malformed { path: path.into(), source })
+    }
+}
+
+impl InverseModel for FeedforwardModel {
+    #[inline]
+    fn force(&self, w: &Window, u_prev: f64) -> f64 {
+        match self {
+            Self::None => 0.0,
+            Self::Mass(m) => m.force(w, u_prev),
+            Self::Friction(f) => f.force(w, u_prev),
+            Self::Ideal(i) => i.force(w, u_prev),
+        }
+    }
+}
+
+/// The dither seed of the identification behind the default baseline models.
+pub const DEFAULT_IDENTIFICATION_SEED: u64 = 0;
+
+/// The baselines identified on the default plant from the paper's experiment with
+/// [`DEFAULT_IDENTIFICATION_SEED`], plus the ideal one: the files packaged into the
+/// controller FMU's `resources/` and the default of `pgnn loop`.
+pub fn default_baselines() -> Vec<FeedforwardModel> {
+    use pgnn_physics::identification::{ExperimentConfig, Split, fit_friction, fit_mass, run_experiment};
+    use pgnn_physics::params::{PlantParams, TS};
+    let plant = PlantParams::default();
+    let data = run_experiment(&plant, &ExperimentConfig::paper(DEFAULT_IDENTIFICATION_SEED)).expect("the default experiment is valid");
+    let train = Split::paper(data.usable()).train;
+    vec![
+        FeedforwardModel::Mass(fit_mass(&data, train.clone())),
+        FeedforwardModel::Friction(fit_friction(&data, train)),
+        FeedforwardModel::Ideal(IdealFeedforward { plant, ts: TS }),
+    ]
+}
+
+/// Where the model of `kind` is read from: `model_file` if given (a relative path is
+/// looked up in `resources` first, then taken as is), else `resources/<kind>.json`.
+pub fn model_path(kind: &str, model_file: &str, resources: Option<&Path>) -> Result<PathBuf, ModelFileError> {
+    if model_file.is_empty() {
+        return Ok(resources.ok_or(ModelFileError::NoResources)?.join(format!("{kind}.json")));
+    }
+    let given = PathBuf::from(model_file);
+    if given.is_relative() {
+        if let Some(in_resources) = resources.map(|dir| dir.join(&given)).filter(|p| p.exists()) {
+            return Ok(in_resources);
+        }
+    }
+    Ok(given)
+}
+
+/// Loads the feedforward of `kind` and checks it fits a controller at sample time `ts`.
+pub fn load(kind: &str, model_file: &str, resources: Option<&Path>, ts: f64) -> Result<FeedforwardModel, ModelFileError> {
+    if !KINDS.contains(&kind) {
+        return Err(ModelFileError::UnknownKind(kind.into()));
+    }
+    if kind == "none" {
+        return Ok(FeedforwardModel::None);
+    }
+    let path = model_path(kind, model_file, resources)?;
+    let model = FeedforwardModel::read(&path)?;
+    if model.kind() != kind {
+        return Err(ModelFileError::KindMismatch { path, found: model.kind(), wanted: kind.into() });
+    }
+    if let Some(file_ts) = model.ts() {
+        if (file_ts - ts).abs() > 1e-12 * ts {
+            return Err(ModelFileError::SampleTime { path, file_ts, ts });
+        }
+    }
+    Ok(model)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use pgnn_physics::params::{PlantParams, TS};
+
+    fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
+        let p = dir.join(name);
+        std::fs::write(&p, text).unwrap();
+        p
+    }
+
+    #[test]
+    fn files_round_trip_bit_for_bit() {
+        let dir = tempfile::tempdir().unwrap();
+        let models = [
+            FeedforwardModel::Mass(MassFeedforward { m: 19.962_663_617_903_058, ts: TS }),
+            FeedforwardModel::Friction(FrictionCompensator { m: 19.968, fv: 39.381_1, fc: 8.894_0 + 1e-15, ts: TS }),
+            FeedforwardModel::Ideal(IdealFeedforward { plant: PlantParams::default(), ts: TS }),
+        ];
+        for m in models {
+            let p = write(dir.path(), &format!("{}.json", m.kind()), &m.to_json());
+            assert_eq!(FeedforwardModel::read(&p).unwrap(), m);
+            assert_eq!(load(m.kind(), "", Some(dir.path()), TS).unwrap(), m);
+        }
+    }
+
+    #[test]
+    fn bad_files_are_refused_with_the_reason() {
+        let dir = tempfile::tempdir().unwrap();
+        let d = Some(dir.path());
+        let err = |r: Result<FeedforwardModel, ModelFileError>| r.unwrap_err().to_string();
+        assert!(err(load("pgnn9", "", d, TS)).contains("unknown feedforward kind `pgnn9`"));
+        assert!(err(load("mass", "", d, TS)).contains("cannot read"));
+        assert!(err(load("mass", "", None, TS)).contains("no resources folder"));
+        write(dir.path(), "mass.json", "{\"kind\": \"mass\", \"m\": ");
+        assert!(err(load("mass", "", d, TS)).contains("malformed"));
+        write(dir.path(), "mass.json", "{\"kind\": \"mass\", \"m\": 20.0}");
+        assert!(err(load("mass", "", d, TS)).contains("malformed"), "missing ts");
+        write(dir.path(), "other.json", &FeedforwardModel::Mass(MassFeedforward { m: 20.0, ts: TS }).to_json());
+        assert!(err(load("friction", "other.json", d, TS)).contains("holds a `mass` feedforward"));
+        assert!(err(load("mass", "other.json", d, 2e-4)).contains("ts = 0.0001 s"));
+        assert_eq!(load("none", "", None, TS).unwrap(), FeedforwardModel::None);
+    }
+}

@@ -1,0 +1,46 @@
+"""Shared fixtures: the FMUs and the pgnn binary, built once per session if missing."""
+
+import shutil
+import subprocess
+import zipfile
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+FMU_DIR = ROOT / "target" / "fmu"
+PLANT_FMU = FMU_DIR / "ClmPlant.fmu"
+CONTROLLER_FMU = FMU_DIR / "PgnnController.fmu"
+PGNN = ROOT / "target" / "release" / "pgnn"
+
+
+@pytest.fixture(scope="session")
+def fmus():
+    """Paths of ClmPlant.fmu and PgnnController.fmu (built by `cargo xtask fmu` when missing)."""
+    if not (PLANT_FMU.exists() and CONTROLLER_FMU.exists()):
+        subprocess.run(["cargo", "xtask", "fmu"], cwd=ROOT, check=True)
+    return PLANT_FMU, CONTROLLER_FMU
+
+
+@pytest.fixture(scope="session")
+def pgnn():
+    """The pgnn binary (release build)."""
+    if not PGNN.exists():
+        subprocess.run(["cargo", "build", "--release", "-p", "pgnn-master"], cwd=ROOT, check=True)
+    return PGNN
+
+
+@pytest.fixture(scope="session")
+def fmpy_command():
+    """The fmpy command of the virtual environment the tests run in."""
+    exe = Path(shutil.which("fmpy") or "")
+    assert exe.exists(), "fmpy is not installed (scripts/setup.sh installs it)"
+    return str(exe)
+
+
+def resource(fmu: Path, name: str, out_dir: Path) -> Path:
+    """Extracts resources/<name> of an FMU into out_dir."""
+    with zipfile.ZipFile(fmu) as z:
+        target = out_dir / name
+        target.write_bytes(z.read(f"resources/{name}"))
+    return target
