@@ -7,9 +7,9 @@ use fmu_export::ffi_types::*;
 
 #[test]
 fn nan_and_infinite_inputs_are_rejected_by_name() {
-    let inst = Instance::initialized("nan", 0.0, &[]);
+    let inst = initialized("nan", 0.0, &[]);
     for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-        assert_eq!(inst.set(&[(VR_U, bad)]), Fmi2Status::Error);
+        assert_eq!(inst.set_real(&[(VR_U, bad)]), Fmi2Status::Error);
         let e = inst.last_error();
         assert!(
             e.starts_with("fmi2SetReal: variable \"u\": value") && e.ends_with("is not finite"),
@@ -17,16 +17,16 @@ fn nan_and_infinite_inputs_are_rejected_by_name() {
         );
     }
     // Rejected before anything was written, and the instance stays usable.
-    assert_eq!(inst.get(VR_U), 0.0);
-    assert_eq!(inst.set(&[(VR_U, 2.0)]), Fmi2Status::Ok);
+    assert_eq!(inst.get_real(VR_U), 0.0);
+    assert_eq!(inst.set_real(&[(VR_U, 2.0)]), Fmi2Status::Ok);
     assert_eq!(inst.step(0.0, 0.1), Fmi2Status::Ok);
 }
 
 #[test]
 fn a_rejected_set_writes_none_of_its_values() {
-    let inst = Instance::new("atomic");
+    let inst = instance("atomic");
     assert_eq!(
-        inst.set(&[(VR_K, 5.0), (VR_T, f64::NAN)]),
+        inst.set_real(&[(VR_K, 5.0), (VR_T, f64::NAN)]),
         Fmi2Status::Error
     );
     assert!(
@@ -38,13 +38,13 @@ fn a_rejected_set_writes_none_of_its_values() {
         unsafe { (fmi().enter_initialization_mode)(inst.c) },
         Fmi2Status::Ok
     );
-    assert_eq!(inst.get(VR_K), 1.0);
+    assert_eq!(inst.get_real(VR_K), 1.0);
 }
 
 #[test]
 fn nan_parameter_is_rejected() {
-    let inst = Instance::new("nanparam");
-    assert_eq!(inst.set(&[(VR_T, f64::NAN)]), Fmi2Status::Error);
+    let inst = instance("nanparam");
+    assert_eq!(inst.set_real(&[(VR_T, f64::NAN)]), Fmi2Status::Error);
     assert!(
         inst.last_error()
             .contains("variable \"T\": value NaN is not finite"),
@@ -55,8 +55,8 @@ fn nan_parameter_is_rejected() {
 
 #[test]
 fn unknown_value_references_are_named() {
-    let inst = Instance::initialized("unknown", 0.0, &[]);
-    assert_eq!(inst.set(&[(99, 1.0)]), Fmi2Status::Error);
+    let inst = initialized("unknown", 0.0, &[]);
+    assert_eq!(inst.set_real(&[(99, 1.0)]), Fmi2Status::Error);
     assert_eq!(
         inst.last_error(),
         "fmi2SetReal: unknown Real value reference 99"
@@ -92,20 +92,20 @@ fn unknown_value_references_are_named() {
 
 #[test]
 fn fixed_parameter_after_initialization_is_rejected() {
-    let inst = Instance::initialized("fixed", 0.0, &[]);
-    assert_eq!(inst.set(&[(VR_K, 3.0)]), Fmi2Status::Error);
+    let inst = initialized("fixed", 0.0, &[]);
+    assert_eq!(inst.set_real(&[(VR_K, 3.0)]), Fmi2Status::Error);
     assert_eq!(
         inst.last_error(),
         "fmi2SetReal: variable \"k\" is a fixed parameter and cannot be set after initialization"
     );
-    assert_eq!(inst.get(VR_K), 1.0);
+    assert_eq!(inst.get_real(VR_K), 1.0);
     assert_eq!(inst.step(0.0, 0.1), Fmi2Status::Ok, "still usable");
 }
 
 #[test]
 fn outputs_cannot_be_set() {
-    let inst = Instance::new("output");
-    assert_eq!(inst.set(&[(VR_X, 3.0)]), Fmi2Status::Error);
+    let inst = instance("output");
+    assert_eq!(inst.set_real(&[(VR_X, 3.0)]), Fmi2Status::Error);
     assert_eq!(
         inst.last_error(),
         "fmi2SetReal: variable \"x\" has causality output and cannot be set"
@@ -114,7 +114,7 @@ fn outputs_cannot_be_set() {
 
 #[test]
 fn null_arrays_with_nvr_above_zero_are_rejected() {
-    let inst = Instance::initialized("null", 0.0, &[]);
+    let inst = initialized("null", 0.0, &[]);
     let mut v = 0.0;
     assert_eq!(
         unsafe { (fmi().get_real)(inst.c, std::ptr::null(), 1, &mut v) },
@@ -134,7 +134,7 @@ fn null_arrays_with_nvr_above_zero_are_rejected() {
 
 #[test]
 fn do_step_before_initialization_is_an_illegal_call() {
-    let inst = Instance::new("early");
+    let inst = instance("early");
     assert_eq!(inst.step(0.0, 0.1), Fmi2Status::Error);
     assert_eq!(
         inst.last_error(),
@@ -144,7 +144,7 @@ fn do_step_before_initialization_is_an_illegal_call() {
 
 #[test]
 fn zero_negative_and_nan_steps_are_rejected() {
-    let inst = Instance::initialized("steps", 0.0, &[]);
+    let inst = initialized("steps", 0.0, &[]);
     for h in [0.0, -0.1, f64::NAN] {
         assert_eq!(inst.step(0.0, h), Fmi2Status::Error);
         assert!(
@@ -163,7 +163,7 @@ fn zero_negative_and_nan_steps_are_rejected() {
 
 #[test]
 fn communication_points_must_follow_on() {
-    let inst = Instance::initialized("points", 0.0, &[]);
+    let inst = initialized("points", 0.0, &[]);
     assert_eq!(inst.step(0.0, 0.1), Fmi2Status::Ok);
     assert_eq!(inst.step(0.2, 0.1), Fmi2Status::Error);
     assert!(
@@ -185,7 +185,7 @@ fn communication_points_must_follow_on() {
 fn last_bit_differences_in_communication_points_are_accepted() {
     // fmpy passes t = start + n*h and h' = start + (n+1)*h - t; 0.1 steps accumulate
     // rounding that differs from t_prev + h_prev in the last bits.
-    let inst = Instance::initialized("fmpy", 0.0, &[]);
+    let inst = initialized("fmpy", 0.0, &[]);
     let h = 0.1;
     for n in 0..50 {
         let t = f64::from(n) * h;
@@ -288,8 +288,8 @@ fn model_exchange_is_refused() {
 
 #[test]
 fn failing_exit_initialization_moves_to_error_state() {
-    let inst = Instance::new("badT");
-    assert_eq!(inst.set(&[(VR_T, 0.0)]), Fmi2Status::Ok);
+    let inst = instance("badT");
+    assert_eq!(inst.set_real(&[(VR_T, 0.0)]), Fmi2Status::Ok);
     assert_eq!(
         unsafe { (fmi().enter_initialization_mode)(inst.c) },
         Fmi2Status::Ok
@@ -307,7 +307,7 @@ fn failing_exit_initialization_moves_to_error_state() {
         inst.last_error(),
         "fmi2DoStep: illegal call sequence: not allowed in state Error"
     );
-    assert_eq!(inst.get(VR_T), 0.0, "get is still allowed in Error");
+    assert_eq!(inst.get_real(VR_T), 0.0, "get is still allowed in Error");
     assert_eq!(
         unsafe { (fmi().reset)(inst.c) },
         Fmi2Status::Ok,
@@ -317,7 +317,7 @@ fn failing_exit_initialization_moves_to_error_state() {
 
 #[test]
 fn panic_in_a_hook_is_caught() {
-    let inst = Instance::initialized("panic", 0.0, &[(VR_K, PANIC_TRIGGER_GAIN)]);
+    let inst = initialized("panic", 0.0, &[(VR_K, PANIC_TRIGGER_GAIN)]);
     assert_eq!(inst.step(0.0, 0.1), Fmi2Status::Error);
     assert_eq!(
         inst.last_error(),
@@ -328,12 +328,12 @@ fn panic_in_a_hook_is_caught() {
         Fmi2Status::Error,
         "the instance is in Error now"
     );
-    assert_eq!(inst.get(VR_X), 0.0);
+    assert_eq!(inst.get_real(VR_X), 0.0);
 }
 
 #[test]
 fn overflowing_step_is_discarded() {
-    let inst = Instance::initialized("discard", 0.0, &[(VR_K, 1e300), (VR_U, 1e300)]);
+    let inst = initialized("discard", 0.0, &[(VR_K, 1e300), (VR_U, 1e300)]);
     assert_eq!(inst.step(0.0, 0.1), Fmi2Status::Discard);
     let msgs = inst.messages();
     let last = msgs.last().unwrap();
@@ -363,7 +363,7 @@ fn overflowing_step_is_discarded() {
 
 #[test]
 fn unsupported_functions_return_error_with_reason() {
-    let inst = Instance::initialized("unsupported", 0.0, &[]);
+    let inst = initialized("unsupported", 0.0, &[]);
     let mut dv = 0.0;
     let status =
         unsafe { (fmi().get_directional_derivative)(inst.c, &VR_X, 1, &VR_U, 1, &1.0, &mut dv) };

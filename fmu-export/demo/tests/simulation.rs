@@ -37,12 +37,12 @@ fn version_and_platform() {
 #[test]
 fn full_run_matches_the_exact_solution() {
     let (k, t_const, x0, u, h, start) = (2.0, 0.5, 0.25, 1.5, 0.01, 1.0);
-    let inst = Instance::initialized(
+    let inst = initialized(
         "run",
         start,
         &[(VR_K, k), (VR_T, t_const), (VR_X0, x0), (VR_U, u)],
     );
-    assert_eq!(inst.get(VR_X), x0);
+    assert_eq!(inst.get_real(VR_X), x0);
     let mut expected = x0;
     let mut t = start;
     for n in 0..100 {
@@ -55,14 +55,14 @@ fn full_run_matches_the_exact_solution() {
         expected = exact(expected, k, t_const, u, h);
         // fmpy-style communication points: start + n*h, not accumulated.
         t = start + f64::from(n + 1) * h;
-        assert!((inst.get(VR_X) - expected).abs() <= 1e-15 * expected.abs().max(1.0));
+        assert!((inst.get_real(VR_X) - expected).abs() <= 1e-15 * expected.abs().max(1.0));
     }
     // After 1 s = 2 T the state is k*u + (x0 - k*u) e^-2.
     let closed_form = k * u + (x0 - k * u) * (-2.0f64).exp();
     assert!(
-        (inst.get(VR_X) - closed_form).abs() < 1e-12,
+        (inst.get_real(VR_X) - closed_form).abs() < 1e-12,
         "{} vs {closed_form}",
-        inst.get(VR_X)
+        inst.get_real(VR_X)
     );
     let mut last = 0.0;
     assert_eq!(
@@ -72,7 +72,7 @@ fn full_run_matches_the_exact_solution() {
     assert!((last - 2.0).abs() < 1e-12);
     assert_eq!(unsafe { (fmi().terminate)(inst.c) }, Fmi2Status::Ok);
     assert_eq!(
-        inst.get(VR_X),
+        inst.get_real(VR_X),
         expected,
         "outputs stay readable after terminate"
     );
@@ -85,14 +85,14 @@ fn full_run_matches_the_exact_solution() {
 
 #[test]
 fn start_values_come_from_the_table() {
-    let inst = Instance::initialized("starts", 0.0, &[]);
+    let inst = initialized("starts", 0.0, &[]);
     assert_eq!(
         [
-            inst.get(VR_K),
-            inst.get(VR_T),
-            inst.get(VR_X0),
-            inst.get(VR_U),
-            inst.get(VR_X)
+            inst.get_real(VR_K),
+            inst.get_real(VR_T),
+            inst.get_real(VR_X0),
+            inst.get_real(VR_U),
+            inst.get_real(VR_X)
         ],
         [1.0, 1.0, 0.0, 0.0, 0.0]
     );
@@ -100,19 +100,19 @@ fn start_values_come_from_the_table() {
 
 #[test]
 fn input_changes_between_steps_are_used() {
-    let inst = Instance::initialized("inputs", 0.0, &[(VR_T, 2.0)]);
+    let inst = initialized("inputs", 0.0, &[(VR_T, 2.0)]);
     let mut x = 0.0;
     for (n, u) in [1.0, -3.0, 0.5, 4.0].into_iter().enumerate() {
-        assert_eq!(inst.set(&[(VR_U, u)]), Fmi2Status::Ok);
+        assert_eq!(inst.set_real(&[(VR_U, u)]), Fmi2Status::Ok);
         assert_eq!(inst.step(n as f64 * 0.1, 0.1), Fmi2Status::Ok);
         x = exact(x, 1.0, 2.0, u, 0.1);
-        assert_eq!(inst.get(VR_X), x);
+        assert_eq!(inst.get_real(VR_X), x);
     }
 }
 
 #[test]
 fn resource_uri_is_percent_decoded() {
-    let inst = Instance::initialized("res", 0.0, &[]);
+    let inst = initialized("res", 0.0, &[]);
     let mut p: Fmi2String = std::ptr::null();
     assert_eq!(
         unsafe { (fmi().get_string)(inst.c, &VR_RESOURCES, 1, &mut p) },
@@ -155,9 +155,9 @@ fn a_non_file_resource_uri_is_a_logged_warning() {
 
 #[test]
 fn reset_returns_to_start_values() {
-    let inst = Instance::initialized("reset", 0.0, &[(VR_K, 3.0), (VR_U, 1.0)]);
+    let inst = initialized("reset", 0.0, &[(VR_K, 3.0), (VR_U, 1.0)]);
     assert_eq!(inst.step(0.0, 0.5), Fmi2Status::Ok);
-    assert!(inst.get(VR_X) > 0.0);
+    assert!(inst.get_real(VR_X) > 0.0);
     assert_eq!(unsafe { (fmi().reset)(inst.c) }, Fmi2Status::Ok);
     assert_eq!(inst.setup(0.0), Fmi2Status::Ok);
     assert_eq!(
@@ -165,21 +165,25 @@ fn reset_returns_to_start_values() {
         Fmi2Status::Ok
     );
     assert_eq!(
-        [inst.get(VR_K), inst.get(VR_U), inst.get(VR_X)],
+        [
+            inst.get_real(VR_K),
+            inst.get_real(VR_U),
+            inst.get_real(VR_X)
+        ],
         [1.0, 0.0, 0.0]
     );
 }
 
 #[test]
 fn debug_logging_enables_info_messages() {
-    let inst = Instance::new("logging");
+    let inst = instance("logging");
     let cat = c"logEvents";
     let cats = [cat.as_ptr()];
     assert_eq!(
         unsafe { (fmi().set_debug_logging)(inst.c, FMI2_TRUE, 1, cats.as_ptr()) },
         Fmi2Status::Ok
     );
-    assert_eq!(inst.set(&[(VR_K, 2.5)]), Fmi2Status::Ok);
+    assert_eq!(inst.set_real(&[(VR_K, 2.5)]), Fmi2Status::Ok);
     assert_eq!(
         unsafe { (fmi().enter_initialization_mode)(inst.c) },
         Fmi2Status::Ok
@@ -203,7 +207,7 @@ fn debug_logging_enables_info_messages() {
 
 #[test]
 fn info_messages_are_off_by_default_and_unknown_categories_rejected() {
-    let inst = Instance::initialized("quiet", 0.0, &[]);
+    let inst = initialized("quiet", 0.0, &[]);
     assert!(inst.messages().is_empty(), "{:?}", inst.messages());
     let cats = [c"noSuchCategory".as_ptr()];
     assert_eq!(

@@ -18,14 +18,14 @@ fn run(inst: &Instance, t0: f64, h: f64, n: u32) -> Vec<f64> {
                 "{:?}",
                 inst.messages()
             );
-            inst.get(VR_X)
+            inst.get_real(VR_X)
         })
         .collect()
 }
 
 #[test]
 fn get_and_set_fmu_state_round_trip() {
-    let inst = Instance::initialized("state", 0.0, PARAMS);
+    let inst = initialized("state", 0.0, PARAMS);
     run(&inst, 0.0, 0.1, 3);
     let mut s: Fmi2FmuState = std::ptr::null_mut();
     assert_eq!(
@@ -58,7 +58,7 @@ fn get_and_set_fmu_state_round_trip() {
 
 #[test]
 fn serialized_state_round_trips_into_another_instance() {
-    let a = Instance::initialized("a", 0.0, PARAMS);
+    let a = initialized("a", 0.0, PARAMS);
     run(&a, 0.0, 0.05, 4);
     let mut s: Fmi2FmuState = std::ptr::null_mut();
     assert_eq!(
@@ -84,7 +84,7 @@ fn serialized_state_round_trips_into_another_instance() {
     let expected = run(&a, 0.2, 0.05, 6);
 
     // A fresh instance with other parameters becomes the saved one.
-    let b = Instance::initialized("b", 0.0, &[(VR_K, 9.0)]);
+    let b = initialized("b", 0.0, &[(VR_K, 9.0)]);
     let mut restored: Fmi2FmuState = std::ptr::null_mut();
     assert_eq!(
         unsafe { (fmi().deserialize)(b.c, bytes.as_ptr(), size, &mut restored) },
@@ -94,7 +94,7 @@ fn serialized_state_round_trips_into_another_instance() {
         unsafe { (fmi().set_fmu_state)(b.c, restored) },
         Fmi2Status::Ok
     );
-    assert_eq!(b.get(VR_K), 2.0);
+    assert_eq!(b.get_real(VR_K), 2.0);
     assert_eq!(run(&b, 0.2, 0.05, 6), expected);
     unsafe {
         (fmi().free_fmu_state)(b.c, &mut restored);
@@ -104,7 +104,7 @@ fn serialized_state_round_trips_into_another_instance() {
 
 #[test]
 fn garbage_bytes_do_not_deserialize() {
-    let inst = Instance::initialized("garbage", 0.0, &[]);
+    let inst = initialized("garbage", 0.0, &[]);
     let junk = b"{\"not\":\"a state\"}".map(|b| b as Fmi2Byte);
     let mut s: Fmi2FmuState = std::ptr::null_mut();
     assert_eq!(
@@ -122,17 +122,17 @@ fn garbage_bytes_do_not_deserialize() {
 
 #[test]
 fn restoring_a_state_leaves_the_error_state() {
-    let inst = Instance::initialized("recover", 0.0, &[]);
+    let inst = initialized("recover", 0.0, &[]);
     let mut s: Fmi2FmuState = std::ptr::null_mut();
     assert_eq!(
         unsafe { (fmi().get_fmu_state)(inst.c, &mut s) },
         Fmi2Status::Ok
     );
     // Provoke a model failure: a Discard would not do; a panic moves to Error.
-    let bad = Instance::initialized("recover-src", 0.0, &[(VR_K, PANIC_TRIGGER_GAIN)]);
+    let bad = initialized("recover-src", 0.0, &[(VR_K, PANIC_TRIGGER_GAIN)]);
     assert_eq!(bad.step(0.0, 0.1), Fmi2Status::Error);
     assert_eq!(unsafe { (fmi().set_fmu_state)(bad.c, s) }, Fmi2Status::Ok);
-    assert_eq!(bad.get(VR_K), 1.0);
+    assert_eq!(bad.get_real(VR_K), 1.0);
     assert_eq!(bad.step(0.0, 0.1), Fmi2Status::Ok, "{:?}", bad.messages());
     unsafe { (fmi().free_fmu_state)(inst.c, &mut s) };
 }
