@@ -1,0 +1,496 @@
+//! PgnnController through its exported C functions (the cdylib cargo built next to this
+//! test), in closed loop with the in-process plant: rejected calls and bad model files with
+//! logged reasons and the state they leave, two instances in two threads, FMU states with
+//! dither, and bit-for-bit equality with the in-process closed loop.
+
+use std::path::Path;
+use std::sync::OnceLock;
+
+use fmi2_testkit::{Fmi, Fmi2Status, Instance, file_uri};
+use fmu_controller::PgnnController;
+use fmu_export::Model;
+use pgnn_models::FeedforwardModel;
+use pgnn_physics::closed_loop::{ClosedLoop, Reference};
+use pgnn_physics::feedback::FeedbackController;
+use pgnn_physics::params::{PlantParams, TS};
+use pgnn_physics::plant::Plant;
+use pgnn_physics::trajectory::{BackAndForth, Preset};
+use tempfile::TempDir;
+
+const OK: Fmi2Status = Fmi2Status::Ok;
+const ERROR: Fmi2Status = Fmi2Status::Error;
+
+fn guid() -> String {
+    fmu_export::guid::<PgnnController>()
+}
+
+fn fmi() -> &'static Fmi {
+    static FMI: OnceLock<Fmi> = OnceLock::new();
+    FMI.get_or_init(|| {
+        Fmi::load(
+            &fmi2_testkit::cdylib("fmu_controller", "fmu-controller"),
+            guid(),
+        )
+        .unwrap()
+    })
+}
+
+fn vr(name: &str) -> u32 {
+    PgnnController::INFO
+        .variables
+        .iter()
+        .find(|v| v.name == name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .value_reference
+}
+
+/// The default baseline models (identified once per test binary).
+fn baselines() -> &'static [FeedforwardModel] {
+    static MODELS: OnceLock<Vec<FeedforwardModel>> = OnceLock::new();
+    MODELS.get_or_init(pgnn_models::default_baselines)
+}
+
+fn baseline(kind: &str) -> &'static FeedforwardModel {
+    baselines().iter().find(|m| m.kind() == kind).unwrap()
+}
+
+/// A resources folder with `<kind>.json` of every baseline.
+fn resources() -> TempDir {
+    let dir = tempfile::tempdir().unwrap();
+    for m in baselines() {
+        std::fs::write(dir.path().join(format!("{}.json", m.kind())), m.to_json()).unwrap();
+    }
+    dir
+}
+
+fn instance_in(name: &str, dir: &Path) -> Instance<'static> {
+    fmi().instantiate_in(name, &file_uri(dir))
+}
+
+fn initialized(name: &str, dir: &Path) -> Instance<'static> {
+    let inst = instance_in(name, dir);
+    inst.initialize(0.0);
+    inst
+}
+
+/// The outputs of one sample, as bits: u, u_ff, u_fb, r, e, dither, and the plant's y.
+type Sample = [u64; 7];
+
+/// Runs the controller instance against `plant` from sample `k0` for `n` samples.
+fn closed_loop(inst: &Instance<'_>, plant: &mut Plant, k0: usize, n: usize) -> Vec<Sample> {
+    let outs = ["u", "u_ff", "u_fb", "r", "e", "dither"].map(vr);
+    (k0..k0 + n)
+        .map(|k| {
+            let y = plant.y();
+            assert_eq!(inst.set_real(&[(vr("y"), y)]), OK);
+            let o = inst.get_reals(&outs);
+            assert_eq!(
+                inst.step(k as f64 * TS, TS),
+                OK,
+                "k = {k}: {:?}",
+                inst.messages()
+            );
+            plant.step(o[0]);
+            let b = |x: f64| x.to_bits();
+            [b(o[0]), b(o[1]), b(o[2]), b(o[3]), b(o[4]), b(o[5]), b(y)]
+        })
+        .collect()
+}
+
+fn nominal_plant() -> Plant {
+    Plant::nominal(PlantParams::default()).unwrap()
+}
+
+/// After a rejected call the instance still gives exactly what a fresh one gives.
+fn assert_behaves_like_fresh(inst: &Instance<'_>, dir: &Path) {
+    let fresh = initialized("fresh", dir);
+    assert_eq!(
+        closed_loop(inst, &mut nominal_plant(), 0, 2000),
+        closed_loop(&fresh, &mut nominal_plant(), 0, 2000)
+    );
+}
+
+/// Exits initialization expecting a model error with `reason`; then Error state, and
+/// fmi2Reset brings the instance back.
+fn assert_init_fails(inst: &Instance<'_>, reason: &str) {
+    assert_eq!(inst.setup(0.0), OK);
+    assert_eq!(inst.enter_initialization_mode(), OK);
+    assert_eq!(inst.exit_initialization_mode(), ERROR);
+    let e = inst.last_error();
+    assert!(
+        e.starts_with("fmi2ExitInitializationMode: ") && e.contains(reason),
+        "{e}\nexpected: {reason}"
+    );
+    assert_eq!(inst.step(0.0, TS), ERROR);
+    assert_eq!(
+        inst.last_error(),
+        "fmi2DoStep: illegal call sequence: not allowed in state Error"
+    );
+    assert_eq!(inst.reset(), OK);
+}
+
+#[test]
+fn nan_and_infinite_inputs_are_rejected_by_name() {
+    let dir = resources();
+    let inst = initialized("nan", dir.path());
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        for input in ["y", "r_next"] {
+            assert_eq!(inst.set_real(&[(vr(input), bad)]), ERROR);
+            assert_eq!(
+                inst.last_error(),
+                format!("fmi2SetReal: variable \"{input}\": value {bad} is not finite")
+            );
+        }
+    }
+    assert_eq!(inst.get_real(vr("y")), 0.0, "nothing was written");
+    assert_behaves_like_fresh(&inst, dir.path());
+}
+
+#[test]
+fn unknown_value_references_are_named() {
+    let dir = resources();
+    let inst = initialized("unknown", dir.path());
+    assert_eq!(inst.set_real(&[(vr("y"), 1e-3), (99, 1.0)]), ERROR);
+    assert_eq!(
+        inst.last_error(),
+        "fmi2SetReal: unknown Real value reference 99"
+    );
+    assert_eq!(inst.get_real(vr("y")), 0.0, "a rejected set writes nothing");
+    assert_eq!(inst.try_get_real(8), Err(ERROR));
+    assert_eq!(
+        inst.last_error(),
+        "fmi2GetReal: unknown Real value reference 8"
+    );
+    assert_eq!(inst.try_get_integer(2), Err(ERROR));
+    assert_eq!(
+        inst.last_error(),
+        "fmi2GetInteger: unknown Integer value reference 2"
+    );
+    assert_eq!(inst.try_get_string(3), Err(ERROR));
+    assert_eq!(
+        inst.last_error(),
+        "fmi2GetString: unknown String value reference 3"
+    );
+    assert_eq!(inst.set_boolean(&[(0, true)]), ERROR);
+    assert_eq!(
+        inst.last_error(),
+        "fmi2SetBoolean: unknown Boolean value reference 0"
+    );
+    assert_behaves_like_fresh(&inst, dir.path());
+}
+
+#[test]
+fn fixed_parameters_cannot_be_set_after_initialization() {
+    let dir = resources();
+    let inst = initialized("fixed", dir.path());
+    assert_eq!(inst.set_string(&[(vr("feedforward"), "mass")]), ERROR);
+    assert_eq!(
+        inst.last_error(),
+        "fmi2SetString: variable \"feedforward\" is a fixed parameter and cannot be set after initialization"
+    );
+    assert_eq!(inst.set_real(&[(vr("ts"), 2e-4)]), ERROR);
+    assert!(
+        inst.last_error()
+            .contains("variable \"ts\" is a fixed parameter")
+    );
+    assert_eq!(inst.set_integer(&[(vr("cycles"), 2)]), ERROR);
+    assert!(
+        inst.last_error()
+            .contains("variable \"cycles\" is a fixed parameter")
+    );
+    assert_eq!(inst.get_string(vr("feedforward")), "friction");
+    assert_behaves_like_fresh(&inst, dir.path());
+}
+
+#[test]
+fn do_step_before_initialization_is_rejected_and_the_instance_still_initializes() {
+    let dir = resources();
+    let inst = instance_in("early", dir.path());
+    assert_eq!(inst.step(0.0, TS), ERROR);
+    assert_eq!(
+        inst.last_error(),
+        "fmi2DoStep: illegal call sequence: not allowed in state Instantiated"
+    );
+    inst.initialize(0.0);
+    assert_behaves_like_fresh(&inst, dir.path());
+}
+
+#[test]
+fn zero_negative_and_skipping_steps_are_rejected() {
+    let dir = resources();
+    let inst = initialized("steps", dir.path());
+    for h in [0.0, -TS, f64::NAN] {
+        assert_eq!(inst.step(0.0, h), ERROR);
+        assert_eq!(
+            inst.last_error(),
+            format!("fmi2DoStep: communicationStepSize must be > 0 and finite, is {h}")
+        );
+    }
+    assert_eq!(inst.step(2.0 * TS, TS), ERROR);
+    assert!(
+        inst.last_error().starts_with(
+            "fmi2DoStep: currentCommunicationPoint 0.0002 skips ahead of the instance time 0"
+        ),
+        "{}",
+        inst.last_error()
+    );
+    assert_behaves_like_fresh(&inst, dir.path());
+}
+
+#[test]
+fn a_step_that_is_not_a_whole_number_of_samples_is_an_error_and_reset_recovers() {
+    let dir = resources();
+    let inst = initialized("fraction", dir.path());
+    let saved = inst.get_fmu_state();
+    assert_eq!(inst.step(0.0, 1.5 * TS), ERROR);
+    assert_eq!(
+        inst.last_error(),
+        format!(
+            "fmi2DoStep: communication step {} s is not a whole number of samples of ts = {TS} s",
+            1.5 * TS
+        )
+    );
+    assert_eq!(inst.step(0.0, TS), ERROR, "a model error: Error state");
+    // Restoring the state taken before leaves Error, and so does fmi2Reset.
+    assert_eq!(inst.set_fmu_state(&saved), OK);
+    assert_behaves_like_fresh(&inst, dir.path());
+    assert_eq!(inst.step(2000.0 * TS, 0.5 * TS), ERROR);
+    assert_eq!(inst.reset(), OK);
+    inst.initialize(0.0);
+    assert_behaves_like_fresh(&inst, dir.path());
+    // Several whole samples in one step are fine.
+    let long = initialized("long", dir.path());
+    assert_eq!(long.step(0.0, 10.0 * TS), OK);
+    assert_eq!(
+        long.real_status(fmi2_testkit::FMI2_LAST_SUCCESSFUL_TIME),
+        10.0 * TS
+    );
+}
+
+#[test]
+fn missing_malformed_and_wrong_kind_model_files_fail_initialization_naming_the_file() {
+    let empty = tempfile::tempdir().unwrap();
+    let path = empty.path().join("friction.json");
+    let inst = instance_in("missing", empty.path());
+    assert_init_fails(
+        &inst,
+        &format!("cannot read the feedforward model file {}", path.display()),
+    );
+
+    std::fs::write(&path, "{\"kind\": \"friction\", \"m\": ").unwrap();
+    assert_init_fails(
+        &inst,
+        &format!("malformed feedforward model file {}", path.display()),
+    );
+
+    std::fs::write(&path, baseline("mass").to_json()).unwrap();
+    assert_init_fails(
+        &inst,
+        &format!(
+            "the model file {} holds a `mass` feedforward, but `friction` was asked for",
+            path.display()
+        ),
+    );
+
+    // After the reset, a good file given by `model_file` makes the same instance work.
+    let good = resources();
+    let file = good.path().join("friction.json");
+    assert_eq!(
+        inst.set_string(&[(vr("model_file"), file.to_str().unwrap())]),
+        OK
+    );
+    inst.initialize(0.0);
+    assert_behaves_like_fresh(&inst, good.path());
+
+    // No resources folder at all, and a model file that does not exist.
+    let nores = fmi().try_instantiate("nores", &guid(), None).unwrap();
+    assert_init_fails(&nores, "no resources folder is known");
+    let gone = good.path().join("gone.json");
+    assert_eq!(
+        nores.set_string(&[(vr("model_file"), gone.to_str().unwrap())]),
+        OK
+    );
+    assert_init_fails(
+        &nores,
+        &format!("cannot read the feedforward model file {}", gone.display()),
+    );
+}
+
+#[test]
+fn unknown_feedforward_or_trajectory_is_refused_at_set() {
+    let dir = resources();
+    let inst = instance_in("names", dir.path());
+    assert_eq!(inst.set_string(&[(vr("feedforward"), "pgnn9")]), ERROR);
+    let e = inst.last_error();
+    assert!(
+        e.starts_with("fmi2SetString: unknown feedforward `pgnn9`; expected one of"),
+        "{e}"
+    );
+    assert_eq!(inst.set_string(&[(vr("trajectory"), "zigzag")]), ERROR);
+    let e = inst.last_error();
+    assert!(
+        e.starts_with("fmi2SetString: unknown trajectory `zigzag`; expected one of"),
+        "{e}"
+    );
+    assert_eq!(inst.setup(0.0), OK);
+    assert_eq!(inst.enter_initialization_mode(), OK);
+    assert_eq!(inst.get_string(vr("feedforward")), "friction");
+    assert_eq!(inst.get_string(vr("trajectory")), "nominal");
+    assert_eq!(inst.exit_initialization_mode(), OK);
+    assert_behaves_like_fresh(&inst, dir.path());
+}
+
+#[test]
+fn wrong_guid_null_logger_and_null_callbacks_return_null() {
+    let msgs = fmi()
+        .try_instantiate("guid", "{00000000-0000-0000-0000-000000000000}", None)
+        .unwrap_err();
+    assert_eq!(msgs.len(), 1, "{msgs:?}");
+    assert_eq!(msgs[0].status, ERROR);
+    assert_eq!(
+        msgs[0].text,
+        format!(
+            "fmi2Instantiate: GUID {{00000000-0000-0000-0000-000000000000}} does not match this FMU's GUID {}",
+            guid()
+        )
+    );
+    let g = std::ffi::CString::new(guid()).unwrap();
+    let no_logger = fmi2_testkit::Fmi2CallbackFunctions {
+        logger: None,
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: std::ptr::null_mut(),
+    };
+    for functions in [&no_logger as *const _, std::ptr::null()] {
+        // SAFETY: valid strings; the callbacks are NULL or a valid struct.
+        let c = unsafe {
+            (fmi().instantiate)(
+                c"nolog".as_ptr(),
+                fmi2_testkit::FMI2_CO_SIMULATION,
+                g.as_ptr(),
+                std::ptr::null(),
+                functions,
+                0,
+                0,
+            )
+        };
+        assert!(c.is_null());
+    }
+}
+
+/// A closed loop of `n` samples with a controller configured by `setup`.
+fn configured_loop(name: &str, dir: &Path, setup: impl Fn(&Instance<'_>), n: usize) -> Vec<Sample> {
+    let inst = instance_in(name, dir);
+    setup(&inst);
+    inst.initialize(0.0);
+    closed_loop(&inst, &mut nominal_plant(), 0, n)
+}
+
+fn fast_mass(inst: &Instance<'_>) {
+    assert_eq!(
+        inst.set_string(&[(vr("feedforward"), "mass"), (vr("trajectory"), "fast")]),
+        OK
+    );
+}
+
+fn dithered(inst: &Instance<'_>) {
+    assert_eq!(
+        inst.set_real(&[(vr("dither_std"), 80.0), (vr("dither_hold"), 0.01)]),
+        OK
+    );
+    assert_eq!(inst.set_integer(&[(vr("dither_seed"), 7)]), OK);
+}
+
+#[test]
+fn two_instances_in_two_threads_equal_one_alone() {
+    let dir = resources();
+    let n = 8000;
+    let a = configured_loop("alone-a", dir.path(), |_| {}, n);
+    let b = configured_loop("alone-b", dir.path(), fast_mass, n);
+    assert_ne!(a, b);
+    let (pa, pb) = (dir.path().to_path_buf(), dir.path().to_path_buf());
+    let ta = std::thread::spawn(move || configured_loop("thread-a", &pa, |_| {}, n));
+    let tb = std::thread::spawn(move || configured_loop("thread-b", &pb, fast_mass, n));
+    assert_eq!(ta.join().unwrap(), a);
+    assert_eq!(tb.join().unwrap(), b);
+}
+
+#[test]
+fn restoring_a_saved_state_with_dither_reproduces_the_outputs_bit_for_bit() {
+    let dir = resources();
+    let inst = instance_in("state", dir.path());
+    dithered(&inst);
+    inst.initialize(0.0);
+    let mut plant = nominal_plant();
+    // Mid-way through a dither hold period (100 samples), so the hold counter and the
+    // generator state both matter.
+    closed_loop(&inst, &mut plant, 0, 3050);
+    let saved = inst.get_fmu_state();
+    let saved_plant = plant.clone();
+    let first = closed_loop(&inst, &mut plant, 3050, 3000);
+    assert!(
+        first.iter().any(|s| f64::from_bits(s[5]) != 0.0),
+        "dither is on"
+    );
+    let dithers: std::collections::BTreeSet<u64> = first.iter().map(|s| s[5]).collect();
+    assert!(dithers.len() >= 30, "the dither changes every hold period");
+
+    assert_eq!(inst.set_fmu_state(&saved), OK);
+    assert_eq!(
+        closed_loop(&inst, &mut saved_plant.clone(), 3050, 3000),
+        first
+    );
+
+    // Serialized, and restored into another instance configured differently.
+    let bytes = inst.serialize(&saved).unwrap();
+    let other = initialized("other", dir.path());
+    closed_loop(&other, &mut nominal_plant(), 0, 10);
+    let restored = other.deserialize(&bytes).unwrap();
+    assert_eq!(other.set_fmu_state(&restored), OK);
+    assert_eq!(other.get_real(vr("dither_std")), 80.0);
+    assert_eq!(
+        closed_loop(&other, &mut saved_plant.clone(), 3050, 3000),
+        first
+    );
+}
+
+#[test]
+fn the_c_api_loop_equals_the_in_process_closed_loop_bit_for_bit() {
+    let dir = resources();
+    let model = baseline("friction").clone();
+    let reference = Reference::cycles(BackAndForth::preset(Preset::Nominal, TS), 1);
+    let n = reference.len() + 500;
+    let mut in_process = ClosedLoop::new(
+        nominal_plant(),
+        FeedbackController::pid(TS),
+        model,
+        reference,
+    )
+    .with_force_limit(1e6);
+    let expected: Vec<Sample> = (0..n)
+        .map(|_| {
+            let s = in_process.step();
+            let b = |x: f64| x.to_bits();
+            [
+                b(s.u),
+                b(s.u_ff),
+                b(s.u_fb),
+                b(s.r),
+                b(s.e),
+                b(s.dither),
+                b(s.y),
+            ]
+        })
+        .collect();
+    let inst = initialized("equal", dir.path());
+    let got = closed_loop(&inst, &mut nominal_plant(), 0, n);
+    for (k, (g, e)) in got.iter().zip(&expected).enumerate() {
+        assert_eq!(g, e, "sample {k}");
+    }
+    let max_r = expected
+        .iter()
+        .map(|s| f64::from_bits(s[3]).abs())
+        .fold(0.0, f64::max);
+    assert!(max_r > 0.01, "the reference moves: {max_r}");
+}
