@@ -146,6 +146,12 @@ impl<M: InverseModel + ?Sized> InverseModel for Box<M> {
     }
 }
 
+impl<M: InverseModel + ?Sized> InverseModel for &M {
+    fn force(&self, w: &Window, u_prev: f64) -> f64 {
+        (**self).force(w, u_prev)
+    }
+}
+
 /// An inverse model run as feedforward: fed the reference and its own previous output.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct RecursiveFeedforward<M> {

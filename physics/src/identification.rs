@@ -74,6 +74,19 @@ impl IoData {
     }
 }
 
+impl IoData {
+    /// An estimate of the static friction from the data: the largest `|u(t)|` held while
+    /// the mover stayed stuck (`y(t-1) = y(t) = y(t+1)` exactly, which the plant's stick
+    /// rule produces). A force at rest above it would break the mover away. `None` when
+    /// the mover never stuck.
+    pub fn holding_force_bound(&self) -> Option<f64> {
+        (1..self.y.len().saturating_sub(1))
+            .filter(|&t| self.y[t - 1] == self.y[t] && self.y[t] == self.y[t + 1])
+            .map(|t| self.u[t].abs())
+            .reduce(f64::max)
+    }
+}
+
 /// Runs the identification experiment in process.
 pub fn run_experiment(plant: &PlantParams, config: &ExperimentConfig) -> Result<IoData, ParameterError> {
     let cycle = BackAndForth::preset(config.preset, config.ts);

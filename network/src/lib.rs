@@ -1,0 +1,19 @@
+//! The learned inverse models of the paper (SPEC 4): NNARX (eq:NNARXFeedforward),
+//! PGNN-I (eq:PGNNIFeedforward) and PGNN-II (eq:PGNNIIFeedforward): a multi-layer
+//! perceptron with one hidden layer, inputs and output normalized to [-1, 1], and for
+//! PGNN-II a parallel linear physics-guided layer on the same inputs.
+//!
+//! This crate holds inference and the analytic gradient with respect to every weight
+//! (what training needs); the training itself is `pgnn-training`.
+
+mod activation;
+mod features;
+mod layout;
+mod network;
+mod normalization;
+
+pub use activation::{Activation, relu, tanh};
+pub use features::{FeatureMap, MAX_FEATURES, Features};
+pub use layout::Layout;
+pub use network::{Kind, Network, NetworkError};
+pub use normalization::MinMax;
