@@ -81,7 +81,7 @@ pub const VARIABLES: &[Variable] = &[
     Variable::real("dither", vr::DITHER, OUT, DISCRETE).unit("N").describe("Dither added to u"),
     Variable::string("feedforward", vr::FEEDFORWARD, PARAM, FIXED)
         .start_string("friction")
-        .describe("Feedforward kind: none, mass, friction or ideal"),
+        .describe("Feedforward kind: none, mass, friction, ideal, nnarx, pgnn1 or pgnn2 (learned kinds need a model file from pgnn train)"),
     Variable::string("model_file", vr::MODEL_FILE, PARAM, FIXED)
         .start_string("")
         .describe("Feedforward model file (JSON); empty: resources/<feedforward>.json of this FMU; relative paths are looked up in resources/ first"),

@@ -20,6 +20,10 @@ enum Command {
     Baseline(commands::baseline::Args),
     /// Run the closed loop in process (no FMI) and write it to CSV.
     Loop(commands::run_loop::Args),
+    /// Run the identification experiment and write its input and output.
+    Identify(commands::identify::Args),
+    /// Train a learned feedforward (NNARX, PGNN-I, PGNN-II) on identification data.
+    Train(commands::train::Args),
 }
 
 fn main() -> ExitCode {
@@ -27,6 +31,8 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Baseline(args) => commands::baseline::run(&args),
         Command::Loop(args) => commands::run_loop::run(&args),
+        Command::Identify(args) => commands::identify::run(&args),
+        Command::Train(args) => commands::train::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

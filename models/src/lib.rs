@@ -8,8 +8,13 @@
 
 use std::path::{Path, PathBuf};
 
+use pgnn_network::{Kind, Network};
 use pgnn_physics::feedforward::{FrictionCompensator, IdealFeedforward, InverseModel, MassFeedforward, Window};
 use serde::{Deserialize, Serialize};
+
+mod learned;
+
+pub use learned::{LearnedModel, TrainingRecord};
 
 /// Why a model file was refused.
 #[derive(Debug, thiserror::Error)]
@@ -46,6 +51,14 @@ pub enum ModelFileError {
         /// The kind asked for.
         wanted: String,
     },
+    /// A learned model that does not hold together (sizes, normalization, kind).
+    #[error("invalid learned model in {path}: {reason}")]
+    InvalidNetwork {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong.
+        reason: String,
+    },
     /// The file was made for another sample time.
     #[error("the model file {path} was made for ts = {file_ts} s, the controller runs at ts = {ts} s")]
     SampleTime {
@@ -59,7 +72,7 @@ pub enum ModelFileError {
 }
 
 /// The kinds of feedforward, by the names used in files and parameters.
-pub const KINDS: &[&str] = &["none", "mass", "friction", "ideal"];
+pub const KINDS: &[&str] = &["none", "mass", "friction", "ideal", "nnarx", "pgnn1", "pgnn2"];
 
 /// Every feedforward a controller can run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -73,6 +86,12 @@ pub enum FeedforwardModel {
     Friction(FrictionCompensator),
     /// The true plant's mass and friction (ripple excluded).
     Ideal(IdealFeedforward),
+    /// Black-box NNARX, eq:NNARXFeedforward.
+    Nnarx(LearnedModel),
+    /// PGNN-I, eq:PGNNIFeedforward.
+    Pgnn1(LearnedModel),
+    /// PGNN-II, eq:PGNNIIFeedforward.
+    Pgnn2(LearnedModel),
 }
 
 impl FeedforwardModel {
@@ -83,6 +102,26 @@ impl FeedforwardModel {
             Self::Mass(_) => "mass",
             Self::Friction(_) => "friction",
             Self::Ideal(_) => "ideal",
+            Self::Nnarx(_) => "nnarx",
+            Self::Pgnn1(_) => "pgnn1",
+            Self::Pgnn2(_) => "pgnn2",
+        }
+    }
+
+    /// A learned model as the variant of its network's kind.
+    pub fn learned(model: LearnedModel) -> Self {
+        match model.network.kind {
+            Kind::Nnarx => Self::Nnarx(model),
+            Kind::Pgnn1 => Self::Pgnn1(model),
+            Kind::Pgnn2 => Self::Pgnn2(model),
+        }
+    }
+
+    /// The network of a learned model.
+    pub fn network(&self) -> Option<&Network> {
+        match self {
+            Self::Nnarx(m) | Self::Pgnn1(m) | Self::Pgnn2(m) => Some(&m.network),
+            _ => None,
         }
     }
 
@@ -93,6 +132,7 @@ impl FeedforwardModel {
             Self::Mass(m) => Some(m.ts),
             Self::Friction(f) => Some(f.ts),
             Self::Ideal(i) => Some(i.ts),
+            Self::Nnarx(m) | Self::Pgnn1(m) | Self::Pgnn2(m) => Some(m.network.ts),
         }
     }
 
@@ -101,10 +141,19 @@ impl FeedforwardModel {
         serde_json::to_string_pretty(self).expect("models serialize")
     }
 
-    /// Reads a model file.
+    /// Reads a model file and checks that a learned model holds together.
     pub fn read(path: &Path) -> Result<Self, ModelFileError> {
         let text = std::fs::read_to_string(path).map_err(|source| ModelFileError::Read { path: path.into(), source })?;
-        serde_json::from_str(&text).map_err(|source| ModelFileError::Malformed { path: path.into(), source })
+        let model: Self = serde_json::from_str(&text).map_err(|source| ModelFileError::Malformed { path: path.into(), source })?;
+        if let Self::Nnarx(m) | Self::Pgnn1(m) | Self::Pgnn2(m) = &model {
+            m.check(model.kind()).map_err(|reason| ModelFileError::InvalidNetwork { path: path.into(), reason })?;
+        }
+        Ok(model)
+    }
+
+    /// Writes the model file.
+    pub fn write(&self, path: &Path) -> std::io::Result<()> {
+        std::fs::write(path, self.to_json())
     }
 }
 
@@ -116,6 +165,7 @@ impl InverseModel for FeedforwardModel {
             Self::Mass(m) => m.force(w, u_prev),
             Self::Friction(f) => f.force(w, u_prev),
             Self::Ideal(i) => i.force(w, u_prev),
+            Self::Nnarx(m) | Self::Pgnn1(m) | Self::Pgnn2(m) => m.network.force(w, u_prev),
         }
     }
 }

@@ -1,4 +1,7 @@
 //! One module per subcommand.
 
 pub mod baseline;
+pub mod identify;
+pub mod io_csv;
 pub mod run_loop;
+pub mod train;

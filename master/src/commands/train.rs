@@ -1,0 +1,142 @@
+//! `pgnn train`: trains NNARX, PGNN-I or PGNN-II on identification data by trainlm with
+//! seeded restarts on all cores, selects with the guard, writes the model file.
+
+use std::path::PathBuf;
+
+use indicatif::{ProgressBar, ProgressStyle};
+use pgnn_models::{FeedforwardModel, LearnedModel, TrainingRecord};
+use pgnn_network::{Activation, Kind};
+use pgnn_physics::identification::{IoData, Split, fit_friction};
+use pgnn_training::train::{TrainConfig, Training, train};
+
+use super::io_csv;
+
+/// Arguments of `pgnn train`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Network: nnarx, pgnn1 or pgnn2.
+    #[arg(long)]
+    pub kind: String,
+    /// Hidden neurons.
+    #[arg(long, default_value_t = 2)]
+    pub neurons: usize,
+    /// Hidden activation: relu or tanh.
+    #[arg(long, default_value = "tanh")]
+    pub activation: String,
+    /// Restarts from seeded random initial weights.
+    #[arg(long, default_value_t = 50)]
+    pub restarts: usize,
+    /// Seed of the initial weights.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Identification data (time,u,y) from `pgnn identify`.
+    #[arg(long)]
+    pub data: PathBuf,
+    /// Output model file (JSON).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Worker threads (default: all cores); the result does not depend on it.
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Print one line per restart.
+    #[arg(long)]
+    pub verbose: bool,
+}
+
+/// Parsed settings.
+pub fn config(args: &Args) -> Result<TrainConfig, String> {
+    let kind = Kind::from_name(&args.kind).ok_or_else(|| format!("unknown --kind `{}`; expected nnarx, pgnn1 or pgnn2", args.kind))?;
+    let activation = Activation::from_name(&args.activation).ok_or_else(|| format!("unknown --activation `{}`; expected relu or tanh", args.activation))?;
+    if args.neurons == 0 || args.restarts == 0 {
+        return Err("--neurons and --restarts must be at least 1".into());
+    }
+    Ok(TrainConfig { restarts: args.restarts, ..TrainConfig::paper(kind, activation, args.neurons, args.seed) })
+}
+
+/// Trains on `data` and returns the training and the selected model file.
+pub fn train_model(data: &IoData, config: &TrainConfig, progress: &(dyn Fn() + Sync)) -> (Training, FeedforwardModel) {
+    let split = Split::paper(data.usable());
+    let friction = fit_friction(data, split.train.clone());
+    let training = train(data, &split, config, &friction, progress);
+    let best = training.best();
+    let record = TrainingRecord {
+        data_hash: training.data_hash.clone(),
+        seed: config.seed,
+        restarts: config.restarts,
+        restart: best.restart,
+        epochs: best.epochs,
+        termination: best.termination.name().into(),
+        train_mse: best.train_mse,
+        validation_mse: best.validation_mse,
+        test_mse: best.test_mse,
+        guard_passed: best.guard.passed(),
+    };
+    let model = FeedforwardModel::learned(LearnedModel::new(best.network.clone(), record));
+    (training, model)
+}
+
+fn quantiles(mut v: Vec<f64>) -> (f64, f64, f64) {
+    v.sort_by(f64::total_cmp);
+    (v[0], v[v.len() / 2], v[v.len() - 1])
+}
+
+/// The summary printed after training.
+pub fn summary(t: &Training, verbose: bool) -> String {
+    let mut s = String::new();
+    if verbose {
+        s += "restart  epochs  stop              train MSE   valid MSE    test MSE  guard\n";
+        for c in &t.candidates {
+            s += &format!(
+                "{:>7}  {:>6}  {:<16}{:>10.4}  {:>10.4}  {:>10.4}  {}\n",
+                c.restart,
+                c.epochs,
+                c.termination.name(),
+                c.train_mse,
+                c.validation_mse,
+                c.test_mse,
+                if c.guard.passed() { "ok".to_string() } else { format!("rejected (max |u| {:.1} N, at rest {:.2} N)", c.guard.max_force, c.guard.max_rest_force) }
+            );
+        }
+    }
+    let (vmin, vmed, vmax) = quantiles(t.candidates.iter().map(|c| c.validation_mse).collect());
+    let (tmin, tmed, tmax) = quantiles(t.candidates.iter().map(|c| c.test_mse).collect());
+    let epochs: usize = t.candidates.iter().map(|c| c.epochs).sum();
+    s += &format!("{} restarts, {} epochs in all\n", t.candidates.len(), epochs);
+    s += &format!("  validation MSE over restarts: min {vmin:.4}  median {vmed:.4}  max {vmax:.4} N^2\n");
+    s += &format!("  test MSE over restarts:       min {tmin:.4}  median {tmed:.4}  max {tmax:.4} N^2\n");
+    s += &format!("  guard rejected {} of {}", t.rejected(), t.candidates.len());
+    if t.selected != t.best_validation {
+        s += &format!("; it changed the selection from restart {} to {}", t.best_validation, t.selected);
+    } else if t.rejected() == t.candidates.len() {
+        s += "; none passed, so the best validation MSE is kept (flagged in the model file)";
+    }
+    let b = t.best();
+    s += &format!(
+        "\nselected restart {}: {} epochs ({}), train {:.4}, validation {:.4}, test {:.4} N^2\n",
+        b.restart,
+        b.epochs,
+        b.termination.name(),
+        b.train_mse,
+        b.validation_mse,
+        b.test_mse
+    );
+    s
+}
+
+/// Runs the subcommand.
+pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
+    let config = config(args)?;
+    let data = io_csv::read(&args.data)?;
+    let bar = ProgressBar::new(config.restarts as u64).with_message(format!("training {}-n{}-{}", args.kind, args.neurons, args.activation));
+    bar.set_style(ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} restarts {elapsed}").expect("valid template").progress_chars("=> "));
+    let work = || train_model(&data, &config, &|| bar.inc(1));
+    let (training, model) = match args.threads {
+        Some(n) => rayon::ThreadPoolBuilder::new().num_threads(n).build()?.install(work),
+        None => work(),
+    };
+    bar.finish_and_clear();
+    model.write(&args.out).map_err(|e| format!("cannot write {}: {e}", args.out.display()))?;
+    print!("{}", summary(&training, args.verbose));
+    println!("model -> {}", args.out.display());
+    Ok(())
+}

@@ -1,0 +1,62 @@
+//! The model file of a learned feedforward: the network (kind, activation, weights,
+//! normalization, sample time), its input names, and how it was trained.
+
+use pgnn_network::Network;
+use serde::{Deserialize, Serialize};
+
+/// Where a learned model came from.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TrainingRecord {
+    /// SHA-256 of the identification data (`u` and `y` bits, and `ts`).
+    pub data_hash: String,
+    /// Seed of the initial weights.
+    pub seed: u64,
+    /// Restarts trained.
+    pub restarts: usize,
+    /// The restart this model is.
+    pub restart: usize,
+    /// Its epochs.
+    pub epochs: usize,
+    /// Why its training stopped.
+    pub termination: String,
+    /// Training MSE [N^2].
+    pub train_mse: f64,
+    /// Validation MSE [N^2].
+    pub validation_mse: f64,
+    /// Test MSE [N^2].
+    pub test_mse: f64,
+    /// Whether it passed the selection guard (bounded recursion, quiet at rest).
+    pub guard_passed: bool,
+}
+
+/// A trained network and its record.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LearnedModel {
+    /// The inputs, by name, in order (informative; checked against the kind on load).
+    pub features: Vec<String>,
+    /// The network.
+    pub network: Network,
+    /// How it was trained.
+    pub training: TrainingRecord,
+}
+
+impl LearnedModel {
+    /// A model file entry for `network`.
+    pub fn new(network: Network, training: TrainingRecord) -> Self {
+        let features = network.kind.feature_map().names().iter().map(|s| (*s).to_owned()).collect();
+        Self { features, network, training }
+    }
+
+    /// Checks the network against its declared kind and inputs.
+    pub fn check(&self, kind: &str) -> Result<(), String> {
+        self.network.validate().map_err(|e| e.to_string())?;
+        if self.network.kind.name() != kind {
+            return Err(format!("the file's kind is `{kind}` but its network is `{}`", self.network.kind.name()));
+        }
+        let names = self.network.kind.feature_map().names();
+        if self.features.len() != names.len() || self.features.iter().zip(names).any(|(a, b)| a != b) {
+            return Err(format!("inputs {:?} do not match the {kind} inputs {names:?}", self.features));
+        }
+        Ok(())
+    }
+}
