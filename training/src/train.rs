@@ -2,6 +2,7 @@
 //! the spread over restarts, and the selection (best validation MSE among the candidates
 //! that pass the [`guard`](crate::guard)).
 
+use pgnn_models::{FeedforwardModel, LearnedModel, TrainingRecord};
 use pgnn_network::{Activation, Kind, MinMax, Network};
 use pgnn_physics::feedforward::FrictionCompensator;
 use pgnn_physics::identification::{IoData, Split};
@@ -77,6 +78,24 @@ pub struct Training {
 }
 
 impl Training {
+    /// The model file of the selected candidate.
+    pub fn model_file(&self, config: &TrainConfig) -> FeedforwardModel {
+        let best = self.best();
+        let record = TrainingRecord {
+            data_hash: self.data_hash.clone(),
+            seed: config.seed,
+            restarts: config.restarts,
+            restart: best.restart,
+            epochs: best.epochs,
+            termination: best.termination.name().into(),
+            train_mse: best.train_mse,
+            validation_mse: best.validation_mse,
+            test_mse: best.test_mse,
+            guard_passed: best.guard.passed(),
+        };
+        FeedforwardModel::learned(LearnedModel::new(best.network.clone(), record))
+    }
+
     /// The selected candidate.
     pub fn best(&self) -> &Candidate {
         &self.candidates[self.selected]

@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use indicatif::{ProgressBar, ProgressStyle};
-use pgnn_models::{FeedforwardModel, LearnedModel, TrainingRecord};
+use pgnn_models::FeedforwardModel;
 use pgnn_network::{Activation, Kind};
 use pgnn_physics::identification::{IoData, Split, fit_friction};
 use pgnn_training::train::{TrainConfig, Training, train};
@@ -58,20 +58,7 @@ pub fn train_model(data: &IoData, config: &TrainConfig, progress: &(dyn Fn() + S
     let split = Split::paper(data.usable());
     let friction = fit_friction(data, split.train.clone());
     let training = train(data, &split, config, &friction, progress);
-    let best = training.best();
-    let record = TrainingRecord {
-        data_hash: training.data_hash.clone(),
-        seed: config.seed,
-        restarts: config.restarts,
-        restart: best.restart,
-        epochs: best.epochs,
-        termination: best.termination.name().into(),
-        train_mse: best.train_mse,
-        validation_mse: best.validation_mse,
-        test_mse: best.test_mse,
-        guard_passed: best.guard.passed(),
-    };
-    let model = FeedforwardModel::learned(LearnedModel::new(best.network.clone(), record));
+    let model = training.model_file(config);
     (training, model)
 }
 
