@@ -80,8 +80,8 @@ pub const VARIABLES: &[Variable] = &[
         .depends_on(&["y"]),
     Variable::real("dither", vr::DITHER, OUT, DISCRETE).unit("N").describe("Dither added to u"),
     Variable::string("feedforward", vr::FEEDFORWARD, PARAM, FIXED)
-        .start_string("friction")
-        .describe("Feedforward kind: none, mass, friction, ideal, nnarx, pgnn1 or pgnn2 (learned kinds need a model file from pgnn train)"),
+        .start_string("default")
+        .describe("Feedforward: default (the model this FMU ships, resources/feedforward.json), none, mass, friction, ideal, nnarx, pgnn1 or pgnn2 (learned kinds read resources/<kind>.json or model_file, made by pgnn train)"),
     Variable::string("model_file", vr::MODEL_FILE, PARAM, FIXED)
         .start_string("")
         .describe("Feedforward model file (JSON); empty: resources/<feedforward>.json of this FMU; relative paths are looked up in resources/ first"),

@@ -54,12 +54,14 @@ fn baseline(kind: &str) -> &'static FeedforwardModel {
     baselines().iter().find(|m| m.kind() == kind).unwrap()
 }
 
-/// A resources folder with `<kind>.json` of every baseline.
+/// A resources folder with `<kind>.json` of every baseline and the friction compensator
+/// as the shipped model, as `cargo xtask fmu` packages it.
 fn resources() -> TempDir {
     let dir = tempfile::tempdir().unwrap();
     for m in baselines() {
         std::fs::write(dir.path().join(format!("{}.json", m.kind())), m.to_json()).unwrap();
     }
+    std::fs::write(dir.path().join(pgnn_models::DEFAULT_FILE), baseline("friction").to_json()).unwrap();
     dir
 }
 
@@ -198,7 +200,7 @@ fn fixed_parameters_cannot_be_set_after_initialization() {
         inst.last_error()
             .contains("variable \"cycles\" is a fixed parameter")
     );
-    assert_eq!(inst.get_string(vr("feedforward")), "friction");
+    assert_eq!(inst.get_string(vr("feedforward")), "default");
     assert_behaves_like_fresh(&inst, dir.path());
 }
 
@@ -272,18 +274,21 @@ fn missing_malformed_and_wrong_kind_model_files_fail_initialization_naming_the_f
     let empty = tempfile::tempdir().unwrap();
     let path = empty.path().join("friction.json");
     let inst = instance_in("missing", empty.path());
+    assert_eq!(inst.set_string(&[(vr("feedforward"), "friction")]), OK);
     assert_init_fails(
         &inst,
         &format!("cannot read the feedforward model file {}", path.display()),
     );
 
     std::fs::write(&path, "{\"kind\": \"friction\", \"m\": ").unwrap();
+    assert_eq!(inst.set_string(&[(vr("feedforward"), "friction")]), OK);
     assert_init_fails(
         &inst,
         &format!("malformed feedforward model file {}", path.display()),
     );
 
     std::fs::write(&path, baseline("mass").to_json()).unwrap();
+    assert_eq!(inst.set_string(&[(vr("feedforward"), "friction")]), OK);
     assert_init_fails(
         &inst,
         &format!(
@@ -334,7 +339,7 @@ fn unknown_feedforward_or_trajectory_is_refused_at_set() {
     );
     assert_eq!(inst.setup(0.0), OK);
     assert_eq!(inst.enter_initialization_mode(), OK);
-    assert_eq!(inst.get_string(vr("feedforward")), "friction");
+    assert_eq!(inst.get_string(vr("feedforward")), "default");
     assert_eq!(inst.get_string(vr("trajectory")), "nominal");
     assert_eq!(inst.exit_initialization_mode(), OK);
     assert_behaves_like_fresh(&inst, dir.path());

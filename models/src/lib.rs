@@ -72,7 +72,14 @@ pub enum ModelFileError {
 }
 
 /// The kinds of feedforward, by the names used in files and parameters.
-pub const KINDS: &[&str] = &["none", "mass", "friction", "ideal", "nnarx", "pgnn1", "pgnn2"];
+pub const KINDS: &[&str] = &["default", "none", "mass", "friction", "ideal", "nnarx", "pgnn1", "pgnn2"];
+
+/// The kind that means "whatever model the FMU ships": `resources/feedforward.json`
+/// (or `model_file`) of any kind. A controller FMU made for one model is a drop-in.
+pub const DEFAULT_KIND: &str = "default";
+
+/// The file name of the shipped model in an FMU's `resources/`.
+pub const DEFAULT_FILE: &str = "feedforward.json";
 
 /// Every feedforward a controller can run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -190,10 +197,12 @@ pub fn default_baselines() -> Vec<FeedforwardModel> {
 }
 
 /// Where the model of `kind` is read from: `model_file` if given (a relative path is
-/// looked up in `resources` first, then taken as is), else `resources/<kind>.json`.
+/// looked up in `resources` first, then taken as is), else `resources/<kind>.json`
+/// (`resources/feedforward.json` for [`DEFAULT_KIND`]).
 pub fn model_path(kind: &str, model_file: &str, resources: Option<&Path>) -> Result<PathBuf, ModelFileError> {
     if model_file.is_empty() {
-        return Ok(resources.ok_or(ModelFileError::NoResources)?.join(format!("{kind}.json")));
+        let name = if kind == DEFAULT_KIND { DEFAULT_FILE.to_owned() } else { format!("{kind}.json") };
+        return Ok(resources.ok_or(ModelFileError::NoResources)?.join(name));
     }
     let given = PathBuf::from(model_file);
     if given.is_relative() {
@@ -214,7 +223,7 @@ pub fn load(kind: &str, model_file: &str, resources: Option<&Path>, ts: f64) -> 
     }
     let path = model_path(kind, model_file, resources)?;
     let model = FeedforwardModel::read(&path)?;
-    if model.kind() != kind {
+    if kind != DEFAULT_KIND && model.kind() != kind {
         return Err(ModelFileError::KindMismatch { path, found: model.kind(), wanted: kind.into() });
     }
     if let Some(file_ts) = model.ts() {
@@ -267,5 +276,15 @@ mod tests {
         assert!(err(load("friction", "other.json", d, TS)).contains("holds a `mass` feedforward"));
         assert!(err(load("mass", "other.json", d, 2e-4)).contains("ts = 0.0001 s"));
         assert_eq!(load("none", "", None, TS).unwrap(), FeedforwardModel::None);
+    }
+
+    #[test]
+    fn the_default_kind_takes_whatever_model_the_fmu_ships() {
+        let dir = tempfile::tempdir().unwrap();
+        let m = FeedforwardModel::Mass(MassFeedforward { m: 20.5, ts: TS });
+        write(dir.path(), DEFAULT_FILE, &m.to_json());
+        assert_eq!(load(DEFAULT_KIND, "", Some(dir.path()), TS).unwrap(), m);
+        write(dir.path(), "other.json", &FeedforwardModel::None.to_json());
+        assert_eq!(load(DEFAULT_KIND, "other.json", Some(dir.path()), TS).unwrap(), FeedforwardModel::None);
     }
 }

@@ -83,9 +83,15 @@ pub fn plant(release: &Path, out: &Path) -> Result<PathBuf, String> {
     write_fmu(out, ClmPlant::INFO.model_identifier, &c, &fmu_export::model_description::<ClmPlant>())
 }
 
-/// The default feedforward files: the baselines identified on the default plant.
+/// The default feedforward files: the baselines identified on the default plant, and the
+/// friction compensator as the model the FMU ships (`feedforward = "default"`).
 fn default_feedforwards() -> Vec<(String, Vec<u8>)> {
-    pgnn_models::default_baselines().iter().map(|m| (format!("{}.json", m.kind()), m.to_json().into_bytes())).collect()
+    let models = pgnn_models::default_baselines();
+    let mut files: Vec<(String, Vec<u8>)> = models.iter().map(|m| (format!("{}.json", m.kind()), m.to_json().into_bytes())).collect();
+    if let Some(friction) = models.iter().find(|m| m.kind() == "friction") {
+        files.push((pgnn_models::DEFAULT_FILE.into(), friction.to_json().into_bytes()));
+    }
+    files
 }
 
 /// `PgnnController.fmu`, with the default feedforward files in `resources/`.
