@@ -11,16 +11,17 @@
 //! - [`observer`]: CSV recording with decimation.
 //! - [`execution`]: the run loop, start values, progress and summary.
 
-
+pub mod algorithm;
 pub mod error;
-
+pub mod execution;
 pub mod import;
-
+pub mod observer;
 pub mod slave;
-
-
+// pub mod ssp;
+pub mod system;
 pub mod value;
 
 pub use error::{Error, FmuLog, Result};
 pub use slave::{Slave, VariableInfo};
 pub use value::{Value, ValueType};
+pub use model_description::{Causality, Variability};

@@ -2,6 +2,8 @@
 //! packs FMU archives, good and deliberately broken ones.
 #![allow(dead_code)]
 
+pub mod mock;
+
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;

@@ -1,0 +1,96 @@
+//! Co-simulation algorithms with a fixed communication step.
+//!
+//! Both exchange values at each communication point t_n and then step every slave from
+//! t_n to t_{n+1}; they differ in what an input sees at t_n:
+//! - [`GaussSeidel`]: connections are resolved in the order of the declared direct
+//!   feedthrough, so an input fed (through any chain of feedthrough outputs) from an output
+//!   sees that output's value at t_n. This is the sampled-data loop of the paper (the
+//!   controller's u at t_n uses y at t_n). A cycle of feedthrough is an algebraic loop and
+//!   an error.
+//! - [`Jacobi`]: every connected output is read at t_n before any input is set, so a value
+//!   that passes through a feedthrough output arrives one step later. Slaves can step in
+//!   parallel.
+
+mod gauss_seidel;
+mod jacobi;
+mod order;
+
+use std::str::FromStr;
+
+pub use gauss_seidel::GaussSeidel;
+pub use jacobi::Jacobi;
+pub use order::exchange_order;
+
+use crate::error::{Error, Result};
+use crate::system::{Connection, System};
+use crate::value::{Value, ValueType};
+
+/// What the execution asks of an algorithm at each communication point.
+pub trait Algorithm: Send {
+    fn name(&self) -> &'static str;
+    /// Checks the connections and plans the exchanges; called once before initialization.
+    fn prepare(&mut self, system: &System) -> Result<()>;
+    /// Sets every connected input for the current communication point.
+    fn exchange(&mut self, system: &mut System) -> Result<()>;
+    /// Steps every slave from `t` by `h`.
+    fn step(&mut self, system: &mut System, t: f64, h: f64) -> Result<()>;
+}
+
+/// The algorithms by name, for the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum AlgorithmKind {
+    #[default]
+    GaussSeidel,
+    Jacobi,
+}
+
+impl AlgorithmKind {
+    pub fn build(self) -> Box<dyn Algorithm> {
+        match self {
+            AlgorithmKind::GaussSeidel => Box::new(GaussSeidel::new()),
+            AlgorithmKind::Jacobi => Box::new(Jacobi::new()),
+        }
+    }
+}
+
+impl FromStr for AlgorithmKind {
+    type Err = Error;
+
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "gauss-seidel" | "gs" => Ok(AlgorithmKind::GaussSeidel),
+            "jacobi" => Ok(AlgorithmKind::Jacobi),
+            other => Err(Error::Experiment(format!(
+                "unknown algorithm \"{other}\" (gauss-seidel or jacobi)"
+            ))),
+        }
+    }
+}
+
+/// Reads a connection's source value.
+fn read(system: &mut System, c: &Connection) -> Result<Value> {
+    let slave = &mut system.slaves_mut()[c.source.slave];
+    if c.source.value_type == ValueType::Real {
+        let mut x = [0.0];
+        slave.get_real(&[c.source.value_reference], &mut x)?;
+        return Ok(Value::Real(x[0]));
+    }
+    slave.get_value(c.source.value_reference, c.source.value_type)
+}
+
+/// Sets a connection's target to `value`.
+fn write(system: &mut System, c: &Connection, value: &Value) -> Result<()> {
+    let slave = &mut system.slaves_mut()[c.target.slave];
+    if let Value::Real(x) = value {
+        return slave.set_real(&[c.target.value_reference], &[*x]);
+    }
+    slave.set_value(c.target.value_reference, value)
+}
+
+/// Steps all slaves one after the other.
+fn step_all(system: &mut System, t: f64, h: f64) -> Result<()> {
+    for slave in system.slaves_mut() {
+        slave.do_step(t, h)?;
+    }
+    Ok(())
+}

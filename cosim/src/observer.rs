@@ -1,0 +1,161 @@
+//! Recording: observers see the system at each communication point, after the exchange
+//! (every input set for t_n) and before the step, so a row holds each variable at t_n.
+//!
+//! [`CsvObserver`] writes fmpy-compatible CSV (first column `time`, then
+//! `component.variable` columns) with decimation; it flushes periodically and on failure,
+//! so a failed run keeps every row recorded before the failure.
+
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+use crate::error::{Error, Result};
+use crate::system::{System, VarRef};
+use crate::value::Value;
+
+/// A communication point as observers see it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Point {
+    pub step: u64,
+    pub time: f64,
+    /// The last point of the run (stop time), recorded whatever the decimation.
+    pub last: bool,
+}
+
+/// Something that looks at the system at communication points.
+pub trait Observer {
+    fn observe(&mut self, point: Point, system: &mut System) -> Result<()>;
+    /// Makes everything observed so far durable; called at the end and when a run fails.
+    fn flush(&mut self) -> Result<()>;
+}
+
+/// Reads the chosen variables.
+fn read_all(columns: &[VarRef], system: &mut System, row: &mut Vec<Value>) -> Result<()> {
+    row.clear();
+    for c in columns {
+        let slave = &mut system.slaves_mut()[c.slave];
+        row.push(slave.get_value(c.value_reference, c.value_type)?);
+    }
+    Ok(())
+}
+
+/// How often buffered rows are pushed to the file even without a failure, so that a crash
+/// inside an FMU (which no error path sees) loses at most this much.
+const FLUSH_INTERVAL: Duration = Duration::from_millis(250);
+
+/// CSV recording of chosen variables at every `decimation`-th communication point.
+#[derive(Debug)]
+pub struct CsvObserver<W: Write> {
+    writer: csv::Writer<W>,
+    columns: Vec<VarRef>,
+    decimation: u64,
+    row: Vec<Value>,
+    fields: Vec<String>,
+    last_flush: Instant,
+}
+
+impl CsvObserver<BufWriter<File>> {
+    /// Creates (truncates) `path` and writes the header.
+    pub fn create(path: impl AsRef<Path>, columns: Vec<VarRef>, decimation: u64) -> Result<Self> {
+        let path = path.as_ref();
+        let file = File::create(path).map_err(Error::file(path))?;
+        Self::new(BufWriter::new(file), columns, decimation)
+    }
+}
+
+impl<W: Write> CsvObserver<W> {
+    /// Writes the header `time,<columns>`; `decimation` 0 is taken as 1.
+    pub fn new(writer: W, columns: Vec<VarRef>, decimation: u64) -> Result<Self> {
+        let mut writer = csv::WriterBuilder::new().from_writer(writer);
+        let header = std::iter::once("time").chain(columns.iter().map(|c| c.name.as_str()));
+        writer.write_record(header)?;
+        Ok(CsvObserver {
+            writer,
+            fields: Vec::with_capacity(columns.len() + 1),
+            row: Vec::with_capacity(columns.len()),
+            columns,
+            decimation: decimation.max(1),
+            last_flush: Instant::now(),
+        })
+    }
+
+    /// The underlying writer, flushed.
+    pub fn into_inner(self) -> Result<W> {
+        self.writer
+            .into_inner()
+            .map_err(|e| Error::Io(std::io::Error::other(e.to_string())))
+    }
+}
+
+impl<W: Write> Observer for CsvObserver<W> {
+    fn observe(&mut self, point: Point, system: &mut System) -> Result<()> {
+        if point.step % self.decimation != 0 && !point.last {
+            return Ok(());
+        }
+        read_all(&self.columns, system, &mut self.row)?;
+        self.fields.clear();
+        self.fields.push(format!("{:?}", point.time));
+        self.fields.extend(self.row.iter().map(ToString::to_string));
+        self.writer.write_record(&self.fields)?;
+        if self.last_flush.elapsed() >= FLUSH_INTERVAL {
+            self.flush()?;
+        }
+        Ok(())
+    }
+
+    fn flush(&mut self) -> Result<()> {
+        self.writer.flush()?;
+        self.last_flush = Instant::now();
+        Ok(())
+    }
+}
+
+/// Keeps the rows in memory (tests, batch studies that post-process in process).
+#[derive(Debug, Clone, Default)]
+pub struct MemoryObserver {
+    pub columns: Vec<VarRef>,
+    pub decimation: u64,
+    pub times: Vec<f64>,
+    pub rows: Vec<Vec<Value>>,
+}
+
+impl MemoryObserver {
+    pub fn new(columns: Vec<VarRef>, decimation: u64) -> Self {
+        MemoryObserver {
+            columns,
+            decimation: decimation.max(1),
+            ..Default::default()
+        }
+    }
+
+    /// The recorded series of column `i` as reals (NaN for non-numeric values).
+    pub fn real_column(&self, i: usize) -> Vec<f64> {
+        self.rows
+            .iter()
+            .map(|r| match r.get(i) {
+                Some(Value::Real(x)) => *x,
+                Some(Value::Integer(x)) => f64::from(*x),
+                Some(Value::Boolean(b)) => f64::from(u8::from(*b)),
+                _ => f64::NAN,
+            })
+            .collect()
+    }
+}
+
+impl Observer for MemoryObserver {
+    fn observe(&mut self, point: Point, system: &mut System) -> Result<()> {
+        if point.step % self.decimation != 0 && !point.last {
+            return Ok(());
+        }
+        let mut row = Vec::with_capacity(self.columns.len());
+        read_all(&self.columns, system, &mut row)?;
+        self.times.push(point.time);
+        self.rows.push(row);
+        Ok(())
+    }
+
+    fn flush(&mut self) -> Result<()> {
+        Ok(())
+    }
+}
