@@ -5,6 +5,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod commands;
+mod study;
 
 /// Learned feedforward for linear motors, delivered as FMI 2.0 co-simulation FMUs.
 #[derive(Debug, Parser)]
@@ -24,6 +25,8 @@ enum Command {
     Identify(commands::identify::Args),
     /// Train a learned feedforward (NNARX, PGNN-I, PGNN-II) on identification data.
     Train(commands::train::Args),
+    /// The paper's study through the FMUs: Tables II and III, report, figures.
+    Reproduce(commands::reproduce::Args),
 }
 
 fn main() -> ExitCode {
@@ -33,6 +36,7 @@ fn main() -> ExitCode {
         Command::Loop(args) => commands::run_loop::run(&args),
         Command::Identify(args) => commands::identify::run(&args),
         Command::Train(args) => commands::train::run(&args),
+        Command::Reproduce(args) => commands::reproduce::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

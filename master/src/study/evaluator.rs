@@ -1,0 +1,49 @@
+//! How the study simulates: the identification experiment and the tracking runs.
+
+use pgnn_models::FeedforwardModel;
+use pgnn_physics::closed_loop::{ClosedLoop, Reference, Trace};
+use pgnn_physics::feedback::FeedbackController;
+use pgnn_physics::identification::{ExperimentConfig, IoData, run_experiment};
+use pgnn_physics::params::{PlantParams, TS};
+use pgnn_physics::plant::Plant;
+use pgnn_physics::trajectory::{BackAndForth, Preset};
+
+/// Error type of the study.
+pub type StudyError = Box<dyn std::error::Error + Send + Sync>;
+
+/// Runs the study's simulations.
+pub trait Evaluator: Sync {
+    /// A short description for the report ("FMUs co-simulated by the pgnn master").
+    fn describe(&self) -> String;
+
+    /// The identification experiment (SPEC 5) with dither seed `seed`.
+    fn identify(&self, seed: u64) -> Result<IoData, StudyError>;
+
+    /// One back-and-forth motion of `preset` with feedforward `model`, no dither.
+    /// `name` names the model (for FMU files and messages).
+    fn track(&self, name: &str, model: &FeedforwardModel, preset: Preset) -> Result<Trace, StudyError>;
+}
+
+/// The in-process closed loop of `pgnn-physics` (no FMI).
+#[derive(Debug, Clone)]
+pub struct InProcess {
+    /// The plant.
+    pub plant: PlantParams,
+}
+
+impl Evaluator for InProcess {
+    fn describe(&self) -> String {
+        "the in-process closed loop (pgnn-physics, no FMI)".into()
+    }
+
+    fn identify(&self, seed: u64) -> Result<IoData, StudyError> {
+        Ok(run_experiment(&self.plant, &ExperimentConfig::paper(seed))?)
+    }
+
+    fn track(&self, _name: &str, model: &FeedforwardModel, preset: Preset) -> Result<Trace, StudyError> {
+        let reference = Reference::new(BackAndForth::preset(preset, TS).positions(1));
+        let n = reference.len();
+        let plant = Plant::nominal(self.plant.clone())?;
+        Ok(ClosedLoop::new(plant, FeedbackController::pid(TS), model.clone(), reference).run(n))
+    }
+}

@@ -1,0 +1,121 @@
+//! PNG figures of the study (plotters, bitmap backend). Text uses a TrueType font loaded
+//! at run time (DejaVu Sans from Debian's fonts-dejavu-core, which the set-up script
+//! installs), so no system font library is needed at build time.
+
+use std::path::Path;
+
+use plotters::prelude::*;
+use plotters::style::{FontStyle, register_font};
+
+/// One curve: label, x values, y values.
+pub type Series<'a> = (&'a str, &'a [f64], &'a [f64]);
+
+const FONT_PATHS: &[&str] = &[
+    "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
+    "/usr/share/fonts/TTF/DejaVuSans.ttf",
+    "/usr/share/fonts/dejavu/DejaVuSans.ttf",
+];
+
+/// Registers the font once; an error names the package to install.
+pub fn init_font() -> Result<(), String> {
+    static DONE: std::sync::OnceLock<Result<(), String>> = std::sync::OnceLock::new();
+    DONE.get_or_init(|| {
+        let bytes = FONT_PATHS
+            .iter()
+            .find_map(|p| std::fs::read(p).ok())
+            .ok_or("no DejaVu Sans font found (install Debian's fonts-dejavu-core) - figures skipped")?;
+        let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
+        register_font("sans-serif", FontStyle::Normal, bytes).map_err(|_| "the font could not be loaded".to_string())
+    })
+    .clone()
+}
+
+const COLORS: [RGBColor; 7] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(227, 170, 0),
+    RGBColor(148, 103, 189),
+    RGBColor(44, 160, 44),
+    RGBColor(80, 80, 80),
+    RGBColor(23, 190, 207),
+];
+
+/// Keeps at most `max` points, taking the extreme values of each bucket so that spikes
+/// stay visible.
+fn decimate(x: &[f64], y: &[f64], max: usize) -> Vec<(f64, f64)> {
+    if x.len() <= max {
+        return x.iter().copied().zip(y.iter().copied()).collect();
+    }
+    let bucket = x.len().div_ceil(max / 2);
+    let mut out = Vec::with_capacity(max + 2);
+    for start in (0..x.len()).step_by(bucket) {
+        let end = (start + bucket).min(x.len());
+        let (mut lo, mut hi) = (start, start);
+        for i in start..end {
+            if y[i] < y[lo] {
+                lo = i;
+            }
+            if y[i] > y[hi] {
+                hi = i;
+            }
+        }
+        let (a, b) = if lo < hi { (lo, hi) } else { (hi, lo) };
+        out.push((x[a], y[a]));
+        out.push((x[b], y[b]));
+    }
+    out
+}
+
+/// Stacked panels sharing the x axis: each panel is (y label, curves).
+pub fn panels(path: &Path, title: &str, x_label: &str, panels: &[(&str, Vec<Series<'_>>)]) -> Result<(), String> {
+    init_font()?;
+    let height = 60 + 300 * panels.len() as u32;
+    let root = BitMapBackend::new(path, (1100, height)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| e.to_string())?;
+    let root = root.titled(title, ("sans-serif", 24)).map_err(|e| e.to_string())?;
+    let areas = root.split_evenly((panels.len(), 1));
+    for (area, (y_label, series)) in areas.iter().zip(panels) {
+        let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+        for (_, x, y) in series {
+            for (&a, &b) in x.iter().zip(y.iter()) {
+                x0 = x0.min(a);
+                x1 = x1.max(a);
+                y0 = y0.min(b);
+                y1 = y1.max(b);
+            }
+        }
+        if !(x1 > x0) {
+            x1 = x0 + 1.0;
+        }
+        let pad = ((y1 - y0) * 0.05).max(1e-12);
+        let mut chart = ChartBuilder::on(area)
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(80)
+            .build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))
+            .map_err(|e| e.to_string())?;
+        chart
+            .configure_mesh()
+            .x_desc(x_label)
+            .y_desc(*y_label)
+            .label_style(("sans-serif", 15))
+            .draw()
+            .map_err(|e| e.to_string())?;
+        for (i, (name, x, y)) in series.iter().enumerate() {
+            let color = COLORS[i % COLORS.len()];
+            chart
+                .draw_series(LineSeries::new(decimate(x, y, 4000), color.stroke_width(2)))
+                .map_err(|e| e.to_string())?
+                .label(*name)
+                .legend(move |(a, b)| PathElement::new(vec![(a, b), (a + 20, b)], color.stroke_width(3)));
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 15))
+            .draw()
+            .map_err(|e| e.to_string())?;
+    }
+    root.present().map_err(|e| format!("cannot write {}: {e}", path.display()))
+}

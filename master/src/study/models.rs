@@ -1,0 +1,59 @@
+//! The models of the study and their names: `none`, `mass`, `friction`, `ideal`, and
+//! `<kind>-n<neurons>-<activation>` for the twelve network configurations.
+
+use pgnn_network::{Activation, Kind};
+
+/// One network configuration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct NetworkConfig {
+    /// Kind.
+    pub kind: Kind,
+    /// Hidden neurons.
+    pub hidden: usize,
+    /// Activation.
+    pub activation: Activation,
+}
+
+impl NetworkConfig {
+    /// `pgnn2-n2-tanh` etc.
+    pub fn name(&self) -> String {
+        format!("{}-n{}-{}", self.kind.name(), self.hidden, self.activation.name())
+    }
+}
+
+/// The paper's twelve: NNARX, PGNN-I, PGNN-II for n = 2, 4 and ReLU, tanh.
+pub fn paper_configs() -> Vec<NetworkConfig> {
+    let mut v = Vec::new();
+    for kind in Kind::ALL {
+        for hidden in [2, 4] {
+            for activation in [Activation::Relu, Activation::Tanh] {
+                v.push(NetworkConfig { kind, hidden, activation });
+            }
+        }
+    }
+    v
+}
+
+/// The baselines, in table order.
+pub const BASELINES: [&str; 4] = ["none", "mass", "friction", "ideal"];
+
+/// Display name of a model for tables.
+pub fn label(name: &str) -> String {
+    match name {
+        "none" => "no feedforward".into(),
+        "mass" => "mass-acceleration".into(),
+        "friction" => "friction compensator".into(),
+        "ideal" => "ideal (true friction, beyond the paper)".into(),
+        other => {
+            let mut parts = other.split('-');
+            let kind = match parts.next() {
+                Some("nnarx") => "NNARX",
+                Some("pgnn1") => "PGNN-I",
+                Some("pgnn2") => "PGNN-II",
+                _ => return other.into(),
+            };
+            let rest: Vec<&str> = parts.collect();
+            format!("{kind} {}", rest.join(" "))
+        }
+    }
+}

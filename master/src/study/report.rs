@@ -1,0 +1,123 @@
+//! `report.md`: settings, Tables II and III, the claims, training statistics, timings,
+//! deviations from the paper, and the figures.
+
+use std::fmt::Write as _;
+
+use super::claims::Claim;
+use super::results::StudyResults;
+use super::tables::{table_ii, table_iii};
+
+/// Training statistics of one configuration.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrainingSummary {
+    /// Configuration name.
+    pub name: String,
+    /// Restarts.
+    pub restarts: usize,
+    /// Median validation MSE over restarts [N^2].
+    pub median_validation: f64,
+    /// Best validation MSE [N^2].
+    pub best_validation: f64,
+    /// Test MSE of the selected model [N^2].
+    pub selected_test: f64,
+    /// Candidates the guard rejected.
+    pub rejected: usize,
+    /// Whether the guard changed the selection.
+    pub guard_changed: bool,
+    /// Total epochs.
+    pub epochs: usize,
+}
+
+/// Everything the report shows.
+#[derive(Debug)]
+pub struct ReportInput<'a> {
+    /// How the loops were simulated.
+    pub evaluator: String,
+    /// Restarts per configuration.
+    pub restarts: usize,
+    /// Identification seed.
+    pub seed: u64,
+    /// Training seed.
+    pub train_seed: u64,
+    /// Whether this was the quick run.
+    pub quick: bool,
+    /// The numbers.
+    pub results: &'a StudyResults,
+    /// Model order for the tables.
+    pub order: &'a [String],
+    /// The claims.
+    pub claims: &'a [Claim],
+    /// Per configuration.
+    pub training: &'a [TrainingSummary],
+    /// (part, seconds).
+    pub timings: &'a [(String, f64)],
+    /// Figure file names with captions.
+    pub figures: &'a [(String, String)],
+}
+
+/// The Markdown text.
+pub fn render(r: &ReportInput<'_>) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "# Reproduction of Bolderman, Lazar, Butler (CCTA 2021)\n");
+    let _ = writeln!(
+        s,
+        "Physics-guided neural networks for inversion-based feedforward of a coreless linear motor, \
+         reproduced through the FMUs `ClmPlant` and `PgnnController`.\n"
+    );
+    let _ = writeln!(s, "## Settings\n");
+    let _ = writeln!(s, "- Simulation: {}, Ts = 1e-4 s.", r.evaluator);
+    let _ = writeln!(s, "- Identification: four nominal back-and-forth cycles, feedback only, 80 N dither held 0.01 s, seed {}.", r.seed);
+    let _ = writeln!(s, "- Data split: 70/15/15 in contiguous blocks.");
+    let _ = writeln!(
+        s,
+        "- Training: trainlm (mu 1e-3, mu_dec 0.1, mu_inc 10, mu_max 1e10, 1000 epochs, min_grad 1e-7, max_fail 6), \
+         {} restarts per configuration (seed {}){}; selection: best validation MSE among candidates passing the guard \
+         (bounded recursion, net standstill force below the largest holding force seen in the data).",
+        r.restarts,
+        r.train_seed,
+        if r.quick { ", quick run" } else { "" }
+    );
+    let _ = writeln!(s, "- Evaluation: one back-and-forth motion of each reference, no dither; MAE = mean |e|.\n");
+    let _ = writeln!(s, "## Table II: one-step test MSE\n\n{}", table_ii(r.results, r.order));
+    let _ = writeln!(s, "The paper reports 8.22e3 N^2 without feedforward.\n");
+    let _ = writeln!(s, "## Table III: tracking MAE\n\nBest per reference in **bold**, second best in _italic_.\n\n{}", table_iii(r.results, r.order));
+    let _ = writeln!(s, "## The paper's claims\n");
+    for c in r.claims {
+        let _ = writeln!(s, "- {} **{}**: {}. {}", if c.holds { "[x]" } else { "[ ]" }, if c.holds { "holds" } else { "does not hold" }, c.statement, c.detail);
+    }
+    let _ = writeln!(s, "\nWhere a claim does not hold, see the discussion below.\n");
+    let _ = writeln!(s, "## Training\n\n| configuration | restarts | epochs | best validation MSE | median validation MSE | selected test MSE | guard rejected | guard changed selection |\n|---|---:|---:|---:|---:|---:|---:|---|");
+    for t in r.training {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {:.4} | {:.4} | {:.4} | {} | {} |",
+            t.name,
+            t.restarts,
+            t.epochs,
+            t.best_validation,
+            t.median_validation,
+            t.selected_test,
+            t.rejected,
+            if t.guard_changed { "yes" } else { "no" }
+        );
+    }
+    let _ = writeln!(s, "\n## Timings\n\n| part | wall time [s] |\n|---|---:|");
+    for (part, secs) in r.timings {
+        let _ = writeln!(s, "| {part} | {secs:.2} |");
+    }
+    let _ = writeln!(s, "\n## Figures\n");
+    for (file, caption) in r.figures {
+        let _ = writeln!(s, "![{caption}]({file})\n\n{caption}\n");
+    }
+    let _ = writeln!(s, "## Deviations from the paper\n");
+    let _ = writeln!(
+        s,
+        "- The feedback controller as printed (eq:Feedback) is unstable on the motor; the series form with the same \
+         corner frequencies is used (5 Hz crossover, 38 degrees phase margin).\n\
+         - The force ripple of the paper's Simulink model is unpublished; the plant has a 0.05 N ripple at a 0.03 m pitch.\n\
+         - MATLAB's random data division is replaced by contiguous blocks; Nguyen-Widrow initialization as MATLAB's initnw.\n\
+         - Selection adds a guard to the validation MSE (see Training).\n\
+         - The tables of the paper are images not included in its source, so only its stated relations are compared."
+    );
+    s
+}
