@@ -17,7 +17,7 @@ pub mod execution;
 pub mod import;
 pub mod observer;
 pub mod slave;
-// pub mod ssp;
+pub mod ssp;
 pub mod system;
 pub mod value;
 

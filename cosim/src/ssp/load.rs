@@ -1,0 +1,123 @@
+//! From an SSP file to a runnable system: FMUs opened (once per source), components
+//! instantiated, connections made and checked against the FMUs' variables, parameter
+//! bindings resolved to start values.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+use super::model::{ParameterBinding, ParameterSet};
+use super::read::SspSource;
+use super::validate::validate;
+use crate::error::{Error, Result};
+use crate::import::{Fmu, InstantiateOptions};
+use crate::system::{System, VarRef};
+use crate::value::Value;
+
+/// How to load.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct LoadOptions {
+    pub instantiate: InstantiateOptions,
+    /// Accept FMUs whose modelDescription breaks an FMI rule (see [`Fmu::open_lenient`]).
+    pub lenient: bool,
+}
+
+/// A loaded SSP system, ready for [`crate::execution::Execution`].
+#[derive(Debug)]
+pub struct LoadedSystem {
+    pub name: String,
+    pub system: System,
+    /// Start values from the parameter bindings, in document order.
+    pub parameters: Vec<(VarRef, Value)>,
+    pub start_time: Option<f64>,
+    pub stop_time: Option<f64>,
+    /// The FMUs by resolved source path (kept so tools can inspect descriptions).
+    pub fmus: Vec<(PathBuf, Fmu)>,
+}
+
+/// Loads the `.ssp`, `.ssd` or unpacked directory at `path`.
+pub fn load(path: impl AsRef<Path>, options: &LoadOptions) -> Result<LoadedSystem> {
+    let source = SspSource::open(path)?;
+    validate(&source.ssd, &source.path)?;
+    let mut system = System::new();
+    let mut fmus: Vec<(PathBuf, Fmu)> = Vec::new();
+    let mut by_path: HashMap<PathBuf, usize> = HashMap::new();
+    for component in &source.ssd.system.elements.components {
+        let fmu_path = source.resolve(&component.source)?;
+        let index = match by_path.get(&fmu_path) {
+            Some(i) => *i,
+            None => {
+                let fmu = if options.lenient {
+                    Fmu::open_lenient(&fmu_path)?
+                } else {
+                    Fmu::open(&fmu_path)?
+                };
+                fmus.push((fmu_path.clone(), fmu));
+                by_path.insert(fmu_path, fmus.len() - 1);
+                fmus.len() - 1
+            }
+        };
+        let instance = fmus[index].1.instantiate_with(&component.name, options.instantiate)?;
+        system.add_slave(Box::new(instance))?;
+    }
+    for c in &source.ssd.system.connections.connections {
+        // Validation guarantees both elements are named.
+        let start = format!("{}.{}", c.start_element.as_deref().unwrap_or(""), c.start_connector);
+        let end = format!("{}.{}", c.end_element.as_deref().unwrap_or(""), c.end_connector);
+        system.connect(&start, &end)?;
+    }
+    let mut parameters = Vec::new();
+    for binding in &source.ssd.system.parameter_bindings.bindings {
+        bind(&source, &system, binding, None, &mut parameters)?;
+    }
+    for component in &source.ssd.system.elements.components {
+        for binding in &component.parameter_bindings.bindings {
+            bind(&source, &system, binding, Some(&component.name), &mut parameters)?;
+        }
+    }
+    let experiment = source.ssd.default_experiment.unwrap_or_default();
+    Ok(LoadedSystem {
+        name: source.ssd.name.clone(),
+        system,
+        parameters,
+        start_time: experiment.start_time,
+        stop_time: experiment.stop_time,
+        fmus,
+    })
+}
+
+/// Resolves one binding's parameters. For a component's binding the names are its
+/// variables; for the system's they are `component.variable`. A `prefix` is stripped.
+fn bind(
+    source: &SspSource,
+    system: &System,
+    binding: &ParameterBinding,
+    component: Option<&str>,
+    out: &mut Vec<(VarRef, Value)>,
+) -> Result<()> {
+    let set: ParameterSet = match (&binding.values, &binding.source) {
+        (Some(inline), _) => inline.parameter_set.clone(),
+        (None, Some(uri)) => source.read_ssv(uri)?,
+        (None, None) => return Ok(()),
+    };
+    let problem = |p: String| Error::Ssp {
+        path: source.path.clone(),
+        problem: format!("parameter set \"{}\": {p}", set.name),
+    };
+    for p in &set.parameters.parameters {
+        let name = match &binding.prefix {
+            Some(prefix) => p.name.strip_prefix(prefix.as_str()).unwrap_or(&p.name),
+            None => &p.name,
+        };
+        let full = match component {
+            Some(c) => format!("{c}.{name}"),
+            None => name.to_owned(),
+        };
+        let value = p
+            .value()
+            .ok_or_else(|| problem(format!("parameter \"{}\" has no Real, Integer, Boolean or String value", p.name)))?;
+        let var = system.resolve(&full).map_err(|e| problem(e.to_string()))?;
+        let value = value.convert_to(var.value_type, &full)?;
+        out.push((var, value));
+    }
+    Ok(())
+}

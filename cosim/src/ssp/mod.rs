@@ -1,0 +1,23 @@
+//! SSP 1.0 system structure files: `.ssd` (XML) and `.ssp` (a zip holding
+//! `SystemStructure.ssd` and the FMUs under `resources/`).
+//!
+//! - [`model`]: the serde types, read prefix-agnostically and written with the standard's
+//!   `ssd:`/`ssc:`/`ssv:` prefixes, so what [`write`] produces is what [`read`] reads.
+//! - [`validate`]: connections checked against the declared components and connectors.
+//! - [`load`]: opens the FMUs, instantiates the components, connects them and gathers the
+//!   parameter bindings into a runnable [`crate::system::System`].
+//! - [`write`]: writes `.ssd` text and packs `.ssp` archives, including the project's
+//!   `ClmLoop.ssp` ([`write::clm_loop_ssd`], [`write::write_clm_loop_ssp`]).
+
+pub mod load;
+pub mod model;
+pub mod read;
+pub mod validate;
+pub mod write;
+
+pub use load::{LoadOptions, LoadedSystem, load};
+pub use model::{
+    Component, ConnectorKind, ParameterSet, SspConnection, SspConnector, SspValue, SystemStructure,
+};
+pub use read::{SspSource, parse_ssd, parse_ssv};
+pub use write::{clm_loop_ssd, write_clm_loop_ssp, write_ssp};
