@@ -10,6 +10,7 @@
 //!   communication step.
 //! - [`observer`]: CSV recording with decimation.
 //! - [`execution`]: the run loop, start values, progress and summary.
+//! - [`simulate`]: SSP file in, result CSV out, in one call (the CLI's back end).
 
 pub mod algorithm;
 pub mod error;
@@ -18,6 +19,7 @@ pub mod import;
 pub mod observer;
 pub mod slave;
 pub mod ssp;
+pub mod simulate;
 pub mod system;
 pub mod value;
 

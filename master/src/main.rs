@@ -27,6 +27,10 @@ enum Command {
     Train(commands::train::Args),
     /// The paper's study through the FMUs: Tables II and III, report, figures.
     Reproduce(commands::reproduce::Args),
+    /// Co-simulate an SSP system of FMI 2.0 co-simulation FMUs and write the results to CSV.
+    Simulate(commands::simulate::Args),
+    /// Run one SSP system for every parameter set (row) of a CSV, on all cores.
+    Batch(commands::batch::Args),
 }
 
 fn main() -> ExitCode {
@@ -37,6 +41,8 @@ fn main() -> ExitCode {
         Command::Identify(args) => commands::identify::run(&args),
         Command::Train(args) => commands::train::run(&args),
         Command::Reproduce(args) => commands::reproduce::run(&args),
+        Command::Simulate(args) => commands::simulate::run(&args),
+        Command::Batch(args) => commands::batch::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -11,9 +11,9 @@
 //!   that passes through a feedthrough output arrives one step later. Slaves can step in
 //!   parallel.
 
-mod gauss_seidel;
-mod jacobi;
-mod order;
+pub mod gauss_seidel;
+pub mod jacobi;
+pub mod order;
 
 use std::str::FromStr;
 

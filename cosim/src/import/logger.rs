@@ -43,7 +43,7 @@ pub struct LogSink {
     messages: Mutex<VecDeque<LogMessage>>,
     /// Messages ever received; a call notes it before and collects what came after.
     received: AtomicU64,
-    /// Also print each message to stderr as it arrives.
+    /// Also print each message below fmi2Discard to stderr as it arrives.
     echo: bool,
 }
 
@@ -56,7 +56,8 @@ impl LogSink {
     }
 
     pub fn push(&self, message: LogMessage) {
-        if self.echo {
+        // Errors are not echoed: they come back in the failing call's error, with context.
+        if self.echo && message.status < Status::Discard {
             eprintln!(
                 "[{}] {} {}: {}",
                 message.instance, message.status, message.category, message.message

@@ -4,12 +4,12 @@
 //! All `unsafe` code of the crate is in this module: [`ffi`] (the C types and the function
 //! table), [`logger`] (the callback the C shim forwards to) and [`instance`] (the calls).
 
-mod fmu;
+pub mod fmu;
 mod ffi;
-mod instance;
+pub mod instance;
 mod logger;
 mod slave_impl;
-mod status;
+pub mod status;
 
 pub use fmu::{Fmu, InstantiateOptions};
 pub use instance::{Fmu2Instance, InstanceState};

@@ -1,0 +1,157 @@
+//! `pgnn simulate`: co-simulate an SSP system of FMI 2.0 co-simulation FMUs and write the
+//! result CSV (fmpy-compatible header: `time`, then `component.variable` columns).
+
+use std::path::PathBuf;
+use std::time::Duration;
+
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use pgnn_cosim::algorithm::AlgorithmKind;
+use pgnn_cosim::execution::{Progress, ProgressHook};
+use pgnn_cosim::import::InstantiateOptions;
+use pgnn_cosim::simulate::{SimulateOptions, parse_assignment, simulate_ssp};
+use pgnn_cosim::ssp::LoadOptions;
+
+/// Options shared by `simulate` and `batch`.
+#[derive(Debug, clap::Args)]
+pub struct RunArgs {
+    /// Communication step [s].
+    #[arg(long, default_value_t = 1e-4)]
+    pub step: f64,
+    /// Start time [s]; default: the SSD's DefaultExperiment, else 0.
+    #[arg(long)]
+    pub start_time: Option<f64>,
+    /// Stop time [s]; default: the SSD's DefaultExperiment.
+    #[arg(long)]
+    pub stop_time: Option<f64>,
+    /// Co-simulation algorithm: gauss-seidel (inputs see outputs of the same point through
+    /// direct feedthrough) or jacobi (all outputs read first: one step of delay).
+    #[arg(long, default_value = "gauss-seidel", value_parser = parse_algorithm)]
+    pub algorithm: AlgorithmKind,
+    /// With jacobi: step the FMUs in parallel.
+    #[arg(long)]
+    pub parallel: bool,
+    /// Start value `component.variable=value`, applied after the SSP's parameter bindings.
+    #[arg(long = "set", value_name = "COMPONENT.VARIABLE=VALUE")]
+    pub sets: Vec<String>,
+    /// Variable to record (`component.variable`); default: every output.
+    #[arg(long = "record", value_name = "COMPONENT.VARIABLE")]
+    pub record: Vec<String>,
+    /// Record every k-th communication point (and the last).
+    #[arg(long, default_value_t = 1)]
+    pub decimation: u64,
+    /// Switch the FMUs' debug logging on and print what they log.
+    #[arg(long)]
+    pub fmu_log: bool,
+    /// Accept FMUs whose modelDescription breaks an FMI rule the master does not need.
+    #[arg(long)]
+    pub lenient: bool,
+}
+
+fn parse_algorithm(s: &str) -> Result<AlgorithmKind, String> {
+    s.parse().map_err(|e: pgnn_cosim::Error| e.to_string())
+}
+
+impl RunArgs {
+    pub fn options(&self) -> Result<SimulateOptions, pgnn_cosim::Error> {
+        Ok(SimulateOptions {
+            step: self.step,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            algorithm: self.algorithm,
+            parallel: self.parallel,
+            sets: self
+                .sets
+                .iter()
+                .map(|s| parse_assignment(s))
+                .collect::<Result<_, _>>()?,
+            record: self.record.clone(),
+            decimation: self.decimation,
+            load: LoadOptions {
+                instantiate: InstantiateOptions {
+                    logging_on: self.fmu_log,
+                    visible: false,
+                    // Non-error messages go to stderr; errors come back in the error.
+                    echo_log: true,
+                },
+                lenient: self.lenient,
+            },
+        })
+    }
+}
+
+/// Arguments of `pgnn simulate`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// The system: an `.ssp` archive, an `.ssd` file with its FMUs beside it, or an
+    /// unpacked SSP directory.
+    pub system: PathBuf,
+    #[command(flatten)]
+    pub run: RunArgs,
+    /// Result CSV.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// No progress bar and no summary.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// A progress bar that appears only once a run has taken a second.
+struct LateBar {
+    bar: ProgressBar,
+    shown: bool,
+}
+
+impl LateBar {
+    fn new() -> Self {
+        let bar = ProgressBar::with_draw_target(None, ProgressDrawTarget::hidden());
+        if let Ok(style) = ProgressStyle::with_template(
+            "{bar:40} {pos}/{len} steps, t = {msg} s, {per_sec}, eta {eta}",
+        ) {
+            bar.set_style(style);
+        }
+        LateBar { bar, shown: false }
+    }
+
+    fn update(&mut self, p: &Progress) {
+        if !self.shown && p.elapsed >= Duration::from_secs(1) {
+            self.bar.set_length(p.steps);
+            self.bar.set_draw_target(ProgressDrawTarget::stderr());
+            self.shown = true;
+        }
+        if self.shown {
+            self.bar.set_position(p.step);
+            self.bar.set_message(format!("{:.4}", p.time));
+        }
+    }
+}
+
+pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
+    let options = args.run.options()?;
+    let mut bar = LateBar::new();
+    let mut update = |p: &Progress| bar.update(p);
+    let hook = (!args.quiet).then_some(ProgressHook {
+        every: 1000,
+        callback: &mut update,
+    });
+    let summary = simulate_ssp(&args.system, &args.out, &options, hook);
+    bar.bar.finish_and_clear();
+    let summary = summary?;
+    if !args.quiet {
+        println!(
+            "{}: {summary} ({}), results in {}",
+            args.system.display(),
+            algorithm_name(&options),
+            args.out.display()
+        );
+    }
+    Ok(())
+}
+
+/// The algorithm as the summary line names it.
+pub fn algorithm_name(options: &SimulateOptions) -> &'static str {
+    match options.algorithm {
+        AlgorithmKind::GaussSeidel => "gauss-seidel",
+        AlgorithmKind::Jacobi if options.parallel => "jacobi, parallel",
+        AlgorithmKind::Jacobi => "jacobi",
+    }
+}
