@@ -160,9 +160,19 @@ impl Plant {
         self.advance_sample(u, self.ts);
     }
 
-    /// Advances `duration` seconds with `u` held, in chunks of at most one sample.
+    /// Advances `duration` seconds with `u` held, in chunks of at most one sample. A
+    /// duration that is a whole number of samples up to rounding (a master's step
+    /// `t_{n+1} - t_n` differs from `Ts` in the last bits) is integrated as exactly that
+    /// many samples, so co-simulation reproduces the sampled loop bit for bit.
     pub fn advance(&mut self, u: f64, duration: f64) {
         if !(duration > 0.0) {
+            return;
+        }
+        let samples = (duration / self.ts).round();
+        if samples >= 1.0 && (duration - samples * self.ts).abs() <= 1e-9 * duration {
+            for _ in 0..samples as u64 {
+                self.advance_sample(u, self.ts);
+            }
             return;
         }
         let chunks = (duration / self.ts - 1e-9).ceil().max(1.0);

@@ -30,7 +30,12 @@ fn fmu(root: &Path) -> Result<(), String> {
     let out = target.join("fmu");
     std::fs::create_dir_all(&out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let release = target.join("release");
-    for path in [package::plant(&release, &out)?, package::controller(&release, &out)?] {
+    let plant = package::plant(&release, &out)?;
+    let controller = package::controller(&release, &out)?;
+    // The motor loop as a standard SSP system: one nominal back-and-forth motion.
+    let ssp = out.join("ClmLoop.ssp");
+    pgnn_cosim::ssp::write_clm_loop_ssp(&ssp, &plant, &controller, 3.934).map_err(|e| format!("cannot write {}: {e}", ssp.display()))?;
+    for path in [plant, controller, ssp] {
         println!("wrote {}", path.display());
     }
     Ok(())

@@ -20,6 +20,7 @@ use crate::study::models::{BASELINES, paper_configs};
 use crate::study::report::{self, ReportInput, TrainingSummary};
 use crate::study::results::{PerReference, StudyResults};
 use crate::study::tables::{table_ii, table_iii};
+use crate::study::cosim_evaluator::CoSimulation;
 use crate::study::{Evaluator, InProcess};
 
 use super::io_csv;
@@ -101,12 +102,15 @@ fn train_all(data: &IoData, restarts: usize, seed: u64, bars: &MultiProgress) ->
     (entries, summaries)
 }
 
+/// One closed-loop run: model index, reference, MAE [um], and the trace if nominal.
+type Run = (usize, Preset, f64, Option<Trace>);
+
 /// Evaluates every model on every reference; returns MAEs and the nominal traces.
 fn evaluate(evaluator: &dyn Evaluator, entries: &[Entry], bars: &MultiProgress) -> Result<(Vec<PerReference>, Vec<Trace>), StudyError> {
     let bar = bars.add(ProgressBar::new((entries.len() * Preset::ALL.len()) as u64));
     bar.set_style(style("evaluating   [{bar:30}] {pos}/{len} closed-loop runs {elapsed}"));
     let jobs: Vec<(usize, Preset)> = (0..entries.len()).flat_map(|i| Preset::ALL.map(|p| (i, p))).collect();
-    let runs: Vec<Result<(usize, Preset, f64, Option<Trace>), StudyError>> = jobs
+    let runs: Vec<Result<Run, StudyError>> = jobs
         .par_iter()
         .map(|&(i, p)| {
             let trace = evaluator.track(&entries[i].name, &entries[i].model, p)?;
@@ -253,7 +257,15 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let evaluator: Box<dyn Evaluator> = if args.in_process {
         Box::new(InProcess { plant })
     } else {
-        Box::new(InProcess { plant })
+        let (p, c) = (args.fmu_dir.join("ClmPlant.fmu"), args.fmu_dir.join("PgnnController.fmu"));
+        for f in [&p, &c] {
+            if !f.exists() {
+                return Err(format!("{} not found: build the FMUs with `cargo xtask fmu` first, or pass --fmu-dir or --in-process", f.display()).into());
+            }
+        }
+        let fmu_dir = args.out.join("fmus");
+        std::fs::create_dir_all(&fmu_dir)?;
+        Box::new(CoSimulation { plant: p, controller: c, fmu_dir })
     };
     study(args, evaluator.as_ref()).map_err(|e| e.to_string())?;
     Ok(())

@@ -7,6 +7,7 @@
 //! co-simulation master (the default) or in process.
 
 pub mod claims;
+pub mod cosim_evaluator;
 pub mod evaluator;
 pub mod figures;
 pub mod models;

@@ -1,0 +1,64 @@
+"""`pgnn reproduce --quick` through the FMUs: the paper's claims hold on its results, and
+the same seeds give the same results.json."""
+
+import json
+import subprocess
+
+import pytest
+
+PRESETS = ("nominal", "fast", "slow")
+
+
+@pytest.fixture(scope="module")
+def runs(pgnn, fmus, tmp_path_factory):
+    out = []
+    for i in range(2):
+        d = tmp_path_factory.mktemp(f"reproduce{i}")
+        subprocess.run([str(pgnn), "reproduce", "--quick", "--out", str(d), "--fmu-dir", str(fmus[0].parent)], check=True)
+        out.append(d)
+    return out
+
+
+def best_of(mae, kind):
+    """The configuration of a kind with the best nominal tracking (the paper chose its
+    activation functions by tracking performance)."""
+    names = [n for n in mae if n.startswith(kind + "-")]
+    assert len(names) == 4, names
+    return min(names, key=lambda n: mae[n]["nominal"])
+
+
+def test_the_papers_claims_hold_on_the_quick_run(runs):
+    results = json.loads((runs[0] / "results.json").read_text())
+    mae, mse = results["mae_um"], results["mse_n2"]
+    for name in ["none", "mass", "friction"] + [f"{k}-n{n}-{a}" for k in ("nnarx", "pgnn1", "pgnn2") for n in (2, 4) for a in ("relu", "tanh")]:
+        assert name in mse and name in mae, name
+        assert all(mae[name][p] > 0 for p in PRESETS)
+    p1, p2, nnarx = best_of(mae, "pgnn1"), best_of(mae, "pgnn2"), best_of(mae, "nnarx")
+    # Both PGNNs below 10 um on the nominal reference ...
+    assert mae[p1]["nominal"] < 10 and mae[p2]["nominal"] < 10
+    # ... at least 20x below mass-acceleration feedforward ...
+    assert mae["mass"]["nominal"] >= 20 * max(mae[p1]["nominal"], mae[p2]["nominal"])
+    # ... better than the friction compensator on all three references ...
+    for p in PRESETS:
+        assert mae[p1][p] < mae["friction"][p] and mae[p2][p] < mae["friction"][p], p
+    # ... and NNARX clearly worse than the PGNNs.
+    for p in PRESETS:
+        assert mae[nnarx][p] > 2 * max(mae[p1][p], mae[p2][p]), p
+    # Table II: the no-feedforward MSE is of the paper's order, the PGNNs beat the
+    # friction compensator one step ahead.
+    assert 6e3 < mse["none"] < 1e4
+    assert min(mse[n] for n in mse if n.startswith("pgnn")) < mse["friction"]
+
+
+def test_the_run_writes_report_models_fmus_and_figures(runs):
+    d = runs[0]
+    report = (d / "report.md").read_text()
+    assert "Table II" in report and "Table III" in report and "holds" in report
+    assert (d / "models" / "pgnn2-n2-tanh.json").exists()
+    assert (d / "fmus" / "PgnnController-pgnn2-n2-tanh.fmu").exists()
+    for fig in ("feedforward_nominal.png", "tracking_errors_nominal.png", "nnarx_constant_velocity.png"):
+        assert (d / fig).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", fig
+
+
+def test_the_same_seeds_give_the_same_results(runs):
+    assert (runs[0] / "results.json").read_bytes() == (runs[1] / "results.json").read_bytes()
