@@ -3,7 +3,8 @@
 //! `J'J`. Never forms `J` (110,000 x 49 doubles); everything of a block stays in L1/L2.
 //!
 //! Runtime dispatch: on x86-64 with AVX2 and FMA the same generic code is compiled with
-//! those features (and fused multiply-adds in the dot products); elsewhere plainly.
+//! those features; elsewhere plainly. `J'J` and `J'r` come from one GEMM per block
+//! (matrixmultiply, which dispatches its own AVX2/FMA kernels).
 //! Results are deterministic on a given machine and thread count independent.
 
 use pgnn_network::{Activation, Network, relu, tanh};
@@ -77,7 +78,7 @@ fn normal_equations_serial(net: &Network, params: &[f64], columns: &[&[f64]], ta
         // SAFETY: the CPU supports the features the function is compiled for.
         return unsafe { ne_avx2(net, params, columns, target) };
     }
-    ne_generic::<false>(net, params, columns, target)
+    ne_generic(net, params, columns, target)
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -89,7 +90,7 @@ unsafe fn sse_avx2(net: &Network, params: &[f64], columns: &[&[f64]], target: &[
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 unsafe fn ne_avx2(net: &Network, params: &[f64], columns: &[&[f64]], target: &[f64]) -> Sums {
-    ne_generic::<true>(net, params, columns, target)
+    ne_generic(net, params, columns, target)
 }
 
 #[inline(always)]
@@ -148,18 +149,15 @@ fn sse_generic(net: &Network, p: &[f64], columns: &[&[f64]], target: &[f64]) -> 
 }
 
 #[inline(always)]
-fn fma<const FMA: bool>(a: f64, b: f64, c: f64) -> f64 {
-    if FMA { a.mul_add(b, c) } else { c + a * b }
-}
-
-#[inline(always)]
-fn ne_generic<const FMA: bool>(net: &Network, p: &[f64], columns: &[&[f64]], target: &[f64]) -> Sums {
+fn ne_generic(net: &Network, p: &[f64], columns: &[&[f64]], target: &[f64]) -> Sums {
     let l = net.layout();
     let np = l.len();
-    let mut sums = Sums { p: np, jtj: vec![0.0; np * np], jtr: vec![0.0; np], sse: 0.0 };
+    let mut sse = 0.0;
     // Jacobian of one block by column: g[k * BLOCK + t] = d out_t / d p_k, so that every
-    // loop below runs over contiguous samples and vectorizes.
-    let mut g = vec![0.0; np * BLOCK];
+    // loop below runs over contiguous samples and vectorizes; column np holds the
+    // residuals, so that one GEMM gives [J'J | J'r].
+    let mut g = vec![0.0; (np + 1) * BLOCK];
+    let mut ext = vec![0.0; np * (np + 1)];
     let mut z = [0.0; BLOCK];
     let mut out = [0.0; BLOCK];
     let mut r = [0.0; BLOCK];
@@ -204,22 +202,20 @@ fn ne_generic<const FMA: bool>(net: &Network, p: &[f64], columns: &[&[f64]], tar
         g[l.b2() * BLOCK..][..len].fill(1.0);
         for t in 0..len {
             r[t] = out[t] - target[start + t];
-            sums.sse += r[t] * r[t];
+            sse += r[t] * r[t];
         }
-        for k in 0..np {
-            let gk = &g[k * BLOCK..][..len];
-            let mut acc = 0.0;
-            for (&x, &y) in gk.iter().zip(&r[..len]) {
-                acc = fma::<FMA>(x, y, acc);
-            }
-            sums.jtr[k] += acc;
-        }
-        // J'J += G'G by a GEMM micro-kernel (matrixmultiply dispatches to AVX2/FMA).
-        // SAFETY: the strides describe `g` (np columns of BLOCK samples, `len` used) and
-        // `jtj` (np x np, row-major); both buffers are that large.
+        g[np * BLOCK..][..len].copy_from_slice(&r[..len]);
+        // [J'J | J'r] += G' [G r] by a GEMM micro-kernel (matrixmultiply dispatches to
+        // AVX2/FMA). SAFETY: the strides describe `g` (np + 1 columns of BLOCK samples,
+        // `len` used) and `ext` (np x (np + 1), row-major); both buffers are that large.
         unsafe {
-            matrixmultiply::dgemm(np, len, np, 1.0, g.as_ptr(), BLOCK as isize, 1, g.as_ptr(), 1, BLOCK as isize, 1.0, sums.jtj.as_mut_ptr(), np as isize, 1);
+            matrixmultiply::dgemm(np, len, np + 1, 1.0, g.as_ptr(), BLOCK as isize, 1, g.as_ptr(), 1, BLOCK as isize, 1.0, ext.as_mut_ptr(), (np + 1) as isize, 1);
         }
+    }
+    let mut sums = Sums { p: np, jtj: vec![0.0; np * np], jtr: vec![0.0; np], sse };
+    for a in 0..np {
+        sums.jtj[a * np..(a + 1) * np].copy_from_slice(&ext[a * (np + 1)..a * (np + 1) + np]);
+        sums.jtr[a] = ext[a * (np + 1) + np];
     }
     sums
 }
