@@ -157,8 +157,8 @@ impl Model for PgnnController {
         model_name: "PgnnController",
         model_identifier: "PgnnController",
         description: "Sampled-data motion controller: corrected PID feedback plus recursive inversion-based \
-                      feedforward (none, mass-acceleration, friction compensator, ideal) and optional dither, \
-                      after Bolderman et al. 2021",
+                      feedforward (none, mass-acceleration, friction compensator, ideal, or the learned NNARX, \
+                      PGNN-I, PGNN-II) and optional dither, after Bolderman et al. 2021",
         author: "pgnn-fmu",
         version: env!("CARGO_PKG_VERSION"),
         units: UNITS,
