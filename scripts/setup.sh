@@ -12,6 +12,8 @@ if ! python3 -c 'import ensurepip, venv' 2>/dev/null; then need+=(python3-venv);
 command -v valgrind >/dev/null || need+=(valgrind)
 command -v cc >/dev/null || need+=(gcc)
 [ -e /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf ] || need+=(fonts-dejavu-core)
+# libcosimpy's native library links oneTBB.
+{ ldconfig -p 2>/dev/null || /sbin/ldconfig -p 2>/dev/null; } | grep -q 'libtbb\.so\.12' || need+=(libtbb12)
 if [ ${#need[@]} -gt 0 ]; then
     echo "setup: installing Debian packages: ${need[*]}"
     SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
@@ -30,3 +32,13 @@ if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
     .venv/bin/python -m pip install -q -r tests/requirements.txt
     echo "$want" > "$stamp"
 fi
+# ecospy's wheel ships the `ecos` command without its run bit.
+.venv/bin/python - <<'PY'
+import importlib.util, os, stat
+from pathlib import Path
+spec = importlib.util.find_spec("ecospy")  # locates the package without loading it
+if spec and spec.origin:
+    exe = Path(spec.origin).parent / "binaries" / "ecos"
+    if exe.exists() and not os.access(exe, os.X_OK):
+        exe.chmod(exe.stat().st_mode | stat.S_IXUSR | stat.S_IXGRP | stat.S_IXOTH)
+PY
