@@ -116,6 +116,7 @@ fn controller() {
     });
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join("friction.json"), model.to_json()).unwrap();
+    std::fs::write(dir.path().join(pgnn_models::DEFAULT_FILE), model.to_json()).unwrap();
     let fmi = Fmi::load(
         &cdylib("fmu_controller", "fmu-controller"),
         fmu_export::guid::<C>(),

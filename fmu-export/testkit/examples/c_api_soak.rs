@@ -66,6 +66,7 @@ fn controller(steps: usize) -> f64 {
         ts: TS,
     });
     std::fs::write(dir.path().join("friction.json"), model.to_json()).unwrap();
+    std::fs::write(dir.path().join(pgnn_models::DEFAULT_FILE), model.to_json()).unwrap();
     let fmi = Fmi::load(
         &cdylib("fmu_controller", "fmu-controller"),
         fmu_export::guid::<C>(),
