@@ -237,3 +237,9 @@ def test_ecos_and_libcosim_differ_by_the_recording_step_only(ecos, libcosim):
     n = len(libcosim["step"])
     assert relative_error(libcosim["plant.y"], ecos["plant.y"][:n]) <= REL
     assert relative_error(libcosim["plant.u"][1:], ecos["plant.u"][: n - 1]) <= REL
+
+
+def test_parallel_jacobi_equals_jacobi(pgnn, ssp, jacobi, tmp_path):
+    par = pgnn_simulate(pgnn, ssp, tmp_path / "par.csv", "--stop-time", STOP, "--algorithm", "jacobi", "--parallel")
+    for name in LOOP_VARIABLES:
+        assert np.array_equal(par[name], jacobi[name]), name
