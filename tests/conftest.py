@@ -2,6 +2,7 @@
 
 import shutil
 import subprocess
+import sys
 import zipfile
 from pathlib import Path
 
@@ -33,8 +34,11 @@ def pgnn():
 @pytest.fixture(scope="session")
 def fmpy_command():
     """The fmpy command of the virtual environment the tests run in."""
-    exe = Path(shutil.which("fmpy") or "")
-    assert exe.exists(), "fmpy is not installed (scripts/setup.sh installs it)"
+    # The command next to the interpreter running the tests (the venv is not on PATH
+    # when scripts/test.sh runs `.venv/bin/python -m pytest`), else the one on PATH.
+    beside = Path(sys.executable).parent / "fmpy"
+    exe = beside if beside.exists() else Path(shutil.which("fmpy") or "")
+    assert exe.is_file(), "fmpy is not installed (scripts/setup.sh installs it)"
     return str(exe)
 
 
