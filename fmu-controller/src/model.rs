@@ -1,6 +1,7 @@
 //! The `PgnnController` model: parameters until initialization, then a
 //! `pgnn_physics::controller::Controller` stepping sample by sample.
 
+use std::cell::Cell;
 use std::path::PathBuf;
 
 use fmu_export::{DefaultExperimentDef, InstantiateContext, Logger, Model, ModelInfo, StepError};
@@ -136,19 +137,31 @@ pub struct PgnnController {
     y: f64,
     r_next: f64,
     running: Option<Running>,
+    /// The signals of the current sample for the current inputs: computed once per
+    /// communication point, however many outputs the importer reads, and reused by the
+    /// step. Cleared by every input change and step (never stale: derived state).
+    #[serde(skip)]
+    current: Cell<Option<(Window, ControllerOutput)>>,
 }
 
 impl PgnnController {
     /// The signals of the current sample and its reference window (zero before
     /// initialization).
     fn current(&self) -> (Window, ControllerOutput) {
-        match &self.running {
+        if let Some(c) = self.current.get() {
+            return c;
+        }
+        let c = match &self.running {
             Some(run) => {
                 let w = run.window(self.r_next);
                 (w, run.controller.output(&w, self.y))
             }
             None => (Window::default(), ControllerOutput::default()),
+        };
+        if self.running.is_some() {
+            self.current.set(Some(c));
         }
+        c
     }
 }
 
@@ -173,7 +186,14 @@ impl Model for PgnnController {
     };
 
     fn instantiate(ctx: &InstantiateContext) -> Result<Self, String> {
-        Ok(Self { params: Parameters::default(), resources: ctx.resources.clone(), y: 0.0, r_next: 0.0, running: None })
+        Ok(Self {
+            params: Parameters::default(),
+            resources: ctx.resources.clone(),
+            y: 0.0,
+            r_next: 0.0,
+            running: None,
+            current: Cell::new(None),
+        })
     }
 
     fn get_real(&self, vr: u32) -> Result<f64, String> {
@@ -192,6 +212,7 @@ impl Model for PgnnController {
     }
 
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
+        self.current.set(None);
         match vr {
             vr::Y => self.y = value,
             vr::R_NEXT => self.r_next = value,
@@ -262,6 +283,7 @@ impl Model for PgnnController {
         }
         log.info("logEvents", &format!("controller initialized: feedforward {}, trajectory {}", p.feedforward, p.trajectory));
         self.running = Some(Running { controller, reference, k: 0 });
+        self.current.set(None);
         Ok(())
     }
 
@@ -272,6 +294,7 @@ impl Model for PgnnController {
             return Err(StepError::Error(format!("communication step {h} s is not a whole number of samples of ts = {ts} s")));
         }
         let (y, r_next) = (self.y, self.r_next);
+        let first = self.current.take();
         let run = self.running.as_mut().ok_or_else(|| StepError::Error("doStep before initialization".into()))?;
         if samples > 1.0 && matches!(run.reference, ReferenceSource::External(_)) {
             return Err(StepError::Error(format!(
@@ -279,9 +302,14 @@ impl Model for PgnnController {
             )));
         }
         // Within a longer step the measurement is held at its value at the communication point.
-        for _ in 0..samples as u64 {
-            let w = run.window(r_next);
-            let out = run.controller.output(&w, y);
+        for i in 0..samples as u64 {
+            let (w, out) = match first {
+                Some(c) if i == 0 => c,
+                _ => {
+                    let w = run.window(r_next);
+                    (w, run.controller.output(&w, y))
+                }
+            };
             run.advance(&w, &out);
         }
         Ok(())
