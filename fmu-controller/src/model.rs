@@ -41,30 +41,17 @@ struct Parameters {
     ts: f64,
 }
 
-/// Maps the Real parameters' value references to fields, once for get and set.
-macro_rules! real_parameters {
-    ($($vr:ident => $field:ident),* $(,)?) => {
-        fn real(&self, vr: u32) -> Option<f64> {
-            match vr {
-                $(vr::$vr => Some(self.$field),)*
-                _ => None,
-            }
-        }
-
-        fn real_mut(&mut self, vr: u32) -> Option<&mut f64> {
-            match vr {
-                $(vr::$vr => Some(&mut self.$field),)*
-                _ => None,
-            }
-        }
-    };
-}
-
 impl Parameters {
-    real_parameters! {
-        DISTANCE => distance, MAX_VELOCITY => max_velocity, MAX_ACCELERATION => max_acceleration,
-        MAX_JERK => max_jerk, R0 => r0, DITHER_STD => dither_std, DITHER_HOLD => dither_hold,
-        FORCE_LIMIT => force_limit, TS => ts
+    fmu_export::real_fields! {
+        vr::DISTANCE => distance,
+        vr::MAX_VELOCITY => max_velocity,
+        vr::MAX_ACCELERATION => max_acceleration,
+        vr::MAX_JERK => max_jerk,
+        vr::R0 => r0,
+        vr::DITHER_STD => dither_std,
+        vr::DITHER_HOLD => dither_hold,
+        vr::FORCE_LIMIT => force_limit,
+        vr::TS => ts,
     }
 
     /// The internal reference, or `None` in external mode.

@@ -18,6 +18,7 @@ pub mod api;
 pub mod call_state;
 mod describe;
 mod export_macro;
+mod fields;
 pub mod ffi_types;
 mod guard;
 mod instance;

@@ -7,25 +7,6 @@ use serde::{Deserialize, Serialize};
 
 use crate::variables::{UNITS, VARIABLES, vr};
 
-/// Maps the Real parameters' value references to fields, once for get and set.
-macro_rules! real_parameters {
-    ($($vr:ident => $field:ident),* $(,)?) => {
-        fn real(&self, vr: u32) -> Option<f64> {
-            match vr {
-                $(vr::$vr => Some(self.$field),)*
-                _ => None,
-            }
-        }
-
-        fn real_mut(&mut self, vr: u32) -> Option<&mut f64> {
-            match vr {
-                $(vr::$vr => Some(&mut self.$field),)*
-                _ => None,
-            }
-        }
-    };
-}
-
 /// Every parameter of the table, as set before initialization.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 struct Parameters {
@@ -61,10 +42,22 @@ impl Parameters {
         }
     }
 
-    real_parameters! {
-        M => m, FC => fc, FV => fv, FS => fs, VS => vs, C1 => c1, OMEGA => omega,
-        RIPPLE_PERIOD => ripple_period, RIPPLE_A1 => ripple_a1, RIPPLE_PHI1 => ripple_phi1,
-        RIPPLE_A2 => ripple_a2, RIPPLE_PHI2 => ripple_phi2, Y0 => y0, V0 => v0, TS => ts
+    fmu_export::real_fields! {
+        vr::M => m,
+        vr::FC => fc,
+        vr::FV => fv,
+        vr::FS => fs,
+        vr::VS => vs,
+        vr::C1 => c1,
+        vr::OMEGA => omega,
+        vr::RIPPLE_PERIOD => ripple_period,
+        vr::RIPPLE_A1 => ripple_a1,
+        vr::RIPPLE_PHI1 => ripple_phi1,
+        vr::RIPPLE_A2 => ripple_a2,
+        vr::RIPPLE_PHI2 => ripple_phi2,
+        vr::Y0 => y0,
+        vr::V0 => v0,
+        vr::TS => ts,
     }
 }
 
