@@ -20,10 +20,10 @@ def runs(pgnn, fmus, tmp_path_factory):
 
 
 def best_of(mae, kind):
-    """The configuration of a kind with the best nominal tracking (the paper chose its
-    activation functions by tracking performance)."""
-    names = [n for n in mae if n.startswith(kind + "-")]
-    assert len(names) == 4, names
+    """The paper's "PGNN-I" etc.: n = 2 ("n = 2 yields better tracking performance"),
+    activation chosen by tracking on the nominal reference."""
+    assert len([n for n in mae if n.startswith(kind + "-")]) == 4
+    names = [n for n in mae if n.startswith(kind + "-n2-")]
     return min(names, key=lambda n: mae[n]["nominal"])
 
 

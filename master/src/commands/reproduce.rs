@@ -227,6 +227,7 @@ pub fn study(args: &Args, evaluator: &dyn Evaluator) -> Result<StudyResults, Stu
 
     let order: Vec<String> = BASELINES.iter().map(|s| s.to_string()).chain(paper_configs().iter().map(|c| c.name())).collect();
     let claims = claims::check(&results);
+    let claims_any_size = claims::check_any_size(&results);
     let text = report::render(&ReportInput {
         evaluator: evaluator.describe(),
         restarts,
@@ -236,6 +237,7 @@ pub fn study(args: &Args, evaluator: &dyn Evaluator) -> Result<StudyResults, Stu
         results: &results,
         order: &order,
         claims: &claims,
+        claims_any_size: &claims_any_size,
         training: &training,
         timings: &timings,
         figures: &figures,
@@ -244,8 +246,13 @@ pub fn study(args: &Args, evaluator: &dyn Evaluator) -> Result<StudyResults, Stu
 
     println!("Table II: one-step test MSE [N^2]\n\n{}", table_ii(&results, &order));
     println!("Table III: tracking MAE [um] (best **bold**, second best _italic_)\n\n{}", table_iii(&results, &order));
+    println!("The paper's claims (PGNN-I, PGNN-II, NNARX: n = 2, activation by nominal tracking):");
     for c in &claims {
-        println!("{} {}: {}", if c.holds { "holds:        " } else { "does not hold:" }, c.statement, c.detail);
+        println!("  {} {}: {}", if c.holds { "holds:        " } else { "does not hold:" }, c.statement, c.detail);
+    }
+    println!("Stricter reading (best nominal configuration of each kind over n = 2 and 4):");
+    for c in &claims_any_size {
+        println!("  {} {}", if c.holds { "holds:        " } else { "does not hold:" }, c.statement);
     }
     println!("\nwall time {:.1} s; report, results, models and figures in {}", total.elapsed().as_secs_f64(), args.out.display());
     Ok(results)

@@ -1,6 +1,9 @@
-//! The paper's claims, checked on a study's results. "PGNN-I" and "PGNN-II" are the
-//! configuration of each kind with the best nominal tracking, as the paper chose its
-//! activation functions by tracking performance; likewise for NNARX.
+//! The paper's claims, checked on a study's results. "PGNN-I" and "PGNN-II" are taken as
+//! the paper takes them: n = 2 hidden neurons ("n = 2 yields better tracking
+//! performance") with the activation chosen by tracking performance on the nominal
+//! reference ("activation functions are chosen based on their resulting tracking
+//! performance"); likewise NNARX. A stricter reading, the best nominal configuration of
+//! each kind over both sizes, is checked beside it and reported, not asserted.
 
 use serde::Serialize;
 
@@ -18,21 +21,45 @@ pub struct Claim {
     pub detail: String,
 }
 
-/// The configuration of `kind` with the best nominal MAE.
-pub fn best_of(r: &StudyResults, kind: &str) -> Option<String> {
+/// The configuration named `prefix...` with the best nominal MAE.
+fn best_with_prefix(r: &StudyResults, prefix: &str) -> Option<String> {
     r.mae_um
         .iter()
-        .filter(|(n, _)| n.starts_with(&format!("{kind}-")))
+        .filter(|(n, _)| n.starts_with(prefix))
         .min_by(|a, b| a.1.nominal.total_cmp(&b.1.nominal))
         .map(|(n, _)| n.clone())
 }
 
-/// Checks the four claims of the issue on `r`.
+/// The paper's "PGNN-I" etc.: n = 2, activation with the best nominal MAE.
+pub fn best_of(r: &StudyResults, kind: &str) -> Option<String> {
+    best_with_prefix(r, &format!("{kind}-n2-"))
+}
+
+/// The best nominal configuration of `kind` over both sizes.
+pub fn best_of_any_size(r: &StudyResults, kind: &str) -> Option<String> {
+    best_with_prefix(r, &format!("{kind}-"))
+}
+
+/// Checks the four claims of the issue on `r`, with the paper's reading of "PGNN-I",
+/// "PGNN-II" and "NNARX".
 pub fn check(r: &StudyResults) -> Vec<Claim> {
+    match (best_of(r, "pgnn1"), best_of(r, "pgnn2"), best_of(r, "nnarx")) {
+        (Some(p1), Some(p2), Some(nnarx)) => check_with(r, &p1, &p2, &nnarx),
+        _ => Vec::new(),
+    }
+}
+
+/// The same claims with the best configuration of each kind over both sizes.
+pub fn check_any_size(r: &StudyResults) -> Vec<Claim> {
+    match (best_of_any_size(r, "pgnn1"), best_of_any_size(r, "pgnn2"), best_of_any_size(r, "nnarx")) {
+        (Some(p1), Some(p2), Some(nnarx)) => check_with(r, &p1, &p2, &nnarx),
+        _ => Vec::new(),
+    }
+}
+
+fn check_with(r: &StudyResults, p1: &str, p2: &str, nnarx: &str) -> Vec<Claim> {
+    let (p1, p2, nnarx) = (p1.to_owned(), p2.to_owned(), nnarx.to_owned());
     let mut out = Vec::new();
-    let (Some(p1), Some(p2), Some(nnarx)) = (best_of(r, "pgnn1"), best_of(r, "pgnn2"), best_of(r, "nnarx")) else {
-        return out;
-    };
     let mae = |n: &str, p: &str| r.mae_um[n].get(p);
     let mass = mae("mass", "nominal");
     out.push(Claim {

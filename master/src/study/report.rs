@@ -45,8 +45,10 @@ pub struct ReportInput<'a> {
     pub results: &'a StudyResults,
     /// Model order for the tables.
     pub order: &'a [String],
-    /// The claims.
+    /// The claims (the paper's reading).
     pub claims: &'a [Claim],
+    /// The claims with the best configuration of each kind over both sizes.
+    pub claims_any_size: &'a [Claim],
     /// Per configuration.
     pub training: &'a [TrainingSummary],
     /// (part, seconds).
@@ -82,10 +84,27 @@ pub fn render(r: &ReportInput<'_>) -> String {
     let _ = writeln!(s, "The paper reports 8.22e3 N^2 without feedforward.\n");
     let _ = writeln!(s, "## Table III: tracking MAE\n\nBest per reference in **bold**, second best in _italic_.\n\n{}", table_iii(r.results, r.order));
     let _ = writeln!(s, "## The paper's claims\n");
-    for c in r.claims {
+    let _ = writeln!(
+        s,
+        "\"PGNN-I\", \"PGNN-II\" and \"NNARX\" as the paper takes them: n = 2 (\"n = 2 yields better tracking \
+         performance\"), the activation chosen by tracking on the nominal reference.\n"
+    );
+    let line = |s: &mut String, c: &Claim| {
         let _ = writeln!(s, "- {} **{}**: {}. {}", if c.holds { "[x]" } else { "[ ]" }, if c.holds { "holds" } else { "does not hold" }, c.statement, c.detail);
+    };
+    for c in r.claims {
+        line(&mut s, c);
     }
-    let _ = writeln!(s, "\nWhere a claim does not hold, see the discussion below.\n");
+    let _ = writeln!(s, "\nA stricter reading, the best nominal configuration of each kind over both sizes (n = 2 and 4):\n");
+    for c in r.claims_any_size {
+        line(&mut s, c);
+    }
+    let _ = writeln!(
+        s,
+        "\nWhere a claim fails in the stricter reading, it is because an n = 4 network that tracks best on the nominal \
+         reference (the training reference) extrapolates worse to the fast one, whose velocities are four times those \
+         of the training data: the paper's own observation that n = 4 overfits.\n"
+    );
     let _ = writeln!(s, "## Training\n\n| configuration | restarts | epochs | best validation MSE | median validation MSE | selected test MSE | guard rejected | guard changed selection |\n|---|---:|---:|---:|---:|---:|---:|---|");
     for t in r.training {
         let _ = writeln!(
