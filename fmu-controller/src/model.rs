@@ -85,7 +85,9 @@ impl Parameters {
 /// Where the reference comes from once running.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 enum ReferenceSource {
-    Internal(Box<Reference>),
+    /// The trajectory and its window at the current sample, rolled forward by one new
+    /// sample per step (one trajectory evaluation per step instead of four).
+    Internal(Box<Reference>, Window),
     /// `r(k), r(k-1), r(k-2)`; `r(k+1)` is the input `r_next`.
     External([f64; 3]),
 }
@@ -101,7 +103,7 @@ struct Running {
 impl Running {
     fn window(&self, r_next: f64) -> Window {
         match &self.reference {
-            ReferenceSource::Internal(r) => r.window(self.k),
+            ReferenceSource::Internal(_, w) => *w,
             ReferenceSource::External([now, prev, prev2]) => Window { next: r_next, now: *now, prev: *prev, prev2: *prev2 },
         }
     }
@@ -109,10 +111,11 @@ impl Running {
     /// Commits the current sample.
     fn advance(&mut self, w: &Window, out: &ControllerOutput) {
         self.controller.advance(out);
-        if let ReferenceSource::External(hist) = &mut self.reference {
-            *hist = [w.next, w.now, w.prev];
-        }
         self.k += 1;
+        match &mut self.reference {
+            ReferenceSource::External(hist) => *hist = [w.next, w.now, w.prev],
+            ReferenceSource::Internal(r, window) => *window = window.shifted(r.at(self.k + 1)),
+        }
     }
 }
 
@@ -261,7 +264,10 @@ impl Model for PgnnController {
         }
         let model = pgnn_models::load(&p.feedforward, &p.model_file, self.resources.as_deref(), p.ts).map_err(|e| e.to_string())?;
         let reference = match p.reference()? {
-            Some(r) => ReferenceSource::Internal(Box::new(r)),
+            Some(r) => {
+                let w = r.window(0);
+                ReferenceSource::Internal(Box::new(r), w)
+            }
             None => ReferenceSource::External([p.r0; 3]),
         };
         let mut controller = Controller::new(FeedbackController::pid(p.ts), model).with_force_limit(p.force_limit);

@@ -20,7 +20,7 @@ use crate::params::{PlantParams, sign};
 
 /// The signal values an inverse model sees at time `t`: `x(t+1), x(t), x(t-1), x(t-2)`
 /// of the position (`r` in use, measured `y` in identification).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Window {
     /// `x(t+1)`.
     pub next: f64,
