@@ -107,6 +107,9 @@ type Run = (usize, Preset, f64, Option<Trace>);
 
 /// Evaluates every model on every reference; returns MAEs and the nominal traces.
 fn evaluate(evaluator: &dyn Evaluator, entries: &[Entry], bars: &MultiProgress) -> Result<(Vec<PerReference>, Vec<Trace>), StudyError> {
+    for e in entries {
+        evaluator.prepare(&e.name, &e.model)?;
+    }
     let bar = bars.add(ProgressBar::new((entries.len() * Preset::ALL.len()) as u64));
     bar.set_style(style("evaluating   [{bar:30}] {pos}/{len} closed-loop runs {elapsed}"));
     let jobs: Vec<(usize, Preset)> = (0..entries.len()).flat_map(|i| Preset::ALL.map(|p| (i, p))).collect();

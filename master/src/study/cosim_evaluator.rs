@@ -60,6 +60,11 @@ pub fn controller_fmu(template: &Path, model: &FeedforwardModel, out: &Path) -> 
 }
 
 impl CoSimulation {
+    /// The controller FMU of model `name` (written by `prepare`).
+    fn fmu_path(&self, name: &str) -> PathBuf {
+        self.fmu_dir.join(format!("PgnnController-{name}.fmu"))
+    }
+
     /// Runs plant + controller for `steps` steps with the controller's start values,
     /// recording `columns`; returns them by column (points 0..steps).
     fn run(&self, controller: &Path, start: &[(&str, Value)], columns: &[&str], steps: u64) -> Result<Vec<Vec<f64>>, StudyError> {
@@ -108,11 +113,12 @@ impl Evaluator for CoSimulation {
         Ok(IoData { ts: TS, u, y })
     }
 
-    fn track(&self, name: &str, model: &FeedforwardModel, preset: Preset) -> Result<Trace, StudyError> {
-        let fmu = self.fmu_dir.join(format!("PgnnController-{name}.fmu"));
-        if preset == Preset::Nominal || !fmu.exists() {
-            controller_fmu(&self.controller, model, &fmu)?;
-        }
+    fn prepare(&self, name: &str, model: &FeedforwardModel) -> Result<(), StudyError> {
+        controller_fmu(&self.controller, model, &self.fmu_path(name))
+    }
+
+    fn track(&self, name: &str, _model: &FeedforwardModel, preset: Preset) -> Result<Trace, StudyError> {
+        let fmu = self.fmu_path(name);
         let steps = BackAndForth::preset(preset, TS).cycle_samples();
         let start = [("feedforward", Value::String("default".into())), ("trajectory", Value::String(preset.name().into())), ("cycles", Value::Integer(1))];
         let names = ["controller.r", "plant.y", "controller.e", "controller.u_ff", "controller.u_fb", "controller.u"];

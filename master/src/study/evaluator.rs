@@ -19,6 +19,12 @@ pub trait Evaluator: Sync {
     /// The identification experiment (SPEC 5) with dither seed `seed`.
     fn identify(&self, seed: u64) -> Result<IoData, StudyError>;
 
+    /// Makes whatever `track` needs for the model `name` (e.g. its controller FMU). Called
+    /// once per model, before any `track` of it; the tracking runs may then go in parallel.
+    fn prepare(&self, _name: &str, _model: &FeedforwardModel) -> Result<(), StudyError> {
+        Ok(())
+    }
+
     /// One back-and-forth motion of `preset` with feedforward `model`, no dither.
     /// `name` names the model (for FMU files and messages).
     fn track(&self, name: &str, model: &FeedforwardModel, preset: Preset) -> Result<Trace, StudyError>;
