@@ -21,6 +21,7 @@ pub mod slave;
 pub mod ssp;
 pub mod simulate;
 pub mod system;
+mod unzip;
 pub mod value;
 
 pub use error::{Error, FmuLog, Result};

@@ -1,6 +1,5 @@
 //! An opened FMU: the unpacked archive, its parsed modelDescription and its loaded binary.
 
-use std::fs::File;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -66,19 +65,7 @@ impl Fmu {
     /// bend a rule the master does not depend on.
     pub fn open_lenient(path: impl AsRef<Path>) -> Result<Fmu> {
         let path = path.as_ref().to_owned();
-        let file = File::open(&path).map_err(Error::file(&path))?;
-        let mut archive = zip::ZipArchive::new(file).map_err(|source| Error::Zip {
-            path: path.clone(),
-            source,
-        })?;
-        let dir = tempfile::Builder::new()
-            .prefix("pgnn-fmu-")
-            .tempdir()
-            .map_err(Error::file(std::env::temp_dir()))?;
-        archive.extract(dir.path()).map_err(|source| Error::Zip {
-            path: path.clone(),
-            source,
-        })?;
+        let dir = crate::unzip::extract_to_temp(&path, "pgnn-fmu-")?;
         let root = dir.path().to_owned();
         Self::load(path, &root, Some(dir))
     }

@@ -1,7 +1,6 @@
 //! Opening SSP files: a `.ssp` archive (unpacked to a temporary directory), a `.ssd` file
 //! (its FMUs beside it), or a directory holding `SystemStructure.ssd`.
 
-use std::fs::File;
 use std::path::{Path, PathBuf};
 
 use tempfile::TempDir;
@@ -48,19 +47,7 @@ impl SspSource {
             let base = path.parent().map(Path::to_owned).unwrap_or_default();
             return Self::from_ssd(base, &path, None);
         }
-        let file = File::open(&path).map_err(Error::file(&path))?;
-        let mut archive = zip::ZipArchive::new(file).map_err(|source| Error::Zip {
-            path: path.clone(),
-            source,
-        })?;
-        let dir = tempfile::Builder::new()
-            .prefix("pgnn-ssp-")
-            .tempdir()
-            .map_err(Error::file(std::env::temp_dir()))?;
-        archive.extract(dir.path()).map_err(|source| Error::Zip {
-            path: path.clone(),
-            source,
-        })?;
+        let dir = crate::unzip::extract_to_temp(&path, "pgnn-ssp-")?;
         let ssd = dir.path().join("SystemStructure.ssd");
         if !ssd.is_file() {
             return Err(Error::MissingEntry {
