@@ -27,7 +27,9 @@ impl Experiment {
     pub fn steps(&self) -> Result<u64> {
         let Experiment { start, stop, step } = *self;
         if !(step > 0.0 && step.is_finite()) {
-            return Err(Error::Experiment(format!("the step must be positive, got {step}")));
+            return Err(Error::Experiment(format!(
+                "the step must be positive, got {step}"
+            )));
         }
         if !(start.is_finite() && stop.is_finite() && stop >= start) {
             return Err(Error::Experiment(format!(
@@ -36,7 +38,11 @@ impl Experiment {
         }
         let r = (stop - start) / step;
         let n = r.round();
-        let n = if (r - n).abs() <= 1e-9 * n.max(1.0) { n } else { r.floor() };
+        let n = if (r - n).abs() <= 1e-9 * n.max(1.0) {
+            n
+        } else {
+            r.floor()
+        };
         if n >= 2f64.powi(53) {
             return Err(Error::Experiment(format!("{r} steps are too many")));
         }
@@ -71,7 +77,11 @@ pub struct Summary {
 impl Summary {
     pub fn steps_per_second(&self) -> f64 {
         let s = self.wall.as_secs_f64();
-        if s > 0.0 { self.steps as f64 / s } else { f64::INFINITY }
+        if s > 0.0 {
+            self.steps as f64 / s
+        } else {
+            f64::INFINITY
+        }
     }
 }
 
@@ -96,7 +106,9 @@ pub struct ProgressHook<'a> {
 
 impl std::fmt::Debug for ProgressHook<'_> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("ProgressHook").field("every", &self.every).finish()
+        f.debug_struct("ProgressHook")
+            .field("every", &self.every)
+            .finish()
     }
 }
 
@@ -124,7 +136,11 @@ impl std::fmt::Debug for Execution<'_> {
 }
 
 impl<'a> Execution<'a> {
-    pub fn new(system: &'a mut System, algorithm: &'a mut dyn Algorithm, experiment: Experiment) -> Self {
+    pub fn new(
+        system: &'a mut System,
+        algorithm: &'a mut dyn Algorithm,
+        experiment: Experiment,
+    ) -> Self {
         Execution {
             system,
             algorithm,
@@ -175,7 +191,9 @@ impl<'a> Execution<'a> {
             let t = self.experiment.time(n);
             let h = self.experiment.time(n + 1) - t;
             self.point(n, t, false).map_err(|e| at(e, n, t))?;
-            self.algorithm.step(self.system, t, h).map_err(|e| at(e, n, t))?;
+            self.algorithm
+                .step(self.system, t, h)
+                .map_err(|e| at(e, n, t))?;
             if let Some(p) = &mut self.progress {
                 if p.every > 0 && (n + 1) % p.every == 0 {
                     (p.callback)(&Progress {
@@ -195,7 +213,11 @@ impl<'a> Execution<'a> {
     /// Exchange, then observe, at point n.
     fn point(&mut self, n: u64, t: f64, last: bool) -> Result<()> {
         self.algorithm.exchange(self.system)?;
-        let point = Point { step: n, time: t, last };
+        let point = Point {
+            step: n,
+            time: t,
+            last,
+        };
         for o in &mut self.observers {
             o.observe(point, self.system)?;
         }

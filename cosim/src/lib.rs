@@ -17,14 +17,14 @@ pub mod error;
 pub mod execution;
 pub mod import;
 pub mod observer;
+pub mod simulate;
 pub mod slave;
 pub mod ssp;
-pub mod simulate;
 pub mod system;
 mod unzip;
 pub mod value;
 
 pub use error::{Error, FmuLog, Result};
+pub use model_description::{Causality, Variability};
 pub use slave::{Slave, VariableInfo};
 pub use value::{Value, ValueType};
-pub use model_description::{Causality, Variability};

@@ -113,7 +113,11 @@ pub fn simulate_ssp(
     };
     let mut csv = CsvObserver::create(out, columns, options.decimation)?;
     let mut gs = GaussSeidel::new();
-    let mut jacobi = if options.parallel { Jacobi::parallel() } else { Jacobi::new() };
+    let mut jacobi = if options.parallel {
+        Jacobi::parallel()
+    } else {
+        Jacobi::new()
+    };
     let algorithm: &mut dyn Algorithm = match options.algorithm {
         AlgorithmKind::GaussSeidel => &mut gs,
         AlgorithmKind::Jacobi => &mut jacobi,

@@ -22,7 +22,12 @@ pub struct VariableInfo {
 
 impl VariableInfo {
     /// A variable without feedthrough (tests and simple slaves).
-    pub fn new(name: &str, value_reference: u32, value_type: ValueType, causality: Causality) -> Self {
+    pub fn new(
+        name: &str,
+        value_reference: u32,
+        value_type: ValueType,
+        causality: Causality,
+    ) -> Self {
         VariableInfo {
             name: name.to_owned(),
             value_reference,
@@ -92,9 +97,12 @@ pub trait Slave: Send {
                 self.get_boolean(&[vr], &mut x)?;
                 Value::Boolean(x[0])
             }
-            ValueType::String => {
-                Value::String(self.get_string(&[vr])?.into_iter().next().unwrap_or_default())
-            }
+            ValueType::String => Value::String(
+                self.get_string(&[vr])?
+                    .into_iter()
+                    .next()
+                    .unwrap_or_default(),
+            ),
         })
     }
 

@@ -24,7 +24,12 @@ fn chain(log: &Log) -> System {
     s
 }
 
-fn run_memory(system: &mut System, algorithm: &mut dyn Algorithm, experiment: Experiment, columns: &[&str]) -> MemoryObserver {
+fn run_memory(
+    system: &mut System,
+    algorithm: &mut dyn Algorithm,
+    experiment: Experiment,
+    columns: &[&str],
+) -> MemoryObserver {
     let columns = columns.iter().map(|c| system.resolve(c).unwrap()).collect();
     let mut memory = MemoryObserver::new(columns, 1);
     let mut exec = Execution::new(system, algorithm, experiment);
@@ -33,7 +38,11 @@ fn run_memory(system: &mut System, algorithm: &mut dyn Algorithm, experiment: Ex
     memory
 }
 
-const TEN_STEPS: Experiment = Experiment { start: 0.0, stop: 1.0, step: 0.1 };
+const TEN_STEPS: Experiment = Experiment {
+    start: 0.0,
+    stop: 1.0,
+    step: 0.1,
+};
 
 #[test]
 fn gauss_seidel_orders_connections_by_declared_feedthrough() {
@@ -56,7 +65,12 @@ fn gauss_seidel_orders_connections_by_declared_feedthrough() {
 fn gauss_seidel_passes_values_of_the_same_communication_point() {
     let log = Log::default();
     let mut system = chain(&log);
-    let m = run_memory(&mut system, &mut GaussSeidel::new(), TEN_STEPS, &["source.y", "sink.u"]);
+    let m = run_memory(
+        &mut system,
+        &mut GaussSeidel::new(),
+        TEN_STEPS,
+        &["source.y", "sink.u"],
+    );
     assert_eq!(m.times.len(), 11);
     for (n, (y, u)) in m.real_column(0).iter().zip(m.real_column(1)).enumerate() {
         let t = n as f64 * 0.1;
@@ -69,7 +83,12 @@ fn gauss_seidel_passes_values_of_the_same_communication_point() {
 fn jacobi_delays_a_feedthrough_path_by_one_step() {
     let log = Log::default();
     let mut system = chain(&log);
-    let m = run_memory(&mut system, &mut Jacobi::new(), TEN_STEPS, &["source.y", "gain.u", "sink.u"]);
+    let m = run_memory(
+        &mut system,
+        &mut Jacobi::new(),
+        TEN_STEPS,
+        &["source.y", "gain.u", "sink.u"],
+    );
     let (y, gu, su) = (m.real_column(0), m.real_column(1), m.real_column(2));
     for n in 0..y.len() {
         let t = n as f64 * 0.1;
@@ -77,7 +96,11 @@ fn jacobi_delays_a_feedthrough_path_by_one_step() {
         // gain.u is set from source.y read at the same point (no feedthrough on that path) ...
         assert_eq!(gu[n], t);
         // ... but gain.z was read before gain.u was set: sink.u lags one step.
-        let expected = if n == 0 { 0.0 } else { 2.0 * (n - 1) as f64 * 0.1 };
+        let expected = if n == 0 {
+            0.0
+        } else {
+            2.0 * (n - 1) as f64 * 0.1
+        };
         assert_eq!(su[n], expected, "sink.u at step {n}");
     }
 }
@@ -105,8 +128,12 @@ fn an_algebraic_loop_names_its_variables_and_jacobi_runs_it() {
     };
     let mut system = build();
     let mut gs = GaussSeidel::new();
-    let err = Execution::new(&mut system, &mut gs, TEN_STEPS).run().unwrap_err();
-    let Error::AlgebraicLoop { cycle } = &err else { panic!("{err}") };
+    let err = Execution::new(&mut system, &mut gs, TEN_STEPS)
+        .run()
+        .unwrap_err();
+    let Error::AlgebraicLoop { cycle } = &err else {
+        panic!("{err}")
+    };
     assert_eq!(cycle.len(), 5, "{err}");
     assert_eq!(cycle.first(), cycle.last());
     for v in ["a.u", "a.z", "b.u", "b.z"] {
@@ -116,10 +143,15 @@ fn an_algebraic_loop_names_its_variables_and_jacobi_runs_it() {
     // Each input comes right before the output it feeds through.
     assert_eq!(cycle[pos("a.u") + 1], "a.z", "{err}");
     assert_eq!(cycle[pos("b.u") + 1], "b.z", "{err}");
-    assert!(err.to_string().starts_with("algebraic loop through direct feedthrough: "));
+    assert!(
+        err.to_string()
+            .starts_with("algebraic loop through direct feedthrough: ")
+    );
 
     let mut system = build();
-    Execution::new(&mut system, &mut Jacobi::new(), TEN_STEPS).run().unwrap();
+    Execution::new(&mut system, &mut Jacobi::new(), TEN_STEPS)
+        .run()
+        .unwrap();
 }
 
 #[test]
@@ -141,9 +173,15 @@ fn time_is_start_plus_n_h_after_a_million_steps() {
     let steps = Arc::clone(&src.steps);
     let mut s = System::new();
     s.add_slave(Box::new(src)).unwrap();
-    let experiment = Experiment { start: 0.1, stop: 100.1, step: 1e-4 };
+    let experiment = Experiment {
+        start: 0.1,
+        stop: 100.1,
+        step: 1e-4,
+    };
     assert_eq!(experiment.steps().unwrap(), 1_000_000);
-    let summary = Execution::new(&mut s, &mut GaussSeidel::new(), experiment).run().unwrap();
+    let summary = Execution::new(&mut s, &mut GaussSeidel::new(), experiment)
+        .run()
+        .unwrap();
     assert_eq!(summary.steps, 1_000_000);
     assert_eq!(summary.end_time, 0.1 + 1e6 * 1e-4);
     let steps = steps.lock().unwrap();
@@ -177,10 +215,17 @@ fn experiment_step_count_rounds_only_near_integers() {
 fn csv_has_an_fmpy_header_the_values_and_decimation() {
     let log = Log::default();
     let mut system = chain(&log);
-    let columns = ["source.y", "sink.u"].iter().map(|c| system.resolve(c).unwrap()).collect();
+    let columns = ["source.y", "sink.u"]
+        .iter()
+        .map(|c| system.resolve(c).unwrap())
+        .collect();
     let mut csv = CsvObserver::new(Vec::new(), columns, 3).unwrap();
     let mut gs = GaussSeidel::new();
-    let experiment = Experiment { start: 0.0, stop: 1.0, step: 0.125 };
+    let experiment = Experiment {
+        start: 0.0,
+        stop: 1.0,
+        step: 0.125,
+    };
     let mut exec = Execution::new(&mut system, &mut gs, experiment);
     exec.observers.push(&mut csv);
     let summary = exec.run().unwrap();
@@ -199,7 +244,9 @@ fn a_failure_mid_run_keeps_earlier_rows_and_names_fmu_time_and_status() {
     let mut system = System::new();
     let mut failing = mock::gain("failing", &log);
     failing.fail_at = Some(0.5);
-    system.add_slave(Box::new(mock::source("source", &log))).unwrap();
+    system
+        .add_slave(Box::new(mock::source("source", &log)))
+        .unwrap();
     system.add_slave(Box::new(failing)).unwrap();
     system.connect("source.y", "failing.u").unwrap();
     let dir = tempfile::tempdir().unwrap();
@@ -230,11 +277,24 @@ fn start_values_are_set_before_initialization_and_converted() {
     let mut system = chain(&log);
     let p = system.resolve("sink.p").unwrap();
     let mut gs = GaussSeidel::new();
-    let mut exec = Execution::new(&mut system, &mut gs, Experiment { start: 0.0, stop: 0.0, step: 0.1 });
+    let mut exec = Execution::new(
+        &mut system,
+        &mut gs,
+        Experiment {
+            start: 0.0,
+            stop: 0.0,
+            step: 0.1,
+        },
+    );
     exec.start_values.push((p.clone(), Value::Integer(3)));
     exec.start_values.push((p, Value::Real(4.5)));
     exec.run().unwrap();
-    let sets = log.lock().unwrap().iter().filter(|l| l.starts_with("set sink.p")).count();
+    let sets = log
+        .lock()
+        .unwrap()
+        .iter()
+        .filter(|l| l.starts_with("set sink.p"))
+        .count();
     assert_eq!(sets, 2);
     let mut v = [0.0];
     system.slaves_mut()[0].get_real(&[1], &mut v).unwrap();
@@ -246,10 +306,14 @@ fn progress_is_reported_every_k_steps() {
     let log = Log::default();
     let mut system = chain(&log);
     let seen = Mutex::new(Vec::new());
-    let mut record = |p: &pgnn_cosim::execution::Progress| seen.lock().unwrap().push((p.step, p.steps, p.time));
+    let mut record =
+        |p: &pgnn_cosim::execution::Progress| seen.lock().unwrap().push((p.step, p.steps, p.time));
     let mut gs = GaussSeidel::new();
     let mut exec = Execution::new(&mut system, &mut gs, TEN_STEPS);
-    exec.progress = Some(ProgressHook { every: 4, callback: &mut record });
+    exec.progress = Some(ProgressHook {
+        every: 4,
+        callback: &mut record,
+    });
     exec.run().unwrap();
     assert_eq!(*seen.lock().unwrap(), [(4, 10, 0.4), (8, 10, 0.8)]);
 }
@@ -270,8 +334,14 @@ fn connections_are_checked_against_the_slaves() {
         err(&mut s, "g.u", "k.u"),
         "connection g.u -> k.u: connects two inputs (g.u and k.u are both inputs)"
     );
-    assert_eq!(err(&mut s, "src.x", "g.u"), "connection src.x -> g.u: src has no variable \"x\"");
-    assert_eq!(err(&mut s, "nope.y", "g.u"), "connection nope.y -> g.u: no component named \"nope\"");
+    assert_eq!(
+        err(&mut s, "src.x", "g.u"),
+        "connection src.x -> g.u: src has no variable \"x\""
+    );
+    assert_eq!(
+        err(&mut s, "nope.y", "g.u"),
+        "connection nope.y -> g.u: no component named \"nope\""
+    );
     assert_eq!(
         err(&mut s, "src.y", "k.p"),
         "connection src.y -> k.p: the target k.p is parameter, not an input"

@@ -23,7 +23,11 @@ fn set(system: &System, name: &str, x: f64) -> (pgnn_cosim::system::VarRef, Valu
 }
 
 const H: f64 = 1e-3;
-const RUN: Experiment = Experiment { start: 0.0, stop: 0.5, step: H };
+const RUN: Experiment = Experiment {
+    start: 0.0,
+    stop: 0.5,
+    step: H,
+};
 
 #[test]
 fn one_lag_alone_follows_the_analytic_step_response() {
@@ -33,7 +37,11 @@ fn one_lag_alone_follows_the_analytic_step_response() {
     let y = system.resolve("lag.y").unwrap();
     let mut memory = MemoryObserver::new(vec![y], 1);
     let mut gs = GaussSeidel::new();
-    let starts = vec![set(&system, "lag.k", 3.0), set(&system, "lag.T", 0.05), set(&system, "lag.u", 2.0)];
+    let starts = vec![
+        set(&system, "lag.k", 3.0),
+        set(&system, "lag.T", 0.05),
+        set(&system, "lag.u", 2.0),
+    ];
     let mut exec = Execution::new(&mut system, &mut gs, RUN);
     exec.start_values = starts;
     exec.observers.push(&mut memory);
@@ -55,7 +63,10 @@ fn feedback_loop(jacobi: bool) -> Vec<(f64, f64)> {
     let mut system = system_of(&fmu, &["a", "b"]);
     system.connect("b.y", "a.u").unwrap();
     system.connect("a.y", "b.u").unwrap();
-    let columns = vec![system.resolve("a.y").unwrap(), system.resolve("b.y").unwrap()];
+    let columns = vec![
+        system.resolve("a.y").unwrap(),
+        system.resolve("b.y").unwrap(),
+    ];
     let mut memory = MemoryObserver::new(columns, 1);
     let starts = vec![
         set(&system, "a.x0", 1.0),
@@ -65,12 +76,17 @@ fn feedback_loop(jacobi: bool) -> Vec<(f64, f64)> {
     ];
     let mut gs = GaussSeidel::new();
     let mut jac = Jacobi::new();
-    let algorithm: &mut dyn pgnn_cosim::algorithm::Algorithm = if jacobi { &mut jac } else { &mut gs };
+    let algorithm: &mut dyn pgnn_cosim::algorithm::Algorithm =
+        if jacobi { &mut jac } else { &mut gs };
     let mut exec = Execution::new(&mut system, algorithm, RUN);
     exec.start_values = starts;
     exec.observers.push(&mut memory);
     exec.run().unwrap();
-    memory.real_column(0).into_iter().zip(memory.real_column(1)).collect()
+    memory
+        .real_column(0)
+        .into_iter()
+        .zip(memory.real_column(1))
+        .collect()
 }
 
 #[test]
@@ -79,7 +95,10 @@ fn a_feedback_loop_of_two_lags_matches_the_exact_recurrence() {
     let (ea, eb) = ((-H / 0.02f64).exp(), (-H / 0.03f64).exp());
     let (mut a, mut b) = (1.0f64, 0.0f64);
     for (n, (ya, yb)) in gs.iter().enumerate() {
-        assert!((ya - a).abs() < 1e-14 && (yb - b).abs() < 1e-14, "step {n}: ({ya}, {yb}) vs ({a}, {b})");
+        assert!(
+            (ya - a).abs() < 1e-14 && (yb - b).abs() < 1e-14,
+            "step {n}: ({ya}, {yb}) vs ({a}, {b})"
+        );
         let (ua, ub) = (b, a);
         a = ua + (a - ua) * ea;
         b = -ub + (b + ub) * eb;
@@ -100,12 +119,16 @@ fn a_feedthrough_chain_separates_gauss_seidel_from_jacobi() {
         // src.y (a lag) -> mid.u; mid.z = k*u (feedthrough) -> dst.u.
         system.connect("mid.z", "dst.u").unwrap();
         system.connect("src.y", "mid.u").unwrap();
-        let columns = vec![system.resolve("src.y").unwrap(), system.resolve("dst.u").unwrap()];
+        let columns = vec![
+            system.resolve("src.y").unwrap(),
+            system.resolve("dst.u").unwrap(),
+        ];
         let mut memory = MemoryObserver::new(columns, 1);
         let starts = vec![set(&system, "src.u", 1.0), set(&system, "mid.k", 4.0)];
         let mut gs = GaussSeidel::new();
         let mut jac = Jacobi::new();
-        let algorithm: &mut dyn pgnn_cosim::algorithm::Algorithm = if jacobi { &mut jac } else { &mut gs };
+        let algorithm: &mut dyn pgnn_cosim::algorithm::Algorithm =
+            if jacobi { &mut jac } else { &mut gs };
         let mut exec = Execution::new(&mut system, algorithm, RUN);
         exec.start_values = starts;
         exec.observers.push(&mut memory);
@@ -145,19 +168,33 @@ fn an_fmu_failing_mid_run_leaves_a_csv_of_every_earlier_step() {
     let mut system = system_of(&fmu, &["src", "bad"]);
     system.connect("src.y", "bad.u").unwrap();
     let csv_path = dir.path().join("run.csv");
-    let columns = vec![system.resolve("src.y").unwrap(), system.resolve("bad.z").unwrap()];
+    let columns = vec![
+        system.resolve("src.y").unwrap(),
+        system.resolve("bad.z").unwrap(),
+    ];
     let mut csv = CsvObserver::create(&csv_path, columns, 1).unwrap();
-    let starts = vec![set(&system, "src.u", 1.0), set(&system, "bad.fail_at", 0.25)];
+    let starts = vec![
+        set(&system, "src.u", 1.0),
+        set(&system, "bad.fail_at", 0.25),
+    ];
     let mut gs = GaussSeidel::new();
     let mut exec = Execution::new(&mut system, &mut gs, RUN);
     exec.start_values = starts;
     exec.observers.push(&mut csv);
     let err = exec.run().unwrap_err();
     assert_eq!(err.status(), Some(Status::Error));
-    let Error::Run { step, time, .. } = &err else { panic!("{err}") };
+    let Error::Run { step, time, .. } = &err else {
+        panic!("{err}")
+    };
     assert_eq!((*step, *time), (250, 0.25));
     let msg = err.to_string();
-    for part in ["at t = 0.25 (step 250)", "'bad'", "fmi2DoStep(t=0.25", "fmi2Error", "failure requested by fail_at = 0.25 at t = 0.25"] {
+    for part in [
+        "at t = 0.25 (step 250)",
+        "'bad'",
+        "fmi2DoStep(t=0.25",
+        "fmi2Error",
+        "failure requested by fail_at = 0.25 at t = 0.25",
+    ] {
         assert!(msg.contains(part), "{part:?} missing in: {msg}");
     }
     let text = std::fs::read_to_string(&csv_path).unwrap();

@@ -31,9 +31,14 @@ fn demo_fmu(dir: &Path) -> PathBuf {
 fn the_demo_fmu_alone_follows_its_analytic_solution() {
     let dir = tempfile::tempdir().unwrap();
     let fmu = Fmu::open(demo_fmu(dir.path())).unwrap();
-    assert_eq!(fmu.model_description().guid, fmu_export::guid::<fmu_demo::FirstOrder>());
+    assert_eq!(
+        fmu.model_description().guid,
+        fmu_export::guid::<fmu_demo::FirstOrder>()
+    );
     let mut system = System::new();
-    system.add_slave(Box::new(fmu.instantiate("demo").unwrap())).unwrap();
+    system
+        .add_slave(Box::new(fmu.instantiate("demo").unwrap()))
+        .unwrap();
     let x = system.resolve("demo.x").unwrap();
     let starts = vec![
         (system.resolve("demo.k").unwrap(), Value::Real(2.0)),
@@ -42,7 +47,15 @@ fn the_demo_fmu_alone_follows_its_analytic_solution() {
     ];
     let mut memory = MemoryObserver::new(vec![x], 1);
     let mut gs = GaussSeidel::new();
-    let mut exec = Execution::new(&mut system, &mut gs, Experiment { start: 0.0, stop: 2.0, step: 1e-3 });
+    let mut exec = Execution::new(
+        &mut system,
+        &mut gs,
+        Experiment {
+            start: 0.0,
+            stop: 2.0,
+            step: 1e-3,
+        },
+    );
     exec.start_values = starts;
     exec.observers.push(&mut memory);
     assert_eq!(exec.run().unwrap().steps, 2000);
@@ -87,9 +100,17 @@ fn the_demo_and_the_c_fmu_run_in_a_loop_from_an_ssp() {
         SspConnection::new(("demo", "x"), ("c", "u")),
         SspConnection::new(("c", "y"), ("demo", "u")),
     ];
-    ssd.default_experiment = Some(DefaultExperiment { start_time: Some(0.0), stop_time: Some(1.0) });
+    ssd.default_experiment = Some(DefaultExperiment {
+        start_time: Some(0.0),
+        stop_time: Some(1.0),
+    });
     let ssp = dir.path().join("Mixed.ssp");
-    write_ssp(&ssp, &ssd, &[("resources/Demo.fmu", &demo), ("resources/C.fmu", &c)]).unwrap();
+    write_ssp(
+        &ssp,
+        &ssd,
+        &[("resources/Demo.fmu", &demo), ("resources/C.fmu", &c)],
+    )
+    .unwrap();
     let out = dir.path().join("mixed.csv");
     let options = SimulateOptions {
         step: 1e-2,
@@ -113,7 +134,10 @@ fn the_demo_and_the_c_fmu_run_in_a_loop_from_an_ssp() {
     let mut n = 0;
     for line in lines {
         let f: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
-        assert!((f[1] - d).abs() < 1e-12 && (f[2] - cy).abs() < 1e-12, "step {n}: {line} vs {d}, {cy}");
+        assert!(
+            (f[1] - d).abs() < 1e-12 && (f[2] - cy).abs() < 1e-12,
+            "step {n}: {line} vs {d}, {cy}"
+        );
         let (ud, uc) = (cy, d);
         d = ud + (d - ud) * ed;
         cy = -0.5 * uc + (cy + 0.5 * uc) * ec;

@@ -10,7 +10,11 @@ fn runs_the_c_fmu_alone_and_matches_the_analytic_solution() {
     let dir = tempfile::tempdir().unwrap();
     let fmu = Fmu::open(common::first_order_fmu(dir.path())).unwrap();
     assert_eq!(fmu.model_description().model_name, "FirstOrderC");
-    assert!(fmu.absent_functions().is_empty(), "{:?}", fmu.absent_functions());
+    assert!(
+        fmu.absent_functions().is_empty(),
+        "{:?}",
+        fmu.absent_functions()
+    );
     let mut inst = fmu.instantiate("lag").unwrap();
     let (k, t_const, x0, u) = (2.0, 0.05, 0.5, 1.5);
     inst.setup_experiment(0.0, Some(1.0)).unwrap();
@@ -44,12 +48,19 @@ fn passes_the_resources_uri_and_exchanges_every_type() {
     let mut inst = fmu.instantiate("typed").unwrap();
     let uri = inst.get_string(&[1]).unwrap().remove(0);
     assert_eq!(uri, fmu.resources_uri());
-    assert!(uri.starts_with("file:///") && uri.ends_with("/resources/"), "{uri}");
+    assert!(
+        uri.starts_with("file:///") && uri.ends_with("/resources/"),
+        "{uri}"
+    );
     let path = url::Url::parse(&uri).unwrap().to_file_path().unwrap();
     assert!(path.join("readme.txt").is_file(), "{}", path.display());
 
-    inst.set_string(&[0], &["a label with 100% + ünïcode"]).unwrap();
-    assert_eq!(inst.get_string(&[0]).unwrap(), ["a label with 100% + ünïcode"]);
+    inst.set_string(&[0], &["a label with 100% + ünïcode"])
+        .unwrap();
+    assert_eq!(
+        inst.get_string(&[0]).unwrap(),
+        ["a label with 100% + ünïcode"]
+    );
     inst.set_boolean(&[0], &[true]).unwrap();
     let mut b = [false];
     inst.get_boolean(&[0], &mut b).unwrap();
@@ -59,7 +70,10 @@ fn passes_the_resources_uri_and_exchanges_every_type() {
     assert_eq!(v, pgnn_cosim::Value::Integer(0));
     // A length mismatch is a usage error, not a call into the FMU.
     let err = inst.get_real(&[0, 1], &mut [0.0]).unwrap_err();
-    assert!(err.to_string().contains("2 value references but 1 values"), "{err}");
+    assert!(
+        err.to_string().contains("2 value references but 1 values"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -100,7 +114,12 @@ fn a_failing_step_carries_status_function_time_and_the_fmu_message() {
     let err = inst.do_step(0.25, 0.125).unwrap_err();
     assert_eq!(err.status(), Some(Status::Error));
     let msg = err.to_string();
-    for part in ["'failing'", "fmi2DoStep(t=0.25, h=0.125)", "fmi2Error", "failure requested by fail_at = 0.25 at t = 0.25"] {
+    for part in [
+        "'failing'",
+        "fmi2DoStep(t=0.25, h=0.125)",
+        "fmi2Error",
+        "failure requested by fail_at = 0.25 at t = 0.25",
+    ] {
         assert!(msg.contains(part), "missing {part:?} in: {msg}");
     }
     assert_eq!(inst.state(), InstanceState::Error);
@@ -128,7 +147,10 @@ fn a_guid_mismatch_is_reported_with_the_fmus_own_message() {
     let path = common::pack(
         &dir.path().join("WrongGuid.fmu"),
         Some(&xml),
-        Some(("binaries/linux64/first_order.so", common::first_order_binary())),
+        Some((
+            "binaries/linux64/first_order.so",
+            common::first_order_binary(),
+        )),
     );
     let fmu = Fmu::open(&path).unwrap();
     let err = fmu.instantiate("plant").unwrap_err();
@@ -141,7 +163,10 @@ fn a_guid_mismatch_is_reported_with_the_fmus_own_message() {
         ),
         "{msg}"
     );
-    assert!(msg.contains("'plant'") && msg.contains("fmi2Error"), "{msg}");
+    assert!(
+        msg.contains("'plant'") && msg.contains("fmi2Error"),
+        "{msg}"
+    );
 }
 
 #[test]
@@ -151,13 +176,20 @@ fn a_corrupt_zip_is_a_clear_error() {
     std::fs::write(&path, b"PK\x03\x04 this is not really a zip archive").unwrap();
     let err = Fmu::open(&path).unwrap_err();
     assert!(matches!(err, Error::Zip { .. }), "{err}");
-    assert!(err.to_string().contains("Corrupt.fmu is not a readable zip archive"), "{err}");
+    assert!(
+        err.to_string()
+            .contains("Corrupt.fmu is not a readable zip archive"),
+        "{err}"
+    );
 }
 
 #[test]
 fn a_missing_file_is_a_clear_error() {
     let err = Fmu::open("/nonexistent/Nothing.fmu").unwrap_err();
-    assert!(err.to_string().starts_with("/nonexistent/Nothing.fmu: "), "{err}");
+    assert!(
+        err.to_string().starts_with("/nonexistent/Nothing.fmu: "),
+        "{err}"
+    );
 }
 
 #[test]
@@ -166,12 +198,18 @@ fn a_missing_linux64_binary_names_what_the_archive_holds() {
     let path = common::pack(
         &dir.path().join("NoLinux.fmu"),
         Some(common::FIRST_ORDER_XML),
-        Some(("binaries/win64/first_order.dll", common::first_order_binary())),
+        Some((
+            "binaries/win64/first_order.dll",
+            common::first_order_binary(),
+        )),
     );
     let err = Fmu::open(&path).unwrap_err();
     let msg = err.to_string();
     assert!(matches!(err, Error::MissingBinary { .. }), "{msg}");
-    assert!(msg.contains("no linux64 binary binaries/linux64/first_order.so"), "{msg}");
+    assert!(
+        msg.contains("no linux64 binary binaries/linux64/first_order.so"),
+        "{msg}"
+    );
     assert!(msg.contains("binaries/win64/first_order.dll"), "{msg}");
 }
 
@@ -182,11 +220,18 @@ fn invalid_xml_is_a_clear_error() {
     let path = common::pack(
         &dir.path().join("BadXml.fmu"),
         Some(truncated),
-        Some(("binaries/linux64/first_order.so", common::first_order_binary())),
+        Some((
+            "binaries/linux64/first_order.so",
+            common::first_order_binary(),
+        )),
     );
     let err = Fmu::open(&path).unwrap_err();
     assert!(matches!(err, Error::ModelDescriptionXml { .. }), "{err}");
-    assert!(err.to_string().contains("BadXml.fmu: invalid modelDescription.xml"), "{err}");
+    assert!(
+        err.to_string()
+            .contains("BadXml.fmu: invalid modelDescription.xml"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -195,10 +240,17 @@ fn a_missing_model_description_is_a_clear_error() {
     let path = common::pack(
         &dir.path().join("NoXml.fmu"),
         None,
-        Some(("binaries/linux64/first_order.so", common::first_order_binary())),
+        Some((
+            "binaries/linux64/first_order.so",
+            common::first_order_binary(),
+        )),
     );
     let err = Fmu::open(&path).unwrap_err();
-    assert!(err.to_string().contains("NoXml.fmu holds no modelDescription.xml"), "{err}");
+    assert!(
+        err.to_string()
+            .contains("NoXml.fmu holds no modelDescription.xml"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -212,10 +264,16 @@ fn a_rule_breaking_description_is_rejected_unless_lenient() {
     let path = common::pack(
         &dir.path().join("DupVr.fmu"),
         Some(&xml),
-        Some(("binaries/linux64/first_order.so", common::first_order_binary())),
+        Some((
+            "binaries/linux64/first_order.so",
+            common::first_order_binary(),
+        )),
     );
     let err = Fmu::open(&path).unwrap_err();
-    assert!(matches!(err, Error::InvalidModelDescription { .. }), "{err}");
+    assert!(
+        matches!(err, Error::InvalidModelDescription { .. }),
+        "{err}"
+    );
     let lenient = Fmu::open_lenient(&path).unwrap();
     assert!(!lenient.problems().is_empty());
 }
@@ -229,5 +287,8 @@ fn feedthrough_dependencies_come_from_the_model_structure() {
     assert!(y.feedthrough.is_empty());
     let z = inst.variable("z").unwrap();
     assert_eq!(z.feedthrough, ["u"]);
-    assert_eq!(inst.variable("steps").unwrap().value_type, ValueType::Integer);
+    assert_eq!(
+        inst.variable("steps").unwrap().value_type,
+        ValueType::Integer
+    );
 }

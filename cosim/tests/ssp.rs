@@ -51,7 +51,10 @@ fn two_lags(source: &str) -> SystemStructure {
     };
     ssd.system.elements.components = vec![lag("a"), lag("b")];
     ssd.system.connections.connections = vec![SspConnection::new(("a", "y"), ("b", "u"))];
-    ssd.default_experiment = Some(DefaultExperiment { start_time: Some(0.0), stop_time: Some(0.2) });
+    ssd.default_experiment = Some(DefaultExperiment {
+        start_time: Some(0.0),
+        stop_time: Some(0.2),
+    });
     ssd
 }
 
@@ -127,7 +130,10 @@ fn a_hand_written_ssd_beside_its_fmus_loads_with_every_kind_of_binding() {
 
     let mut loaded = load(&ssd_path, &LoadOptions::default()).unwrap();
     assert_eq!(loaded.name, "Hand");
-    assert_eq!((loaded.start_time, loaded.stop_time), (Some(0.5), Some(1.5)));
+    assert_eq!(
+        (loaded.start_time, loaded.stop_time),
+        (Some(0.5), Some(1.5))
+    );
     assert_eq!(loaded.fmus.len(), 1, "one FMU opened for both components");
     let got: Vec<(String, Value)> = loaded
         .parameters
@@ -146,10 +152,17 @@ fn a_hand_written_ssd_beside_its_fmus_loads_with_every_kind_of_binding() {
         ]
     );
     let system = &mut loaded.system;
-    let columns = vec![system.resolve("a.y").unwrap(), system.resolve("b.label").unwrap()];
+    let columns = vec![
+        system.resolve("a.y").unwrap(),
+        system.resolve("b.label").unwrap(),
+    ];
     let mut memory = MemoryObserver::new(columns, 1);
     let mut gs = GaussSeidel::new();
-    let experiment = Experiment { start: 0.5, stop: 1.5, step: 0.01 };
+    let experiment = Experiment {
+        start: 0.5,
+        stop: 1.5,
+        step: 0.01,
+    };
     let mut exec = Execution::new(system, &mut gs, experiment);
     exec.start_values = loaded.parameters.clone();
     exec.observers.push(&mut memory);
@@ -167,23 +180,35 @@ fn a_packed_ssp_runs_like_its_parts() {
     let fmu = common::first_order_fmu(dir.path());
     let mut ssd = two_lags("resources/FirstOrder.fmu");
     // The SSD declares a connector "missing" that is never connected: harmless.
-    ssd.system.elements.components[0].parameter_bindings.bindings.push(
-        pgnn_cosim::ssp::model::ParameterBinding {
+    ssd.system.elements.components[0]
+        .parameter_bindings
+        .bindings
+        .push(pgnn_cosim::ssp::model::ParameterBinding {
             values: Some(pgnn_cosim::ssp::model::ParameterValues {
                 parameter_set: pgnn_cosim::ssp::ParameterSet::new("a", &[("u", Value::Real(1.0))]),
             }),
             ..Default::default()
-        },
-    );
+        });
     let ssp = dir.path().join("TwoLags.ssp");
     write_ssp(&ssp, &ssd, &[("resources/FirstOrder.fmu", &fmu)]).unwrap();
     let mut loaded = load(&ssp, &LoadOptions::default()).unwrap();
     assert_eq!(loaded.system.connections().len(), 1);
     assert_eq!(loaded.stop_time, Some(0.2));
-    let columns = vec![loaded.system.resolve("a.y").unwrap(), loaded.system.resolve("b.y").unwrap()];
+    let columns = vec![
+        loaded.system.resolve("a.y").unwrap(),
+        loaded.system.resolve("b.y").unwrap(),
+    ];
     let mut memory = MemoryObserver::new(columns, 1);
     let mut gs = GaussSeidel::new();
-    let mut exec = Execution::new(&mut loaded.system, &mut gs, Experiment { start: 0.0, stop: 0.2, step: 0.01 });
+    let mut exec = Execution::new(
+        &mut loaded.system,
+        &mut gs,
+        Experiment {
+            start: 0.0,
+            stop: 0.2,
+            step: 0.01,
+        },
+    );
     exec.start_values = loaded.parameters.clone();
     exec.observers.push(&mut memory);
     exec.run().unwrap();
@@ -192,7 +217,10 @@ fn a_packed_ssp_runs_like_its_parts() {
     let e = (-0.01f64 / 0.1).exp();
     let (mut xa, mut xb) = (0.0f64, 0.0f64);
     for n in 0..a.len() {
-        assert!((a[n] - xa).abs() < 1e-14 && (b[n] - xb).abs() < 1e-14, "step {n}");
+        assert!(
+            (a[n] - xa).abs() < 1e-14 && (b[n] - xb).abs() < 1e-14,
+            "step {n}"
+        );
         let ub = xa;
         xa = 1.0 + (xa - 1.0) * e;
         xb = ub + (xb - ub) * e;
@@ -211,7 +239,10 @@ fn load_err(ssd: &SystemStructure) -> Error {
 #[test]
 fn a_connection_to_a_variable_the_fmu_lacks_names_the_connection() {
     let mut ssd = two_lags("FirstOrder.fmu");
-    ssd.system.connections.connections.push(SspConnection::new(("a", "z"), ("b", "missing")));
+    ssd.system
+        .connections
+        .connections
+        .push(SspConnection::new(("a", "z"), ("b", "missing")));
     assert_eq!(
         load_err(&ssd).to_string(),
         "connection a.z -> b.missing: b has no variable \"missing\""
@@ -221,26 +252,47 @@ fn a_connection_to_a_variable_the_fmu_lacks_names_the_connection() {
 #[test]
 fn a_connection_to_an_undeclared_connector_or_component_is_an_error() {
     let mut ssd = two_lags("FirstOrder.fmu");
-    ssd.system.connections.connections.push(SspConnection::new(("a", "nope"), ("b", "u")));
+    ssd.system
+        .connections
+        .connections
+        .push(SspConnection::new(("a", "nope"), ("b", "u")));
     assert_eq!(
         load_err(&ssd).to_string(),
         "connection a.nope -> b.u: component \"a\" has no connector \"nope\""
     );
     let mut ssd = two_lags("FirstOrder.fmu");
     ssd.system.connections.connections[0] = SspConnection::new(("a", "y"), ("c", "u"));
-    assert_eq!(load_err(&ssd).to_string(), "connection a.y -> c.u: no component named \"c\"");
+    assert_eq!(
+        load_err(&ssd).to_string(),
+        "connection a.y -> c.u: no component named \"c\""
+    );
 }
 
 #[test]
 fn connecting_two_outputs_or_two_inputs_or_driving_an_input_twice_is_an_error() {
     let mut ssd = two_lags("FirstOrder.fmu");
-    ssd.system.connections.connections.push(SspConnection::new(("a", "z"), ("b", "y")));
-    assert_eq!(load_err(&ssd).to_string(), "connection a.z -> b.y: connects two outputs");
+    ssd.system
+        .connections
+        .connections
+        .push(SspConnection::new(("a", "z"), ("b", "y")));
+    assert_eq!(
+        load_err(&ssd).to_string(),
+        "connection a.z -> b.y: connects two outputs"
+    );
     let mut ssd = two_lags("FirstOrder.fmu");
-    ssd.system.connections.connections.push(SspConnection::new(("a", "u"), ("b", "missing")));
-    assert_eq!(load_err(&ssd).to_string(), "connection a.u -> b.missing: connects two inputs");
+    ssd.system
+        .connections
+        .connections
+        .push(SspConnection::new(("a", "u"), ("b", "missing")));
+    assert_eq!(
+        load_err(&ssd).to_string(),
+        "connection a.u -> b.missing: connects two inputs"
+    );
     let mut ssd = two_lags("FirstOrder.fmu");
-    ssd.system.connections.connections.push(SspConnection::new(("a", "z"), ("b", "u")));
+    ssd.system
+        .connections
+        .connections
+        .push(SspConnection::new(("a", "z"), ("b", "u")));
     assert_eq!(
         load_err(&ssd).to_string(),
         "connection a.z -> b.u: b.u is driven by more than one connection"
@@ -250,16 +302,23 @@ fn connecting_two_outputs_or_two_inputs_or_driving_an_input_twice_is_an_error() 
 #[test]
 fn a_binding_naming_an_unknown_parameter_is_an_error() {
     let mut ssd = two_lags("FirstOrder.fmu");
-    ssd.system.elements.components[1].parameter_bindings.bindings.push(
-        pgnn_cosim::ssp::model::ParameterBinding {
+    ssd.system.elements.components[1]
+        .parameter_bindings
+        .bindings
+        .push(pgnn_cosim::ssp::model::ParameterBinding {
             values: Some(pgnn_cosim::ssp::model::ParameterValues {
-                parameter_set: pgnn_cosim::ssp::ParameterSet::new("set1", &[("gain", Value::Real(1.0))]),
+                parameter_set: pgnn_cosim::ssp::ParameterSet::new(
+                    "set1",
+                    &[("gain", Value::Real(1.0))],
+                ),
             }),
             ..Default::default()
-        },
-    );
+        });
     let msg = load_err(&ssd).to_string();
-    assert!(msg.ends_with("parameter set \"set1\": b has no variable \"gain\""), "{msg}");
+    assert!(
+        msg.ends_with("parameter set \"set1\": b has no variable \"gain\""),
+        "{msg}"
+    );
 }
 
 #[test]
@@ -268,17 +327,30 @@ fn broken_ssp_files_are_clear_errors() {
     let corrupt = dir.path().join("Corrupt.ssp");
     std::fs::write(&corrupt, b"not a zip").unwrap();
     let err = load(&corrupt, &LoadOptions::default()).unwrap_err();
-    assert!(err.to_string().contains("Corrupt.ssp is not a readable zip archive"), "{err}");
+    assert!(
+        err.to_string()
+            .contains("Corrupt.ssp is not a readable zip archive"),
+        "{err}"
+    );
 
     let empty = dir.path().join("Empty.ssp");
     let mut zip = zip::ZipWriter::new(std::fs::File::create(&empty).unwrap());
-    zip.start_file("readme.txt", zip::write::SimpleFileOptions::default()).unwrap();
+    zip.start_file("readme.txt", zip::write::SimpleFileOptions::default())
+        .unwrap();
     zip.finish().unwrap();
     let err = load(&empty, &LoadOptions::default()).unwrap_err();
-    assert!(err.to_string().contains("Empty.ssp holds no SystemStructure.ssd"), "{err}");
+    assert!(
+        err.to_string()
+            .contains("Empty.ssp holds no SystemStructure.ssd"),
+        "{err}"
+    );
 
     let bad_xml = dir.path().join("Bad.ssd");
-    std::fs::write(&bad_xml, "<ssd:SystemStructureDescription name=\"x\"><ssd:System").unwrap();
+    std::fs::write(
+        &bad_xml,
+        "<ssd:SystemStructureDescription name=\"x\"><ssd:System",
+    )
+    .unwrap();
     let err = load(&bad_xml, &LoadOptions::default()).unwrap_err();
     assert!(matches!(err, Error::Xml { .. }), "{err}");
 
@@ -293,7 +365,12 @@ fn write_ssp_refuses_a_component_whose_fmu_is_not_packed() {
     let dir = tempfile::tempdir().unwrap();
     let fmu = common::first_order_fmu(dir.path());
     let out = dir.path().join("ClmLoop.ssp");
-    let err = write_ssp(&out, &clm_loop_ssd(4.0), &[("resources/ClmPlant.fmu", &fmu)]).unwrap_err();
+    let err = write_ssp(
+        &out,
+        &clm_loop_ssd(4.0),
+        &[("resources/ClmPlant.fmu", &fmu)],
+    )
+    .unwrap_err();
     assert!(
         err.to_string().contains("component \"controller\" has source \"resources/PgnnController.fmu\", which is not among the packed files"),
         "{err}"
@@ -309,8 +386,16 @@ fn write_clm_loop_ssp_packs_both_fmus_and_the_ssd() {
     let mut zip = zip::ZipArchive::new(std::fs::File::open(&out).unwrap()).unwrap();
     let mut names: Vec<String> = zip.file_names().map(str::to_owned).collect();
     names.sort();
-    assert_eq!(names, ["SystemStructure.ssd", "resources/ClmPlant.fmu", "resources/PgnnController.fmu"]);
+    assert_eq!(
+        names,
+        [
+            "SystemStructure.ssd",
+            "resources/ClmPlant.fmu",
+            "resources/PgnnController.fmu"
+        ]
+    );
     let mut xml = String::new();
-    std::io::Read::read_to_string(&mut zip.by_name("SystemStructure.ssd").unwrap(), &mut xml).unwrap();
+    std::io::Read::read_to_string(&mut zip.by_name("SystemStructure.ssd").unwrap(), &mut xml)
+        .unwrap();
     assert_eq!(parse_ssd(&xml, &out).unwrap(), clm_loop_ssd(4.0));
 }

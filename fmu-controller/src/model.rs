@@ -5,11 +5,11 @@ use std::cell::Cell;
 use std::path::PathBuf;
 
 use fmu_export::{DefaultExperimentDef, InstantiateContext, Logger, Model, ModelInfo, StepError};
+use pgnn_models::{FeedforwardModel, KINDS};
 use pgnn_physics::closed_loop::Reference;
 use pgnn_physics::controller::{Controller, ControllerOutput};
 use pgnn_physics::dither::{Dither, DitherConfig};
 use pgnn_physics::feedback::FeedbackController;
-use pgnn_models::{FeedforwardModel, KINDS};
 use pgnn_physics::feedforward::Window;
 use pgnn_physics::trajectory::{BackAndForth, MotionLimits, Preset};
 use serde::{Deserialize, Serialize};
@@ -56,15 +56,28 @@ impl Parameters {
 
     /// The internal reference, or `None` in external mode.
     fn reference(&self) -> Result<Option<Reference>, String> {
-        let cycles = u64::try_from(self.cycles).ok().filter(|&c| c >= 1).ok_or_else(|| format!("invalid parameter `cycles` = {}: must be >= 1", self.cycles))?;
+        let cycles = u64::try_from(self.cycles)
+            .ok()
+            .filter(|&c| c >= 1)
+            .ok_or_else(|| format!("invalid parameter `cycles` = {}: must be >= 1", self.cycles))?;
         let cycle = match self.trajectory.as_str() {
             "external" => return Ok(None),
             "custom" => BackAndForth::with_limits(
-                MotionLimits { distance: self.distance, velocity: self.max_velocity, acceleration: self.max_acceleration, jerk: self.max_jerk },
+                MotionLimits {
+                    distance: self.distance,
+                    velocity: self.max_velocity,
+                    acceleration: self.max_acceleration,
+                    jerk: self.max_jerk,
+                },
                 self.ts,
             )
             .map_err(|e| e.to_string())?,
-            name => BackAndForth::preset(Preset::from_name(name).ok_or_else(|| format!("unknown trajectory `{name}`; expected one of {TRAJECTORIES:?}"))?, self.ts),
+            name => BackAndForth::preset(
+                Preset::from_name(name).ok_or_else(|| {
+                    format!("unknown trajectory `{name}`; expected one of {TRAJECTORIES:?}")
+                })?,
+                self.ts,
+            ),
         };
         Ok(Some(Reference::cycles(cycle, cycles)))
     }
@@ -75,9 +88,16 @@ impl Parameters {
         }
         let hold = (self.dither_hold / self.ts).round();
         if !(hold >= 1.0 && hold <= f64::from(u32::MAX)) {
-            return Err(format!("invalid parameter `dither_hold` = {} s: must be at least one sample (ts = {} s)", self.dither_hold, self.ts));
+            return Err(format!(
+                "invalid parameter `dither_hold` = {} s: must be at least one sample (ts = {} s)",
+                self.dither_hold, self.ts
+            ));
         }
-        let config = DitherConfig { std_dev: self.dither_std, hold_samples: hold as u32, seed: u64::from(self.dither_seed as u32) };
+        let config = DitherConfig {
+            std_dev: self.dither_std,
+            hold_samples: hold as u32,
+            seed: u64::from(self.dither_seed as u32),
+        };
         Dither::new(config).map(Some).map_err(|e| e.to_string())
     }
 }
@@ -104,7 +124,12 @@ impl Running {
     fn window(&self, r_next: f64) -> Window {
         match &self.reference {
             ReferenceSource::Internal(_, w) => *w,
-            ReferenceSource::External([now, prev, prev2]) => Window { next: r_next, now: *now, prev: *prev, prev2: *prev2 },
+            ReferenceSource::External([now, prev, prev2]) => Window {
+                next: r_next,
+                now: *now,
+                prev: *prev,
+                prev2: *prev2,
+            },
         }
     }
 
@@ -197,7 +222,12 @@ impl Model for PgnnController {
             vr::R => w.now,
             vr::E => out.e,
             vr::DITHER => out.dither,
-            _ => return self.params.real(vr).ok_or_else(|| format!("no Real variable {vr}")),
+            _ => {
+                return self
+                    .params
+                    .real(vr)
+                    .ok_or_else(|| format!("no Real variable {vr}"));
+            }
         })
     }
 
@@ -206,7 +236,12 @@ impl Model for PgnnController {
         match vr {
             vr::Y => self.y = value,
             vr::R_NEXT => self.r_next = value,
-            _ => *self.params.real_mut(vr).ok_or_else(|| format!("no settable Real variable {vr}"))? = value,
+            _ => {
+                *self
+                    .params
+                    .real_mut(vr)
+                    .ok_or_else(|| format!("no settable Real variable {vr}"))? = value
+            }
         }
         Ok(())
     }
@@ -239,8 +274,12 @@ impl Model for PgnnController {
 
     fn set_string(&mut self, vr: u32, value: &str) -> Result<(), String> {
         match vr {
-            vr::FEEDFORWARD if !KINDS.contains(&value) => Err(format!("unknown feedforward `{value}`; expected one of {KINDS:?}")),
-            vr::TRAJECTORY if !TRAJECTORIES.contains(&value) => Err(format!("unknown trajectory `{value}`; expected one of {TRAJECTORIES:?}")),
+            vr::FEEDFORWARD if !KINDS.contains(&value) => Err(format!(
+                "unknown feedforward `{value}`; expected one of {KINDS:?}"
+            )),
+            vr::TRAJECTORY if !TRAJECTORIES.contains(&value) => Err(format!(
+                "unknown trajectory `{value}`; expected one of {TRAJECTORIES:?}"
+            )),
             vr::FEEDFORWARD => {
                 self.params.feedforward = value.to_owned();
                 Ok(())
@@ -262,7 +301,13 @@ impl Model for PgnnController {
         if !(p.ts > 0.0) {
             return Err(format!("invalid parameter `ts` = {}: must be > 0", p.ts));
         }
-        let model = pgnn_models::load(&p.feedforward, &p.model_file, self.resources.as_deref(), p.ts).map_err(|e| e.to_string())?;
+        let model = pgnn_models::load(
+            &p.feedforward,
+            &p.model_file,
+            self.resources.as_deref(),
+            p.ts,
+        )
+        .map_err(|e| e.to_string())?;
         let reference = match p.reference()? {
             Some(r) => {
                 let w = r.window(0);
@@ -270,12 +315,23 @@ impl Model for PgnnController {
             }
             None => ReferenceSource::External([p.r0; 3]),
         };
-        let mut controller = Controller::new(FeedbackController::pid(p.ts), model).with_force_limit(p.force_limit);
+        let mut controller =
+            Controller::new(FeedbackController::pid(p.ts), model).with_force_limit(p.force_limit);
         if let Some(d) = p.dither()? {
             controller = controller.with_dither(d);
         }
-        log.info("logEvents", &format!("controller initialized: feedforward {}, trajectory {}", p.feedforward, p.trajectory));
-        self.running = Some(Running { controller, reference, k: 0 });
+        log.info(
+            "logEvents",
+            &format!(
+                "controller initialized: feedforward {}, trajectory {}",
+                p.feedforward, p.trajectory
+            ),
+        );
+        self.running = Some(Running {
+            controller,
+            reference,
+            k: 0,
+        });
         self.current.set(None);
         Ok(())
     }
@@ -284,11 +340,16 @@ impl Model for PgnnController {
         let ts = self.params.ts;
         let samples = (h / ts).round();
         if samples < 1.0 || (h - samples * ts).abs() > STEP_TOLERANCE * ts {
-            return Err(StepError::Error(format!("communication step {h} s is not a whole number of samples of ts = {ts} s")));
+            return Err(StepError::Error(format!(
+                "communication step {h} s is not a whole number of samples of ts = {ts} s"
+            )));
         }
         let (y, r_next) = (self.y, self.r_next);
         let first = self.current.take();
-        let run = self.running.as_mut().ok_or_else(|| StepError::Error("doStep before initialization".into()))?;
+        let run = self
+            .running
+            .as_mut()
+            .ok_or_else(|| StepError::Error("doStep before initialization".into()))?;
         if samples > 1.0 && matches!(run.reference, ReferenceSource::External(_)) {
             return Err(StepError::Error(format!(
                 "with trajectory = \"external\" every step must be one sample (ts = {ts} s), since r_next is given one sample ahead; got h = {h} s"

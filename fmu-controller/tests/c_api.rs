@@ -61,7 +61,11 @@ fn resources() -> TempDir {
     for m in baselines() {
         std::fs::write(dir.path().join(format!("{}.json", m.kind())), m.to_json()).unwrap();
     }
-    std::fs::write(dir.path().join(pgnn_models::DEFAULT_FILE), baseline("friction").to_json()).unwrap();
+    std::fs::write(
+        dir.path().join(pgnn_models::DEFAULT_FILE),
+        baseline("friction").to_json(),
+    )
+    .unwrap();
     dir
 }
 

@@ -19,24 +19,42 @@ use pgnn_training::train::{TrainConfig, train};
 
 fn fmi() -> &'static Fmi {
     static FMI: OnceLock<Fmi> = OnceLock::new();
-    FMI.get_or_init(|| Fmi::load(&fmi2_testkit::cdylib("fmu_controller", "fmu-controller"), fmu_export::guid::<PgnnController>()).unwrap())
+    FMI.get_or_init(|| {
+        Fmi::load(
+            &fmi2_testkit::cdylib("fmu_controller", "fmu-controller"),
+            fmu_export::guid::<PgnnController>(),
+        )
+        .unwrap()
+    })
 }
 
 fn vr(name: &str) -> u32 {
-    PgnnController::INFO.variables.iter().find(|v| v.name == name).unwrap().value_reference
+    PgnnController::INFO
+        .variables
+        .iter()
+        .find(|v| v.name == name)
+        .unwrap()
+        .value_reference
 }
 
 fn trained(kind: Kind, activation: Activation) -> FeedforwardModel {
     let data = run_experiment(&PlantParams::default(), &ExperimentConfig::paper(0)).unwrap();
     let split = Split::paper(data.usable());
     let friction = fit_friction(&data, split.train.clone());
-    let config = TrainConfig { restarts: 2, ..TrainConfig::paper(kind, activation, 2, 5) };
+    let config = TrainConfig {
+        restarts: 2,
+        ..TrainConfig::paper(kind, activation, 2, 5)
+    };
     train(&data, &split, &config, &friction, &|| {}).model_file(&config)
 }
 
 #[test]
 fn the_fmu_runs_learned_models_bit_for_bit_like_the_rust_inference() {
-    for (kind, activation) in [(Kind::Pgnn2, Activation::Tanh), (Kind::Pgnn1, Activation::Relu), (Kind::Nnarx, Activation::Tanh)] {
+    for (kind, activation) in [
+        (Kind::Pgnn2, Activation::Tanh),
+        (Kind::Pgnn1, Activation::Relu),
+        (Kind::Nnarx, Activation::Tanh),
+    ] {
         let model = trained(kind, activation);
         let dir = tempfile::tempdir().unwrap();
         // The file goes through its text form, as it would from `pgnn train`.
@@ -46,11 +64,19 @@ fn the_fmu_runs_learned_models_bit_for_bit_like_the_rust_inference() {
 
         let reference = Reference::cycles(BackAndForth::preset(Preset::Nominal, TS), 1);
         let n = 12_000;
-        let mut in_process = ClosedLoop::new(Plant::nominal(PlantParams::default()).unwrap(), FeedbackController::pid(TS), model, reference)
-            .with_force_limit(1e6);
+        let mut in_process = ClosedLoop::new(
+            Plant::nominal(PlantParams::default()).unwrap(),
+            FeedbackController::pid(TS),
+            model,
+            reference,
+        )
+        .with_force_limit(1e6);
 
         let inst = fmi().instantiate_in("learned", &file_uri(dir.path()));
-        assert_eq!(inst.set_string(&[(vr("feedforward"), kind.name())]), Fmi2Status::Ok);
+        assert_eq!(
+            inst.set_string(&[(vr("feedforward"), kind.name())]),
+            Fmi2Status::Ok
+        );
         inst.initialize(0.0);
         let mut plant = Plant::nominal(PlantParams::default()).unwrap();
         let mut max_ff: f64 = 0.0;
@@ -58,7 +84,11 @@ fn the_fmu_runs_learned_models_bit_for_bit_like_the_rust_inference() {
             let expected = in_process.step();
             assert_eq!(inst.set_real(&[(vr("y"), plant.y())]), Fmi2Status::Ok);
             let [u, u_ff] = [vr("u"), vr("u_ff")].map(|v| inst.get_reals(&[v])[0]);
-            assert_eq!(u_ff.to_bits(), expected.u_ff.to_bits(), "{kind:?} sample {k}");
+            assert_eq!(
+                u_ff.to_bits(),
+                expected.u_ff.to_bits(),
+                "{kind:?} sample {k}"
+            );
             assert_eq!(u.to_bits(), expected.u.to_bits(), "{kind:?} sample {k}");
             assert_eq!(inst.step(k as f64 * TS, TS), Fmi2Status::Ok);
             plant.step(u);
@@ -76,9 +106,15 @@ fn a_model_file_of_another_kind_or_a_broken_network_is_refused() {
     let mut text = model.to_json();
     text = text.replacen("\"hidden\": 2", "\"hidden\": 3", 1);
     std::fs::write(dir.path().join("pgnn1.json"), text).unwrap();
-    for (kind, reason) in [("pgnn2", "holds a `pgnn1` feedforward"), ("pgnn1", "needs 31 parameters")] {
+    for (kind, reason) in [
+        ("pgnn2", "holds a `pgnn1` feedforward"),
+        ("pgnn1", "needs 31 parameters"),
+    ] {
         let inst = fmi().instantiate_in("refuse", &file_uri(dir.path()));
-        assert_eq!(inst.set_string(&[(vr("feedforward"), kind)]), Fmi2Status::Ok);
+        assert_eq!(
+            inst.set_string(&[(vr("feedforward"), kind)]),
+            Fmi2Status::Ok
+        );
         assert_eq!(inst.setup(0.0), Fmi2Status::Ok);
         assert_eq!(inst.enter_initialization_mode(), Fmi2Status::Ok);
         assert_eq!(inst.exit_initialization_mode(), Fmi2Status::Error);

@@ -30,15 +30,32 @@ struct Parameters {
 
 impl Parameters {
     fn plant_params(&self) -> PlantParams {
-        let harmonics = [(1, self.ripple_a1, self.ripple_phi1), (2, self.ripple_a2, self.ripple_phi2)]
-            .into_iter()
-            .filter(|&(_, a, _)| a != 0.0)
-            .map(|(harmonic, amplitude, phase)| RippleHarmonic { harmonic, amplitude, phase })
-            .collect();
+        let harmonics = [
+            (1, self.ripple_a1, self.ripple_phi1),
+            (2, self.ripple_a2, self.ripple_phi2),
+        ]
+        .into_iter()
+        .filter(|&(_, a, _)| a != 0.0)
+        .map(|(harmonic, amplitude, phase)| RippleHarmonic {
+            harmonic,
+            amplitude,
+            phase,
+        })
+        .collect();
         PlantParams {
             mass: self.m,
-            friction: FrictionParams { fc: self.fc, fv: self.fv, fs: self.fs, vs: self.vs, c1: self.c1, omega: self.omega },
-            ripple: Ripple { period: self.ripple_period, harmonics },
+            friction: FrictionParams {
+                fc: self.fc,
+                fv: self.fv,
+                fs: self.fs,
+                vs: self.vs,
+                c1: self.c1,
+                omega: self.omega,
+            },
+            ripple: Ripple {
+                period: self.ripple_period,
+                harmonics,
+            },
         }
     }
 
@@ -73,7 +90,13 @@ pub struct ClmPlant {
 
 impl ClmPlant {
     fn state(&self) -> PlantState {
-        self.plant.as_ref().map_or(PlantState { y: self.params.y0, v: self.params.v0 }, Plant::state)
+        self.plant.as_ref().map_or(
+            PlantState {
+                y: self.params.y0,
+                v: self.params.v0,
+            },
+            Plant::state,
+        )
     }
 }
 
@@ -97,7 +120,11 @@ impl Model for ClmPlant {
     };
 
     fn instantiate(_ctx: &InstantiateContext) -> Result<Self, String> {
-        Ok(Self { params: Parameters::default(), u: 0.0, plant: None })
+        Ok(Self {
+            params: Parameters::default(),
+            u: 0.0,
+            plant: None,
+        })
     }
 
     fn get_real(&self, vr: u32) -> Result<f64, String> {
@@ -105,7 +132,10 @@ impl Model for ClmPlant {
             vr::U => Ok(self.u),
             vr::Y => Ok(self.state().y),
             vr::V => Ok(self.state().v),
-            _ => self.params.real(vr).ok_or_else(|| format!("no Real variable {vr}")),
+            _ => self
+                .params
+                .real(vr)
+                .ok_or_else(|| format!("no Real variable {vr}")),
         }
     }
 
@@ -114,7 +144,10 @@ impl Model for ClmPlant {
             self.u = value;
             return Ok(());
         }
-        let slot = self.params.real_mut(vr).ok_or_else(|| format!("no settable Real variable {vr}"))?;
+        let slot = self
+            .params
+            .real_mut(vr)
+            .ok_or_else(|| format!("no settable Real variable {vr}"))?;
         *slot = value;
         Ok(())
     }
@@ -138,20 +171,43 @@ impl Model for ClmPlant {
 
     fn exit_initialization(&mut self, log: &Logger) -> Result<(), String> {
         let p = &self.params;
-        let substeps = u32::try_from(p.substeps).map_err(|_| format!("invalid parameter `substeps` = {}: must be >= 1", p.substeps))?;
-        let config = IntegratorConfig { substeps, mode: IntegrationMode::Adaptive };
-        let plant = Plant::new(p.plant_params(), config, p.ts, PlantState { y: p.y0, v: p.v0 }).map_err(|e| e.to_string())?;
-        log.info("logEvents", &format!("plant initialized at y = {} m, v = {} m/s", p.y0, p.v0));
+        let substeps = u32::try_from(p.substeps).map_err(|_| {
+            format!(
+                "invalid parameter `substeps` = {}: must be >= 1",
+                p.substeps
+            )
+        })?;
+        let config = IntegratorConfig {
+            substeps,
+            mode: IntegrationMode::Adaptive,
+        };
+        let plant = Plant::new(
+            p.plant_params(),
+            config,
+            p.ts,
+            PlantState { y: p.y0, v: p.v0 },
+        )
+        .map_err(|e| e.to_string())?;
+        log.info(
+            "logEvents",
+            &format!("plant initialized at y = {} m, v = {} m/s", p.y0, p.v0),
+        );
         self.plant = Some(plant);
         Ok(())
     }
 
     fn do_step(&mut self, _t: f64, h: f64, _log: &Logger) -> Result<(), StepError> {
-        let plant = self.plant.as_mut().ok_or_else(|| StepError::Error("doStep before initialization".into()))?;
+        let plant = self
+            .plant
+            .as_mut()
+            .ok_or_else(|| StepError::Error("doStep before initialization".into()))?;
         plant.advance(self.u, h);
         let s = plant.state();
         if !(s.y.is_finite() && s.v.is_finite()) {
-            return Err(StepError::Error(format!("the state diverged (y = {}, v = {}); is the input force finite and bounded?", s.y, s.v)));
+            return Err(StepError::Error(format!(
+                "the state diverged (y = {}, v = {}); is the input force finite and bounded?",
+                s.y, s.v
+            )));
         }
         Ok(())
     }

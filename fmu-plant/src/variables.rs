@@ -33,8 +33,17 @@ const F: FrictionParams = FrictionParams::TABLE_I;
 const PARAM: Causality = Causality::Parameter;
 const FIXED: Variability = Variability::Fixed;
 
-const fn param(name: &'static str, vr: u32, start: f64, unit: &'static str, description: &'static str) -> Variable {
-    Variable::real(name, vr, PARAM, FIXED).start(start).unit(unit).describe(description)
+const fn param(
+    name: &'static str,
+    vr: u32,
+    start: f64,
+    unit: &'static str,
+    description: &'static str,
+) -> Variable {
+    Variable::real(name, vr, PARAM, FIXED)
+        .start(start)
+        .unit(unit)
+        .describe(description)
 }
 
 /// Units: SI exponents `[kg, m, s, A, K, mol, cd, rad]`.

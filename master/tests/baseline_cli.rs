@@ -3,15 +3,26 @@
 use std::process::Command;
 
 fn pgnn(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_pgnn")).args(args).output().expect("pgnn runs")
+    Command::new(env!("CARGO_BIN_EXE_pgnn"))
+        .args(args)
+        .output()
+        .expect("pgnn runs")
 }
 
 #[test]
 fn json_report_has_the_documented_shape_and_sane_values() {
     let out = pgnn(&["baseline", "--json"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
-    let mae = |ff: &str, r: &str| v["mae_um"][ff][r].as_f64().unwrap_or_else(|| panic!("mae_um.{ff}.{r}"));
+    let mae = |ff: &str, r: &str| {
+        v["mae_um"][ff][r]
+            .as_f64()
+            .unwrap_or_else(|| panic!("mae_um.{ff}.{r}"))
+    };
     for r in ["nominal", "fast", "slow"] {
         // Each feedforward improves on the one before it; the ideal one beats them all.
         assert!(mae("mass", r) < mae("none", r), "{r}");

@@ -43,19 +43,37 @@ pub struct LearnedModel {
 impl LearnedModel {
     /// A model file entry for `network`.
     pub fn new(network: Network, training: TrainingRecord) -> Self {
-        let features = network.kind.feature_map().names().iter().map(|s| (*s).to_owned()).collect();
-        Self { features, network, training }
+        let features = network
+            .kind
+            .feature_map()
+            .names()
+            .iter()
+            .map(|s| (*s).to_owned())
+            .collect();
+        Self {
+            features,
+            network,
+            training,
+        }
     }
 
     /// Checks the network against its declared kind and inputs.
     pub fn check(&self, kind: &str) -> Result<(), String> {
         self.network.validate().map_err(|e| e.to_string())?;
         if self.network.kind.name() != kind {
-            return Err(format!("the file's kind is `{kind}` but its network is `{}`", self.network.kind.name()));
+            return Err(format!(
+                "the file's kind is `{kind}` but its network is `{}`",
+                self.network.kind.name()
+            ));
         }
         let names = self.network.kind.feature_map().names();
-        if self.features.len() != names.len() || self.features.iter().zip(names).any(|(a, b)| a != b) {
-            return Err(format!("inputs {:?} do not match the {kind} inputs {names:?}", self.features));
+        if self.features.len() != names.len()
+            || self.features.iter().zip(names).any(|(a, b)| a != b)
+        {
+            return Err(format!(
+                "inputs {:?} do not match the {kind} inputs {names:?}",
+                self.features
+            ));
         }
         Ok(())
     }

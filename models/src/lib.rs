@@ -9,7 +9,9 @@
 use std::path::{Path, PathBuf};
 
 use pgnn_network::{Kind, Network};
-use pgnn_physics::feedforward::{FrictionCompensator, IdealFeedforward, InverseModel, MassFeedforward, Window};
+use pgnn_physics::feedforward::{
+    FrictionCompensator, IdealFeedforward, InverseModel, MassFeedforward, Window,
+};
 use serde::{Deserialize, Serialize};
 
 mod learned;
@@ -23,7 +25,9 @@ pub enum ModelFileError {
     #[error("unknown feedforward kind `{0}`; expected one of {KINDS:?}")]
     UnknownKind(String),
     /// The default file was asked for, but no resources folder is known.
-    #[error("no resources folder is known (fmuResourceLocation), so the default model file cannot be found; set `model_file`")]
+    #[error(
+        "no resources folder is known (fmuResourceLocation), so the default model file cannot be found; set `model_file`"
+    )]
     NoResources,
     /// Reading failed.
     #[error("cannot read the feedforward model file {path}: {source}")]
@@ -60,7 +64,9 @@ pub enum ModelFileError {
         reason: String,
     },
     /// The file was made for another sample time.
-    #[error("the model file {path} was made for ts = {file_ts} s, the controller runs at ts = {ts} s")]
+    #[error(
+        "the model file {path} was made for ts = {file_ts} s, the controller runs at ts = {ts} s"
+    )]
     SampleTime {
         /// The file.
         path: PathBuf,
@@ -72,7 +78,9 @@ pub enum ModelFileError {
 }
 
 /// The kinds of feedforward, by the names used in files and parameters.
-pub const KINDS: &[&str] = &["default", "none", "mass", "friction", "ideal", "nnarx", "pgnn1", "pgnn2"];
+pub const KINDS: &[&str] = &[
+    "default", "none", "mass", "friction", "ideal", "nnarx", "pgnn1", "pgnn2",
+];
 
 /// The kind that means "whatever model the FMU ships": `resources/feedforward.json`
 /// (or `model_file`) of any kind. A controller FMU made for one model is a drop-in.
@@ -150,10 +158,21 @@ impl FeedforwardModel {
 
     /// Reads a model file and checks that a learned model holds together.
     pub fn read(path: &Path) -> Result<Self, ModelFileError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ModelFileError::Read { path: path.into(), source })?;
-        let model: Self = serde_json::from_str(&text).map_err(|source| ModelFileError::Malformed { path: path.into(), source })?;
+        let text = std::fs::read_to_string(path).map_err(|source| ModelFileError::Read {
+            path: path.into(),
+            source,
+        })?;
+        let model: Self =
+            serde_json::from_str(&text).map_err(|source| ModelFileError::Malformed {
+                path: path.into(),
+                source,
+            })?;
         if let Self::Nnarx(m) | Self::Pgnn1(m) | Self::Pgnn2(m) = &model {
-            m.check(model.kind()).map_err(|reason| ModelFileError::InvalidNetwork { path: path.into(), reason })?;
+            m.check(model.kind())
+                .map_err(|reason| ModelFileError::InvalidNetwork {
+                    path: path.into(),
+                    reason,
+                })?;
         }
         Ok(model)
     }
@@ -184,10 +203,16 @@ pub const DEFAULT_IDENTIFICATION_SEED: u64 = 0;
 /// [`DEFAULT_IDENTIFICATION_SEED`], plus the ideal one: the files packaged into the
 /// controller FMU's `resources/` and the default of `pgnn loop`.
 pub fn default_baselines() -> Vec<FeedforwardModel> {
-    use pgnn_physics::identification::{ExperimentConfig, Split, fit_friction, fit_mass, run_experiment};
+    use pgnn_physics::identification::{
+        ExperimentConfig, Split, fit_friction, fit_mass, run_experiment,
+    };
     use pgnn_physics::params::{PlantParams, TS};
     let plant = PlantParams::default();
-    let data = run_experiment(&plant, &ExperimentConfig::paper(DEFAULT_IDENTIFICATION_SEED)).expect("the default experiment is valid");
+    let data = run_experiment(
+        &plant,
+        &ExperimentConfig::paper(DEFAULT_IDENTIFICATION_SEED),
+    )
+    .expect("the default experiment is valid");
     let train = Split::paper(data.usable()).train;
     vec![
         FeedforwardModel::Mass(fit_mass(&data, train.clone())),
@@ -199,9 +224,17 @@ pub fn default_baselines() -> Vec<FeedforwardModel> {
 /// Where the model of `kind` is read from: `model_file` if given (a relative path is
 /// looked up in `resources` first, then taken as is), else `resources/<kind>.json`
 /// (`resources/feedforward.json` for [`DEFAULT_KIND`]).
-pub fn model_path(kind: &str, model_file: &str, resources: Option<&Path>) -> Result<PathBuf, ModelFileError> {
+pub fn model_path(
+    kind: &str,
+    model_file: &str,
+    resources: Option<&Path>,
+) -> Result<PathBuf, ModelFileError> {
     if model_file.is_empty() {
-        let name = if kind == DEFAULT_KIND { DEFAULT_FILE.to_owned() } else { format!("{kind}.json") };
+        let name = if kind == DEFAULT_KIND {
+            DEFAULT_FILE.to_owned()
+        } else {
+            format!("{kind}.json")
+        };
         return Ok(resources.ok_or(ModelFileError::NoResources)?.join(name));
     }
     let given = PathBuf::from(model_file);
@@ -214,7 +247,12 @@ pub fn model_path(kind: &str, model_file: &str, resources: Option<&Path>) -> Res
 }
 
 /// Loads the feedforward of `kind` and checks it fits a controller at sample time `ts`.
-pub fn load(kind: &str, model_file: &str, resources: Option<&Path>, ts: f64) -> Result<FeedforwardModel, ModelFileError> {
+pub fn load(
+    kind: &str,
+    model_file: &str,
+    resources: Option<&Path>,
+    ts: f64,
+) -> Result<FeedforwardModel, ModelFileError> {
     if !KINDS.contains(&kind) {
         return Err(ModelFileError::UnknownKind(kind.into()));
     }
@@ -224,7 +262,11 @@ pub fn load(kind: &str, model_file: &str, resources: Option<&Path>, ts: f64) -> 
     let path = model_path(kind, model_file, resources)?;
     let model = FeedforwardModel::read(&path)?;
     if kind != DEFAULT_KIND && model.kind() != kind {
-        return Err(ModelFileError::KindMismatch { path, found: model.kind(), wanted: kind.into() });
+        return Err(ModelFileError::KindMismatch {
+            path,
+            found: model.kind(),
+            wanted: kind.into(),
+        });
     }
     if let Some(file_ts) = model.ts() {
         if (file_ts - ts).abs() > 1e-12 * ts {
@@ -249,9 +291,20 @@ mod tests {
     fn files_round_trip_bit_for_bit() {
         let dir = tempfile::tempdir().unwrap();
         let models = [
-            FeedforwardModel::Mass(MassFeedforward { m: 19.962_663_617_903_058, ts: TS }),
-            FeedforwardModel::Friction(FrictionCompensator { m: 19.968, fv: 39.381_1, fc: 8.894_0 + 1e-15, ts: TS }),
-            FeedforwardModel::Ideal(IdealFeedforward { plant: PlantParams::default(), ts: TS }),
+            FeedforwardModel::Mass(MassFeedforward {
+                m: 19.962_663_617_903_058,
+                ts: TS,
+            }),
+            FeedforwardModel::Friction(FrictionCompensator {
+                m: 19.968,
+                fv: 39.381_1,
+                fc: 8.894_0 + 1e-15,
+                ts: TS,
+            }),
+            FeedforwardModel::Ideal(IdealFeedforward {
+                plant: PlantParams::default(),
+                ts: TS,
+            }),
         ];
         for m in models {
             let p = write(dir.path(), &format!("{}.json", m.kind()), &m.to_json());
@@ -271,8 +324,15 @@ mod tests {
         write(dir.path(), "mass.json", "{\"kind\": \"mass\", \"m\": ");
         assert!(err(load("mass", "", d, TS)).contains("malformed"));
         write(dir.path(), "mass.json", "{\"kind\": \"mass\", \"m\": 20.0}");
-        assert!(err(load("mass", "", d, TS)).contains("malformed"), "missing ts");
-        write(dir.path(), "other.json", &FeedforwardModel::Mass(MassFeedforward { m: 20.0, ts: TS }).to_json());
+        assert!(
+            err(load("mass", "", d, TS)).contains("malformed"),
+            "missing ts"
+        );
+        write(
+            dir.path(),
+            "other.json",
+            &FeedforwardModel::Mass(MassFeedforward { m: 20.0, ts: TS }).to_json(),
+        );
         assert!(err(load("friction", "other.json", d, TS)).contains("holds a `mass` feedforward"));
         assert!(err(load("mass", "other.json", d, 2e-4)).contains("ts = 0.0001 s"));
         assert_eq!(load("none", "", None, TS).unwrap(), FeedforwardModel::None);
@@ -285,6 +345,9 @@ mod tests {
         write(dir.path(), DEFAULT_FILE, &m.to_json());
         assert_eq!(load(DEFAULT_KIND, "", Some(dir.path()), TS).unwrap(), m);
         write(dir.path(), "other.json", &FeedforwardModel::None.to_json());
-        assert_eq!(load(DEFAULT_KIND, "other.json", Some(dir.path()), TS).unwrap(), FeedforwardModel::None);
+        assert_eq!(
+            load(DEFAULT_KIND, "other.json", Some(dir.path()), TS).unwrap(),
+            FeedforwardModel::None
+        );
     }
 }

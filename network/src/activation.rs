@@ -105,7 +105,10 @@ mod tests {
         for i in 0..=70_000 {
             let y = -f64::from(i) * 0.01;
             let (a, b) = (exp_nonpositive(y), y.exp());
-            assert!((a - b).abs() <= 4.0 * f64::EPSILON * b, "exp({y}) = {a} vs {b}");
+            assert!(
+                (a - b).abs() <= 4.0 * f64::EPSILON * b,
+                "exp({y}) = {a} vs {b}"
+            );
         }
     }
 
@@ -114,7 +117,10 @@ mod tests {
         for i in -200_000..=200_000 {
             let x = f64::from(i) * 1e-4;
             let (a, b) = (tanh(x), x.tanh());
-            assert!((a - b).abs() <= 4.0 * f64::EPSILON, "tanh({x}) = {a} vs {b}");
+            assert!(
+                (a - b).abs() <= 4.0 * f64::EPSILON,
+                "tanh({x}) = {a} vs {b}"
+            );
         }
         assert_eq!(tanh(0.0), 0.0);
         assert_eq!(tanh(800.0), 1.0);

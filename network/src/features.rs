@@ -34,7 +34,16 @@ impl FeatureMap {
     pub fn names(self) -> &'static [&'static str] {
         match self {
             FeatureMap::Nnarx => &["r(t+1)", "r(t)", "r(t-1)", "r(t-2)", "u(t-1)"],
-            FeatureMap::PhysicsGuided => &["ddr(t)", "u(t-1)", "r(t)", "r(t-1)", "dr(t)", "dr(t-1)", "sign(dr(t))", "sign(dr(t-1))"],
+            FeatureMap::PhysicsGuided => &[
+                "ddr(t)",
+                "u(t-1)",
+                "r(t)",
+                "r(t-1)",
+                "dr(t)",
+                "dr(t-1)",
+                "sign(dr(t))",
+                "sign(dr(t-1))",
+            ],
         }
     }
 
@@ -48,7 +57,16 @@ impl FeatureMap {
             }
             FeatureMap::PhysicsGuided => {
                 let (dr, dr1) = (w.dx(ts), w.dx_prev(ts));
-                x = [w.ddx(ts), u_prev, w.now, w.prev, dr, dr1, sign(dr), sign(dr1)];
+                x = [
+                    w.ddx(ts),
+                    u_prev,
+                    w.now,
+                    w.prev,
+                    dr,
+                    dr1,
+                    sign(dr),
+                    sign(dr1),
+                ];
             }
         }
         x

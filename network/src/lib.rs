@@ -13,7 +13,7 @@ mod network;
 mod normalization;
 
 pub use activation::{Activation, relu, tanh};
-pub use features::{FeatureMap, MAX_FEATURES, Features};
+pub use features::{FeatureMap, Features, MAX_FEATURES};
 pub use layout::Layout;
 pub use network::{Kind, Network, NetworkError};
 pub use normalization::MinMax;

@@ -55,7 +55,11 @@ impl Kind {
 
     /// The layout of a network of this kind with `hidden` neurons.
     pub const fn layout(self, hidden: usize) -> Layout {
-        Layout { inputs: self.feature_map().dim(), hidden, linear: self.has_physics_layer() }
+        Layout {
+            inputs: self.feature_map().dim(),
+            hidden,
+            linear: self.has_physics_layer(),
+        }
     }
 }
 
@@ -115,7 +119,12 @@ impl Network {
         }
         let layout = self.layout();
         if self.params.len() != layout.len() {
-            return Err(NetworkError::ParameterCount { kind: self.kind.name(), hidden: self.hidden, expected: layout.len(), got: self.params.len() });
+            return Err(NetworkError::ParameterCount {
+                kind: self.kind.name(),
+                hidden: self.hidden,
+                expected: layout.len(),
+                got: self.params.len(),
+            });
         }
         if self.input_norm.dim() != layout.inputs || !self.input_norm.is_valid() {
             return Err(NetworkError::Normalization("input"));
@@ -208,7 +217,8 @@ impl Network {
     #[inline]
     pub fn force_of(&self, x: &Features) -> f64 {
         let xn = self.normalize(x);
-        self.output_norm.invert(0, self.output_with(&self.params, &xn))
+        self.output_norm
+            .invert(0, self.output_with(&self.params, &xn))
     }
 
     /// `du(t)/du(t-1)` at raw features `x`: the gain of the recursion's feedback path
@@ -231,14 +241,20 @@ impl Network {
     /// The physics layer's weights in physical units (PGNN-II): `u = sum_i w_i x_i + ...`.
     pub fn physical_weights(&self) -> Option<Vec<f64>> {
         let l = self.layout();
-        l.linear.then(|| (0..l.inputs).map(|i| self.params[l.wp(i)] * self.output_norm.gain(0) / self.input_norm.gain(i)).collect())
+        l.linear.then(|| {
+            (0..l.inputs)
+                .map(|i| self.params[l.wp(i)] * self.output_norm.gain(0) / self.input_norm.gain(i))
+                .collect()
+        })
     }
 
     /// Normalized weights and output bias that make the physics layer equal `u = sum_i
     /// w_i x_i` in physical units (for initialization from the friction compensator).
     pub fn normalized_linear(&self, w: &[f64]) -> (Vec<f64>, f64) {
         let ru = self.output_norm.gain(0);
-        let weights = (0..w.len()).map(|i| w[i] * self.input_norm.gain(i) / ru).collect();
+        let weights = (0..w.len())
+            .map(|i| w[i] * self.input_norm.gain(i) / ru)
+            .collect();
         let offset: f64 = (0..w.len()).map(|i| w[i] * self.input_norm.center(i)).sum();
         (weights, (offset - self.output_norm.center(0)) / ru)
     }

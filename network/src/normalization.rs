@@ -41,25 +41,42 @@ impl MinMax {
     /// Center of channel `i` (0 for a constant channel).
     #[inline]
     pub fn center(&self, i: usize) -> f64 {
-        if self.max[i] > self.min[i] { (self.max[i] + self.min[i]) / 2.0 } else { 0.0 }
+        if self.max[i] > self.min[i] {
+            (self.max[i] + self.min[i]) / 2.0
+        } else {
+            0.0
+        }
     }
 
     /// Normalizes channel `i`.
     #[inline]
     pub fn apply(&self, i: usize, x: f64) -> f64 {
         let r = self.max[i] - self.min[i];
-        if r > 0.0 { 2.0 * (x - self.min[i]) / r - 1.0 } else { x }
+        if r > 0.0 {
+            2.0 * (x - self.min[i]) / r - 1.0
+        } else {
+            x
+        }
     }
 
     /// Inverts [`Self::apply`].
     #[inline]
     pub fn invert(&self, i: usize, xn: f64) -> f64 {
         let r = self.max[i] - self.min[i];
-        if r > 0.0 { (xn + 1.0) * r / 2.0 + self.min[i] } else { xn }
+        if r > 0.0 {
+            (xn + 1.0) * r / 2.0 + self.min[i]
+        } else {
+            xn
+        }
     }
 
     /// True when every bound is finite and ordered.
     pub fn is_valid(&self) -> bool {
-        self.min.len() == self.max.len() && self.min.iter().zip(&self.max).all(|(a, b)| a.is_finite() && b.is_finite() && a <= b)
+        self.min.len() == self.max.len()
+            && self
+                .min
+                .iter()
+                .zip(&self.max)
+                .all(|(a, b)| a.is_finite() && b.is_finite() && a <= b)
     }
 }

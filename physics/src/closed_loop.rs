@@ -58,7 +58,15 @@ pub struct Trace {
 impl Trace {
     fn with_capacity(n: usize) -> Self {
         let v = || Vec::with_capacity(n);
-        Self { t: v(), r: v(), y: v(), e: v(), u_ff: v(), u_fb: v(), u: v() }
+        Self {
+            t: v(),
+            r: v(),
+            y: v(),
+            e: v(),
+            u_ff: v(),
+            u_fb: v(),
+            u: v(),
+        }
     }
 
     fn push(&mut self, s: &LoopSample) {
@@ -115,7 +123,10 @@ impl Reference {
     /// `Reference::new(cycle.positions(cycles))`.
     pub fn cycles(cycle: BackAndForth, cycles: u64) -> Self {
         assert!(cycles >= 1, "at least one cycle");
-        Self::Cycles { cycle: Box::new(cycle), cycles }
+        Self::Cycles {
+            cycle: Box::new(cycle),
+            cycles,
+        }
     }
 
     /// `r[k]` for any `k`, held outside the samples.
@@ -132,7 +143,12 @@ impl Reference {
     /// The window `r[k+1], r[k], r[k-1], r[k-2]`.
     #[inline]
     pub fn window(&self, k: i64) -> Window {
-        Window { next: self.at(k + 1), now: self.at(k), prev: self.at(k - 1), prev2: self.at(k - 2) }
+        Window {
+            next: self.at(k + 1),
+            now: self.at(k),
+            prev: self.at(k - 1),
+            prev2: self.at(k - 2),
+        }
     }
 
     /// Number of samples.
@@ -161,8 +177,18 @@ pub struct ClosedLoop<M> {
 
 impl<M: InverseModel> ClosedLoop<M> {
     /// A loop at sample 0.
-    pub fn new(plant: Plant, feedback: FeedbackController, feedforward: M, reference: Reference) -> Self {
-        Self { plant, controller: Controller::new(feedback, feedforward), reference, k: 0 }
+    pub fn new(
+        plant: Plant,
+        feedback: FeedbackController,
+        feedforward: M,
+        reference: Reference,
+    ) -> Self {
+        Self {
+            plant,
+            controller: Controller::new(feedback, feedforward),
+            reference,
+            k: 0,
+        }
     }
 
     /// Adds dither to the plant input.
@@ -193,7 +219,16 @@ impl<M: InverseModel> ClosedLoop<M> {
         self.controller.advance(&out);
         self.plant.step(out.u);
         self.k += 1;
-        LoopSample { t: k as f64 * ts, r: w.now, y, e: out.e, u_ff: out.u_ff, u_fb: out.u_fb, dither: out.dither, u: out.u }
+        LoopSample {
+            t: k as f64 * ts,
+            r: w.now,
+            y,
+            e: out.e,
+            u_ff: out.u_ff,
+            u_fb: out.u_fb,
+            dither: out.dither,
+            u: out.u,
+        }
     }
 
     /// Runs `n` samples and records them.

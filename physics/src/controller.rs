@@ -75,7 +75,13 @@ impl<M: InverseModel> Controller<M> {
         let u_ff = self.feedforward.output(w);
         let dither = self.dither.as_ref().map_or(0.0, Dither::value);
         let u = (u_fb + u_ff + dither).clamp(-self.force_limit, self.force_limit);
-        ControllerOutput { e, u_fb, u_ff, dither, u }
+        ControllerOutput {
+            e,
+            u_fb,
+            u_ff,
+            dither,
+            u,
+        }
     }
 
     /// Commits the sample whose signals `out` were computed by [`Self::output`].

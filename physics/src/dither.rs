@@ -23,7 +23,11 @@ pub struct DitherConfig {
 impl DitherConfig {
     /// The paper's dither: 80 N, held 0.01 s.
     pub fn paper(seed: u64) -> Self {
-        Self { std_dev: 80.0, hold_samples: 100, seed }
+        Self {
+            std_dev: 80.0,
+            hold_samples: 100,
+            seed,
+        }
     }
 }
 
@@ -43,12 +47,22 @@ impl Dither {
     pub fn new(config: DitherConfig) -> Result<Self, ParameterError> {
         let sd = non_negative("dither_std_dev", config.std_dev)?;
         if config.hold_samples == 0 {
-            return Err(ParameterError::new("dither_hold_samples", 0.0, "must be >= 1"));
+            return Err(ParameterError::new(
+                "dither_hold_samples",
+                0.0,
+                "must be >= 1",
+            ));
         }
         let normal = Normal::new(0.0, sd).expect("finite non-negative standard deviation");
         let mut rng = ChaCha8Rng::seed_from_u64(config.seed);
         let value = normal.sample(&mut rng);
-        Ok(Self { normal, rng, hold: config.hold_samples, left: config.hold_samples, value })
+        Ok(Self {
+            normal,
+            rng,
+            hold: config.hold_samples,
+            left: config.hold_samples,
+            value,
+        })
     }
 
     /// The dither of the current sample [N].
@@ -84,13 +98,19 @@ mod tests {
     fn held_white_noise_of_the_given_deviation() {
         let mut d = Dither::new(DitherConfig::paper(11)).unwrap();
         let x: Vec<f64> = (0..100 * 4000).map(|_| d.next_value()).collect();
-        let held: Vec<f64> = x.chunks(100).map(|c| {
-            assert!(c.iter().all(|&v| v == c[0]), "held over 100 samples");
-            c[0]
-        }).collect();
+        let held: Vec<f64> = x
+            .chunks(100)
+            .map(|c| {
+                assert!(c.iter().all(|&v| v == c[0]), "held over 100 samples");
+                c[0]
+            })
+            .collect();
         let mean = held.iter().sum::<f64>() / held.len() as f64;
         let sd = (held.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / held.len() as f64).sqrt();
-        assert!(mean.abs() < 4.0 && (sd - 80.0).abs() < 3.0, "mean {mean} sd {sd}");
+        assert!(
+            mean.abs() < 4.0 && (sd - 80.0).abs() < 3.0,
+            "mean {mean} sd {sd}"
+        );
         // Consecutive held values are uncorrelated.
         let lag1 = held.windows(2).map(|w| w[0] * w[1]).sum::<f64>() / (held.len() - 1) as f64;
         assert!(lag1.abs() < 0.05 * sd * sd);
@@ -100,9 +120,17 @@ mod tests {
 
     #[test]
     fn bad_settings_are_refused_by_name() {
-        let e = Dither::new(DitherConfig { std_dev: -1.0, ..DitherConfig::paper(0) }).unwrap_err();
+        let e = Dither::new(DitherConfig {
+            std_dev: -1.0,
+            ..DitherConfig::paper(0)
+        })
+        .unwrap_err();
         assert_eq!(e.name, "dither_std_dev");
-        let e = Dither::new(DitherConfig { hold_samples: 0, ..DitherConfig::paper(0) }).unwrap_err();
+        let e = Dither::new(DitherConfig {
+            hold_samples: 0,
+            ..DitherConfig::paper(0)
+        })
+        .unwrap_err();
         assert_eq!(e.name, "dither_hold_samples");
     }
 }

@@ -27,7 +27,12 @@ pub fn track<M: InverseModel>(
 }
 
 /// Mean absolute tracking error over one back-and-forth motion of `preset` [m].
-pub fn tracking_mae<M: InverseModel>(plant: &PlantParams, model: M, preset: Preset, ts: f64) -> Result<f64, ParameterError> {
+pub fn tracking_mae<M: InverseModel>(
+    plant: &PlantParams,
+    model: M,
+    preset: Preset,
+    ts: f64,
+) -> Result<f64, ParameterError> {
     let trace = track(plant, IntegratorConfig::default(), model, preset, 1, ts)?;
     Ok(trace.mae(0..trace.len()))
 }

@@ -60,7 +60,10 @@ fn polymul(a: &[f64], b: &[f64]) -> Vec<f64> {
 pub fn series() -> TransferFunction {
     let k = GAIN * W_LEAD_POLE * W_LOW_PASS / W_LEAD_ZERO;
     let num = polymul(&[k], &polymul(&[1.0, W_INTEGRATOR], &[1.0, W_LEAD_ZERO]));
-    let den = polymul(&[1.0, 0.0], &polymul(&[1.0, W_LEAD_POLE], &[1.0, W_LOW_PASS]));
+    let den = polymul(
+        &[1.0, 0.0],
+        &polymul(&[1.0, W_LEAD_POLE], &[1.0, W_LOW_PASS]),
+    );
     TransferFunction { num, den }
 }
 
@@ -70,9 +73,15 @@ pub fn printed() -> TransferFunction {
     let parallel = {
         let a = polymul(&[1.0, W_INTEGRATOR], &[1.0, W_LEAD_POLE]);
         let b = polymul(&[1.0, 0.0], &[1.0, W_LEAD_ZERO]);
-        a.iter().zip(&b).map(|(x, y)| GAIN * (x + y)).collect::<Vec<_>>()
+        a.iter()
+            .zip(&b)
+            .map(|(x, y)| GAIN * (x + y))
+            .collect::<Vec<_>>()
     };
-    let den = polymul(&[1.0, 0.0], &polymul(&[1.0, W_LEAD_POLE], &[1.0, W_LOW_PASS]));
+    let den = polymul(
+        &[1.0, 0.0],
+        &polymul(&[1.0, W_LEAD_POLE], &[1.0, W_LOW_PASS]),
+    );
     TransferFunction { num: parallel, den }
 }
 
@@ -104,7 +113,10 @@ impl StateSpace {
     /// Controllable canonical form of a strictly proper third-order transfer function.
     pub fn from_tf(tf: &TransferFunction) -> Self {
         assert_eq!(tf.den.len(), ORDER + 1, "third-order denominator expected");
-        assert!(tf.num.len() <= ORDER, "strictly proper transfer function expected");
+        assert!(
+            tf.num.len() <= ORDER,
+            "strictly proper transfer function expected"
+        );
         let lead = tf.den[0];
         let den: Vec<f64> = tf.den.iter().map(|x| x / lead).collect();
         let mut num = vec![0.0; ORDER - tf.num.len()];
@@ -126,7 +138,9 @@ impl StateSpace {
     /// `Cd = C M`, `Dd = D + C M B ts/2`.
     pub fn tustin(&self, ts: f64) -> Self {
         let i = Mat::identity();
-        let m = (i - self.a * (ts / 2.0)).try_inverse().expect("I - A Ts/2 is regular for a stable or integrating A");
+        let m = (i - self.a * (ts / 2.0))
+            .try_inverse()
+            .expect("I - A Ts/2 is regular for a stable or integrating A");
         let cm = (self.c.transpose() * m).transpose();
         Self {
             a: m * (i + self.a * (ts / 2.0)),
@@ -169,7 +183,10 @@ impl FeedbackController {
 
     /// A controller from a discrete state-space system, state zero.
     pub fn from_discrete(sys: StateSpace) -> Self {
-        Self { sys, x: Vector::zeros() }
+        Self {
+            sys,
+            x: Vector::zeros(),
+        }
     }
 
     /// The discrete system.

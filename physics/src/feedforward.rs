@@ -35,13 +35,23 @@ pub struct Window {
 impl Window {
     /// The window of `x` around index `t` (needs `2 <= t < x.len() - 1`).
     pub fn of(x: &[f64], t: usize) -> Self {
-        Self { next: x[t + 1], now: x[t], prev: x[t - 1], prev2: x[t - 2] }
+        Self {
+            next: x[t + 1],
+            now: x[t],
+            prev: x[t - 1],
+            prev2: x[t - 2],
+        }
     }
 
     /// Shifts in a new `x(t+1)`.
     #[inline]
     pub fn shifted(self, next: f64) -> Self {
-        Self { next, now: self.next, prev: self.now, prev2: self.prev }
+        Self {
+            next,
+            now: self.next,
+            prev: self.now,
+            prev2: self.prev,
+        }
     }
 
     /// ZOH acceleration operator `ddr(t) = 2/Ts^2 (x(t+1) - 2 x(t) + x(t-1))`.
@@ -113,10 +123,7 @@ impl InverseModel for FrictionCompensator {
     #[inline]
     fn force(&self, w: &Window, u_prev: f64) -> f64 {
         let (dr, dr1) = (w.dx(self.ts), w.dx_prev(self.ts));
-        -u_prev
-            + self.m * w.ddx(self.ts)
-            + self.fv * (dr + dr1)
-            + self.fc * (sign(dr) + sign(dr1))
+        -u_prev + self.m * w.ddx(self.ts) + self.fv * (dr + dr1) + self.fc * (sign(dr) + sign(dr1))
     }
 }
 

@@ -13,7 +13,9 @@ use crate::closed_loop::{ClosedLoop, Reference};
 use crate::dither::{Dither, DitherConfig};
 use crate::error::ParameterError;
 use crate::feedback::FeedbackController;
-use crate::feedforward::{FrictionCompensator, InverseModel, MassFeedforward, NoFeedforward, Window};
+use crate::feedforward::{
+    FrictionCompensator, InverseModel, MassFeedforward, NoFeedforward, Window,
+};
 use crate::params::{PlantParams, TS, sign};
 use crate::plant::{IntegratorConfig, Plant, PlantState};
 use crate::trajectory::{BackAndForth, Preset};
@@ -34,7 +36,12 @@ pub struct ExperimentConfig {
 impl ExperimentConfig {
     /// The paper's experiment with the given dither seed.
     pub fn paper(seed: u64) -> Self {
-        Self { preset: Preset::Nominal, cycles: 4, dither: DitherConfig::paper(seed), ts: TS }
+        Self {
+            preset: Preset::Nominal,
+            cycles: 4,
+            dither: DitherConfig::paper(seed),
+            ts: TS,
+        }
     }
 }
 
@@ -88,7 +95,10 @@ impl IoData {
 }
 
 /// Runs the identification experiment in process.
-pub fn run_experiment(plant: &PlantParams, config: &ExperimentConfig) -> Result<IoData, ParameterError> {
+pub fn run_experiment(
+    plant: &PlantParams,
+    config: &ExperimentConfig,
+) -> Result<IoData, ParameterError> {
     let cycle = BackAndForth::preset(config.preset, config.ts);
     let reference = Reference::new(cycle.positions(config.cycles));
     let n = reference.len();
@@ -98,10 +108,19 @@ pub fn run_experiment(plant: &PlantParams, config: &ExperimentConfig) -> Result<
         config.ts,
         PlantState { y: 0.0, v: 0.0 },
     )?;
-    let mut lp = ClosedLoop::new(plant, FeedbackController::pid(config.ts), NoFeedforward, reference)
-        .with_dither(Dither::new(config.dither)?);
+    let mut lp = ClosedLoop::new(
+        plant,
+        FeedbackController::pid(config.ts),
+        NoFeedforward,
+        reference,
+    )
+    .with_dither(Dither::new(config.dither)?);
     let trace = lp.run(n);
-    Ok(IoData { ts: config.ts, u: trace.u, y: trace.y })
+    Ok(IoData {
+        ts: config.ts,
+        u: trace.u,
+        y: trace.y,
+    })
 }
 
 /// Contiguous training, validation and test blocks of the usable samples.
@@ -131,18 +150,28 @@ impl Split {
         let n = usable.len() as f64;
         let a = usable.start + (n * train).round() as usize;
         let b = a + (n * validation).round() as usize;
-        Self { train: usable.start..a, validation: a..b, test: b..usable.end }
+        Self {
+            train: usable.start..a,
+            validation: a..b,
+            test: b..usable.end,
+        }
     }
 }
 
 /// Least-squares fit of `u(t) + u(t-1) = theta' phi(t)` over `range`.
-fn least_squares(data: &IoData, range: Range<usize>, regressors: impl Fn(&Window) -> Vec<f64>) -> Vec<f64> {
+fn least_squares(
+    data: &IoData,
+    range: Range<usize>,
+    regressors: impl Fn(&Window) -> Vec<f64>,
+) -> Vec<f64> {
     let rows: Vec<Vec<f64>> = range.clone().map(|t| regressors(&data.window(t))).collect();
     let p = rows.first().map_or(0, Vec::len);
     let a = DMatrix::from_fn(rows.len(), p, |i, j| rows[i][j]);
     let b = DVector::from_iterator(rows.len(), range.map(|t| data.u[t] + data.u[t - 1]));
     // Column scaling keeps the problem well conditioned (ddr ~ 1e1, sign ~ 1).
-    let scale: Vec<f64> = (0..p).map(|j| a.column(j).norm().max(f64::MIN_POSITIVE)).collect();
+    let scale: Vec<f64> = (0..p)
+        .map(|j| a.column(j).norm().max(f64::MIN_POSITIVE))
+        .collect();
     let a_scaled = DMatrix::from_fn(a.nrows(), p, |i, j| a[(i, j)] / scale[j]);
     let theta = a_scaled
         .svd(true, true)
@@ -166,5 +195,10 @@ pub fn fit_friction(data: &IoData, range: Range<usize>) -> FrictionCompensator {
         let (v, v1) = (w.dx(ts), w.dx_prev(ts));
         vec![w.ddx(ts), v + v1, sign(v) + sign(v1)]
     });
-    FrictionCompensator { m: theta[0], fv: theta[1], fc: theta[2], ts }
+    FrictionCompensator {
+        m: theta[0],
+        fv: theta[1],
+        fc: theta[2],
+        ts,
+    }
 }

@@ -88,7 +88,10 @@ impl Ripple {
 
     /// No ripple: the plant is exactly eq:CLM.
     pub fn none() -> Self {
-        Self { period: Self::DEFAULT_PERIOD, harmonics: Vec::new() }
+        Self {
+            period: Self::DEFAULT_PERIOD,
+            harmonics: Vec::new(),
+        }
     }
 
     /// A single fundamental of the given amplitude at the default pitch.
@@ -96,9 +99,16 @@ impl Ripple {
         let harmonics = if amplitude == 0.0 {
             Vec::new()
         } else {
-            vec![RippleHarmonic { harmonic: 1, amplitude, phase: 0.0 }]
+            vec![RippleHarmonic {
+                harmonic: 1,
+                amplitude,
+                phase: 0.0,
+            }]
         };
-        Self { period: Self::DEFAULT_PERIOD, harmonics }
+        Self {
+            period: Self::DEFAULT_PERIOD,
+            harmonics,
+        }
     }
 
     /// Ripple force at position `y` [N].
@@ -143,12 +153,19 @@ pub struct PlantParams {
 impl PlantParams {
     /// Table I of the paper, no ripple: exactly eq:CLM with eq:FrictionModel.
     pub fn table_i() -> Self {
-        Self { mass: 19.96, friction: FrictionParams::TABLE_I, ripple: Ripple::none() }
+        Self {
+            mass: 19.96,
+            friction: FrictionParams::TABLE_I,
+            ripple: Ripple::none(),
+        }
     }
 
     /// Table I with a fundamental ripple of the given amplitude [N].
     pub fn with_ripple_amplitude(amplitude: f64) -> Self {
-        Self { ripple: Ripple::fundamental(amplitude), ..Self::table_i() }
+        Self {
+            ripple: Ripple::fundamental(amplitude),
+            ..Self::table_i()
+        }
     }
 
     /// Rejects non-physical values, naming the parameter.
@@ -163,7 +180,9 @@ impl PlantParams {
     pub fn friction_force(&self, v: f64, y: f64) -> f64 {
         let f = &self.friction;
         let s = sign(v);
-        f.fv * v + s * (f.fc + (f.fs - f.fc) * (-(v / f.vs).powi(2)).exp()) + f.c1 * (f.omega * y).sin()
+        f.fv * v
+            + s * (f.fc + (f.fs - f.fc) * (-(v / f.vs).powi(2)).exp())
+            + f.c1 * (f.omega * y).sin()
     }
 
     /// Forces that depend on position only, acting also at rest: the sinusoid of

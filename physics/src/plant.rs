@@ -70,7 +70,10 @@ impl IntegratorConfig {
 
 impl Default for IntegratorConfig {
     fn default() -> Self {
-        Self { substeps: Self::DEFAULT_SUBSTEPS, mode: IntegrationMode::Adaptive }
+        Self {
+            substeps: Self::DEFAULT_SUBSTEPS,
+            mode: IntegrationMode::Adaptive,
+        }
     }
 }
 
@@ -125,7 +128,12 @@ impl Plant {
 
     /// Table I plus default ripple, at rest at 0, `Ts = 1e-4 s`.
     pub fn nominal(params: PlantParams) -> Result<Self, ParameterError> {
-        Self::new(params, IntegratorConfig::default(), TS, PlantState { y: 0.0, v: 0.0 })
+        Self::new(
+            params,
+            IntegratorConfig::default(),
+            TS,
+            PlantState { y: 0.0, v: 0.0 },
+        )
     }
 
     /// The parameters.
@@ -188,11 +196,19 @@ impl Plant {
         if !uniform {
             self.pos.rebase(self.state.y);
         }
-        let intervals = if !uniform && self.stays_smooth(u, dt) { 1 } else { self.config.substeps };
+        let intervals = if !uniform && self.stays_smooth(u, dt) {
+            1
+        } else {
+            self.config.substeps
+        };
         let h = dt / f64::from(intervals);
         for i in 0..intervals {
             // Integrate up to the end of interval i; events may split it.
-            let end = if i + 1 == intervals { dt } else { h * f64::from(i + 1) };
+            let end = if i + 1 == intervals {
+                dt
+            } else {
+                h * f64::from(i + 1)
+            };
             let mut t = h * f64::from(i);
             while t < end {
                 if self.state.v == 0.0 {
@@ -215,7 +231,10 @@ impl Plant {
                 } else {
                     let tau = self.locate_rest(u, len, uniform);
                     let at_rest = self.rk4(self.state, u, tau, uniform);
-                    self.state = PlantState { y: at_rest.y, v: 0.0 };
+                    self.state = PlantState {
+                        y: at_rest.y,
+                        v: 0.0,
+                    };
                     t += tau;
                 }
             }
@@ -227,14 +246,17 @@ impl Plant {
     fn stays_smooth(&self, u: f64, dt: f64) -> bool {
         let v = self.state.v.abs();
         let f = &self.params.friction;
-        let accel_bound =
-            (u.abs() + f.fv * (2.0 * v + 1.0) + self.force_bound) / self.params.mass;
+        let accel_bound = (u.abs() + f.fv * (2.0 * v + 1.0) + self.force_bound) / self.params.mass;
         v - accel_bound * dt > SMOOTH_SPEED_IN_VS * f.vs
     }
 
     #[inline]
     fn position_force(&self, y: f64, uniform: bool) -> f64 {
-        if uniform { self.pos.force_direct(y) } else { self.pos.force(y) }
+        if uniform {
+            self.pos.force_direct(y)
+        } else {
+            self.pos.force(y)
+        }
     }
 
     /// Acceleration while sliding in direction `self.dir` [m/s^2].
@@ -244,7 +266,11 @@ impl Plant {
         let x = v / f.vs;
         let x2 = x * x;
         // exp(-40) * 6 N is 2.5e-17 N, below the rounding of the other terms.
-        let stribeck = if uniform || x2 < 40.0 { (f.fs - f.fc) * (-x2).exp() } else { 0.0 };
+        let stribeck = if uniform || x2 < 40.0 {
+            (f.fs - f.fc) * (-x2).exp()
+        } else {
+            0.0
+        };
         let fric = f.fv * v + self.dir * (f.fc + stribeck);
         (u - fric - self.position_force(y, uniform)) / self.params.mass
     }

@@ -46,7 +46,11 @@ impl PositionForce {
         let mut terms = Vec::new();
         let f = &params.friction;
         if f.c1 != 0.0 {
-            terms.push(Term { amplitude: f.c1, wavenumber: f.omega, phase: 0.0 });
+            terms.push(Term {
+                amplitude: f.c1,
+                wavenumber: f.omega,
+                phase: 0.0,
+            });
         }
         let k0 = std::f64::consts::TAU / params.ripple.period;
         for h in &params.ripple.harmonics {
@@ -133,7 +137,10 @@ mod tests {
         for i in -1000..=1000 {
             let x = f64::from(i) * TAYLOR_LIMIT / 1000.0;
             let (s, c) = small_sin_cos(x);
-            assert!((s - x.sin()).abs() <= 2.0 * f64::EPSILON * x.abs().max(1e-300), "sin {x}");
+            assert!(
+                (s - x.sin()).abs() <= 2.0 * f64::EPSILON * x.abs().max(1e-300),
+                "sin {x}"
+            );
             assert!((c - x.cos()).abs() <= 2.0 * f64::EPSILON, "cos {x}");
         }
     }

@@ -55,7 +55,12 @@ impl Preset {
 
     /// The limits of this preset.
     pub const fn limits(self) -> MotionLimits {
-        let nominal = MotionLimits { distance: 0.05, velocity: 0.05, acceleration: 4.0, jerk: 1000.0 };
+        let nominal = MotionLimits {
+            distance: 0.05,
+            velocity: 0.05,
+            acceleration: 4.0,
+            jerk: 1000.0,
+        };
         let scale = match self {
             Preset::Nominal => 1.0,
             Preset::Fast => 4.0,
@@ -112,7 +117,11 @@ pub struct PointToPoint {
 /// Rounds a duration up to whole samples, ignoring rounding noise of 1e-9 samples.
 fn samples_up(t: f64, ts: f64) -> u64 {
     let n = t / ts;
-    if n <= 1e-9 { 0 } else { (n - 1e-9).ceil() as u64 }
+    if n <= 1e-9 {
+        0
+    } else {
+        (n - 1e-9).ceil() as u64
+    }
 }
 
 impl PointToPoint {
@@ -120,7 +129,12 @@ impl PointToPoint {
     pub fn plan(limits: MotionLimits, ts: f64) -> Result<Self, ParameterError> {
         limits.validate()?;
         positive("ts", ts)?;
-        let MotionLimits { distance: p, velocity: v, acceleration: a, jerk: j } = limits;
+        let MotionLimits {
+            distance: p,
+            velocity: v,
+            acceleration: a,
+            jerk: j,
+        } = limits;
         // 1. Jerk phase.
         let mut t1 = (p / (2.0 * j)).cbrt();
         if j * t1 * t1 > v {
@@ -136,9 +150,14 @@ impl PointToPoint {
         }
         let t2 = t2.max(0.0);
         // 3. Constant-velocity phase.
-        let t3 = ((p - 2.0 * j * t1.powi(3) - 3.0 * j * t1 * t1 * t2 - j * t1 * t2 * t2) / v).max(0.0);
+        let t3 =
+            ((p - 2.0 * j * t1.powi(3) - 3.0 * j * t1 * t1 * t2 - j * t1 * t2 * t2) / v).max(0.0);
         // 4. Whole samples, jerk lowered to meet p exactly.
-        let samples = [samples_up(t1, ts).max(1), samples_up(t2, ts), samples_up(t3, ts)];
+        let samples = [
+            samples_up(t1, ts).max(1),
+            samples_up(t2, ts),
+            samples_up(t3, ts),
+        ];
         let [t1, t2, t3] = samples.map(|n| n as f64 * ts);
         let jerk = p / (t1 * (t1 + t2) * (2.0 * t1 + t2 + t3));
         let durations = [t1, t2, t1, t3, t1, t2, t1];
@@ -154,7 +173,14 @@ impl PointToPoint {
             k = propagate(k, durations[i]);
             time += durations[i];
         }
-        Ok(Self { distance: p, ts, samples, jerk, segments, starts })
+        Ok(Self {
+            distance: p,
+            ts,
+            samples,
+            jerk,
+            segments,
+            starts,
+        })
     }
 
     /// Segment durations t1, t2, t3 [s].
@@ -188,9 +214,16 @@ impl PointToPoint {
             return Kinematics::default();
         }
         if t >= self.total_samples() as f64 * self.ts {
-            return Kinematics { p: self.distance, ..Kinematics::default() };
+            return Kinematics {
+                p: self.distance,
+                ..Kinematics::default()
+            };
         }
-        let i = self.segments.iter().rposition(|&(start, _)| start <= t).unwrap_or(0);
+        let i = self
+            .segments
+            .iter()
+            .rposition(|&(start, _)| start <= t)
+            .unwrap_or(0);
         propagate(self.starts[i], t - self.segments[i].0)
     }
 
@@ -259,12 +292,19 @@ impl BackAndForth {
             self.motion.at_sample(k)
         } else {
             let m = self.motion.at_sample(k - half);
-            Kinematics { p: self.motion.distance() - m.p, v: -m.v, a: -m.a, j: -m.j }
+            Kinematics {
+                p: self.motion.distance() - m.p,
+                v: -m.v,
+                a: -m.a,
+                j: -m.j,
+            }
         }
     }
 
     /// Sampled positions of `cycles` cycles: `r[k]` for `k = 0 .. cycles*cycle_samples()`.
     pub fn positions(&self, cycles: u64) -> Vec<f64> {
-        (0..cycles * self.cycle_samples()).map(|k| self.at_sample(k).p).collect()
+        (0..cycles * self.cycle_samples())
+            .map(|k| self.at_sample(k).p)
+            .collect()
     }
 }

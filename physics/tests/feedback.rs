@@ -23,7 +23,11 @@ fn crossover(c: &TransferFunction) -> f64 {
     let (mut lo, mut hi) = (0.01_f64, 1e4_f64);
     for _ in 0..200 {
         let mid = (lo * hi).sqrt();
-        if loop_gain(c, mid).norm() > 1.0 { lo = mid } else { hi = mid }
+        if loop_gain(c, mid).norm() > 1.0 {
+            lo = mid
+        } else {
+            hi = mid
+        }
     }
     (lo * hi).sqrt()
 }
@@ -57,7 +61,10 @@ fn printed_controller_is_unstable_as_the_spec_says() {
     let unstable: Vec<_> = poles.iter().filter(|p| p.re > 0.0).collect();
     assert_eq!(unstable.len(), 2, "{poles:?}");
     for p in unstable {
-        assert!((p.re - 0.29).abs() < 0.02 && (p.im.abs() - 1.84).abs() < 0.02, "{p}");
+        assert!(
+            (p.re - 0.29).abs() < 0.02 && (p.im.abs() - 1.84).abs() < 0.02,
+            "{p}"
+        );
     }
     let fc = crossover(&feedback::printed()) / std::f64::consts::TAU;
     assert!((fc - 0.3).abs() < 0.05, "printed crossover {fc} Hz");
@@ -96,7 +103,10 @@ fn discrete_closed_loop_poles_are_inside_the_unit_circle() {
     let alpha = FV / M;
     let e = (-alpha * TS).exp();
     let ap = [[1.0, (1.0 - e) / alpha], [0.0, e]];
-    let bp = [(TS - (1.0 - e) / alpha) / (alpha * M), (1.0 - e) / (alpha * M)];
+    let bp = [
+        (TS - (1.0 - e) / alpha) / (alpha * M),
+        (1.0 - e) / (alpha * M),
+    ];
     let k = *FeedbackController::pid(TS).system();
     // u[k] = Ck xk + Dk e[k], e = -y; x_p+ = Ap x_p + Bp u; xk+ = Ak xk + Bk e.
     let mut a = DMatrix::zeros(5, 5);

@@ -1,15 +1,24 @@
 //! The identification experiment and the least-squares baselines.
 
 use pgnn_physics::feedforward::{FrictionCompensator, InverseModel, NoFeedforward, Window};
-use pgnn_physics::identification::{ExperimentConfig, IoData, Split, fit_friction, fit_mass, run_experiment};
+use pgnn_physics::identification::{
+    ExperimentConfig, IoData, Split, fit_friction, fit_mass, run_experiment,
+};
 use pgnn_physics::params::{PlantParams, TS};
 
 #[test]
 fn least_squares_recovers_the_parameters_of_a_plant_that_has_exactly_that_model() {
     // Measured positions of a real dithered experiment, and the input that the model
     // u(t) = -u(t-1) + m ddy + fv (dy + dy1) + fc (sgn dy + sgn dy1) assigns to them.
-    let y = run_experiment(&PlantParams::default(), &ExperimentConfig::paper(3)).unwrap().y;
-    let truth = FrictionCompensator { m: 21.5, fv: 37.0, fc: 7.5, ts: TS };
+    let y = run_experiment(&PlantParams::default(), &ExperimentConfig::paper(3))
+        .unwrap()
+        .y;
+    let truth = FrictionCompensator {
+        m: 21.5,
+        fv: 37.0,
+        fc: 7.5,
+        ts: TS,
+    };
     let mut u = vec![0.0; y.len()];
     for t in 2..y.len() - 1 {
         u[t] = truth.force(&Window::of(&y, t), u[t - 1]);
@@ -32,13 +41,22 @@ fn estimates_on_the_simulated_motor_are_close_to_table_i() {
     let fric = fit_friction(&data, split.train.clone());
     assert!((mass.m - plant.mass).abs() < 0.01 * plant.mass, "{mass:?}");
     assert!((fric.m - plant.mass).abs() < 0.01 * plant.mass, "{fric:?}");
-    assert!((fric.fv - plant.friction.fv).abs() < 0.1 * plant.friction.fv, "{fric:?}");
-    assert!((fric.fc - plant.friction.fc).abs() < 0.1 * plant.friction.fc, "{fric:?}");
+    assert!(
+        (fric.fv - plant.friction.fv).abs() < 0.1 * plant.friction.fv,
+        "{fric:?}"
+    );
+    assert!(
+        (fric.fc - plant.friction.fc).abs() < 0.1 * plant.friction.fc,
+        "{fric:?}"
+    );
     // Mass explains most of the input, friction most of what remains (SPEC 6).
     let none = data.mse(&NoFeedforward, split.test.clone());
     let m = data.mse(&mass, split.test.clone());
     let f = data.mse(&fric, split.test.clone());
-    assert!(m < 0.1 * none && f < 0.05 * m, "none {none} mass {m} friction {f}");
+    assert!(
+        m < 0.1 * none && f < 0.05 * m,
+        "none {none} mass {m} friction {f}"
+    );
 }
 
 #[test]
@@ -55,7 +73,10 @@ fn no_feedforward_mse_is_near_the_papers_8_22e3() {
         })
         .sum::<f64>()
         / n;
-    assert!((mean - 8.22e3).abs() < 0.1 * 8.22e3, "mean no-feedforward test MSE {mean}");
+    assert!(
+        (mean - 8.22e3).abs() < 0.1 * 8.22e3,
+        "mean no-feedforward test MSE {mean}"
+    );
 }
 
 #[test]

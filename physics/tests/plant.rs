@@ -13,7 +13,11 @@ use pgnn_physics::trajectory::{BackAndForth, Preset};
 fn coulomb_viscous() -> PlantParams {
     PlantParams {
         mass: 19.96,
-        friction: FrictionParams { fs: 8.72, c1: 0.0, ..FrictionParams::TABLE_I },
+        friction: FrictionParams {
+            fs: 8.72,
+            c1: 0.0,
+            ..FrictionParams::TABLE_I
+        },
         ripple: Ripple::none(),
     }
 }
@@ -23,7 +27,13 @@ fn free_deceleration_matches_the_analytic_solution_and_then_sticks() {
     let p = coulomb_viscous();
     let (m, fv, fc) = (p.mass, p.friction.fv, p.friction.fc);
     let v0 = 0.05;
-    let mut plant = Plant::new(p, IntegratorConfig::default(), TS, PlantState { y: 0.0, v: v0 }).unwrap();
+    let mut plant = Plant::new(
+        p,
+        IntegratorConfig::default(),
+        TS,
+        PlantState { y: 0.0, v: v0 },
+    )
+    .unwrap();
     // m dv/dt = -fv v - fc:  v(t) = (v0 + fc/fv) exp(-fv t/m) - fc/fv until v = 0.
     let tau = m / fv;
     let vinf = fc / fv;
@@ -32,7 +42,13 @@ fn free_deceleration_matches_the_analytic_solution_and_then_sticks() {
         let t = t.min(t_stop);
         (v0 + vinf) * tau * (1.0 - (-t / tau).exp()) - vinf * t
     };
-    let v_exact = |t: f64| if t >= t_stop { 0.0 } else { (v0 + vinf) * (-t / tau).exp() - vinf };
+    let v_exact = |t: f64| {
+        if t >= t_stop {
+            0.0
+        } else {
+            (v0 + vinf) * (-t / tau).exp() - vinf
+        }
+    };
     let n = (2.0 * t_stop / TS) as usize;
     let mut max_err: f64 = 0.0;
     for k in 1..=n {
@@ -56,9 +72,21 @@ fn free_deceleration_matches_the_analytic_solution_and_then_sticks() {
 
 #[test]
 fn sticks_below_and_breaks_away_above_the_static_friction() {
-    let p = PlantParams { friction: FrictionParams { c1: 0.0, ..FrictionParams::TABLE_I }, ..PlantParams::table_i() };
+    let p = PlantParams {
+        friction: FrictionParams {
+            c1: 0.0,
+            ..FrictionParams::TABLE_I
+        },
+        ..PlantParams::table_i()
+    };
     let fs = p.friction.fs;
-    for &(force, moves) in &[(0.99 * fs, false), (-0.99 * fs, false), (fs, false), (1.01 * fs, true), (-1.01 * fs, true)] {
+    for &(force, moves) in &[
+        (0.99 * fs, false),
+        (-0.99 * fs, false),
+        (fs, false),
+        (1.01 * fs, true),
+        (-1.01 * fs, true),
+    ] {
         let mut plant = Plant::nominal(p.clone()).unwrap();
         // 5 s: ten viscous time constants m/fv.
         for _ in 0..50_000 {
@@ -69,9 +97,17 @@ fn sticks_below_and_breaks_away_above_the_static_friction() {
             assert!(s.y * force > 0.0 && s.v * force > 0.0, "u = {force}: {s:?}");
             // Past the Stribeck zone it slides at the Coulomb/viscous equilibrium speed.
             let v_eq = (force.abs() - p.friction.fc) / p.friction.fv;
-            assert!((s.v.abs() - v_eq).abs() < 1e-3 * v_eq, "u = {force}: v = {}", s.v);
+            assert!(
+                (s.v.abs() - v_eq).abs() < 1e-3 * v_eq,
+                "u = {force}: v = {}",
+                s.v
+            );
         } else {
-            assert_eq!(s, PlantState { y: 0.0, v: 0.0 }, "u = {force} must not move the mass");
+            assert_eq!(
+                s,
+                PlantState { y: 0.0, v: 0.0 },
+                "u = {force} must not move the mass"
+            );
         }
     }
 }
@@ -84,7 +120,13 @@ fn the_position_sinusoid_counts_in_the_stick_rule() {
     let y = std::f64::consts::FRAC_PI_2 / p.friction.omega; // sin = 1: position force -1.44 N
     let net_needed = p.friction.fs - 1.44; // u - (-1.44) > fs  <=>  u > fs - 1.44
     for &(u, moves) in &[(net_needed - 0.01, false), (net_needed + 0.01, true)] {
-        let mut plant = Plant::new(p.clone(), IntegratorConfig::default(), TS, PlantState { y, v: 0.0 }).unwrap();
+        let mut plant = Plant::new(
+            p.clone(),
+            IntegratorConfig::default(),
+            TS,
+            PlantState { y, v: 0.0 },
+        )
+        .unwrap();
         for _ in 0..100 {
             plant.step(u);
         }
@@ -97,7 +139,13 @@ fn velocity_reversal_lands_on_rest_without_chattering() {
     // Moving at +0.01 m/s against a constant -30 N force: decelerate, reach v = 0,
     // the net force (-30 N) exceeds fs, so the mass reverses; the sign of v changes
     // exactly once and never oscillates.
-    let mut plant = Plant::new(PlantParams::default(), IntegratorConfig::default(), TS, PlantState { y: 0.0, v: 0.01 }).unwrap();
+    let mut plant = Plant::new(
+        PlantParams::default(),
+        IntegratorConfig::default(),
+        TS,
+        PlantState { y: 0.0, v: 0.01 },
+    )
+    .unwrap();
     let mut sign_changes = 0;
     let mut last = 1.0;
     for _ in 0..5_000 {
@@ -122,15 +170,30 @@ fn closed_loop_positions(config: IntegratorConfig, params: &PlantParams) -> Vec<
 }
 
 fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
 }
 
 #[test]
 fn coarse_and_very_fine_integration_agree_over_a_nominal_cycle() {
     let params = PlantParams::default();
     let coarse = closed_loop_positions(IntegratorConfig::default(), &params);
-    let fine = closed_loop_positions(IntegratorConfig { substeps: 200, mode: IntegrationMode::Uniform }, &params);
-    let coarse_uniform = closed_loop_positions(IntegratorConfig { substeps: 10, mode: IntegrationMode::Uniform }, &params);
+    let fine = closed_loop_positions(
+        IntegratorConfig {
+            substeps: 200,
+            mode: IntegrationMode::Uniform,
+        },
+        &params,
+    );
+    let coarse_uniform = closed_loop_positions(
+        IntegratorConfig {
+            substeps: 10,
+            mode: IntegrationMode::Uniform,
+        },
+        &params,
+    );
     let diff = max_abs_diff(&coarse, &fine);
     assert!(diff < 1e-12, "default vs 200 uniform sub-steps: {diff:e} m");
     let diff = max_abs_diff(&coarse_uniform, &fine);
@@ -143,39 +206,149 @@ fn coarse_and_very_fine_integration_agree_over_a_nominal_cycle() {
 fn ripple_off_is_exactly_eq_clm() {
     let no_ripple = PlantParams::table_i();
     let zero_amplitude = PlantParams::with_ripple_amplitude(0.0);
-    assert_eq!(closed_loop_positions(IntegratorConfig::default(), &no_ripple), closed_loop_positions(IntegratorConfig::default(), &zero_amplitude));
+    assert_eq!(
+        closed_loop_positions(IntegratorConfig::default(), &no_ripple),
+        closed_loop_positions(IntegratorConfig::default(), &zero_amplitude)
+    );
     // eq:FrictionModel term by term at one point.
     let f = FrictionParams::TABLE_I;
     let (v, y) = (2e-3, 0.03);
-    let expected = f.fv * v + f.fc + (f.fs - f.fc) * (-(v / f.vs) * (v / f.vs)).exp() + f.c1 * (f.omega * y).sin();
+    let expected = f.fv * v
+        + f.fc
+        + (f.fs - f.fc) * (-(v / f.vs) * (v / f.vs)).exp()
+        + f.c1 * (f.omega * y).sin();
     assert_eq!(no_ripple.friction_force(v, y), expected);
     assert_eq!(no_ripple.position_force(y), f.c1 * (f.omega * y).sin());
     let rippled = PlantParams::with_ripple_amplitude(0.3);
     let expected_ripple = 0.3 * (std::f64::consts::TAU * y / Ripple::DEFAULT_PERIOD).sin();
-    assert!((rippled.position_force(y) - no_ripple.position_force(y) - expected_ripple).abs() < 1e-15);
+    assert!(
+        (rippled.position_force(y) - no_ripple.position_force(y) - expected_ripple).abs() < 1e-15
+    );
 }
 
 #[test]
 fn non_physical_parameters_are_refused_by_name() {
     let cases: Vec<(&str, PlantParams)> = vec![
-        ("m", PlantParams { mass: 0.0, ..PlantParams::table_i() }),
-        ("m", PlantParams { mass: -1.0, ..PlantParams::table_i() }),
-        ("vs", PlantParams { friction: FrictionParams { vs: 0.0, ..FrictionParams::TABLE_I }, ..PlantParams::table_i() }),
-        ("vs", PlantParams { friction: FrictionParams { vs: -1e-3, ..FrictionParams::TABLE_I }, ..PlantParams::table_i() }),
-        ("fc", PlantParams { friction: FrictionParams { fc: -1.0, ..FrictionParams::TABLE_I }, ..PlantParams::table_i() }),
-        ("fv", PlantParams { friction: FrictionParams { fv: -41.0, ..FrictionParams::TABLE_I }, ..PlantParams::table_i() }),
-        ("fs", PlantParams { friction: FrictionParams { fs: -2.0, ..FrictionParams::TABLE_I }, ..PlantParams::table_i() }),
-        ("fs", PlantParams { friction: FrictionParams { fs: 5.0, ..FrictionParams::TABLE_I }, ..PlantParams::table_i() }),
-        ("c1", PlantParams { friction: FrictionParams { c1: f64::NAN, ..FrictionParams::TABLE_I }, ..PlantParams::table_i() }),
-        ("ripple_period", PlantParams { ripple: Ripple { period: 0.0, harmonics: vec![] }, ..PlantParams::table_i() }),
+        (
+            "m",
+            PlantParams {
+                mass: 0.0,
+                ..PlantParams::table_i()
+            },
+        ),
+        (
+            "m",
+            PlantParams {
+                mass: -1.0,
+                ..PlantParams::table_i()
+            },
+        ),
+        (
+            "vs",
+            PlantParams {
+                friction: FrictionParams {
+                    vs: 0.0,
+                    ..FrictionParams::TABLE_I
+                },
+                ..PlantParams::table_i()
+            },
+        ),
+        (
+            "vs",
+            PlantParams {
+                friction: FrictionParams {
+                    vs: -1e-3,
+                    ..FrictionParams::TABLE_I
+                },
+                ..PlantParams::table_i()
+            },
+        ),
+        (
+            "fc",
+            PlantParams {
+                friction: FrictionParams {
+                    fc: -1.0,
+                    ..FrictionParams::TABLE_I
+                },
+                ..PlantParams::table_i()
+            },
+        ),
+        (
+            "fv",
+            PlantParams {
+                friction: FrictionParams {
+                    fv: -41.0,
+                    ..FrictionParams::TABLE_I
+                },
+                ..PlantParams::table_i()
+            },
+        ),
+        (
+            "fs",
+            PlantParams {
+                friction: FrictionParams {
+                    fs: -2.0,
+                    ..FrictionParams::TABLE_I
+                },
+                ..PlantParams::table_i()
+            },
+        ),
+        (
+            "fs",
+            PlantParams {
+                friction: FrictionParams {
+                    fs: 5.0,
+                    ..FrictionParams::TABLE_I
+                },
+                ..PlantParams::table_i()
+            },
+        ),
+        (
+            "c1",
+            PlantParams {
+                friction: FrictionParams {
+                    c1: f64::NAN,
+                    ..FrictionParams::TABLE_I
+                },
+                ..PlantParams::table_i()
+            },
+        ),
+        (
+            "ripple_period",
+            PlantParams {
+                ripple: Ripple {
+                    period: 0.0,
+                    harmonics: vec![],
+                },
+                ..PlantParams::table_i()
+            },
+        ),
     ];
     for (name, params) in cases {
         let err = Plant::nominal(params).unwrap_err();
         assert_eq!(err.name, name);
         assert!(err.to_string().contains(&format!("`{name}`")), "{err}");
     }
-    let err = Plant::new(PlantParams::default(), IntegratorConfig { substeps: 0, mode: IntegrationMode::Adaptive }, TS, PlantState { y: 0.0, v: 0.0 }).unwrap_err();
+    let err = Plant::new(
+        PlantParams::default(),
+        IntegratorConfig {
+            substeps: 0,
+            mode: IntegrationMode::Adaptive,
+        },
+        TS,
+        PlantState { y: 0.0, v: 0.0 },
+    )
+    .unwrap_err();
     assert_eq!(err.name, "substeps");
-    let err = Plant::new(PlantParams::default(), IntegratorConfig::default(), TS, PlantState { y: f64::NAN, v: 0.0 }).unwrap_err();
+    let err = Plant::new(
+        PlantParams::default(),
+        IntegratorConfig::default(),
+        TS,
+        PlantState {
+            y: f64::NAN,
+            v: 0.0,
+        },
+    )
+    .unwrap_err();
     assert_eq!(err.name, "y0");
 }

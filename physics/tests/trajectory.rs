@@ -16,7 +16,11 @@ fn durations_are_those_of_the_spec() {
     for (preset, t) in expected {
         let plan = PointToPoint::plan(preset.limits(), TS).unwrap();
         for (got, want) in plan.durations().iter().zip(t) {
-            assert!((got - want).abs() < 1.5e-4, "{preset:?}: {:?}", plan.durations());
+            assert!(
+                (got - want).abs() < 1.5e-4,
+                "{preset:?}: {:?}",
+                plan.durations()
+            );
         }
     }
 }
@@ -36,15 +40,28 @@ fn limits_hold_and_endpoints_are_exact() {
             amax = amax.max(k.a.abs());
             assert!(k.v >= -1e-15, "{preset:?}: moving backwards");
         }
-        assert!(vmax <= limits.velocity * (1.0 + 1e-12), "{preset:?}: v {vmax}");
-        assert!(amax <= limits.acceleration * (1.0 + 1e-12), "{preset:?}: a {amax}");
-        assert!(vmax > 0.95 * limits.velocity, "{preset:?}: the velocity limit is reached");
+        assert!(
+            vmax <= limits.velocity * (1.0 + 1e-12),
+            "{preset:?}: v {vmax}"
+        );
+        assert!(
+            amax <= limits.acceleration * (1.0 + 1e-12),
+            "{preset:?}: a {amax}"
+        );
+        assert!(
+            vmax > 0.95 * limits.velocity,
+            "{preset:?}: the velocity limit is reached"
+        );
         // Endpoint: exactly the distance, at rest; the polynomial meets it continuously.
         let end = plan.at_sample(n);
         assert_eq!(end.p, limits.distance);
         assert_eq!((end.v, end.a), (0.0, 0.0));
         let before = plan.at(n as f64 * TS * (1.0 - 1e-12));
-        assert!((before.p - limits.distance).abs() < 1e-12, "{preset:?}: {}", before.p);
+        assert!(
+            (before.p - limits.distance).abs() < 1e-12,
+            "{preset:?}: {}",
+            before.p
+        );
         assert!(before.v.abs() < 1e-9 && before.a.abs() < 1e-6);
         assert_eq!(plan.at_sample(0).p, 0.0);
     }
@@ -56,7 +73,15 @@ fn sampled_jerk_follows_the_seven_segments() {
     let [n1, n2, n3] = plan.duration_samples();
     let j = plan.jerk();
     let mid = |k: u64| plan.at((k as f64 + 0.5) * TS).j;
-    let bounds = [0, n1, n1 + n2, 2 * n1 + n2, 2 * n1 + n2 + n3, 3 * n1 + n2 + n3, 3 * n1 + 2 * n2 + n3];
+    let bounds = [
+        0,
+        n1,
+        n1 + n2,
+        2 * n1 + n2,
+        2 * n1 + n2 + n3,
+        3 * n1 + n2 + n3,
+        3 * n1 + 2 * n2 + n3,
+    ];
     let jerks = [j, 0.0, -j, 0.0, -j, 0.0, j];
     for (start, jerk) in bounds.iter().zip(jerks) {
         assert_eq!(mid(*start), jerk);
@@ -81,12 +106,42 @@ fn half_of_a_cycle_is_spent_at_constant_velocity() {
 fn unrealisable_limits_are_refused_by_name() {
     let ok = Preset::Nominal.limits();
     let cases = [
-        ("distance", MotionLimits { distance: 0.0, ..ok }),
-        ("velocity", MotionLimits { velocity: 0.0, ..ok }),
-        ("velocity", MotionLimits { velocity: -0.05, ..ok }),
-        ("acceleration", MotionLimits { acceleration: f64::NAN, ..ok }),
+        (
+            "distance",
+            MotionLimits {
+                distance: 0.0,
+                ..ok
+            },
+        ),
+        (
+            "velocity",
+            MotionLimits {
+                velocity: 0.0,
+                ..ok
+            },
+        ),
+        (
+            "velocity",
+            MotionLimits {
+                velocity: -0.05,
+                ..ok
+            },
+        ),
+        (
+            "acceleration",
+            MotionLimits {
+                acceleration: f64::NAN,
+                ..ok
+            },
+        ),
         ("jerk", MotionLimits { jerk: -1.0, ..ok }),
-        ("jerk", MotionLimits { jerk: f64::INFINITY, ..ok }),
+        (
+            "jerk",
+            MotionLimits {
+                jerk: f64::INFINITY,
+                ..ok
+            },
+        ),
     ];
     for (name, limits) in cases {
         let err = PointToPoint::plan(limits, TS).unwrap_err();
@@ -98,9 +153,16 @@ fn unrealisable_limits_are_refused_by_name() {
 #[test]
 fn any_limits_give_a_valid_short_move() {
     // A short move that never reaches the velocity or acceleration limit.
-    let limits = MotionLimits { distance: 1e-4, velocity: 1.0, acceleration: 100.0, jerk: 1e4 };
+    let limits = MotionLimits {
+        distance: 1e-4,
+        velocity: 1.0,
+        acceleration: 100.0,
+        jerk: 1e4,
+    };
     let plan = PointToPoint::plan(limits, TS).unwrap();
     assert_eq!(plan.at_sample(plan.total_samples()).p, 1e-4);
-    let vmax = (0..plan.total_samples()).map(|k| plan.at_sample(k).v).fold(0.0, f64::max);
+    let vmax = (0..plan.total_samples())
+        .map(|k| plan.at_sample(k).v)
+        .fold(0.0, f64::max);
     assert!(vmax < limits.velocity);
 }

@@ -46,12 +46,20 @@ fn epoch(problem: &NetworkProblem<'_>, validation: &Normalized, p: &[f64]) -> Ep
     for i in 0..a.nrows() {
         a[(i, i)] += MU;
     }
-    let dp: DVector<f64> = -a.cholesky().expect("J'J + mu I is positive definite").solve(&ne.jtr);
+    let dp: DVector<f64> = -a
+        .cholesky()
+        .expect("J'J + mu I is positive definite")
+        .solve(&ne.jtr);
     let mut trial: Vec<f64> = p.iter().zip(dp.iter()).map(|(a, b)| a + b).collect();
     problem.project(&mut trial);
     let trial_sse = problem.sum_of_squares(&trial);
-    let val_sse = kernel::sum_of_squares(problem.net, &trial, &validation.columns, &validation.target);
-    Epoch { ne, trial_sse, val_sse }
+    let val_sse =
+        kernel::sum_of_squares(problem.net, &trial, &validation.columns, &validation.target);
+    Epoch {
+        ne,
+        trial_sse,
+        val_sse,
+    }
 }
 
 fn best_of(repeats: usize, mut f: impl FnMut()) -> Duration {
@@ -79,7 +87,10 @@ fn python() -> Option<PathBuf> {
     if venv.exists() {
         return Some(venv);
     }
-    let ok = Command::new("python3").arg("--version").output().is_ok_and(|o| o.status.success());
+    let ok = Command::new("python3")
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success());
     ok.then(|| PathBuf::from("python3"))
 }
 
@@ -90,9 +101,15 @@ fn numpy_epoch(dir: &Path) -> Option<f64> {
         println!("numpy baseline skipped: no python (.venv/bin/python or python3)");
         return None;
     };
-    let has_numpy = Command::new(&python).args(["-c", "import numpy"]).output().is_ok_and(|o| o.status.success());
+    let has_numpy = Command::new(&python)
+        .args(["-c", "import numpy"])
+        .output()
+        .is_ok_and(|o| o.status.success());
     if !has_numpy {
-        println!("numpy baseline skipped: {} has no numpy (pip install -r tests/requirements.txt)", python.display());
+        println!(
+            "numpy baseline skipped: {} has no numpy (pip install -r tests/requirements.txt)",
+            python.display()
+        );
         return None;
     }
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/trainlm_numpy.py");
@@ -109,8 +126,15 @@ fn numpy_epoch(dir: &Path) -> Option<f64> {
     for line in stdout.lines().filter(|l| !l.starts_with("numpy_epoch_ms")) {
         println!("  {line}");
     }
-    assert!(out.status.success(), "trainlm_numpy.py failed (results differ from Rust's?):\n{stdout}\n{}", String::from_utf8_lossy(&out.stderr));
-    let t = stdout.lines().find_map(|l| l.strip_prefix("numpy_epoch_ms ")).expect("numpy_epoch_ms line");
+    assert!(
+        out.status.success(),
+        "trainlm_numpy.py failed (results differ from Rust's?):\n{stdout}\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let t = stdout
+        .lines()
+        .find_map(|l| l.strip_prefix("numpy_epoch_ms "))
+        .expect("numpy_epoch_ms line");
     Some(t.trim().parse().unwrap())
 }
 
@@ -125,17 +149,39 @@ fn main() {
     let raw = Dataset::from_io(&data, map, split.train.clone());
     let (input_norm, output_norm) = raw.ranges();
     let train_set = raw.normalized(&input_norm, &output_norm);
-    let val_set = Dataset::from_io(&data, map, split.validation.clone()).normalized(&input_norm, &output_norm);
-    let net = Network { kind, activation, hidden, input_norm, output_norm, ts: data.ts, params: vec![0.0; kind.layout(hidden).len()] };
+    let val_set = Dataset::from_io(&data, map, split.validation.clone())
+        .normalized(&input_norm, &output_norm);
+    let net = Network {
+        kind,
+        activation,
+        hidden,
+        input_norm,
+        output_norm,
+        ts: data.ts,
+        params: vec![0.0; kind.layout(hidden).len()],
+    };
     let layout = net.layout();
     // Restart 0 of seed 1: Nguyen-Widrow hidden layer, physics layer at the friction compensator.
     let physics = map.friction_compensator_weights(friction.m, friction.fv, friction.fc);
     let p0 = init::initial_weights(&net, physics.as_ref().map(|w| &w[..]), &mut init::rng(1, 0));
-    let problem = NetworkProblem { net: &net, data: &train_set, mass_floor: Some(MassFloor { index: layout.wp(0), min: 1e-6 }) };
+    let problem = NetworkProblem {
+        net: &net,
+        data: &train_set,
+        mass_floor: Some(MassFloor {
+            index: layout.wp(0),
+            min: 1e-6,
+        }),
+    };
 
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let all = rayon::ThreadPoolBuilder::new().num_threads(cores).build().unwrap();
-    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+    let all = rayon::ThreadPoolBuilder::new()
+        .num_threads(cores)
+        .build()
+        .unwrap();
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
     println!(
         "PGNN-II n={hidden} tanh: N = {} training samples, {} validation samples, P = {} parameters, {cores} cores",
         train_set.len(),
@@ -146,30 +192,68 @@ fn main() {
     // Results first: the same bits on any number of threads.
     let reference = all.install(|| epoch(&problem, &val_set, &p0));
     let single = one.install(|| epoch(&problem, &val_set, &p0));
-    let same = reference.ne == single.ne && reference.trial_sse.to_bits() == single.trial_sse.to_bits() && reference.val_sse.to_bits() == single.val_sse.to_bits();
-    assert!(same, "epoch results differ between {cores} threads and 1 thread");
+    let same = reference.ne == single.ne
+        && reference.trial_sse.to_bits() == single.trial_sse.to_bits()
+        && reference.val_sse.to_bits() == single.val_sse.to_bits();
+    assert!(
+        same,
+        "epoch results differ between {cores} threads and 1 thread"
+    );
     println!("  epoch results bit-identical on {cores} threads and 1 thread");
 
-    let t_all = all.install(|| best_of(REPEATS, || drop(std::hint::black_box(epoch(&problem, &val_set, &p0)))));
-    let t_one = one.install(|| best_of(REPEATS, || drop(std::hint::black_box(epoch(&problem, &val_set, &p0)))));
-    let t_ne = all.install(|| best_of(REPEATS, || drop(std::hint::black_box(problem.normal_equations(&p0)))));
-    let t_sse = all.install(|| best_of(REPEATS, || {
-        std::hint::black_box(problem.sum_of_squares(&p0));
-    }));
-    println!("rust epoch, {cores} threads (best of {REPEATS}): {:.3} ms", ms(t_all));
-    println!("rust epoch, 1 thread (best of {REPEATS}): {:.3} ms", ms(t_one));
-    println!("  of which normal equations {:.3} ms, one training sum of squares {:.3} ms ({cores} threads)", ms(t_ne), ms(t_sse));
+    let t_all = all.install(|| {
+        best_of(REPEATS, || {
+            drop(std::hint::black_box(epoch(&problem, &val_set, &p0)))
+        })
+    });
+    let t_one = one.install(|| {
+        best_of(REPEATS, || {
+            drop(std::hint::black_box(epoch(&problem, &val_set, &p0)))
+        })
+    });
+    let t_ne = all.install(|| {
+        best_of(REPEATS, || {
+            drop(std::hint::black_box(problem.normal_equations(&p0)))
+        })
+    });
+    let t_sse = all.install(|| {
+        best_of(REPEATS, || {
+            std::hint::black_box(problem.sum_of_squares(&p0));
+        })
+    });
+    println!(
+        "rust epoch, {cores} threads (best of {REPEATS}): {:.3} ms",
+        ms(t_all)
+    );
+    println!(
+        "rust epoch, 1 thread (best of {REPEATS}): {:.3} ms",
+        ms(t_one)
+    );
+    println!(
+        "  of which normal equations {:.3} ms, one training sum of squares {:.3} ms ({cores} threads)",
+        ms(t_ne),
+        ms(t_sse)
+    );
 
     // The numpy baseline on the same data, initial weights and mu.
     let dir = std::env::temp_dir().join(format!("pgnn-training-bench-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let np = layout.len();
-    write_f64(&dir.join("x_train.f64"), train_set.columns.iter().flatten().copied());
+    write_f64(
+        &dir.join("x_train.f64"),
+        train_set.columns.iter().flatten().copied(),
+    );
     write_f64(&dir.join("y_train.f64"), train_set.target.iter().copied());
-    write_f64(&dir.join("x_val.f64"), val_set.columns.iter().flatten().copied());
+    write_f64(
+        &dir.join("x_val.f64"),
+        val_set.columns.iter().flatten().copied(),
+    );
     write_f64(&dir.join("y_val.f64"), val_set.target.iter().copied());
     write_f64(&dir.join("p0.f64"), p0.iter().copied());
-    write_f64(&dir.join("jtj.f64"), (0..np * np).map(|k| reference.ne.jtj[(k / np, k % np)]));
+    write_f64(
+        &dir.join("jtj.f64"),
+        (0..np * np).map(|k| reference.ne.jtj[(k / np, k % np)]),
+    );
     write_f64(&dir.join("jtr.f64"), reference.ne.jtr.iter().copied());
     let meta = format!(
         "d {}\nn {hidden}\nlinear {}\nmu {MU:e}\nrepeats {REPEATS}\nsse {:e}\ntrial_sse {:e}\nval_sse {:e}\n",
@@ -201,10 +285,16 @@ fn main() {
     match numpy {
         Some(t) => {
             let ratio = t / ms(t_all);
-            println!("numpy epoch / rust epoch ({cores} threads): {ratio:.1}x (target >= {SPEEDUP_TARGET}x): {}", verdict(ratio >= SPEEDUP_TARGET));
+            println!(
+                "numpy epoch / rust epoch ({cores} threads): {ratio:.1}x (target >= {SPEEDUP_TARGET}x): {}",
+                verdict(ratio >= SPEEDUP_TARGET)
+            );
             println!("numpy epoch / rust epoch (1 thread): {:.1}x", t / ms(t_one));
         }
         None => println!("numpy epoch / rust epoch: not measured (no numpy)"),
     }
-    println!("50 restarts: {t_train:.2} s (target < {RESTARTS_TARGET_S} s): {}", verdict(t_train < RESTARTS_TARGET_S));
+    println!(
+        "50 restarts: {t_train:.2} s (target < {RESTARTS_TARGET_S} s): {}",
+        verdict(t_train < RESTARTS_TARGET_S)
+    );
 }

@@ -21,13 +21,42 @@ fn main() {
     let tr = train(&data, &split, &cfg, &fric, &|| {});
     let el = t0.elapsed();
     let epochs: usize = tr.candidates.iter().map(|c| c.epochs).sum();
-    println!("{} restarts in {:?}, {} epochs total, {:.2} ms/epoch (2 cores)", restarts, el, epochs, el.as_secs_f64()*1e3/epochs as f64);
+    println!(
+        "{} restarts in {:?}, {} epochs total, {:.2} ms/epoch (2 cores)",
+        restarts,
+        el,
+        epochs,
+        el.as_secs_f64() * 1e3 / epochs as f64
+    );
     for c in &tr.candidates {
         let mae = tracking_mae(&plant, &c.network, Preset::Nominal, TS).unwrap() * 1e6;
-        println!("  r{:2} ep {:4} {:?} train {:.4} val {:.4} test {:.4} guard {:?} MAE nominal {:.3}", c.restart, c.epochs, c.termination, c.train_mse, c.validation_mse, c.test_mse, c.guard, mae);
+        println!(
+            "  r{:2} ep {:4} {:?} train {:.4} val {:.4} test {:.4} guard {:?} MAE nominal {:.3}",
+            c.restart,
+            c.epochs,
+            c.termination,
+            c.train_mse,
+            c.validation_mse,
+            c.test_mse,
+            c.guard,
+            mae
+        );
     }
     let b = tr.best();
-    println!("selected r{} (best val r{}), rejected {}", tr.selected, tr.best_validation, tr.rejected());
-    for p in Preset::ALL { println!("  {:?} MAE {:.3} um", p, tracking_mae(&plant, &b.network, p, TS).unwrap()*1e6); }
-    if let Some(w) = b.network.physical_weights() { println!("physics weights {:?}", w); }
+    println!(
+        "selected r{} (best val r{}), rejected {}",
+        tr.selected,
+        tr.best_validation,
+        tr.rejected()
+    );
+    for p in Preset::ALL {
+        println!(
+            "  {:?} MAE {:.3} um",
+            p,
+            tracking_mae(&plant, &b.network, p, TS).unwrap() * 1e6
+        );
+    }
+    if let Some(w) = b.network.physical_weights() {
+        println!("physics weights {:?}", w);
+    }
 }

@@ -31,7 +31,11 @@ impl Dataset {
             }
             target.push(data.u[t]);
         }
-        Self { map, columns, target }
+        Self {
+            map,
+            columns,
+            target,
+        }
     }
 
     /// Number of samples.
@@ -47,7 +51,10 @@ impl Dataset {
     /// mapminmax ranges of the inputs and of the output on this data.
     pub fn ranges(&self) -> (MinMax, MinMax) {
         let d = self.columns.len();
-        let mut input = MinMax { min: vec![f64::INFINITY; d], max: vec![f64::NEG_INFINITY; d] };
+        let mut input = MinMax {
+            min: vec![f64::INFINITY; d],
+            max: vec![f64::NEG_INFINITY; d],
+        };
         for (i, col) in self.columns.iter().enumerate() {
             for &x in col {
                 input.min[i] = input.min[i].min(x);
@@ -61,7 +68,12 @@ impl Dataset {
     /// The data normalized with the given ranges.
     pub fn normalized(&self, input: &MinMax, output: &MinMax) -> Normalized {
         Normalized {
-            columns: self.columns.iter().enumerate().map(|(i, c)| c.iter().map(|&x| input.apply(i, x)).collect()).collect(),
+            columns: self
+                .columns
+                .iter()
+                .enumerate()
+                .map(|(i, c)| c.iter().map(|&x| input.apply(i, x)).collect())
+                .collect(),
             target: self.target.iter().map(|&u| output.apply(0, u)).collect(),
         }
     }

@@ -65,5 +65,10 @@ pub fn check(net: &Network, ts: f64, max_training_force: f64, rest_bound: f64) -
             break;
         }
     }
-    GuardResult { max_force, max_rest_force, bounded: max_force <= limit, quiet_at_rest: max_rest_force <= rest_bound }
+    GuardResult {
+        max_force,
+        max_rest_force,
+        bounded: max_force <= limit,
+        quiet_at_rest: max_rest_force <= rest_bound,
+    }
 }

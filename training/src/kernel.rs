@@ -35,7 +35,10 @@ fn chunk_columns(columns: &[Vec<f64>], range: std::ops::Range<usize>) -> Vec<&[f
 }
 
 fn chunks(n: usize) -> Vec<std::ops::Range<usize>> {
-    (0..n).step_by(CHUNK).map(|s| s..(s + CHUNK).min(n)).collect()
+    (0..n)
+        .step_by(CHUNK)
+        .map(|s| s..(s + CHUNK).min(n))
+        .collect()
 }
 
 /// Sum of squared residuals `out - target` over all samples (chunks in parallel).
@@ -48,17 +51,37 @@ pub fn sum_of_squares(net: &Network, params: &[f64], columns: &[Vec<f64>], targe
 }
 
 /// `J'J`, `J'r`, `r'r` of residuals `out - target` over all samples (chunks in parallel).
-pub fn normal_equations(net: &Network, params: &[f64], columns: &[Vec<f64>], target: &[f64]) -> Sums {
+pub fn normal_equations(
+    net: &Network,
+    params: &[f64],
+    columns: &[Vec<f64>],
+    target: &[f64],
+) -> Sums {
     let parts: Vec<Sums> = chunks(target.len())
         .into_par_iter()
-        .map(|r| normal_equations_serial(net, params, &chunk_columns(columns, r.clone()), &target[r]))
+        .map(|r| {
+            normal_equations_serial(net, params, &chunk_columns(columns, r.clone()), &target[r])
+        })
         .collect();
     let np = net.layout().len();
-    let mut total = Sums { p: np, jtj: vec![0.0; np * np], jtr: vec![0.0; np], sse: 0.0 };
+    let mut total = Sums {
+        p: np,
+        jtj: vec![0.0; np * np],
+        jtr: vec![0.0; np],
+        sse: 0.0,
+    };
     for part in parts {
         total.sse += part.sse;
-        total.jtr.iter_mut().zip(&part.jtr).for_each(|(a, b)| *a += b);
-        total.jtj.iter_mut().zip(&part.jtj).for_each(|(a, b)| *a += b);
+        total
+            .jtr
+            .iter_mut()
+            .zip(&part.jtr)
+            .for_each(|(a, b)| *a += b);
+        total
+            .jtj
+            .iter_mut()
+            .zip(&part.jtj)
+            .for_each(|(a, b)| *a += b);
     }
     total
 }
@@ -72,7 +95,12 @@ fn sum_of_squares_serial(net: &Network, params: &[f64], columns: &[&[f64]], targ
     sse_generic(net, params, columns, target)
 }
 
-fn normal_equations_serial(net: &Network, params: &[f64], columns: &[&[f64]], target: &[f64]) -> Sums {
+fn normal_equations_serial(
+    net: &Network,
+    params: &[f64],
+    columns: &[&[f64]],
+    target: &[f64],
+) -> Sums {
     #[cfg(target_arch = "x86_64")]
     if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
         // SAFETY: the CPU supports the features the function is compiled for.
@@ -106,7 +134,14 @@ fn act(a: Activation, z: f64) -> (f64, f64) {
 
 /// Network output over one block, by column.
 #[inline(always)]
-fn block_output(net: &Network, p: &[f64], columns: &[&[f64]], start: usize, len: usize, out: &mut [f64; BLOCK]) {
+fn block_output(
+    net: &Network,
+    p: &[f64],
+    columns: &[&[f64]],
+    start: usize,
+    len: usize,
+    out: &mut [f64; BLOCK],
+) {
     let l = net.layout();
     out[..len].fill(p[l.b2()]);
     let mut z = [0.0; BLOCK];
@@ -185,7 +220,8 @@ fn ne_generic(net: &Network, p: &[f64], columns: &[&[f64]], target: &[f64]) -> S
             }
             for (i, col) in columns.iter().enumerate() {
                 let gw1 = &mut w1_part[l.w1(j, i) * BLOCK..][..len];
-                for ((gt, &at), &x) in gw1.iter_mut().zip(gb1.iter()).zip(&col[start..start + len]) {
+                for ((gt, &at), &x) in gw1.iter_mut().zip(gb1.iter()).zip(&col[start..start + len])
+                {
                     *gt = at * x;
                 }
             }
@@ -209,10 +245,30 @@ fn ne_generic(net: &Network, p: &[f64], columns: &[&[f64]], target: &[f64]) -> S
         // AVX2/FMA). SAFETY: the strides describe `g` (np + 1 columns of BLOCK samples,
         // `len` used) and `ext` (np x (np + 1), row-major); both buffers are that large.
         unsafe {
-            matrixmultiply::dgemm(np, len, np + 1, 1.0, g.as_ptr(), BLOCK as isize, 1, g.as_ptr(), 1, BLOCK as isize, 1.0, ext.as_mut_ptr(), (np + 1) as isize, 1);
+            matrixmultiply::dgemm(
+                np,
+                len,
+                np + 1,
+                1.0,
+                g.as_ptr(),
+                BLOCK as isize,
+                1,
+                g.as_ptr(),
+                1,
+                BLOCK as isize,
+                1.0,
+                ext.as_mut_ptr(),
+                (np + 1) as isize,
+                1,
+            );
         }
     }
-    let mut sums = Sums { p: np, jtj: vec![0.0; np * np], jtr: vec![0.0; np], sse };
+    let mut sums = Sums {
+        p: np,
+        jtj: vec![0.0; np * np],
+        jtr: vec![0.0; np],
+        sse,
+    };
     for a in 0..np {
         sums.jtj[a * np..(a + 1) * np].copy_from_slice(&ext[a * (np + 1)..a * (np + 1) + np]);
         sums.jtr[a] = ext[a * (np + 1) + np];

@@ -3,10 +3,10 @@
 //! restarts across all cores, and a selection that guards against networks that
 //! misbehave where the data are thin.
 
-pub mod lm;
 pub mod dataset;
-pub mod kernel;
-pub mod problem;
 pub mod guard;
 pub mod init;
+pub mod kernel;
+pub mod lm;
+pub mod problem;
 pub mod train;

@@ -51,7 +51,11 @@ impl LeastSquaresProblem for NetworkProblem<'_> {
     }
 
     fn residuals(&self, p: &[f64]) -> DVector<f64> {
-        DVector::from_iterator(self.data.len(), (0..self.data.len()).map(|t| self.net.output_with(p, &self.row(t)) - self.data.target[t]))
+        DVector::from_iterator(
+            self.data.len(),
+            (0..self.data.len())
+                .map(|t| self.net.output_with(p, &self.row(t)) - self.data.target[t]),
+        )
     }
 
     fn jacobian(&self, p: &[f64]) -> DMatrix<f64> {
@@ -74,8 +78,18 @@ impl LeastSquaresProblem for NetworkProblem<'_> {
     fn normal_equations(&self, p: &[f64]) -> NormalEquations {
         let s = kernel::normal_equations(self.net, p, &self.data.columns, &self.data.target);
         let np = s.p;
-        let jtj = DMatrix::from_fn(np, np, |a, b| if a <= b { s.jtj[a * np + b] } else { s.jtj[b * np + a] });
-        NormalEquations { jtj, jtr: DVector::from_vec(s.jtr), sse: s.sse }
+        let jtj = DMatrix::from_fn(np, np, |a, b| {
+            if a <= b {
+                s.jtj[a * np + b]
+            } else {
+                s.jtj[b * np + a]
+            }
+        });
+        NormalEquations {
+            jtj,
+            jtr: DVector::from_vec(s.jtr),
+            sse: s.sse,
+        }
     }
 
     fn project(&self, p: &mut [f64]) {

@@ -38,7 +38,15 @@ pub struct TrainConfig {
 impl TrainConfig {
     /// The paper's settings: trainlm defaults, 50 restarts.
     pub fn paper(kind: Kind, activation: Activation, hidden: usize, seed: u64) -> Self {
-        Self { kind, activation, hidden, restarts: 50, seed, solver: TrainLm::new(), positive_mass: true }
+        Self {
+            kind,
+            activation,
+            hidden,
+            restarts: 50,
+            seed,
+            solver: TrainLm::new(),
+            positive_mass: true,
+        }
     }
 }
 
@@ -131,7 +139,9 @@ fn sets(data: &IoData, split: &Split, kind: Kind) -> Sets {
     let train = Dataset::from_io(data, map, split.train.clone());
     let (input_norm, output_norm) = train.ranges();
     let max_force = output_norm.min[0].abs().max(output_norm.max[0].abs());
-    let norm = |r: std::ops::Range<usize>| Dataset::from_io(data, map, r).normalized(&input_norm, &output_norm);
+    let norm = |r: std::ops::Range<usize>| {
+        Dataset::from_io(data, map, r).normalized(&input_norm, &output_norm)
+    };
     Sets {
         train: train.normalized(&input_norm, &output_norm),
         validation: norm(split.validation.clone()),
@@ -144,7 +154,13 @@ fn sets(data: &IoData, split: &Split, kind: Kind) -> Sets {
 
 /// Trains `config` on the identification `data`; `friction` is the least-squares friction
 /// compensator (PGNN-II's start). `progress` is called once per finished restart.
-pub fn train(data: &IoData, split: &Split, config: &TrainConfig, friction: &FrictionCompensator, progress: &(dyn Fn() + Sync)) -> Training {
+pub fn train(
+    data: &IoData,
+    split: &Split,
+    config: &TrainConfig,
+    friction: &FrictionCompensator,
+    progress: &(dyn Fn() + Sync),
+) -> Training {
     let s = sets(data, split, config.kind);
     let template = Network {
         kind: config.kind,
@@ -155,8 +171,15 @@ pub fn train(data: &IoData, split: &Split, config: &TrainConfig, friction: &Fric
         ts: data.ts,
         params: vec![0.0; config.kind.layout(config.hidden).len()],
     };
-    let physics = config.kind.feature_map().friction_compensator_weights(friction.m, friction.fv, friction.fc);
-    let mass_floor = (config.positive_mass && config.kind.has_physics_layer()).then(|| MassFloor { index: template.layout().wp(0), min: 1e-6 });
+    let physics = config.kind.feature_map().friction_compensator_weights(
+        friction.m,
+        friction.fv,
+        friction.fc,
+    );
+    let mass_floor = (config.positive_mass && config.kind.has_physics_layer()).then(|| MassFloor {
+        index: template.layout().wp(0),
+        min: 1e-6,
+    });
     let to_newton2 = s.output_norm.gain(0).powi(2);
     let rest_bound = data.holding_force_bound().unwrap_or(friction.fc.abs());
     let candidates: Vec<Candidate> = (0..config.restarts)
@@ -164,10 +187,17 @@ pub fn train(data: &IoData, split: &Split, config: &TrainConfig, friction: &Fric
         .map(|restart| {
             let mut rng = init::rng(config.seed, restart as u64);
             let p0 = init::initial_weights(&template, physics.as_ref().map(|w| &w[..]), &mut rng);
-            let problem = NetworkProblem { net: &template, data: &s.train, mass_floor };
+            let problem = NetworkProblem {
+                net: &template,
+                data: &s.train,
+                mass_floor,
+            };
             let mut validation = |p: &[f64]| NetworkProblem::mse_on(&template, p, &s.validation);
             let report = config.solver.minimize(&problem, p0, Some(&mut validation));
-            let network = Network { params: report.params.clone(), ..template.clone() };
+            let network = Network {
+                params: report.params.clone(),
+                ..template.clone()
+            };
             let test_mse = NetworkProblem::mse_on(&network, &network.params, &s.test) * to_newton2;
             let guard = guard::check(&network, data.ts, s.max_force, rest_bound);
             progress();
@@ -183,8 +213,24 @@ pub fn train(data: &IoData, split: &Split, config: &TrainConfig, friction: &Fric
             }
         })
         .collect();
-    let by_validation = |a: &&Candidate, b: &&Candidate| a.validation_mse.total_cmp(&b.validation_mse).then(a.restart.cmp(&b.restart));
-    let best_validation = candidates.iter().min_by(by_validation).map_or(0, |c| c.restart);
-    let selected = candidates.iter().filter(|c| c.guard.passed()).min_by(by_validation).map_or(best_validation, |c| c.restart);
-    Training { candidates, selected, best_validation, data_hash: data_hash(data) }
+    let by_validation = |a: &&Candidate, b: &&Candidate| {
+        a.validation_mse
+            .total_cmp(&b.validation_mse)
+            .then(a.restart.cmp(&b.restart))
+    };
+    let best_validation = candidates
+        .iter()
+        .min_by(by_validation)
+        .map_or(0, |c| c.restart);
+    let selected = candidates
+        .iter()
+        .filter(|c| c.guard.passed())
+        .min_by(by_validation)
+        .map_or(best_validation, |c| c.restart);
+    Training {
+        candidates,
+        selected,
+        best_validation,
+        data_hash: data_hash(data),
+    }
 }

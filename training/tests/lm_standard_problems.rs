@@ -6,8 +6,12 @@ use pgnn_training::lm::{LeastSquaresProblem, Termination, TrainLm};
 
 struct Rosenbrock;
 impl LeastSquaresProblem for Rosenbrock {
-    fn num_params(&self) -> usize { 2 }
-    fn num_residuals(&self) -> usize { 2 }
+    fn num_params(&self) -> usize {
+        2
+    }
+    fn num_residuals(&self) -> usize {
+        2
+    }
     fn residuals(&self, p: &[f64]) -> DVector<f64> {
         DVector::from_vec(vec![10.0 * (p[1] - p[0] * p[0]), 1.0 - p[0]])
     }
@@ -18,15 +22,34 @@ impl LeastSquaresProblem for Rosenbrock {
 
 struct Beale;
 impl LeastSquaresProblem for Beale {
-    fn num_params(&self) -> usize { 2 }
-    fn num_residuals(&self) -> usize { 3 }
+    fn num_params(&self) -> usize {
+        2
+    }
+    fn num_residuals(&self) -> usize {
+        3
+    }
     fn residuals(&self, p: &[f64]) -> DVector<f64> {
         let (x, y) = (p[0], p[1]);
-        DVector::from_vec(vec![1.5 - x * (1.0 - y), 2.25 - x * (1.0 - y * y), 2.625 - x * (1.0 - y * y * y)])
+        DVector::from_vec(vec![
+            1.5 - x * (1.0 - y),
+            2.25 - x * (1.0 - y * y),
+            2.625 - x * (1.0 - y * y * y),
+        ])
     }
     fn jacobian(&self, p: &[f64]) -> DMatrix<f64> {
         let (x, y) = (p[0], p[1]);
-        DMatrix::from_row_slice(3, 2, &[-(1.0 - y), x, -(1.0 - y * y), 2.0 * x * y, -(1.0 - y * y * y), 3.0 * x * y * y])
+        DMatrix::from_row_slice(
+            3,
+            2,
+            &[
+                -(1.0 - y),
+                x,
+                -(1.0 - y * y),
+                2.0 * x * y,
+                -(1.0 - y * y * y),
+                3.0 * x * y * y,
+            ],
+        )
     }
 }
 
@@ -43,10 +66,20 @@ impl Exponential {
     }
 }
 impl LeastSquaresProblem for Exponential {
-    fn num_params(&self) -> usize { 2 }
-    fn num_residuals(&self) -> usize { self.t.len() }
+    fn num_params(&self) -> usize {
+        2
+    }
+    fn num_residuals(&self) -> usize {
+        self.t.len()
+    }
     fn residuals(&self, p: &[f64]) -> DVector<f64> {
-        DVector::from_iterator(self.t.len(), self.t.iter().zip(&self.y).map(|(t, y)| p[0] * (p[1] * t).exp() - y))
+        DVector::from_iterator(
+            self.t.len(),
+            self.t
+                .iter()
+                .zip(&self.y)
+                .map(|(t, y)| p[0] * (p[1] * t).exp() - y),
+        )
     }
     fn jacobian(&self, p: &[f64]) -> DMatrix<f64> {
         DMatrix::from_fn(self.t.len(), 2, |i, j| {
@@ -65,7 +98,10 @@ fn check_jacobian(problem: &dyn LeastSquaresProblem, p: &[f64]) {
         b[k] -= h;
         let fd = (problem.residuals(&a) - problem.residuals(&b)) / (2.0 * h);
         for i in 0..problem.num_residuals() {
-            assert!((fd[i] - j[(i, k)]).abs() < 1e-6 * (1.0 + fd[i].abs()), "J[{i},{k}]");
+            assert!(
+                (fd[i] - j[(i, k)]).abs() < 1e-6 * (1.0 + fd[i].abs()),
+                "J[{i},{k}]"
+            );
         }
     }
 }
@@ -88,10 +124,19 @@ fn reaches_the_known_minima() {
     for (problem, p0, minimum) in cases {
         let report = solver.minimize(problem, p0, None);
         for (got, want) in report.params.iter().zip(minimum) {
-            assert!((got - want).abs() < 1e-8, "{:?} -> {:?} ({:?})", want, report.params, report.termination);
+            assert!(
+                (got - want).abs() < 1e-8,
+                "{:?} -> {:?} ({:?})",
+                want,
+                report.params,
+                report.termination
+            );
         }
         assert!(report.train_mse < 1e-20);
-        assert!(matches!(report.termination, Termination::Goal | Termination::MinGradient | Termination::MaxMu));
+        assert!(matches!(
+            report.termination,
+            Termination::Goal | Termination::MinGradient | Termination::MaxMu
+        ));
     }
 }
 
@@ -103,7 +148,11 @@ fn validation_stopping_keeps_the_best_validation_parameters() {
     let mut validation = |_: &[f64]| {
         calls += 1;
         let epoch = calls - 1;
-        if epoch <= 3 { 10.0 - epoch as f64 } else { 7.0 + epoch as f64 }
+        if epoch <= 3 {
+            10.0 - epoch as f64
+        } else {
+            7.0 + epoch as f64
+        }
     };
     let solver = TrainLm::new().with_min_grad(0.0);
     let report = solver.minimize(&Rosenbrock, vec![-1.2, 1.0], Some(&mut validation));
@@ -115,17 +164,32 @@ fn validation_stopping_keeps_the_best_validation_parameters() {
 
 #[test]
 fn epochs_and_mu_limits_stop_training() {
-    let report = TrainLm::new().with_epochs(2).minimize(&Rosenbrock, vec![-1.2, 1.0], None);
-    assert_eq!((report.termination, report.epochs), (Termination::MaxEpochs, 2));
+    let report = TrainLm::new()
+        .with_epochs(2)
+        .minimize(&Rosenbrock, vec![-1.2, 1.0], None);
+    assert_eq!(
+        (report.termination, report.epochs),
+        (Termination::MaxEpochs, 2)
+    );
     // A problem no step can improve (already at its minimum with sse > 0) exhausts mu.
     struct Flat;
     impl LeastSquaresProblem for Flat {
-        fn num_params(&self) -> usize { 1 }
-        fn num_residuals(&self) -> usize { 2 }
-        fn residuals(&self, p: &[f64]) -> DVector<f64> { DVector::from_vec(vec![p[0] - 1.0, p[0] + 1.0]) }
-        fn jacobian(&self, _: &[f64]) -> DMatrix<f64> { DMatrix::from_vec(2, 1, vec![1.0, 1.0]) }
+        fn num_params(&self) -> usize {
+            1
+        }
+        fn num_residuals(&self) -> usize {
+            2
+        }
+        fn residuals(&self, p: &[f64]) -> DVector<f64> {
+            DVector::from_vec(vec![p[0] - 1.0, p[0] + 1.0])
+        }
+        fn jacobian(&self, _: &[f64]) -> DMatrix<f64> {
+            DMatrix::from_vec(2, 1, vec![1.0, 1.0])
+        }
     }
-    let report = TrainLm::new().with_min_grad(0.0).minimize(&Flat, vec![0.0], None);
+    let report = TrainLm::new()
+        .with_min_grad(0.0)
+        .minimize(&Flat, vec![0.0], None);
     assert_eq!(report.termination, Termination::MaxMu);
     assert_eq!(report.params, vec![0.0]);
 }

@@ -3,7 +3,9 @@
 
 use pgnn_network::{Activation, Kind};
 use pgnn_physics::feedforward::{MassFeedforward, NoFeedforward};
-use pgnn_physics::identification::{ExperimentConfig, IoData, Split, fit_friction, fit_mass, run_experiment};
+use pgnn_physics::identification::{
+    ExperimentConfig, IoData, Split, fit_friction, fit_mass, run_experiment,
+};
 use pgnn_physics::params::PlantParams;
 use pgnn_training::train::{TrainConfig, train};
 
@@ -12,7 +14,10 @@ fn data() -> IoData {
 }
 
 fn config(kind: Kind, activation: Activation, restarts: usize) -> TrainConfig {
-    TrainConfig { restarts, ..TrainConfig::paper(kind, activation, 2, 1) }
+    TrainConfig {
+        restarts,
+        ..TrainConfig::paper(kind, activation, 2, 1)
+    }
 }
 
 #[test]
@@ -24,14 +29,31 @@ fn pgnns_beat_the_friction_compensator_and_mass_explains_most_of_the_input() {
     let none = data.mse(&NoFeedforward, split.test.clone());
     let mass_mse = data.mse(&mass, split.test.clone());
     let friction_mse = data.mse(&friction, split.test.clone());
-    assert!(mass_mse < 0.1 * none, "mass-acceleration explains most of the input: {mass_mse} of {none}");
+    assert!(
+        mass_mse < 0.1 * none,
+        "mass-acceleration explains most of the input: {mass_mse} of {none}"
+    );
     for kind in [Kind::Pgnn1, Kind::Pgnn2] {
-        let t = train(&data, &split, &config(kind, Activation::Tanh, 3), &friction, &|| {});
+        let t = train(
+            &data,
+            &split,
+            &config(kind, Activation::Tanh, 3),
+            &friction,
+            &|| {},
+        );
         let best = t.best();
         // The recorded test MSE is the network's one-step MSE on the test block.
         let direct = data.mse(&best.network, split.test.clone());
-        assert!((direct - best.test_mse).abs() < 1e-9 * direct, "{kind:?}: {direct} vs {}", best.test_mse);
-        assert!(best.test_mse < friction_mse, "{kind:?}: test MSE {} vs friction compensator {friction_mse}", best.test_mse);
+        assert!(
+            (direct - best.test_mse).abs() < 1e-9 * direct,
+            "{kind:?}: {direct} vs {}",
+            best.test_mse
+        );
+        assert!(
+            best.test_mse < friction_mse,
+            "{kind:?}: test MSE {} vs friction compensator {friction_mse}",
+            best.test_mse
+        );
         assert!(best.guard.bounded);
         assert_eq!(t.candidates.len(), 3);
     }
@@ -44,12 +66,24 @@ fn the_same_seed_gives_the_same_model_file_on_any_number_of_threads() {
     let friction = fit_friction(&data, split.train.clone());
     let cfg = config(Kind::Pgnn2, Activation::Relu, 4);
     let run = |threads: usize| {
-        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
-        pool.install(|| train(&data, &split, &cfg, &friction, &|| {}).model_file(&cfg).to_json())
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| {
+            train(&data, &split, &cfg, &friction, &|| {})
+                .model_file(&cfg)
+                .to_json()
+        })
     };
     let one = run(1);
     assert_eq!(one, run(2));
     assert_eq!(one, run(3));
     let other_seed = TrainConfig { seed: 2, ..cfg };
-    assert_ne!(one, train(&data, &split, &other_seed, &friction, &|| {}).model_file(&other_seed).to_json());
+    assert_ne!(
+        one,
+        train(&data, &split, &other_seed, &friction, &|| {})
+            .model_file(&other_seed)
+            .to_json()
+    );
 }

@@ -7,7 +7,10 @@ use std::process::{Command, ExitCode};
 mod package;
 
 fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask lives in the workspace").to_path_buf()
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("xtask lives in the workspace")
+        .to_path_buf()
 }
 
 fn target_dir(root: &Path) -> PathBuf {
@@ -18,10 +21,21 @@ fn build_cdylibs(root: &Path) -> Result<(), String> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let status = Command::new(cargo)
         .current_dir(root)
-        .args(["build", "--release", "-p", "fmu-plant", "-p", "fmu-controller"])
+        .args([
+            "build",
+            "--release",
+            "-p",
+            "fmu-plant",
+            "-p",
+            "fmu-controller",
+        ])
         .status()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
-    if status.success() { Ok(()) } else { Err(format!("cargo build failed: {status}")) }
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("cargo build failed: {status}"))
+    }
 }
 
 fn fmu(root: &Path) -> Result<(), String> {
@@ -34,7 +48,8 @@ fn fmu(root: &Path) -> Result<(), String> {
     let controller = package::controller(&release, &out)?;
     // The motor loop as a standard SSP system: one nominal back-and-forth motion.
     let ssp = out.join("ClmLoop.ssp");
-    pgnn_cosim::ssp::write_clm_loop_ssp(&ssp, &plant, &controller, 3.934).map_err(|e| format!("cannot write {}: {e}", ssp.display()))?;
+    pgnn_cosim::ssp::write_clm_loop_ssp(&ssp, &plant, &controller, 3.934)
+        .map_err(|e| format!("cannot write {}: {e}", ssp.display()))?;
     for path in [plant, controller, ssp] {
         println!("wrote {}", path.display());
     }

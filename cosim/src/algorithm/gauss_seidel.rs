@@ -31,7 +31,11 @@ impl Algorithm for GaussSeidel {
 
     fn prepare(&mut self, system: &System) -> Result<()> {
         self.order = exchange_order(system)?;
-        self.plan = self.order.iter().map(|&i| system.connections()[i].clone()).collect();
+        self.plan = self
+            .order
+            .iter()
+            .map(|&i| system.connections()[i].clone())
+            .collect();
         Ok(())
     }
 

@@ -42,7 +42,10 @@ pub fn exchange_order(system: &System) -> Result<Vec<usize>> {
         };
         for input in &info.feedthrough {
             let input_name = format!("{component}.{input}");
-            if let Some(i) = nodes.iter().position(|n| n.slave == out.slave && n.name == input_name) {
+            if let Some(i) = nodes
+                .iter()
+                .position(|n| n.slave == out.slave && n.name == input_name)
+            {
                 if !edges.contains(&(i, src)) {
                     edges.push((i, src));
                 }
@@ -65,7 +68,8 @@ fn topological_rank(n: usize, edges: &[(usize, usize)]) -> Result<Vec<usize>, Ve
         indegree[b] += 1;
     }
     let mut rank = vec![usize::MAX; n];
-    let mut ready: std::collections::BTreeSet<usize> = (0..n).filter(|&i| indegree[i] == 0).collect();
+    let mut ready: std::collections::BTreeSet<usize> =
+        (0..n).filter(|&i| indegree[i] == 0).collect();
     let mut next = 0;
     while let Some(i) = ready.pop_first() {
         rank[i] = next;

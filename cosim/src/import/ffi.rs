@@ -22,14 +22,8 @@ pub const FMI2_TRUE: FmiBoolean = 1;
 pub const FMI2_FALSE: FmiBoolean = 0;
 
 /// `fmi2CallbackLogger`: C-variadic, printf-style.
-pub type CallbackLogger = unsafe extern "C" fn(
-    ComponentEnvironment,
-    FmiString,
-    RawStatus,
-    FmiString,
-    FmiString,
-    ...
-);
+pub type CallbackLogger =
+    unsafe extern "C" fn(ComponentEnvironment, FmiString, RawStatus, FmiString, FmiString, ...);
 
 /// `fmi2CallbackFunctions`.
 #[repr(C)]
@@ -58,7 +52,8 @@ type FreeInstance = unsafe extern "C" fn(Component);
 type SetupExperiment =
     unsafe extern "C" fn(Component, FmiBoolean, FmiReal, FmiReal, FmiBoolean, FmiReal) -> RawStatus;
 type ComponentFn = unsafe extern "C" fn(Component) -> RawStatus;
-type GetReal = unsafe extern "C" fn(Component, *const ValueReference, usize, *mut FmiReal) -> RawStatus;
+type GetReal =
+    unsafe extern "C" fn(Component, *const ValueReference, usize, *mut FmiReal) -> RawStatus;
 type SetReal =
     unsafe extern "C" fn(Component, *const ValueReference, usize, *const FmiReal) -> RawStatus;
 type GetInteger =
@@ -196,5 +191,9 @@ pub unsafe fn string_from(p: *const c_char) -> Option<String> {
         return None;
     }
     // SAFETY: non-null and NUL-terminated per the caller.
-    Some(unsafe { std::ffi::CStr::from_ptr(p) }.to_string_lossy().into_owned())
+    Some(
+        unsafe { std::ffi::CStr::from_ptr(p) }
+            .to_string_lossy()
+            .into_owned(),
+    )
 }

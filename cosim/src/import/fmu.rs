@@ -85,12 +85,11 @@ impl Fmu {
             });
         }
         let xml = std::fs::read_to_string(&md_path).map_err(Error::file(&md_path))?;
-        let description = ModelDescription::from_xml(&xml).map_err(|source| {
-            Error::ModelDescriptionXml {
+        let description =
+            ModelDescription::from_xml(&xml).map_err(|source| Error::ModelDescriptionXml {
                 fmu: path.clone(),
                 source,
-            }
-        })?;
+            })?;
         let problems = match description.validate() {
             Ok(()) => Vec::new(),
             Err(list) => list.iter().map(ToString::to_string).collect(),
@@ -192,7 +191,11 @@ impl Fmu {
         self.instantiate_with(name, InstantiateOptions::default())
     }
 
-    pub fn instantiate_with(&self, name: &str, options: InstantiateOptions) -> Result<Fmu2Instance> {
+    pub fn instantiate_with(
+        &self,
+        name: &str,
+        options: InstantiateOptions,
+    ) -> Result<Fmu2Instance> {
         Fmu2Instance::new(Arc::clone(&self.loaded), name, options)
     }
 }

@@ -6,7 +6,9 @@ use std::fmt;
 use std::ptr::NonNull;
 use std::sync::Arc;
 
-use super::ffi::{self, Component, FMI2_CO_SIMULATION, FMI2_FALSE, FMI2_TRUE, FmiBoolean, RawStatus};
+use super::ffi::{
+    self, Component, FMI2_CO_SIMULATION, FMI2_FALSE, FMI2_TRUE, FmiBoolean, RawStatus,
+};
 use super::fmu::{InstantiateOptions, Loaded};
 use super::logger::{Callbacks, LogMessage, LogSink};
 use super::status::Status;
@@ -69,7 +71,11 @@ fn c_string(instance: &str, what: &str, s: &str) -> Result<CString> {
 }
 
 impl Fmu2Instance {
-    pub(crate) fn new(loaded: Arc<Loaded>, name: &str, options: InstantiateOptions) -> Result<Self> {
+    pub(crate) fn new(
+        loaded: Arc<Loaded>,
+        name: &str,
+        options: InstantiateOptions,
+    ) -> Result<Self> {
         let sink = Arc::new(LogSink::new(options.echo_log));
         let callbacks = Callbacks::new(&sink);
         let c_name = c_string(name, "instance name", name)?;
@@ -144,7 +150,12 @@ impl Fmu2Instance {
 
     /// Maps a returned status to `Result`, recording a warning and moving to the Error or
     /// Fatal state as the standard says.
-    fn check(&mut self, function: impl FnOnce(&Self) -> String, mark: u64, raw: RawStatus) -> Result<()> {
+    fn check(
+        &mut self,
+        function: impl FnOnce(&Self) -> String,
+        mark: u64,
+        raw: RawStatus,
+    ) -> Result<()> {
         let status = Status::from_raw(raw);
         match status {
             Status::Ok => Ok(()),
@@ -209,15 +220,26 @@ impl Fmu2Instance {
                 FMI2_FALSE,
                 0.0,
                 start,
-                if stop.is_some() { FMI2_TRUE } else { FMI2_FALSE },
+                if stop.is_some() {
+                    FMI2_TRUE
+                } else {
+                    FMI2_FALSE
+                },
                 stop.unwrap_or(0.0),
             )
         };
-        self.check(|_| format!("fmi2SetupExperiment(start={start}, stop={stop:?})"), mark, raw)
+        self.check(
+            |_| format!("fmi2SetupExperiment(start={start}, stop={stop:?})"),
+            mark,
+            raw,
+        )
     }
 
     pub fn enter_initialization_mode(&mut self) -> Result<()> {
-        self.require("fmi2EnterInitializationMode", &[InstanceState::Instantiated])?;
+        self.require(
+            "fmi2EnterInitializationMode",
+            &[InstanceState::Instantiated],
+        )?;
         let mark = self.sink.mark();
         // SAFETY: a live component of this library.
         let raw = unsafe { (self.loaded.functions.enter_initialization_mode)(self.raw()) };
@@ -227,7 +249,10 @@ impl Fmu2Instance {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Result<()> {
-        self.require("fmi2ExitInitializationMode", &[InstanceState::InitializationMode])?;
+        self.require(
+            "fmi2ExitInitializationMode",
+            &[InstanceState::InitializationMode],
+        )?;
         let mark = self.sink.mark();
         // SAFETY: a live component of this library.
         let raw = unsafe { (self.loaded.functions.exit_initialization_mode)(self.raw()) };
@@ -246,7 +271,10 @@ impl Fmu2Instance {
     }
 
     pub fn terminate(&mut self) -> Result<()> {
-        self.require("fmi2Terminate", &[InstanceState::StepMode, InstanceState::InitializationMode])?;
+        self.require(
+            "fmi2Terminate",
+            &[InstanceState::StepMode, InstanceState::InitializationMode],
+        )?;
         let mark = self.sink.mark();
         // SAFETY: a live component of this library.
         let raw = unsafe { (self.loaded.functions.terminate)(self.raw()) };
@@ -306,7 +334,11 @@ impl Fmu2Instance {
         let raw = unsafe {
             (self.loaded.functions.get_real)(self.raw(), vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
         };
-        self.check(|s| s.call_name("fmi2GetReal", ValueType::Real, vrs), mark, raw)
+        self.check(
+            |s| s.call_name("fmi2GetReal", ValueType::Real, vrs),
+            mark,
+            raw,
+        )
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
@@ -317,7 +349,11 @@ impl Fmu2Instance {
         let raw = unsafe {
             (self.loaded.functions.set_real)(self.raw(), vrs.as_ptr(), vrs.len(), values.as_ptr())
         };
-        self.check(|s| s.call_name("fmi2SetReal", ValueType::Real, vrs), mark, raw)
+        self.check(
+            |s| s.call_name("fmi2SetReal", ValueType::Real, vrs),
+            mark,
+            raw,
+        )
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
@@ -326,9 +362,18 @@ impl Fmu2Instance {
         let mark = self.sink.mark();
         // SAFETY: both slices have `vrs.len()` elements; fmi2Integer is C int (i32).
         let raw = unsafe {
-            (self.loaded.functions.get_integer)(self.raw(), vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
+            (self.loaded.functions.get_integer)(
+                self.raw(),
+                vrs.as_ptr(),
+                vrs.len(),
+                out.as_mut_ptr(),
+            )
         };
-        self.check(|s| s.call_name("fmi2GetInteger", ValueType::Integer, vrs), mark, raw)
+        self.check(
+            |s| s.call_name("fmi2GetInteger", ValueType::Integer, vrs),
+            mark,
+            raw,
+        )
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
@@ -337,9 +382,18 @@ impl Fmu2Instance {
         let mark = self.sink.mark();
         // SAFETY: both slices have `vrs.len()` elements; fmi2Integer is C int (i32).
         let raw = unsafe {
-            (self.loaded.functions.set_integer)(self.raw(), vrs.as_ptr(), vrs.len(), values.as_ptr())
+            (self.loaded.functions.set_integer)(
+                self.raw(),
+                vrs.as_ptr(),
+                vrs.len(),
+                values.as_ptr(),
+            )
         };
-        self.check(|s| s.call_name("fmi2SetInteger", ValueType::Integer, vrs), mark, raw)
+        self.check(
+            |s| s.call_name("fmi2SetInteger", ValueType::Integer, vrs),
+            mark,
+            raw,
+        )
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<()> {
@@ -349,9 +403,18 @@ impl Fmu2Instance {
         let mark = self.sink.mark();
         // SAFETY: `raw_values` has `vrs.len()` fmi2Boolean (C int) elements.
         let raw = unsafe {
-            (self.loaded.functions.get_boolean)(self.raw(), vrs.as_ptr(), vrs.len(), raw_values.as_mut_ptr())
+            (self.loaded.functions.get_boolean)(
+                self.raw(),
+                vrs.as_ptr(),
+                vrs.len(),
+                raw_values.as_mut_ptr(),
+            )
         };
-        self.check(|s| s.call_name("fmi2GetBoolean", ValueType::Boolean, vrs), mark, raw)?;
+        self.check(
+            |s| s.call_name("fmi2GetBoolean", ValueType::Boolean, vrs),
+            mark,
+            raw,
+        )?;
         for (o, r) in out.iter_mut().zip(raw_values) {
             *o = r != FMI2_FALSE;
         }
@@ -361,13 +424,25 @@ impl Fmu2Instance {
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<()> {
         self.require_alive("fmi2SetBoolean")?;
         self.check_len("fmi2SetBoolean", vrs.len(), values.len())?;
-        let raw_values: Vec<c_int> = values.iter().map(|b| if *b { FMI2_TRUE } else { FMI2_FALSE }).collect();
+        let raw_values: Vec<c_int> = values
+            .iter()
+            .map(|b| if *b { FMI2_TRUE } else { FMI2_FALSE })
+            .collect();
         let mark = self.sink.mark();
         // SAFETY: both arrays have `vrs.len()` elements.
         let raw = unsafe {
-            (self.loaded.functions.set_boolean)(self.raw(), vrs.as_ptr(), vrs.len(), raw_values.as_ptr())
+            (self.loaded.functions.set_boolean)(
+                self.raw(),
+                vrs.as_ptr(),
+                vrs.len(),
+                raw_values.as_ptr(),
+            )
         };
-        self.check(|s| s.call_name("fmi2SetBoolean", ValueType::Boolean, vrs), mark, raw)
+        self.check(
+            |s| s.call_name("fmi2SetBoolean", ValueType::Boolean, vrs),
+            mark,
+            raw,
+        )
     }
 
     /// Copies the strings at once: the FMU's pointers are valid only until its next call.
@@ -377,12 +452,24 @@ impl Fmu2Instance {
         let mark = self.sink.mark();
         // SAFETY: `ptrs` has `vrs.len()` elements for the FMU to fill.
         let raw = unsafe {
-            (self.loaded.functions.get_string)(self.raw(), vrs.as_ptr(), vrs.len(), ptrs.as_mut_ptr())
+            (self.loaded.functions.get_string)(
+                self.raw(),
+                vrs.as_ptr(),
+                vrs.len(),
+                ptrs.as_mut_ptr(),
+            )
         };
-        self.check(|s| s.call_name("fmi2GetString", ValueType::String, vrs), mark, raw)?;
+        self.check(
+            |s| s.call_name("fmi2GetString", ValueType::String, vrs),
+            mark,
+            raw,
+        )?;
         // SAFETY: on success each pointer is NULL or a NUL-terminated string owned by the
         // FMU, valid until its next call; it is copied here, before any other call.
-        Ok(ptrs.iter().map(|p| unsafe { ffi::string_from(*p) }.unwrap_or_default()).collect())
+        Ok(ptrs
+            .iter()
+            .map(|p| unsafe { ffi::string_from(*p) }.unwrap_or_default())
+            .collect())
     }
 
     pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<()> {
@@ -398,7 +485,11 @@ impl Fmu2Instance {
         let raw = unsafe {
             (self.loaded.functions.set_string)(self.raw(), vrs.as_ptr(), vrs.len(), ptrs.as_ptr())
         };
-        self.check(|s| s.call_name("fmi2SetString", ValueType::String, vrs), mark, raw)
+        self.check(
+            |s| s.call_name("fmi2SetString", ValueType::String, vrs),
+            mark,
+            raw,
+        )
     }
 }
 
@@ -406,7 +497,10 @@ impl Drop for Fmu2Instance {
     /// Terminates an instance still in initialization or step mode, then frees it. After
     /// fmi2Fatal no call is legal, so such an instance is leaked rather than freed.
     fn drop(&mut self) {
-        if matches!(self.state, InstanceState::InitializationMode | InstanceState::StepMode) {
+        if matches!(
+            self.state,
+            InstanceState::InitializationMode | InstanceState::StepMode
+        ) {
             // A failing terminate still leaves free as the right next call.
             let _ = self.terminate();
         }

@@ -80,8 +80,14 @@ impl LogSink {
     pub fn since(&self, mark: u64) -> Vec<LogMessage> {
         let messages = self.messages.lock().unwrap_or_else(|e| e.into_inner());
         let new = self.received.load(Ordering::Relaxed).saturating_sub(mark);
-        let new = usize::try_from(new).unwrap_or(usize::MAX).min(messages.len());
-        messages.iter().skip(messages.len() - new).cloned().collect()
+        let new = usize::try_from(new)
+            .unwrap_or(usize::MAX)
+            .min(messages.len());
+        messages
+            .iter()
+            .skip(messages.len() - new)
+            .cloned()
+            .collect()
     }
 
     /// Every message still kept.

@@ -4,8 +4,8 @@
 //! All `unsafe` code of the crate is in this module: [`ffi`] (the C types and the function
 //! table), [`logger`] (the callback the C shim forwards to) and [`instance`] (the calls).
 
-pub mod fmu;
 mod ffi;
+pub mod fmu;
 pub mod instance;
 mod logger;
 mod slave_impl;

@@ -56,13 +56,23 @@ pub fn load(path: impl AsRef<Path>, options: &LoadOptions) -> Result<LoadedSyste
                 fmus.len() - 1
             }
         };
-        let instance = fmus[index].1.instantiate_with(&component.name, options.instantiate)?;
+        let instance = fmus[index]
+            .1
+            .instantiate_with(&component.name, options.instantiate)?;
         system.add_slave(Box::new(instance))?;
     }
     for c in &source.ssd.system.connections.connections {
         // Validation guarantees both elements are named.
-        let start = format!("{}.{}", c.start_element.as_deref().unwrap_or(""), c.start_connector);
-        let end = format!("{}.{}", c.end_element.as_deref().unwrap_or(""), c.end_connector);
+        let start = format!(
+            "{}.{}",
+            c.start_element.as_deref().unwrap_or(""),
+            c.start_connector
+        );
+        let end = format!(
+            "{}.{}",
+            c.end_element.as_deref().unwrap_or(""),
+            c.end_connector
+        );
         system.connect(&start, &end)?;
     }
     let mut parameters = Vec::new();
@@ -71,7 +81,13 @@ pub fn load(path: impl AsRef<Path>, options: &LoadOptions) -> Result<LoadedSyste
     }
     for component in &source.ssd.system.elements.components {
         for binding in &component.parameter_bindings.bindings {
-            bind(&source, &system, binding, Some(&component.name), &mut parameters)?;
+            bind(
+                &source,
+                &system,
+                binding,
+                Some(&component.name),
+                &mut parameters,
+            )?;
         }
     }
     let experiment = source.ssd.default_experiment.unwrap_or_default();
@@ -112,9 +128,12 @@ fn bind(
             Some(c) => format!("{c}.{name}"),
             None => name.to_owned(),
         };
-        let value = p
-            .value()
-            .ok_or_else(|| problem(format!("parameter \"{}\" has no Real, Integer, Boolean or String value", p.name)))?;
+        let value = p.value().ok_or_else(|| {
+            problem(format!(
+                "parameter \"{}\" has no Real, Integer, Boolean or String value",
+                p.name
+            ))
+        })?;
         let var = system.resolve(&full).map_err(|e| problem(e.to_string()))?;
         let value = value.convert_to(var.value_type, &full)?;
         out.push((var, value));

@@ -16,11 +16,23 @@ pub const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterV
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(rename = "ssd:SystemStructureDescription")]
 pub struct SystemStructure {
-    #[serde(rename(serialize = "@xmlns:ssd"), skip_deserializing, default = "ns_ssd")]
+    #[serde(
+        rename(serialize = "@xmlns:ssd"),
+        skip_deserializing,
+        default = "ns_ssd"
+    )]
     pub xmlns_ssd: String,
-    #[serde(rename(serialize = "@xmlns:ssc"), skip_deserializing, default = "ns_ssc")]
+    #[serde(
+        rename(serialize = "@xmlns:ssc"),
+        skip_deserializing,
+        default = "ns_ssc"
+    )]
     pub xmlns_ssc: String,
-    #[serde(rename(serialize = "@xmlns:ssv"), skip_deserializing, default = "ns_ssv")]
+    #[serde(
+        rename(serialize = "@xmlns:ssv"),
+        skip_deserializing,
+        default = "ns_ssv"
+    )]
     pub xmlns_ssv: String,
     #[serde(rename = "@version")]
     pub version: String,
@@ -64,7 +76,11 @@ impl SystemStructure {
     }
 
     pub fn component(&self, name: &str) -> Option<&Component> {
-        self.system.elements.components.iter().find(|c| c.name == name)
+        self.system
+            .elements
+            .components
+            .iter()
+            .find(|c| c.name == name)
     }
 }
 
@@ -92,13 +108,19 @@ pub struct SspSystem {
 
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct Elements {
-    #[serde(rename(serialize = "ssd:Component", deserialize = "Component"), default)]
+    #[serde(
+        rename(serialize = "ssd:Component", deserialize = "Component"),
+        default
+    )]
     pub components: Vec<Component>,
 }
 
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct Connections {
-    #[serde(rename(serialize = "ssd:Connection", deserialize = "Connection"), default)]
+    #[serde(
+        rename(serialize = "ssd:Connection", deserialize = "Connection"),
+        default
+    )]
     pub connections: Vec<SspConnection>,
 }
 
@@ -118,7 +140,10 @@ pub struct Component {
     /// URI of the FMU relative to the SSD (e.g. `resources/ClmPlant.fmu`).
     #[serde(rename = "@source")]
     pub source: String,
-    #[serde(rename(serialize = "ssd:Connectors", deserialize = "Connectors"), default)]
+    #[serde(
+        rename(serialize = "ssd:Connectors", deserialize = "Connectors"),
+        default
+    )]
     pub connectors: Connectors,
     #[serde(
         rename(serialize = "ssd:ParameterBindings", deserialize = "ParameterBindings"),
@@ -136,7 +161,10 @@ impl Component {
 
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct Connectors {
-    #[serde(rename(serialize = "ssd:Connector", deserialize = "Connector"), default)]
+    #[serde(
+        rename(serialize = "ssd:Connector", deserialize = "Connector"),
+        default
+    )]
     pub connectors: Vec<SspConnector>,
 }
 
@@ -175,13 +203,29 @@ pub struct SspConnector {
     pub name: String,
     #[serde(rename = "@kind")]
     pub kind: ConnectorKind,
-    #[serde(rename(serialize = "ssc:Real", deserialize = "Real"), skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename(serialize = "ssc:Real", deserialize = "Real"),
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub real: Option<Empty>,
-    #[serde(rename(serialize = "ssc:Integer", deserialize = "Integer"), skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename(serialize = "ssc:Integer", deserialize = "Integer"),
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub integer: Option<Empty>,
-    #[serde(rename(serialize = "ssc:Boolean", deserialize = "Boolean"), skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename(serialize = "ssc:Boolean", deserialize = "Boolean"),
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub boolean: Option<Empty>,
-    #[serde(rename(serialize = "ssc:String", deserialize = "String"), skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename(serialize = "ssc:String", deserialize = "String"),
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub string: Option<Empty>,
 }
 
@@ -225,11 +269,19 @@ impl SspConnector {
 /// `<ssd:Connection startElement startConnector endElement endConnector>`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SspConnection {
-    #[serde(rename = "@startElement", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@startElement",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub start_element: Option<String>,
     #[serde(rename = "@startConnector")]
     pub start_connector: String,
-    #[serde(rename = "@endElement", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@endElement",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub end_element: Option<String>,
     #[serde(rename = "@endConnector")]
     pub end_connector: String,
@@ -263,7 +315,10 @@ impl std::fmt::Display for SspConnection {
 
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct ParameterBindings {
-    #[serde(rename(serialize = "ssd:ParameterBinding", deserialize = "ParameterBinding"), default)]
+    #[serde(
+        rename(serialize = "ssd:ParameterBinding", deserialize = "ParameterBinding"),
+        default
+    )]
     pub bindings: Vec<ParameterBinding>,
 }
 
@@ -299,13 +354,20 @@ pub struct ParameterValues {
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(rename = "ssv:ParameterSet")]
 pub struct ParameterSet {
-    #[serde(rename(serialize = "@xmlns:ssv"), skip_serializing_if = "Option::is_none", skip_deserializing)]
+    #[serde(
+        rename(serialize = "@xmlns:ssv"),
+        skip_serializing_if = "Option::is_none",
+        skip_deserializing
+    )]
     pub xmlns_ssv: Option<String>,
     #[serde(rename = "@version", default = "version_1")]
     pub version: String,
     #[serde(rename = "@name", default)]
     pub name: String,
-    #[serde(rename(serialize = "ssv:Parameters", deserialize = "Parameters"), default)]
+    #[serde(
+        rename(serialize = "ssv:Parameters", deserialize = "Parameters"),
+        default
+    )]
     pub parameters: Parameters,
 }
 
@@ -321,7 +383,10 @@ impl ParameterSet {
             version: version_1(),
             name: name.into(),
             parameters: Parameters {
-                parameters: values.iter().map(|(n, v)| SspParameter::new(n, v)).collect(),
+                parameters: values
+                    .iter()
+                    .map(|(n, v)| SspParameter::new(n, v))
+                    .collect(),
             },
         }
     }
@@ -329,7 +394,10 @@ impl ParameterSet {
 
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct Parameters {
-    #[serde(rename(serialize = "ssv:Parameter", deserialize = "Parameter"), default)]
+    #[serde(
+        rename(serialize = "ssv:Parameter", deserialize = "Parameter"),
+        default
+    )]
     pub parameters: Vec<SspParameter>,
 }
 
@@ -338,13 +406,29 @@ pub struct Parameters {
 pub struct SspParameter {
     #[serde(rename = "@name")]
     pub name: String,
-    #[serde(rename(serialize = "ssv:Real", deserialize = "Real"), skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename(serialize = "ssv:Real", deserialize = "Real"),
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub real: Option<SspValue<f64>>,
-    #[serde(rename(serialize = "ssv:Integer", deserialize = "Integer"), skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename(serialize = "ssv:Integer", deserialize = "Integer"),
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub integer: Option<SspValue<i32>>,
-    #[serde(rename(serialize = "ssv:Boolean", deserialize = "Boolean"), skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename(serialize = "ssv:Boolean", deserialize = "Boolean"),
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub boolean: Option<SspValue<bool>>,
-    #[serde(rename(serialize = "ssv:String", deserialize = "String"), skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename(serialize = "ssv:String", deserialize = "String"),
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub string: Option<SspValue<String>>,
 }
 
@@ -390,7 +474,11 @@ impl SspParameter {
 /// `<ssd:DefaultExperiment startTime stopTime>`.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct DefaultExperiment {
-    #[serde(rename = "@startTime", skip_serializing_if = "Option::is_none", default)]
+    #[serde(
+        rename = "@startTime",
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
     pub start_time: Option<f64>,
     #[serde(rename = "@stopTime", skip_serializing_if = "Option::is_none", default)]
     pub stop_time: Option<f64>,

@@ -64,7 +64,11 @@ impl SspSource {
     fn from_ssd(base: PathBuf, ssd_path: &Path, unpacked: Option<TempDir>) -> Result<SspSource> {
         let xml = std::fs::read_to_string(ssd_path).map_err(Error::file(ssd_path))?;
         let ssd = parse_ssd(&xml, ssd_path)?;
-        let base = if base.as_os_str().is_empty() { PathBuf::from(".") } else { base };
+        let base = if base.as_os_str().is_empty() {
+            PathBuf::from(".")
+        } else {
+            base
+        };
         Ok(SspSource {
             path: ssd_path.to_owned(),
             ssd,
@@ -80,7 +84,8 @@ impl SspSource {
             problem: format!("cannot resolve \"{uri}\": {why}"),
         };
         let base = std::path::absolute(&self.base).map_err(|e| bad(&e.to_string()))?;
-        let base = url::Url::from_directory_path(&base).map_err(|()| bad("the base is not absolute"))?;
+        let base =
+            url::Url::from_directory_path(&base).map_err(|()| bad("the base is not absolute"))?;
         let joined = base.join(uri).map_err(|e| bad(&e.to_string()))?;
         if joined.scheme() != "file" {
             return Err(bad("only relative and file: URIs are supported"));

@@ -23,7 +23,10 @@ pub fn validate(ssd: &SystemStructure, path: &Path) -> Result<()> {
             )));
         }
         if !names.insert(c.name.as_str()) {
-            return Err(ssp_error(format!("two components are named \"{}\"", c.name)));
+            return Err(ssp_error(format!(
+                "two components are named \"{}\"",
+                c.name
+            )));
         }
         let mut connectors = HashSet::new();
         for k in &c.connectors.connectors {
@@ -38,7 +41,10 @@ pub fn validate(ssd: &SystemStructure, path: &Path) -> Result<()> {
     let mut driven = HashSet::new();
     for connection in &ssd.system.connections.connections {
         check_connection(ssd, connection)?;
-        let end = (connection.end_element.clone(), connection.end_connector.clone());
+        let end = (
+            connection.end_element.clone(),
+            connection.end_connector.clone(),
+        );
         if !driven.insert(end) {
             return Err(Error::Connection {
                 connection: connection.to_string(),
@@ -58,7 +64,9 @@ fn check_connection(ssd: &SystemStructure, c: &SspConnection) -> Result<()> {
         connection: c.to_string(),
         problem: p,
     };
-    let end = |element: &Option<String>, connector: &str| -> Result<(ConnectorKind, Option<crate::value::ValueType>)> {
+    let end = |element: &Option<String>,
+               connector: &str|
+     -> Result<(ConnectorKind, Option<crate::value::ValueType>)> {
         let Some(element) = element else {
             return Err(problem(format!(
                 "connector \"{connector}\" of the system itself: only connections between components are supported"
@@ -68,7 +76,9 @@ fn check_connection(ssd: &SystemStructure, c: &SspConnection) -> Result<()> {
             .component(element)
             .ok_or_else(|| problem(format!("no component named \"{element}\"")))?;
         let k = component.connector(connector).ok_or_else(|| {
-            problem(format!("component \"{element}\" has no connector \"{connector}\""))
+            problem(format!(
+                "component \"{element}\" has no connector \"{connector}\""
+            ))
         })?;
         Ok((k.kind, k.value_type()))
     };
@@ -84,10 +94,14 @@ fn check_connection(ssd: &SystemStructure, c: &SspConnection) -> Result<()> {
         return Err(problem("connects two outputs".into()));
     }
     if !source_ok {
-        return Err(problem(format!("starts at a connector of kind {start}, not an output")));
+        return Err(problem(format!(
+            "starts at a connector of kind {start}, not an output"
+        )));
     }
     if !target_ok {
-        return Err(problem(format!("ends at a connector of kind {stop}, not an input")));
+        return Err(problem(format!(
+            "ends at a connector of kind {stop}, not an input"
+        )));
     }
     if let (Some(a), Some(b)) = (start_type, stop_type) {
         if a != b {

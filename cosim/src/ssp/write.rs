@@ -109,10 +109,18 @@ pub fn clm_loop_ssd(stop_time: f64) -> SystemStructure {
 }
 
 /// Writes `ClmLoop.ssp` at `out` from the two FMUs: what `cargo xtask fmu` calls.
-pub fn write_clm_loop_ssp(out: &Path, plant_fmu: &Path, controller_fmu: &Path, stop_time: f64) -> Result<()> {
+pub fn write_clm_loop_ssp(
+    out: &Path,
+    plant_fmu: &Path,
+    controller_fmu: &Path,
+    stop_time: f64,
+) -> Result<()> {
     write_ssp(
         out,
         &clm_loop_ssd(stop_time),
-        &[(CLM_PLANT_SOURCE, plant_fmu), (CLM_CONTROLLER_SOURCE, controller_fmu)],
+        &[
+            (CLM_PLANT_SOURCE, plant_fmu),
+            (CLM_CONTROLLER_SOURCE, controller_fmu),
+        ],
     )
 }

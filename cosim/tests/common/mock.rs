@@ -27,8 +27,18 @@ pub struct Mock {
 }
 
 impl Mock {
-    pub fn new(name: &str, variables: Vec<VariableInfo>, outputs: Outputs, step: Step, log: &Log) -> Self {
-        let n = variables.iter().map(|v| v.value_reference as usize + 1).max().unwrap_or(0);
+    pub fn new(
+        name: &str,
+        variables: Vec<VariableInfo>,
+        outputs: Outputs,
+        step: Step,
+        log: &Log,
+    ) -> Self {
+        let n = variables
+            .iter()
+            .map(|v| v.value_reference as usize + 1)
+            .max()
+            .unwrap_or(0);
         Mock {
             name: name.into(),
             variables,
@@ -67,7 +77,12 @@ impl Mock {
 pub fn source(name: &str, log: &Log) -> Mock {
     Mock::new(
         name,
-        vec![VariableInfo::new("y", 0, ValueType::Real, Causality::Output)],
+        vec![VariableInfo::new(
+            "y",
+            0,
+            ValueType::Real,
+            Causality::Output,
+        )],
         |_| {},
         |r, t, h| r[0] = t + h,
         log,

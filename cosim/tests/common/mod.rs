@@ -26,7 +26,16 @@ pub fn first_order_binary() -> &'static Path {
         // One file per test binary (process), so parallel test binaries never race.
         let out = work_dir().join(format!("first_order-{}.so", std::process::id()));
         let status = Command::new("cc")
-            .args(["-shared", "-fPIC", "-O2", "-Wall", "-Wextra", "-Werror", "-fvisibility=hidden", "-o"])
+            .args([
+                "-shared",
+                "-fPIC",
+                "-O2",
+                "-Wall",
+                "-Wextra",
+                "-Werror",
+                "-fvisibility=hidden",
+                "-o",
+            ])
             .arg(&out)
             .arg(&src)
             .arg("-lm")
@@ -48,7 +57,8 @@ pub fn pack(dest: &Path, xml: Option<&str>, binary: Option<(&str, &Path)>) -> Pa
         zip.write_all(xml.as_bytes()).unwrap();
     }
     if let Some((entry, path)) = binary {
-        zip.start_file(entry, options.unix_permissions(0o755)).unwrap();
+        zip.start_file(entry, options.unix_permissions(0o755))
+            .unwrap();
         zip.write_all(&std::fs::read(path).unwrap()).unwrap();
     }
     zip.start_file("resources/readme.txt", options).unwrap();

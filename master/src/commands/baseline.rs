@@ -1,12 +1,16 @@
 //! `pgnn baseline`: the identification experiment in process, the least-squares
 //! baselines, their one-step test MSE and their tracking MAE on the three references.
 
+use pgnn_physics::ParameterError;
 use pgnn_physics::evaluation::tracking_mae;
-use pgnn_physics::feedforward::{FrictionCompensator, IdealFeedforward, InverseModel, MassFeedforward, NoFeedforward};
-use pgnn_physics::identification::{ExperimentConfig, Split, fit_friction, fit_mass, run_experiment};
+use pgnn_physics::feedforward::{
+    FrictionCompensator, IdealFeedforward, InverseModel, MassFeedforward, NoFeedforward,
+};
+use pgnn_physics::identification::{
+    ExperimentConfig, Split, fit_friction, fit_mass, run_experiment,
+};
 use pgnn_physics::params::{PlantParams, Ripple, TS};
 use pgnn_physics::trajectory::Preset;
-use pgnn_physics::ParameterError;
 use serde::Serialize;
 
 /// Arguments of `pgnn baseline`.
@@ -78,9 +82,16 @@ pub struct Report {
     params: Params,
 }
 
-fn per_reference<M: InverseModel + Clone>(plant: &PlantParams, model: &M) -> Result<PerReference, ParameterError> {
+fn per_reference<M: InverseModel + Clone>(
+    plant: &PlantParams,
+    model: &M,
+) -> Result<PerReference, ParameterError> {
     let mae = |p| tracking_mae(plant, model.clone(), p, TS).map(|m| m * 1e6);
-    Ok(PerReference { nominal: mae(Preset::Nominal)?, fast: mae(Preset::Fast)?, slow: mae(Preset::Slow)? })
+    Ok(PerReference {
+        nominal: mae(Preset::Nominal)?,
+        fast: mae(Preset::Fast)?,
+        slow: mae(Preset::Slow)?,
+    })
 }
 
 /// Identifies and evaluates the baselines.
@@ -91,7 +102,10 @@ pub fn compute(ripple_amplitude: f64, seed: u64) -> Result<Report, ParameterErro
     let split = Split::paper(data.usable());
     let mass: MassFeedforward = fit_mass(&data, split.train.clone());
     let friction: FrictionCompensator = fit_friction(&data, split.train.clone());
-    let ideal = IdealFeedforward { plant: plant.clone(), ts: TS };
+    let ideal = IdealFeedforward {
+        plant: plant.clone(),
+        ts: TS,
+    };
     Ok(Report {
         mae_um: MaeTable {
             none: per_reference(&plant, &NoFeedforward)?,
@@ -106,7 +120,11 @@ pub fn compute(ripple_amplitude: f64, seed: u64) -> Result<Report, ParameterErro
         },
         params: Params {
             mass: MassParams { m: mass.m },
-            friction: FrictionParams { m: friction.m, fv: friction.fv, fc: friction.fc },
+            friction: FrictionParams {
+                m: friction.m,
+                fv: friction.fv,
+                fc: friction.fc,
+            },
             plant,
             seed,
             samples: data.u.len(),
@@ -137,9 +155,15 @@ pub fn render(r: &Report) -> String {
     s += "One-step test MSE [N^2]\n";
     s += &format!("  {:<22}{:>12.4e}\n", "none", r.mse_n2.none);
     s += &format!("  {:<22}{:>12.4e}\n", "mass-acceleration", r.mse_n2.mass);
-    s += &format!("  {:<22}{:>12.4e}\n\n", "friction compensator", r.mse_n2.friction);
+    s += &format!(
+        "  {:<22}{:>12.4e}\n\n",
+        "friction compensator", r.mse_n2.friction
+    );
     s += "Tracking MAE over one back-and-forth motion [um]\n";
-    s += &format!("  {:<22}{:>10}{:>10}{:>10}\n", "feedforward", "nominal", "fast", "slow");
+    s += &format!(
+        "  {:<22}{:>10}{:>10}{:>10}\n",
+        "feedforward", "nominal", "fast", "slow"
+    );
     let rows = [
         ("none", r.mae_um.none),
         ("mass-acceleration", r.mae_um.mass),
@@ -147,7 +171,10 @@ pub fn render(r: &Report) -> String {
         ("ideal (true friction)", r.mae_um.ideal),
     ];
     for (name, m) in rows {
-        s += &format!("  {:<22}{:>10.3}{:>10.3}{:>10.3}\n", name, m.nominal, m.fast, m.slow);
+        s += &format!(
+            "  {:<22}{:>10.3}{:>10.3}{:>10.3}\n",
+            name, m.nominal, m.fast, m.slow
+        );
     }
     s
 }

@@ -34,8 +34,13 @@ struct Set {
 }
 
 fn read_sets(path: &Path) -> Result<Vec<Set>, Box<dyn std::error::Error>> {
-    let mut reader = csv::Reader::from_path(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let header: Vec<String> = reader.headers()?.iter().map(|h| h.trim().to_owned()).collect();
+    let mut reader =
+        csv::Reader::from_path(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let header: Vec<String> = reader
+        .headers()?
+        .iter()
+        .map(|h| h.trim().to_owned())
+        .collect();
     let mut sets = Vec::new();
     for (row, record) in reader.records().enumerate() {
         let record = record.map_err(|e| format!("{}: {e}", path.display()))?;
@@ -51,7 +56,13 @@ fn read_sets(path: &Path) -> Result<Vec<Set>, Box<dyn std::error::Error>> {
             }
         }
         if set.name.is_empty() || set.name.contains(['/', '\\']) || set.name.starts_with('.') {
-            return Err(format!("{}: row {}: unusable name \"{}\"", path.display(), row + 1, set.name).into());
+            return Err(format!(
+                "{}: row {}: unusable name \"{}\"",
+                path.display(),
+                row + 1,
+                set.name
+            )
+            .into());
         }
         sets.push(set);
     }
@@ -64,7 +75,8 @@ fn read_sets(path: &Path) -> Result<Vec<Set>, Box<dyn std::error::Error>> {
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let base = args.run.options()?;
     let sets = read_sets(&args.sets_file)?;
-    std::fs::create_dir_all(&args.out_dir).map_err(|e| format!("{}: {e}", args.out_dir.display()))?;
+    std::fs::create_dir_all(&args.out_dir)
+        .map_err(|e| format!("{}: {e}", args.out_dir.display()))?;
     let wall = Instant::now();
     let results: Vec<(String, Result<String, String>)> = sets
         .par_iter()

@@ -28,9 +28,17 @@ pub struct Args {
 /// Runs the subcommand.
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let plant = PlantParams::with_ripple_amplitude(args.ripple_amplitude);
-    let config = ExperimentConfig { cycles: args.cycles, ..ExperimentConfig::paper(args.seed) };
+    let config = ExperimentConfig {
+        cycles: args.cycles,
+        ..ExperimentConfig::paper(args.seed)
+    };
     let data = run_experiment(&plant, &config)?;
     io_csv::write(&args.out, &data)?;
-    println!("{} samples (seed {}) -> {}", data.u.len(), args.seed, args.out.display());
+    println!(
+        "{} samples (seed {}) -> {}",
+        data.u.len(),
+        args.seed,
+        args.out.display()
+    );
     Ok(())
 }

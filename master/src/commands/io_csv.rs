@@ -7,10 +7,15 @@ use pgnn_physics::identification::IoData;
 
 /// Writes `data` to `path`.
 pub fn write(path: &Path, data: &IoData) -> Result<(), Box<dyn std::error::Error>> {
-    let mut w = csv::Writer::from_path(path).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    let mut w = csv::Writer::from_path(path)
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     w.write_record(["time", "u", "y"])?;
     for k in 0..data.u.len() {
-        w.write_record([(k as f64 * data.ts).to_string(), data.u[k].to_string(), data.y[k].to_string()])?;
+        w.write_record([
+            (k as f64 * data.ts).to_string(),
+            data.u[k].to_string(),
+            data.y[k].to_string(),
+        ])?;
     }
     w.flush()?;
     Ok(())
@@ -18,15 +23,31 @@ pub fn write(path: &Path, data: &IoData) -> Result<(), Box<dyn std::error::Error
 
 /// Reads a `time,u,y` file; the sample time is taken from the time column.
 pub fn read(path: &Path) -> Result<IoData, Box<dyn std::error::Error>> {
-    let mut r = csv::Reader::from_path(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let mut r =
+        csv::Reader::from_path(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     let headers = r.headers()?.clone();
-    let col = |name: &str| headers.iter().position(|h| h == name).ok_or_else(|| format!("{}: no column `{name}` (expected time,u,y)", path.display()));
+    let col = |name: &str| {
+        headers
+            .iter()
+            .position(|h| h == name)
+            .ok_or_else(|| format!("{}: no column `{name}` (expected time,u,y)", path.display()))
+    };
     let (ct, cu, cy) = (col("time")?, col("u")?, col("y")?);
     let (mut t, mut u, mut y) = (Vec::new(), Vec::new(), Vec::new());
     for (line, rec) in r.records().enumerate() {
         let rec = rec?;
         let field = |c: usize| -> Result<f64, String> {
-            rec.get(c).and_then(|s| s.trim().parse().ok()).filter(|x: &f64| x.is_finite()).ok_or_else(|| format!("{}: row {}: not a finite number in column {}", path.display(), line + 2, c + 1))
+            rec.get(c)
+                .and_then(|s| s.trim().parse().ok())
+                .filter(|x: &f64| x.is_finite())
+                .ok_or_else(|| {
+                    format!(
+                        "{}: row {}: not a finite number in column {}",
+                        path.display(),
+                        line + 2,
+                        c + 1
+                    )
+                })
         };
         t.push(field(ct)?);
         u.push(field(cu)?);

@@ -45,23 +45,49 @@ fn feedforward(args: &Args) -> Result<FeedforwardModel, Box<dyn std::error::Erro
     match &args.model_file {
         Some(path) => {
             let dir = path.parent().map(PathBuf::from);
-            let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-            Ok(pgnn_models::load(&args.feedforward, &name, dir.as_deref(), TS)?)
+            let name = path
+                .file_name()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_default();
+            Ok(pgnn_models::load(
+                &args.feedforward,
+                &name,
+                dir.as_deref(),
+                TS,
+            )?)
         }
         None if args.feedforward == "none" => Ok(FeedforwardModel::None),
         None => pgnn_models::default_baselines()
             .into_iter()
             .find(|m| m.kind() == args.feedforward)
-            .ok_or_else(|| format!("no default model of kind `{}`; give --model-file", args.feedforward).into()),
+            .ok_or_else(|| {
+                format!(
+                    "no default model of kind `{}`; give --model-file",
+                    args.feedforward
+                )
+                .into()
+            }),
     }
 }
 
 /// Writes a trace as CSV with full precision (shortest round-trip representation).
-pub fn write_trace(path: &std::path::Path, trace: &Trace) -> Result<(), Box<dyn std::error::Error>> {
-    let mut w = csv::Writer::from_path(path).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+pub fn write_trace(
+    path: &std::path::Path,
+    trace: &Trace,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let mut w = csv::Writer::from_path(path)
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     w.write_record(["time", "r", "y", "e", "u", "u_ff", "u_fb"])?;
     for k in 0..trace.len() {
-        let row = [trace.t[k], trace.r[k], trace.y[k], trace.e[k], trace.u[k], trace.u_ff[k], trace.u_fb[k]];
+        let row = [
+            trace.t[k],
+            trace.r[k],
+            trace.y[k],
+            trace.e[k],
+            trace.u[k],
+            trace.u_ff[k],
+            trace.u_fb[k],
+        ];
         w.write_record(row.iter().map(|x| x.to_string()))?;
     }
     w.flush()?;
@@ -70,14 +96,23 @@ pub fn write_trace(path: &std::path::Path, trace: &Trace) -> Result<(), Box<dyn 
 
 /// Runs the subcommand.
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
-    let preset = Preset::from_name(&args.trajectory).ok_or_else(|| format!("unknown trajectory `{}`; expected nominal, fast or slow", args.trajectory))?;
+    let preset = Preset::from_name(&args.trajectory).ok_or_else(|| {
+        format!(
+            "unknown trajectory `{}`; expected nominal, fast or slow",
+            args.trajectory
+        )
+    })?;
     let model = feedforward(args)?;
     let plant = Plant::nominal(PlantParams::with_ripple_amplitude(args.ripple_amplitude))?;
     let reference = Reference::new(BackAndForth::preset(preset, TS).positions(args.cycles));
     let n = reference.len();
     let mut lp = ClosedLoop::new(plant, FeedbackController::pid(TS), model, reference);
     if args.dither_std > 0.0 {
-        lp = lp.with_dither(Dither::new(DitherConfig { std_dev: args.dither_std, hold_samples: 100, seed: args.dither_seed })?);
+        lp = lp.with_dither(Dither::new(DitherConfig {
+            std_dev: args.dither_std,
+            hold_samples: 100,
+            seed: args.dither_seed,
+        })?);
     }
     let trace = lp.run(n);
     write_trace(&args.out, &trace)?;

@@ -45,16 +45,33 @@ pub struct Args {
 
 /// Parsed settings.
 pub fn config(args: &Args) -> Result<TrainConfig, String> {
-    let kind = Kind::from_name(&args.kind).ok_or_else(|| format!("unknown --kind `{}`; expected nnarx, pgnn1 or pgnn2", args.kind))?;
-    let activation = Activation::from_name(&args.activation).ok_or_else(|| format!("unknown --activation `{}`; expected relu or tanh", args.activation))?;
+    let kind = Kind::from_name(&args.kind).ok_or_else(|| {
+        format!(
+            "unknown --kind `{}`; expected nnarx, pgnn1 or pgnn2",
+            args.kind
+        )
+    })?;
+    let activation = Activation::from_name(&args.activation).ok_or_else(|| {
+        format!(
+            "unknown --activation `{}`; expected relu or tanh",
+            args.activation
+        )
+    })?;
     if args.neurons == 0 || args.restarts == 0 {
         return Err("--neurons and --restarts must be at least 1".into());
     }
-    Ok(TrainConfig { restarts: args.restarts, ..TrainConfig::paper(kind, activation, args.neurons, args.seed) })
+    Ok(TrainConfig {
+        restarts: args.restarts,
+        ..TrainConfig::paper(kind, activation, args.neurons, args.seed)
+    })
 }
 
 /// Trains on `data` and returns the training and the selected model file.
-pub fn train_model(data: &IoData, config: &TrainConfig, progress: &(dyn Fn() + Sync)) -> (Training, FeedforwardModel) {
+pub fn train_model(
+    data: &IoData,
+    config: &TrainConfig,
+    progress: &(dyn Fn() + Sync),
+) -> (Training, FeedforwardModel) {
     let split = Split::paper(data.usable());
     let friction = fit_friction(data, split.train.clone());
     let training = train(data, &split, config, &friction, progress);
@@ -81,19 +98,41 @@ pub fn summary(t: &Training, verbose: bool) -> String {
                 c.train_mse,
                 c.validation_mse,
                 c.test_mse,
-                if c.guard.passed() { "ok".to_string() } else { format!("rejected (max |u| {:.1} N, at rest {:.2} N)", c.guard.max_force, c.guard.max_rest_force) }
+                if c.guard.passed() {
+                    "ok".to_string()
+                } else {
+                    format!(
+                        "rejected (max |u| {:.1} N, at rest {:.2} N)",
+                        c.guard.max_force, c.guard.max_rest_force
+                    )
+                }
             );
         }
     }
     let (vmin, vmed, vmax) = quantiles(t.candidates.iter().map(|c| c.validation_mse).collect());
     let (tmin, tmed, tmax) = quantiles(t.candidates.iter().map(|c| c.test_mse).collect());
     let epochs: usize = t.candidates.iter().map(|c| c.epochs).sum();
-    s += &format!("{} restarts, {} epochs in all\n", t.candidates.len(), epochs);
-    s += &format!("  validation MSE over restarts: min {vmin:.4}  median {vmed:.4}  max {vmax:.4} N^2\n");
-    s += &format!("  test MSE over restarts:       min {tmin:.4}  median {tmed:.4}  max {tmax:.4} N^2\n");
-    s += &format!("  guard rejected {} of {}", t.rejected(), t.candidates.len());
+    s += &format!(
+        "{} restarts, {} epochs in all\n",
+        t.candidates.len(),
+        epochs
+    );
+    s += &format!(
+        "  validation MSE over restarts: min {vmin:.4}  median {vmed:.4}  max {vmax:.4} N^2\n"
+    );
+    s += &format!(
+        "  test MSE over restarts:       min {tmin:.4}  median {tmed:.4}  max {tmax:.4} N^2\n"
+    );
+    s += &format!(
+        "  guard rejected {} of {}",
+        t.rejected(),
+        t.candidates.len()
+    );
     if t.selected != t.best_validation {
-        s += &format!("; it changed the selection from restart {} to {}", t.best_validation, t.selected);
+        s += &format!(
+            "; it changed the selection from restart {} to {}",
+            t.best_validation, t.selected
+        );
     } else if t.rejected() == t.candidates.len() {
         s += "; none passed, so the best validation MSE is kept (flagged in the model file)";
     }
@@ -114,15 +153,27 @@ pub fn summary(t: &Training, verbose: bool) -> String {
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let config = config(args)?;
     let data = io_csv::read(&args.data)?;
-    let bar = ProgressBar::new(config.restarts as u64).with_message(format!("training {}-n{}-{}", args.kind, args.neurons, args.activation));
-    bar.set_style(ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} restarts {elapsed}").expect("valid template").progress_chars("=> "));
+    let bar = ProgressBar::new(config.restarts as u64).with_message(format!(
+        "training {}-n{}-{}",
+        args.kind, args.neurons, args.activation
+    ));
+    bar.set_style(
+        ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} restarts {elapsed}")
+            .expect("valid template")
+            .progress_chars("=> "),
+    );
     let work = || train_model(&data, &config, &|| bar.inc(1));
     let (training, model) = match args.threads {
-        Some(n) => rayon::ThreadPoolBuilder::new().num_threads(n).build()?.install(work),
+        Some(n) => rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()?
+            .install(work),
         None => work(),
     };
     bar.finish_and_clear();
-    model.write(&args.out).map_err(|e| format!("cannot write {}: {e}", args.out.display()))?;
+    model
+        .write(&args.out)
+        .map_err(|e| format!("cannot write {}: {e}", args.out.display()))?;
     print!("{}", summary(&training, args.verbose));
     println!("model -> {}", args.out.display());
     Ok(())

@@ -43,7 +43,11 @@ pub fn best_of_any_size(r: &StudyResults, kind: &str) -> Option<String> {
 /// Checks the four claims of the issue on `r`, with the paper's reading of "PGNN-I",
 /// "PGNN-II" and "NNARX".
 pub fn check(r: &StudyResults) -> Vec<Claim> {
-    match (best_of(r, "pgnn1"), best_of(r, "pgnn2"), best_of(r, "nnarx")) {
+    match (
+        best_of(r, "pgnn1"),
+        best_of(r, "pgnn2"),
+        best_of(r, "nnarx"),
+    ) {
         (Some(p1), Some(p2), Some(nnarx)) => check_with(r, &p1, &p2, &nnarx),
         _ => Vec::new(),
     }
@@ -51,7 +55,11 @@ pub fn check(r: &StudyResults) -> Vec<Claim> {
 
 /// The same claims with the best configuration of each kind over both sizes.
 pub fn check_any_size(r: &StudyResults) -> Vec<Claim> {
-    match (best_of_any_size(r, "pgnn1"), best_of_any_size(r, "pgnn2"), best_of_any_size(r, "nnarx")) {
+    match (
+        best_of_any_size(r, "pgnn1"),
+        best_of_any_size(r, "pgnn2"),
+        best_of_any_size(r, "nnarx"),
+    ) {
         (Some(p1), Some(p2), Some(nnarx)) => check_with(r, &p1, &p2, &nnarx),
         _ => Vec::new(),
     }
@@ -65,26 +73,53 @@ fn check_with(r: &StudyResults, p1: &str, p2: &str, nnarx: &str) -> Vec<Claim> {
     out.push(Claim {
         statement: "Both PGNNs reach MAE < 10 um on the nominal reference".into(),
         holds: mae(&p1, "nominal") < 10.0 && mae(&p2, "nominal") < 10.0,
-        detail: format!("{p1}: {:.3} um, {p2}: {:.3} um", mae(&p1, "nominal"), mae(&p2, "nominal")),
+        detail: format!(
+            "{p1}: {:.3} um, {p2}: {:.3} um",
+            mae(&p1, "nominal"),
+            mae(&p2, "nominal")
+        ),
     });
     out.push(Claim {
-        statement: "Both PGNNs track at least 20x better than mass-acceleration feedforward (nominal)".into(),
+        statement:
+            "Both PGNNs track at least 20x better than mass-acceleration feedforward (nominal)"
+                .into(),
         holds: mass / mae(&p1, "nominal") >= 20.0 && mass / mae(&p2, "nominal") >= 20.0,
-        detail: format!("mass {mass:.3} um: {:.1}x ({p1}), {:.1}x ({p2})", mass / mae(&p1, "nominal"), mass / mae(&p2, "nominal")),
+        detail: format!(
+            "mass {mass:.3} um: {:.1}x ({p1}), {:.1}x ({p2})",
+            mass / mae(&p1, "nominal"),
+            mass / mae(&p2, "nominal")
+        ),
     });
     let beats: Vec<String> = PRESETS
         .iter()
-        .map(|p| format!("{p}: friction {:.3}, {p1} {:.3}, {p2} {:.3}", mae("friction", p), mae(&p1, p), mae(&p2, p)))
+        .map(|p| {
+            format!(
+                "{p}: friction {:.3}, {p1} {:.3}, {p2} {:.3}",
+                mae("friction", p),
+                mae(&p1, p),
+                mae(&p2, p)
+            )
+        })
         .collect();
     out.push(Claim {
-        statement: "Both PGNNs beat the friction compensator on the nominal, fast and slow references".into(),
-        holds: PRESETS.iter().all(|p| mae(&p1, p) < mae("friction", p) && mae(&p2, p) < mae("friction", p)),
+        statement:
+            "Both PGNNs beat the friction compensator on the nominal, fast and slow references"
+                .into(),
+        holds: PRESETS
+            .iter()
+            .all(|p| mae(&p1, p) < mae("friction", p) && mae(&p2, p) < mae("friction", p)),
         detail: beats.join("; "),
     });
     out.push(Claim {
         statement: "NNARX is clearly worse than the PGNNs (every reference)".into(),
-        holds: PRESETS.iter().all(|p| mae(&nnarx, p) > 2.0 * mae(&p1, p).max(mae(&p2, p))),
-        detail: PRESETS.iter().map(|p| format!("{p}: {nnarx} {:.3} um", mae(&nnarx, p))).collect::<Vec<_>>().join("; "),
+        holds: PRESETS
+            .iter()
+            .all(|p| mae(&nnarx, p) > 2.0 * mae(&p1, p).max(mae(&p2, p))),
+        detail: PRESETS
+            .iter()
+            .map(|p| format!("{p}: {nnarx} {:.3} um", mae(&nnarx, p)))
+            .collect::<Vec<_>>()
+            .join("; "),
     });
     out
 }

@@ -5,12 +5,12 @@
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
+use pgnn_cosim::Value;
 use pgnn_cosim::algorithm::GaussSeidel;
 use pgnn_cosim::execution::{Execution, Experiment};
 use pgnn_cosim::import::Fmu;
 use pgnn_cosim::observer::MemoryObserver;
 use pgnn_cosim::system::System;
-use pgnn_cosim::Value;
 use pgnn_models::FeedforwardModel;
 use pgnn_physics::closed_loop::Trace;
 use pgnn_physics::identification::IoData;
@@ -33,9 +33,18 @@ pub struct CoSimulation {
 
 /// Writes a copy of the controller FMU `template` whose shipped model
 /// (`resources/feedforward.json`) is `model`.
-pub fn controller_fmu(template: &Path, model: &FeedforwardModel, out: &Path) -> Result<(), StudyError> {
-    let mut zin = zip::ZipArchive::new(std::fs::File::open(template).map_err(|e| format!("cannot open {}: {e}", template.display()))?)?;
-    let mut zout = zip::ZipWriter::new(std::fs::File::create(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?);
+pub fn controller_fmu(
+    template: &Path,
+    model: &FeedforwardModel,
+    out: &Path,
+) -> Result<(), StudyError> {
+    let mut zin = zip::ZipArchive::new(
+        std::fs::File::open(template)
+            .map_err(|e| format!("cannot open {}: {e}", template.display()))?,
+    )?;
+    let mut zout = zip::ZipWriter::new(
+        std::fs::File::create(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?,
+    );
     let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
     let shipped = format!("resources/{}", pgnn_models::DEFAULT_FILE);
     for i in 0..zin.len() {
@@ -67,7 +76,13 @@ impl CoSimulation {
 
     /// Runs plant + controller for `steps` steps with the controller's start values,
     /// recording `columns`; returns them by column (points 0..steps).
-    fn run(&self, controller: &Path, start: &[(&str, Value)], columns: &[&str], steps: u64) -> Result<Vec<Vec<f64>>, StudyError> {
+    fn run(
+        &self,
+        controller: &Path,
+        start: &[(&str, Value)],
+        columns: &[&str],
+        steps: u64,
+    ) -> Result<Vec<Vec<f64>>, StudyError> {
         let plant = Fmu::open(&self.plant)?;
         let ctrl = Fmu::open(controller)?;
         let mut system = System::new();
@@ -75,31 +90,43 @@ impl CoSimulation {
         system.add_slave(Box::new(ctrl.instantiate("controller")?))?;
         system.connect("plant.y", "controller.y")?;
         system.connect("controller.u", "plant.u")?;
-        let cols = columns.iter().map(|c| system.resolve(c)).collect::<Result<Vec<_>, _>>()?;
+        let cols = columns
+            .iter()
+            .map(|c| system.resolve(c))
+            .collect::<Result<Vec<_>, _>>()?;
         let starts = start
             .iter()
             .map(|(name, v)| Ok((system.resolve(&format!("controller.{name}"))?, v.clone())))
             .collect::<Result<Vec<_>, pgnn_cosim::Error>>()?;
         let mut observer = MemoryObserver::new(cols, 1);
         let mut algorithm = GaussSeidel::new();
-        let experiment = Experiment { start: 0.0, stop: steps as f64 * TS, step: TS };
+        let experiment = Experiment {
+            start: 0.0,
+            stop: steps as f64 * TS,
+            step: TS,
+        };
         let mut exec = Execution::new(&mut system, &mut algorithm, experiment);
         exec.start_values = starts;
         exec.observers.push(&mut observer);
         exec.run()?;
-        Ok((0..columns.len()).map(|i| observer.real_column(i)[..steps as usize].to_vec()).collect())
+        Ok((0..columns.len())
+            .map(|i| observer.real_column(i)[..steps as usize].to_vec())
+            .collect())
     }
 }
 
 impl Evaluator for CoSimulation {
     fn describe(&self) -> String {
-        "ClmPlant.fmu and PgnnController.fmu co-simulated by the pgnn master (Gauss-Seidel, h = Ts)".into()
+        "ClmPlant.fmu and PgnnController.fmu co-simulated by the pgnn master (Gauss-Seidel, h = Ts)"
+            .into()
     }
 
     fn identify(&self, seed: u64) -> Result<IoData, StudyError> {
         let cycle = BackAndForth::preset(Preset::Nominal, TS);
         let steps = 4 * cycle.cycle_samples();
-        let seed = i32::try_from(seed).map_err(|_| format!("the dither seed {seed} does not fit the FMU's Integer parameter"))?;
+        let seed = i32::try_from(seed).map_err(|_| {
+            format!("the dither seed {seed} does not fit the FMU's Integer parameter")
+        })?;
         let start = [
             ("feedforward", Value::String("none".into())),
             ("cycles", Value::Integer(4)),
@@ -107,7 +134,12 @@ impl Evaluator for CoSimulation {
             ("dither_hold", Value::Real(0.01)),
             ("dither_seed", Value::Integer(seed)),
         ];
-        let mut cols = self.run(&self.controller, &start, &["controller.u", "plant.y"], steps)?;
+        let mut cols = self.run(
+            &self.controller,
+            &start,
+            &["controller.u", "plant.y"],
+            steps,
+        )?;
         let y = cols.pop().expect("two columns");
         let u = cols.pop().expect("two columns");
         Ok(IoData { ts: TS, u, y })
@@ -117,15 +149,39 @@ impl Evaluator for CoSimulation {
         controller_fmu(&self.controller, model, &self.fmu_path(name))
     }
 
-    fn track(&self, name: &str, _model: &FeedforwardModel, preset: Preset) -> Result<Trace, StudyError> {
+    fn track(
+        &self,
+        name: &str,
+        _model: &FeedforwardModel,
+        preset: Preset,
+    ) -> Result<Trace, StudyError> {
         let fmu = self.fmu_path(name);
         let steps = BackAndForth::preset(preset, TS).cycle_samples();
-        let start = [("feedforward", Value::String("default".into())), ("trajectory", Value::String(preset.name().into())), ("cycles", Value::Integer(1))];
-        let names = ["controller.r", "plant.y", "controller.e", "controller.u_ff", "controller.u_fb", "controller.u"];
+        let start = [
+            ("feedforward", Value::String("default".into())),
+            ("trajectory", Value::String(preset.name().into())),
+            ("cycles", Value::Integer(1)),
+        ];
+        let names = [
+            "controller.r",
+            "plant.y",
+            "controller.e",
+            "controller.u_ff",
+            "controller.u_fb",
+            "controller.u",
+        ];
         let mut c = self.run(&fmu, &start, &names, steps)?.into_iter();
         let mut next = || c.next().expect("six columns");
         let (r, y, e, u_ff, u_fb, u) = (next(), next(), next(), next(), next(), next());
         let t = (0..steps).map(|k| k as f64 * TS).collect();
-        Ok(Trace { t, r, y, e, u_ff, u_fb, u })
+        Ok(Trace {
+            t,
+            r,
+            y,
+            e,
+            u_ff,
+            u_fb,
+            u,
+        })
     }
 }

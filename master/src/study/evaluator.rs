@@ -27,7 +27,12 @@ pub trait Evaluator: Sync {
 
     /// One back-and-forth motion of `preset` with feedforward `model`, no dither.
     /// `name` names the model (for FMU files and messages).
-    fn track(&self, name: &str, model: &FeedforwardModel, preset: Preset) -> Result<Trace, StudyError>;
+    fn track(
+        &self,
+        name: &str,
+        model: &FeedforwardModel,
+        preset: Preset,
+    ) -> Result<Trace, StudyError>;
 }
 
 /// The in-process closed loop of `pgnn-physics` (no FMI).
@@ -46,7 +51,12 @@ impl Evaluator for InProcess {
         Ok(run_experiment(&self.plant, &ExperimentConfig::paper(seed))?)
     }
 
-    fn track(&self, _name: &str, model: &FeedforwardModel, preset: Preset) -> Result<Trace, StudyError> {
+    fn track(
+        &self,
+        _name: &str,
+        model: &FeedforwardModel,
+        preset: Preset,
+    ) -> Result<Trace, StudyError> {
         let reference = Reference::new(BackAndForth::preset(preset, TS).positions(1));
         let n = reference.len();
         let plant = Plant::nominal(self.plant.clone())?;

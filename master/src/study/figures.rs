@@ -23,9 +23,12 @@ pub fn init_font() -> Result<(), String> {
         let bytes = FONT_PATHS
             .iter()
             .find_map(|p| std::fs::read(p).ok())
-            .ok_or("no DejaVu Sans font found (install Debian's fonts-dejavu-core) - figures skipped")?;
+            .ok_or(
+                "no DejaVu Sans font found (install Debian's fonts-dejavu-core) - figures skipped",
+            )?;
         let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
-        register_font("sans-serif", FontStyle::Normal, bytes).map_err(|_| "the font could not be loaded".to_string())
+        register_font("sans-serif", FontStyle::Normal, bytes)
+            .map_err(|_| "the font could not be loaded".to_string())
     })
     .clone()
 }
@@ -67,15 +70,27 @@ fn decimate(x: &[f64], y: &[f64], max: usize) -> Vec<(f64, f64)> {
 }
 
 /// Stacked panels sharing the x axis: each panel is (y label, curves).
-pub fn panels(path: &Path, title: &str, x_label: &str, panels: &[(&str, Vec<Series<'_>>)]) -> Result<(), String> {
+pub fn panels(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    panels: &[(&str, Vec<Series<'_>>)],
+) -> Result<(), String> {
     init_font()?;
     let height = 60 + 300 * panels.len() as u32;
     let root = BitMapBackend::new(path, (1100, height)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| e.to_string())?;
-    let root = root.titled(title, ("sans-serif", 24)).map_err(|e| e.to_string())?;
+    let root = root
+        .titled(title, ("sans-serif", 24))
+        .map_err(|e| e.to_string())?;
     let areas = root.split_evenly((panels.len(), 1));
     for (area, (y_label, series)) in areas.iter().zip(panels) {
-        let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+        let (mut x0, mut x1, mut y0, mut y1) = (
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        );
         for (_, x, y) in series {
             for (&a, &b) in x.iter().zip(y.iter()) {
                 x0 = x0.min(a);
@@ -107,7 +122,9 @@ pub fn panels(path: &Path, title: &str, x_label: &str, panels: &[(&str, Vec<Seri
                 .draw_series(LineSeries::new(decimate(x, y, 4000), color.stroke_width(2)))
                 .map_err(|e| e.to_string())?
                 .label(*name)
-                .legend(move |(a, b)| PathElement::new(vec![(a, b), (a + 20, b)], color.stroke_width(3)));
+                .legend(move |(a, b)| {
+                    PathElement::new(vec![(a, b), (a + 20, b)], color.stroke_width(3))
+                });
         }
         chart
             .configure_series_labels()
@@ -117,5 +134,6 @@ pub fn panels(path: &Path, title: &str, x_label: &str, panels: &[(&str, Vec<Seri
             .draw()
             .map_err(|e| e.to_string())?;
     }
-    root.present().map_err(|e| format!("cannot write {}: {e}", path.display()))
+    root.present()
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))
 }

@@ -17,7 +17,12 @@ pub struct NetworkConfig {
 impl NetworkConfig {
     /// `pgnn2-n2-tanh` etc.
     pub fn name(&self) -> String {
-        format!("{}-n{}-{}", self.kind.name(), self.hidden, self.activation.name())
+        format!(
+            "{}-n{}-{}",
+            self.kind.name(),
+            self.hidden,
+            self.activation.name()
+        )
     }
 }
 
@@ -27,7 +32,11 @@ pub fn paper_configs() -> Vec<NetworkConfig> {
     for kind in Kind::ALL {
         for hidden in [2, 4] {
             for activation in [Activation::Relu, Activation::Tanh] {
-                v.push(NetworkConfig { kind, hidden, activation });
+                v.push(NetworkConfig {
+                    kind,
+                    hidden,
+                    activation,
+                });
             }
         }
     }

@@ -60,7 +60,10 @@ pub struct ReportInput<'a> {
 /// The Markdown text.
 pub fn render(r: &ReportInput<'_>) -> String {
     let mut s = String::new();
-    let _ = writeln!(s, "# Reproduction of Bolderman, Lazar, Butler (CCTA 2021)\n");
+    let _ = writeln!(
+        s,
+        "# Reproduction of Bolderman, Lazar, Butler (CCTA 2021)\n"
+    );
     let _ = writeln!(
         s,
         "Physics-guided neural networks for inversion-based feedforward of a coreless linear motor, \
@@ -68,7 +71,11 @@ pub fn render(r: &ReportInput<'_>) -> String {
     );
     let _ = writeln!(s, "## Settings\n");
     let _ = writeln!(s, "- Simulation: {}, Ts = 1e-4 s.", r.evaluator);
-    let _ = writeln!(s, "- Identification: four nominal back-and-forth cycles, feedback only, 80 N dither held 0.01 s, seed {}.", r.seed);
+    let _ = writeln!(
+        s,
+        "- Identification: four nominal back-and-forth cycles, feedback only, 80 N dither held 0.01 s, seed {}.",
+        r.seed
+    );
     let _ = writeln!(s, "- Data split: 70/15/15 in contiguous blocks.");
     let _ = writeln!(
         s,
@@ -79,10 +86,21 @@ pub fn render(r: &ReportInput<'_>) -> String {
         r.train_seed,
         if r.quick { ", quick run" } else { "" }
     );
-    let _ = writeln!(s, "- Evaluation: one back-and-forth motion of each reference, no dither; MAE = mean |e|.\n");
-    let _ = writeln!(s, "## Table II: one-step test MSE\n\n{}", table_ii(r.results, r.order));
+    let _ = writeln!(
+        s,
+        "- Evaluation: one back-and-forth motion of each reference, no dither; MAE = mean |e|.\n"
+    );
+    let _ = writeln!(
+        s,
+        "## Table II: one-step test MSE\n\n{}",
+        table_ii(r.results, r.order)
+    );
     let _ = writeln!(s, "The paper reports 8.22e3 N^2 without feedforward.\n");
-    let _ = writeln!(s, "## Table III: tracking MAE\n\nBest per reference in **bold**, second best in _italic_.\n\n{}", table_iii(r.results, r.order));
+    let _ = writeln!(
+        s,
+        "## Table III: tracking MAE\n\nBest per reference in **bold**, second best in _italic_.\n\n{}",
+        table_iii(r.results, r.order)
+    );
     let _ = writeln!(s, "## The paper's claims\n");
     let _ = writeln!(
         s,
@@ -90,12 +108,22 @@ pub fn render(r: &ReportInput<'_>) -> String {
          performance\"), the activation chosen by tracking on the nominal reference.\n"
     );
     let line = |s: &mut String, c: &Claim| {
-        let _ = writeln!(s, "- {} **{}**: {}. {}", if c.holds { "[x]" } else { "[ ]" }, if c.holds { "holds" } else { "does not hold" }, c.statement, c.detail);
+        let _ = writeln!(
+            s,
+            "- {} **{}**: {}. {}",
+            if c.holds { "[x]" } else { "[ ]" },
+            if c.holds { "holds" } else { "does not hold" },
+            c.statement,
+            c.detail
+        );
     };
     for c in r.claims {
         line(&mut s, c);
     }
-    let _ = writeln!(s, "\nA stricter reading, the best nominal configuration of each kind over both sizes (n = 2 and 4):\n");
+    let _ = writeln!(
+        s,
+        "\nA stricter reading, the best nominal configuration of each kind over both sizes (n = 2 and 4):\n"
+    );
     for c in r.claims_any_size {
         line(&mut s, c);
     }
@@ -105,7 +133,10 @@ pub fn render(r: &ReportInput<'_>) -> String {
          reference (the training reference) extrapolates worse to the fast one, whose velocities are four times those \
          of the training data: the paper's own observation that n = 4 overfits.\n"
     );
-    let _ = writeln!(s, "## Training\n\n| configuration | restarts | epochs | best validation MSE | median validation MSE | selected test MSE | guard rejected | guard changed selection |\n|---|---:|---:|---:|---:|---:|---:|---|");
+    let _ = writeln!(
+        s,
+        "## Training\n\n| configuration | restarts | epochs | best validation MSE | median validation MSE | selected test MSE | guard rejected | guard changed selection |\n|---|---:|---:|---:|---:|---:|---:|---|"
+    );
     for t in r.training {
         let _ = writeln!(
             s,

@@ -21,16 +21,28 @@ pub fn table_ii(r: &StudyResults, order: &[String]) -> String {
 /// **bold** and the second best _italic_ (the paper's green and orange), among the models
 /// of the paper (the ideal feedforward, beyond the paper, is not ranked).
 pub fn table_iii(r: &StudyResults, order: &[String]) -> String {
-    let ranked: Vec<&String> = order.iter().filter(|n| *n != "ideal" && r.mae_um.contains_key(*n)).collect();
+    let ranked: Vec<&String> = order
+        .iter()
+        .filter(|n| *n != "ideal" && r.mae_um.contains_key(*n))
+        .collect();
     let rank = |preset: &str| {
-        let mut v: Vec<(f64, &String)> = ranked.iter().map(|n| (r.mae_um[*n].get(preset), *n)).collect();
+        let mut v: Vec<(f64, &String)> = ranked
+            .iter()
+            .map(|n| (r.mae_um[*n].get(preset), *n))
+            .collect();
         v.sort_by(|a, b| a.0.total_cmp(&b.0));
-        (v.first().map(|x| x.1.clone()), v.get(1).map(|x| x.1.clone()))
+        (
+            v.first().map(|x| x.1.clone()),
+            v.get(1).map(|x| x.1.clone()),
+        )
     };
     let marks: Vec<(Option<String>, Option<String>)> = PRESETS.iter().map(|p| rank(p)).collect();
-    let mut s = String::from("| model | nominal [um] | fast [um] | slow [um] |\n|---|---:|---:|---:|\n");
+    let mut s =
+        String::from("| model | nominal [um] | fast [um] | slow [um] |\n|---|---:|---:|---:|\n");
     for name in order {
-        let Some(m) = r.mae_um.get(name) else { continue };
+        let Some(m) = r.mae_um.get(name) else {
+            continue;
+        };
         let cells: Vec<String> = PRESETS
             .iter()
             .zip(&marks)

@@ -41,7 +41,11 @@ pub trait LeastSquaresProblem {
     fn normal_equations(&self, p: &[f64]) -> NormalEquations {
         let j = self.jacobian(p);
         let r = self.residuals(p);
-        NormalEquations { jtj: j.tr_mul(&j), jtr: j.tr_mul(&r), sse: r.norm_squared() }
+        NormalEquations {
+            jtj: j.tr_mul(&j),
+            jtr: j.tr_mul(&r),
+            sse: r.norm_squared(),
+        }
     }
 
     /// Projects `p` onto the feasible set after each step (constraints); default none.

@@ -69,7 +69,16 @@ pub struct TrainLm {
 
 impl Default for TrainLm {
     fn default() -> Self {
-        Self { mu: 1e-3, mu_dec: 0.1, mu_inc: 10.0, mu_max: 1e10, epochs: 1000, min_grad: 1e-7, max_fail: 6, goal: 0.0 }
+        Self {
+            mu: 1e-3,
+            mu_dec: 0.1,
+            mu_inc: 10.0,
+            mu_max: 1e10,
+            epochs: 1000,
+            min_grad: 1e-7,
+            max_fail: 6,
+            goal: 0.0,
+        }
     }
 }
 
@@ -201,7 +210,14 @@ impl TrainLm {
             }
             debug_assert_eq!(p.len(), dim);
         };
-        TrainReport { params: best, termination, epochs: epoch, best_epoch, train_mse: best_perf, validation_mse: best_val }
+        TrainReport {
+            params: best,
+            termination,
+            epochs: epoch,
+            best_epoch,
+            train_mse: best_perf,
+            validation_mse: best_val,
+        }
     }
 }
 
