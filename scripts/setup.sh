@@ -21,6 +21,14 @@ if [ ${#need[@]} -gt 0 ]; then
     DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${need[@]}" >/dev/null
 fi
 
+# rustfmt and clippy for the form checks of scripts/test.sh (rustup's default profile has
+# them; a minimal profile does not).
+if command -v rustup >/dev/null; then
+    for c in rustfmt clippy; do
+        rustup component list --installed 2>/dev/null | grep -q "^$c" || rustup component add "$c"
+    done
+fi
+
 # Python virtual environment with fmpy and the other test tools.
 if [ ! -x .venv/bin/python ]; then
     python3 -m venv .venv

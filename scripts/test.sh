@@ -5,6 +5,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
+# The tree's form: formatted, and clippy-clean with warnings as errors.
+cargo fmt --all --check
+cargo clippy --workspace --all-targets --release -- -D warnings
 cargo test --workspace --release
 if compgen -G "tests/test_*.py" >/dev/null; then
     cargo xtask fmu
