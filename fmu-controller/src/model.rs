@@ -9,7 +9,7 @@ use pgnn_models::{FeedforwardModel, KINDS};
 use pgnn_physics::closed_loop::Reference;
 use pgnn_physics::controller::{Controller, ControllerOutput};
 use pgnn_physics::dither::{Dither, DitherConfig};
-use pgnn_physics::feedback::FeedbackController;
+use pgnn_physics::feedback::{FeedbackController, FeedbackSettings};
 use pgnn_physics::feedforward::Window;
 use pgnn_physics::trajectory::{BackAndForth, MotionLimits, Preset};
 use serde::{Deserialize, Serialize};
@@ -39,6 +39,8 @@ struct Parameters {
     dither_seed: i32,
     force_limit: f64,
     ts: f64,
+    fb_gain: f64,
+    fb_bandwidth: f64,
 }
 
 impl Parameters {
@@ -52,6 +54,8 @@ impl Parameters {
         vr::DITHER_HOLD => dither_hold,
         vr::FORCE_LIMIT => force_limit,
         vr::TS => ts,
+        vr::FB_GAIN => fb_gain,
+        vr::FB_BANDWIDTH => fb_bandwidth,
     }
 
     /// The internal reference, or `None` in external mode.
@@ -301,6 +305,11 @@ impl Model for PgnnController {
         if !(p.ts > 0.0) {
             return Err(format!("invalid parameter `ts` = {}: must be > 0", p.ts));
         }
+        let feedback = FeedbackSettings {
+            gain: p.fb_gain,
+            bandwidth: p.fb_bandwidth,
+        };
+        let feedback = FeedbackController::new(&feedback, p.ts).map_err(|e| e.to_string())?;
         let model = pgnn_models::load(
             &p.feedforward,
             &p.model_file,
@@ -315,16 +324,15 @@ impl Model for PgnnController {
             }
             None => ReferenceSource::External([p.r0; 3]),
         };
-        let mut controller =
-            Controller::new(FeedbackController::pid(p.ts), model).with_force_limit(p.force_limit);
+        let mut controller = Controller::new(feedback, model).with_force_limit(p.force_limit);
         if let Some(d) = p.dither()? {
             controller = controller.with_dither(d);
         }
         log.info(
             "logEvents",
             &format!(
-                "controller initialized: feedforward {}, trajectory {}",
-                p.feedforward, p.trajectory
+                "controller initialized: feedforward {}, trajectory {}, feedback {} N/m at {} Hz",
+                p.feedforward, p.trajectory, p.fb_gain, p.fb_bandwidth
             ),
         );
         self.running = Some(Running {

@@ -2,6 +2,7 @@
 //! modelDescription is generated from it.
 
 use fmu_export::{Causality, UnitDef, Variability, Variable};
+use pgnn_physics::feedback::FeedbackSettings;
 use pgnn_physics::params::TS;
 use pgnn_physics::trajectory::Preset;
 
@@ -25,6 +26,8 @@ pub mod vr {
     pub const DITHER_HOLD: u32 = 16;
     pub const FORCE_LIMIT: u32 = 17;
     pub const TS: u32 = 18;
+    pub const FB_GAIN: u32 = 19;
+    pub const FB_BANDWIDTH: u32 = 20;
     // Integer
     pub const CYCLES: u32 = 0;
     pub const DITHER_SEED: u32 = 1;
@@ -47,6 +50,8 @@ pub const UNITS: &[UnitDef] = &[
     UnitDef::new("m/s2", [0, 1, -2, 0, 0, 0, 0, 0]),
     UnitDef::new("m/s3", [0, 1, -3, 0, 0, 0, 0, 0]),
     UnitDef::new("s", [0, 0, 1, 0, 0, 0, 0, 0]),
+    UnitDef::new("N/m", [1, 0, -2, 0, 0, 0, 0, 0]),
+    UnitDef::new("Hz", [0, 0, -1, 0, 0, 0, 0, 0]),
 ];
 
 const NOMINAL: pgnn_physics::trajectory::MotionLimits = Preset::Nominal.limits();
@@ -106,4 +111,14 @@ pub const VARIABLES: &[Variable] = &[
         .unit("s")
         .min(0.0)
         .describe("Sample time; every communication step must be a whole number of samples"),
+    Variable::real("fb_gain", vr::FB_GAIN, PARAM, FIXED)
+        .start(FeedbackSettings::PAPER.gain)
+        .unit("N/m")
+        .min(0.0)
+        .describe("Gain K of the PID feedback (must be > 0); m*(2*pi*fb_bandwidth)^2/3 puts the crossover of a mover of mass m at fb_bandwidth (6600: the paper's 19.96 kg at 5 Hz)"),
+    Variable::real("fb_bandwidth", vr::FB_BANDWIDTH, PARAM, FIXED)
+        .start(FeedbackSettings::PAPER.bandwidth)
+        .unit("Hz")
+        .min(0.0)
+        .describe("Bandwidth fb of the PID feedback (must be > 0 and at most 1/(120*ts)): integrator zero at fb/6, lead zero at fb/3, lead pole at 3*fb, low-pass at 6*fb"),
 ];

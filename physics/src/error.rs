@@ -1,5 +1,7 @@
 //! One error type for every way a physics object can be built wrong.
 
+use std::borrow::Cow;
+
 /// A parameter that makes a model non-physical or a trajectory unrealisable.
 ///
 /// The message always names the parameter, its value and the rule it breaks, so
@@ -11,13 +13,18 @@ pub struct ParameterError {
     pub name: &'static str,
     /// The offending value.
     pub value: f64,
-    /// The rule it breaks, e.g. "must be > 0".
-    pub rule: &'static str,
+    /// The rule it breaks, e.g. "must be > 0" (formatted when the rule names a limit
+    /// computed from other parameters).
+    pub rule: Cow<'static, str>,
 }
 
 impl ParameterError {
-    pub(crate) fn new(name: &'static str, value: f64, rule: &'static str) -> Self {
-        Self { name, value, rule }
+    pub(crate) fn new(name: &'static str, value: f64, rule: impl Into<Cow<'static, str>>) -> Self {
+        Self {
+            name,
+            value,
+            rule: rule.into(),
+        }
     }
 }
 

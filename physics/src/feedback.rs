@@ -1,4 +1,5 @@
-//! The PID feedback controller of eq:Feedback, corrected, discretized by Tustin.
+//! The PID feedback controller of eq:Feedback, corrected, discretized by Tustin, for
+//! any mover: parameterised by a gain and a bandwidth.
 //!
 //! # Deviation from the paper
 //! Printed, eq:Feedback reads
@@ -6,23 +7,143 @@
 //! On the plant `1/(m s^2 + fv s)` that loop is unstable (closed-loop poles near
 //! `+0.29 +/- 1.84j` rad/s; see [`PRINTED`] and the tests). Its corner frequencies are
 //! those of the standard loop-shaping PID for a 5 Hz bandwidth (integrator zero at
-//! fbw/6, lead zero at fbw/3, lead pole at 3 fbw, low-pass at 6 fbw, gain
+//! fb/6, lead zero at fb/3, lead pole at 3 fb, low-pass at 6 fb, gain
 //! `6600 ~ m*wc^2/3`), so the intended controller is the series form with unit-DC-gain
 //! lead and low-pass ([`SERIES`]): about 5 Hz crossover, 38 degrees phase margin.
+//!
+//! # Any mover
+//! [`FeedbackSettings`] holds the gain [N/m] and the bandwidth `fb` [Hz]; the corner
+//! frequencies follow the same rule from `fb`, so the controller has the same shape
+//! at every bandwidth. For a mass `m`, [`gain_for_mass`] puts the
+//! crossover at `fb`: at `wc = 2 pi fb`, the geometric mean of the lead's zero and pole,
+//! the lead's magnitude is `sqrt(3 fb / (fb/3)) = 3` and the integrator's
+//! `sqrt(1 + 1/36)` cancels the low-pass's `1/sqrt(1 + 1/36)`, so `|L(j wc)| = 1` on a
+//! pure mass asks for exactly `K * 3 / (m wc^2) = 1`. That rule gives 6566 N/m for the
+//! paper's 19.96 kg at 5 Hz; the paper's 6600 is it rounded. The phase margin is the
+//! shape's 34.2 degrees on a pure mass, plus what viscous friction adds (38 degrees at
+//! the paper's `fv / (m wc) = 0.066`).
+//! [`FeedbackSettings::PAPER`] (6600 N/m, 5 Hz) is today's controller bit for bit.
+
+use std::f64::consts::TAU;
 
 use nalgebra::{Complex, SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
-/// Gain of eq:Feedback.
+use crate::error::{ParameterError, positive};
+
+/// Gain of eq:Feedback [N/m].
 pub const GAIN: f64 = 6600.0;
-/// Integrator zero [rad/s]: 5/6 Hz.
-pub const W_INTEGRATOR: f64 = 5.0 / 6.0 * std::f64::consts::TAU;
-/// Lead zero [rad/s]: 5/3 Hz.
-pub const W_LEAD_ZERO: f64 = 5.0 / 3.0 * std::f64::consts::TAU;
-/// Lead pole [rad/s]: 15 Hz.
-pub const W_LEAD_POLE: f64 = 30.0 * std::f64::consts::PI;
-/// Low-pass pole [rad/s]: 30 Hz.
-pub const W_LOW_PASS: f64 = 60.0 * std::f64::consts::PI;
+/// Bandwidth the corner frequencies of eq:Feedback are placed for [Hz].
+pub const BANDWIDTH: f64 = 5.0;
+
+/// The low-pass corner `6 fb` may be at most this fraction of the Nyquist frequency
+/// `0.5/ts`. Tustin maps an analog frequency `w` to `(2/ts) atan(w ts/2)`: at a tenth of
+/// the Nyquist frequency that warps the corner by 0.8 %, so the discrete controller keeps
+/// the analog loop shape (at the limit its response is within 0.07 % of the analog one
+/// up to twice the bandwidth; see the tests). The limit is then `fb <= 1/(120 ts)`:
+/// 83 Hz at `ts = 1e-4 s`, where the half-sample delay of the held force,
+/// `wc ts / 2 = pi/120`, takes 1.5 degrees of phase margin at the crossover.
+pub const MAX_LOW_PASS_IN_NYQUIST: f64 = 0.1;
+
+/// The gain [N/m] that puts the crossover of the loop on a mass `m` [kg] at `fb` [Hz]:
+/// `m (2 pi fb)^2 / 3` (6566 for 19.96 kg at 5 Hz; see the module docs for the 3).
+pub fn gain_for_mass(m: f64, fb: f64) -> f64 {
+    let wc = TAU * fb;
+    m * wc * wc / 3.0
+}
+
+/// Corner frequencies of the series PID [rad/s].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Corners {
+    /// Integrator zero, `fb/6`.
+    pub integrator: f64,
+    /// Lead zero, `fb/3`.
+    pub lead_zero: f64,
+    /// Lead pole, `3 fb`.
+    pub lead_pole: f64,
+    /// Low-pass pole, `6 fb`.
+    pub low_pass: f64,
+}
+
+/// Gain and bandwidth of the feedback controller.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FeedbackSettings {
+    /// Gain `K` [N/m] (the controller FMU's `fb_gain`).
+    pub gain: f64,
+    /// Bandwidth `fb` [Hz] the corner frequencies are placed for (`fb_bandwidth`).
+    pub bandwidth: f64,
+}
+
+impl Default for FeedbackSettings {
+    fn default() -> Self {
+        Self::PAPER
+    }
+}
+
+impl FeedbackSettings {
+    /// The paper's controller: 6600 N/m, 5 Hz.
+    pub const PAPER: Self = Self {
+        gain: GAIN,
+        bandwidth: BANDWIDTH,
+    };
+
+    /// The gain of [`gain_for_mass`] for a mover of `mass` [kg] at `bandwidth` [Hz].
+    pub fn for_mass(mass: f64, bandwidth: f64) -> Result<Self, ParameterError> {
+        positive("mass", mass)?;
+        positive("fb_bandwidth", bandwidth)?;
+        Ok(Self {
+            gain: gain_for_mass(mass, bandwidth),
+            bandwidth,
+        })
+    }
+
+    /// Checks gain and bandwidth (finite, > 0) and that the bandwidth suits the sample
+    /// time `ts` ([`MAX_LOW_PASS_IN_NYQUIST`]); errors name the controller FMU's
+    /// parameters (`fb_gain`, `fb_bandwidth`, `ts`).
+    pub fn validate(&self, ts: f64) -> Result<(), ParameterError> {
+        positive("fb_gain", self.gain)?;
+        positive("fb_bandwidth", self.bandwidth)?;
+        positive("ts", ts)?;
+        let limit = MAX_LOW_PASS_IN_NYQUIST * 0.5 / ts / 6.0;
+        if !(self.bandwidth <= limit) {
+            // Four significant digits: 83.33 Hz at ts = 1e-4 s.
+            let digits = (3 - limit.log10().floor() as i32).max(0) as usize;
+            return Err(ParameterError::new(
+                "fb_bandwidth",
+                self.bandwidth,
+                format!(
+                    "must be at most {limit:.digits$} Hz for ts = {ts} s: the low-pass corner 6*fb_bandwidth \
+                     must stay below a tenth of the Nyquist frequency 0.5/ts, where the Tustin \
+                     discretization keeps the controller's shape"
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The corner frequencies of the loop-shaping rule (in Hz times 2 pi).
+    pub fn corners(&self) -> Corners {
+        let fb = self.bandwidth;
+        Corners {
+            integrator: fb / 6.0 * TAU,
+            lead_zero: fb / 3.0 * TAU,
+            lead_pole: 3.0 * fb * TAU,
+            low_pass: 6.0 * fb * TAU,
+        }
+    }
+
+    /// The series form `K (s + wi)/s * (s/wz + 1)/(s/wp + 1) * 1/(s/wl + 1)`.
+    pub fn series(&self) -> TransferFunction {
+        let w = self.corners();
+        let k = self.gain * w.lead_pole * w.low_pass / w.lead_zero;
+        let num = polymul(&[k], &polymul(&[1.0, w.integrator], &[1.0, w.lead_zero]));
+        let den = polymul(
+            &[1.0, 0.0],
+            &polymul(&[1.0, w.lead_pole], &[1.0, w.low_pass]),
+        );
+        TransferFunction { num, den }
+    }
+}
 
 /// A proper rational transfer function, coefficients in descending powers of `s`
 /// (`den` monic, `num` of lower degree).
@@ -55,24 +176,19 @@ fn polymul(a: &[f64], b: &[f64]) -> Vec<f64> {
     out
 }
 
-/// The corrected, series form (the controller this project uses):
-/// `6600 * (s + wi)/s * (s/wz + 1)/(s/wp + 1) * 1/(s/wl + 1)`.
+/// The corrected, series form of the paper's controller (the one this project uses by
+/// default): `6600 * (s + wi)/s * (s/wz + 1)/(s/wp + 1) * 1/(s/wl + 1)`.
 pub fn series() -> TransferFunction {
-    let k = GAIN * W_LEAD_POLE * W_LOW_PASS / W_LEAD_ZERO;
-    let num = polymul(&[k], &polymul(&[1.0, W_INTEGRATOR], &[1.0, W_LEAD_ZERO]));
-    let den = polymul(
-        &[1.0, 0.0],
-        &polymul(&[1.0, W_LEAD_POLE], &[1.0, W_LOW_PASS]),
-    );
-    TransferFunction { num, den }
+    FeedbackSettings::PAPER.series()
 }
 
 /// eq:Feedback as printed: `6600*((s+wi)/s + (s+wz)/(s+wp)) / (s+wl)`. Unstable in
 /// the loop; kept to document and test the deviation.
 pub fn printed() -> TransferFunction {
+    let w = FeedbackSettings::PAPER.corners();
     let parallel = {
-        let a = polymul(&[1.0, W_INTEGRATOR], &[1.0, W_LEAD_POLE]);
-        let b = polymul(&[1.0, 0.0], &[1.0, W_LEAD_ZERO]);
+        let a = polymul(&[1.0, w.integrator], &[1.0, w.lead_pole]);
+        let b = polymul(&[1.0, 0.0], &[1.0, w.lead_zero]);
         a.iter()
             .zip(&b)
             .map(|(x, y)| GAIN * (x + y))
@@ -80,7 +196,7 @@ pub fn printed() -> TransferFunction {
     };
     let den = polymul(
         &[1.0, 0.0],
-        &polymul(&[1.0, W_LEAD_POLE], &[1.0, W_LOW_PASS]),
+        &polymul(&[1.0, w.lead_pole], &[1.0, w.low_pass]),
     );
     TransferFunction { num: parallel, den }
 }
@@ -176,9 +292,21 @@ pub struct FeedbackController {
 }
 
 impl FeedbackController {
-    /// The corrected series PID of eq:Feedback discretized with `ts`.
+    /// The corrected series PID of eq:Feedback (6600 N/m, 5 Hz) discretized with `ts`.
+    /// Not validated, as before settings existed; [`Self::new`] checks.
     pub fn pid(ts: f64) -> Self {
-        Self::from_discrete(StateSpace::from_tf(&series()).tustin(ts))
+        Self::discretized(&FeedbackSettings::PAPER, ts)
+    }
+
+    /// The series PID with `settings` discretized with `ts`, after
+    /// [`FeedbackSettings::validate`].
+    pub fn new(settings: &FeedbackSettings, ts: f64) -> Result<Self, ParameterError> {
+        settings.validate(ts)?;
+        Ok(Self::discretized(settings, ts))
+    }
+
+    fn discretized(settings: &FeedbackSettings, ts: f64) -> Self {
+        Self::from_discrete(StateSpace::from_tf(&settings.series()).tustin(ts))
     }
 
     /// A controller from a discrete state-space system, state zero.

@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 use crate::closed_loop::{ClosedLoop, Reference};
 use crate::dither::{Dither, DitherConfig};
 use crate::error::ParameterError;
-use crate::feedback::FeedbackController;
+use crate::feedback::{FeedbackController, FeedbackSettings};
 use crate::feedforward::{
     FrictionCompensator, InverseModel, MassFeedforward, NoFeedforward, Window,
 };
@@ -31,6 +31,9 @@ pub struct ExperimentConfig {
     pub dither: DitherConfig,
     /// Sample time [s].
     pub ts: f64,
+    /// Feedback gain and bandwidth (the paper: 6600 N/m, 5 Hz).
+    #[serde(default)]
+    pub feedback: FeedbackSettings,
 }
 
 impl ExperimentConfig {
@@ -41,6 +44,7 @@ impl ExperimentConfig {
             cycles: 4,
             dither: DitherConfig::paper(seed),
             ts: TS,
+            feedback: FeedbackSettings::PAPER,
         }
     }
 }
@@ -108,13 +112,9 @@ pub fn run_experiment(
         config.ts,
         PlantState { y: 0.0, v: 0.0 },
     )?;
-    let mut lp = ClosedLoop::new(
-        plant,
-        FeedbackController::pid(config.ts),
-        NoFeedforward,
-        reference,
-    )
-    .with_dither(Dither::new(config.dither)?);
+    let feedback = FeedbackController::new(&config.feedback, config.ts)?;
+    let mut lp = ClosedLoop::new(plant, feedback, NoFeedforward, reference)
+        .with_dither(Dither::new(config.dither)?);
     let trace = lp.run(n);
     Ok(IoData {
         ts: config.ts,
