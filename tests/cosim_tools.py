@@ -111,20 +111,57 @@ def write_ssd(path, name, components, connections=(), stop_time=1.0):
 # ----------------------------------------------------------------------------- foreign FMUs
 
 
+def compile_c_fmu(source, model_description, dest_dir, fmu_name, defines=(), resources=None):
+    """Compiles one C source file with `cc` into binaries/linux64/<modelIdentifier>.so (the
+    identifier read from the modelDescription) and packs it with that modelDescription.xml
+    (and optional resources {name: text}) into dest_dir/<fmu_name>.fmu. `defines` are
+    passed as -D flags."""
+    import xml.etree.ElementTree as ET
+
+    dest_dir = Path(dest_dir)
+    identifier = ET.parse(model_description).getroot().find("CoSimulation").get("modelIdentifier")
+    tree = dest_dir / f"{fmu_name}_tree"
+    (tree / "binaries" / "linux64").mkdir(parents=True, exist_ok=True)
+    so = tree / "binaries" / "linux64" / f"{identifier}.so"
+    cc = shutil.which("cc")
+    assert cc, "a C compiler `cc` (scripts/setup.sh installs gcc)"
+    flags = [f"-D{d}" for d in defines]
+    subprocess.run([cc, "-shared", "-fPIC", "-O2", "-fvisibility=hidden", *flags, "-o", str(so), str(source), "-lm"], check=True)
+    shutil.copy(model_description, tree / "modelDescription.xml")
+    for name, text in (resources or {}).items():
+        (tree / "resources").mkdir(exist_ok=True)
+        (tree / "resources" / name).write_text(text)
+    return pack(tree, dest_dir / f"{fmu_name}.fmu")
+
+
 def build_c_fmu(dest_dir):
     """Compiles cosim/tests/c_fmu/first_order.c with cc and packs it with its
     modelDescription.xml into dest_dir/FirstOrderC.fmu."""
-    dest_dir = Path(dest_dir)
-    tree = dest_dir / "first_order_c"
-    (tree / "binaries" / "linux64").mkdir(parents=True, exist_ok=True)
-    so = tree / "binaries" / "linux64" / "first_order.so"
-    cc = shutil.which("cc")
-    assert cc, "a C compiler `cc` (scripts/setup.sh installs gcc)"
-    subprocess.run([cc, "-shared", "-fPIC", "-O2", "-fvisibility=hidden", "-o", str(so), str(C_FMU_DIR / "first_order.c"), "-lm"], check=True)
-    shutil.copy(C_FMU_DIR / "modelDescription.xml", tree / "modelDescription.xml")
-    (tree / "resources").mkdir(exist_ok=True)
-    (tree / "resources" / "readme.txt").write_text("first-order C test FMU\n")
-    return pack(tree, dest_dir / "FirstOrderC.fmu")
+    return compile_c_fmu(
+        C_FMU_DIR / "first_order.c",
+        C_FMU_DIR / "modelDescription.xml",
+        dest_dir,
+        "FirstOrderC",
+        resources={"readme.txt": "first-order C test FMU\n"},
+    )
+
+
+MOTOR8_DIR = ROOT / "tests" / "plants" / "motor8"
+# Variant -> (compile define, modelDescription, FMU name).
+MOTOR8_VARIANTS = {
+    None: (None, "modelDescription.xml", "Motor8"),
+    "extra_input": ("MOTOR8_EXTRA_INPUT", "modelDescription_extra_input.xml", "Motor8ExtraInput"),
+    "no_real_output": ("MOTOR8_NO_REAL_OUTPUT", "modelDescription_no_real_output.xml", "Motor8NoRealOutput"),
+}
+
+
+def build_motor8(dest_dir, variant=None):
+    """Compiles tests/plants/motor8/motor8.c (the 8 kg C plant: input F, outputs x and v)
+    into dest_dir/Motor8.fmu; `variant` "extra_input" (a second Real input load_force) or
+    "no_real_output" (position as the Integer output x_counts) builds the bad-input
+    variants Motor8ExtraInput.fmu and Motor8NoRealOutput.fmu."""
+    define, md, name = MOTOR8_VARIANTS[variant]
+    return compile_c_fmu(MOTOR8_DIR / "motor8.c", MOTOR8_DIR / md, dest_dir, name, defines=[define] if define else [])
 
 
 PYTHON_FMU_SOURCE = '''\
@@ -298,6 +335,32 @@ def fmpy_jacobi_loop(plant_fmu, controller_fmu, steps, h=H):
         out["controller.u"][k] = ctrl.s.getReal([cu])[0]
         ctrl.s.doStep(t, h)
         plant.s.doStep(t, h)
+    plant.close()
+    ctrl.close()
+    return out
+
+
+def fmpy_plant_loop(plant_fmu, controller_fmu, steps, plant_input, plant_output, h=H, controller_start=None, plant_start=None):
+    """PgnnController on any plant FMU with fmpy's FMU2Slave, Gauss-Seidel at each point:
+    read the plant's output `plant_output`, set it as the controller's y, read the
+    controller's u, set it as the plant's `plant_input`, step both. Returns arrays of
+    time, y, u, r, e (the controller's values at each point)."""
+    from fmi_loop import Slave
+
+    plant = Slave(plant_fmu, "plant", plant_start)
+    ctrl = Slave(controller_fmu, "controller", controller_start)
+    py, pu = plant.vr[plant_output], plant.vr[plant_input]
+    cy, cu, cr, ce = (ctrl.vr[n] for n in ("y", "u", "r", "e"))
+    out = {k: np.empty(steps) for k in ("time", "y", "u", "r", "e")}
+    for k in range(steps):
+        t = k * h
+        y = plant.s.getReal([py])[0]
+        ctrl.s.setReal([cy], [y])
+        u, r, e = ctrl.s.getReal([cu, cr, ce])
+        plant.s.setReal([pu], [u])
+        ctrl.s.doStep(t, h)
+        plant.s.doStep(t, h)
+        out["time"][k], out["y"][k], out["u"][k], out["r"][k], out["e"][k] = t, y, u, r, e
     plant.close()
     ctrl.close()
     return out
