@@ -224,6 +224,9 @@ def test_bad_input_is_refused_with_a_logged_reason_and_loses_nothing(motor8):
         run.s.doStep(run.t, 0.0)
     assert "communicationStepSize must be > 0" in run.messages[-1][2]
     with pytest.raises(FMICallException):
+        run.s.doStep(run.t, 1e5)  # 1e10 substeps: refused, not run for hours
+    assert run.messages[-1][2] == "fmi2DoStep: communicationStepSize 100000 needs more than 1e+09 substeps of max_substep = 1e-05"
+    with pytest.raises(FMICallException):
         run.s.getReal([99])
     assert run.messages[-1][2] == "fmi2GetReal: unknown Real value reference 99"
     assert run.get("x", "v") == before

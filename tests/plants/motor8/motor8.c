@@ -251,10 +251,17 @@ static int substep(Instance *c, double force, double len) {
     return 0;
 }
 
+/* More substeps than this in one step is refused rather than run for hours. */
+#define MAX_SUBSTEPS_PER_STEP 1e9
+
+static double substeps_for(const Instance *c, double h) {
+    const double n = ceil(h / c->r[VR_MAX_SUBSTEP] * (1.0 - 1e-12));
+    return n < 1.0 ? 1.0 : n;
+}
+
 static void advance(Instance *c, double h) {
     const double force = applied(c);
-    const double n = ceil(h / c->r[VR_MAX_SUBSTEP] * (1.0 - 1e-12));
-    const long substeps = n < 1.0 ? 1 : (long)n;
+    const long substeps = (long)substeps_for(c, h);
     const double len = h / (double)substeps;
     for (long i = 0; i < substeps; i++) {
         if (substep(c, force, len)) return;
@@ -479,6 +486,9 @@ EXPORT fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real t, fmi2Real h, fmi2Boo
     if (!(h > 0.0) || !isfinite(h)) return FAIL(c, "fmi2DoStep: communicationStepSize must be > 0 and finite, is %g", h);
     if (!isfinite(t) || fabs(t - c->time) > 1e-9 * (1.0 + fabs(t)) + 1e-6 * h)
         return FAIL(c, "fmi2DoStep: currentCommunicationPoint %.17g is not the instance time %.17g", t, c->time);
+    if (!(substeps_for(c, h) <= MAX_SUBSTEPS_PER_STEP))
+        return FAIL(c, "fmi2DoStep: communicationStepSize %g needs more than %g substeps of max_substep = %g", h,
+                    MAX_SUBSTEPS_PER_STEP, c->r[VR_MAX_SUBSTEP]);
     advance(c, h);
     c->time = t + h;
     return fmi2OK;
