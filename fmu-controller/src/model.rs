@@ -193,7 +193,7 @@ impl Model for PgnnController {
         log_categories: &[],
         default_experiment: DefaultExperimentDef {
             start_time: Some(0.0),
-            stop_time: Some(3.934),
+            stop_time: Some(pgnn_physics::trajectory::NOMINAL_CYCLE_DURATION),
             tolerance: None,
             step_size: Some(1e-4),
         },

@@ -1,4 +1,5 @@
-//! The identification experiment of SPEC 5 and the least-squares baselines.
+//! The identification experiment (paper Sec. IV: closed loop with dither) and the
+//! least-squares baselines.
 //!
 //! Closed loop on four nominal back-and-forth cycles, feedback only, with the paper's
 //! dither (80 N, held 0.01 s) on the plant input. The sampled input `u` and output `y`
@@ -34,7 +35,9 @@ pub struct ExperimentConfig {
 }
 
 impl ExperimentConfig {
-    /// The paper's experiment with the given dither seed.
+    /// The paper's experiment with the given dither seed: four nominal cycles with the
+    /// paper's dither ([`DitherConfig::paper`]: 80 N held 0.01 s) at `TS`. Every run of the
+    /// identification experiment, in process or through the FMUs, reads its settings here.
     pub fn paper(seed: u64) -> Self {
         Self {
             preset: Preset::Nominal,
@@ -42,6 +45,28 @@ impl ExperimentConfig {
             dither: DitherConfig::paper(seed),
             ts: TS,
         }
+    }
+
+    /// Samples of the experiment: `cycles` back-and-forth cycles of the reference.
+    pub fn samples(&self) -> u64 {
+        self.cycles * BackAndForth::preset(self.preset, self.ts).cycle_samples()
+    }
+
+    /// How long each dither value is held [s] (the controller FMU's `dither_hold`).
+    pub fn dither_hold_time(&self) -> f64 {
+        f64::from(self.dither.hold_samples) * self.ts
+    }
+
+    /// The settings in words, for reports: "4 nominal back-and-forth cycles, feedback only,
+    /// 80 N dither held 0.01 s".
+    pub fn describe(&self) -> String {
+        format!(
+            "{} {} back-and-forth cycles, feedback only, {} N dither held {} s",
+            self.cycles,
+            self.preset.name(),
+            self.dither.std_dev,
+            self.dither_hold_time()
+        )
     }
 }
 
@@ -200,5 +225,22 @@ pub fn fit_friction(data: &IoData, range: Range<usize>) -> FrictionCompensator {
         fv: theta[1],
         fc: theta[2],
         ts,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_papers_experiment_in_numbers_and_words() {
+        let c = ExperimentConfig::paper(3);
+        assert_eq!(c.samples(), 4 * 39_340);
+        assert_eq!(c.dither_hold_time(), 0.01);
+        assert_eq!(c.dither.seed, 3);
+        assert_eq!(
+            c.describe(),
+            "4 nominal back-and-forth cycles, feedback only, 80 N dither held 0.01 s"
+        );
     }
 }

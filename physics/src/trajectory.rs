@@ -1,4 +1,4 @@
-//! Third-order (jerk-limited) point-to-point references (SPEC 3; Lambrechts,
+//! Third-order (jerk-limited) point-to-point references (Lambrechts,
 //! Boerlage, Steinbuch 2005) and the back-and-forth cycles of the study.
 //!
 //! A move of distance `p` has seven segments of durations `t1 t2 t1 t3 t1 t2 t1`
@@ -125,7 +125,7 @@ fn samples_up(t: f64, ts: f64) -> u64 {
 }
 
 impl PointToPoint {
-    /// Plans a move under `limits` with sample time `ts` (SPEC 3, steps 1-4).
+    /// Plans a move under `limits` with sample time `ts` (steps 1-4 below).
     pub fn plan(limits: MotionLimits, ts: f64) -> Result<Self, ParameterError> {
         limits.validate()?;
         positive("ts", ts)?;
@@ -243,6 +243,12 @@ fn propagate(k: Kinematics, dt: f64) -> Kinematics {
     }
 }
 
+/// Duration [s] of one back-and-forth cycle of the nominal reference at `TS` (39 340
+/// samples): the default experiment of the controller FMU and of `ClmLoop.ssp`. A named
+/// constant because an FMU's default experiment is a `const`; a test checks it against
+/// [`BackAndForth::preset`]`(Preset::Nominal, TS)`.
+pub const NOMINAL_CYCLE_DURATION: f64 = 3.934;
+
 /// Back-and-forth cycles: move 0 -> p, dwell, move p -> 0, dwell; the dwell makes the
 /// mover spend half of the time at constant velocity (dwell = t3 - 4 t1 - 2 t2).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -274,11 +280,6 @@ impl BackAndForth {
         &self.motion
     }
 
-    /// Dwell after each move, in samples.
-    pub fn dwell_samples(&self) -> u64 {
-        self.dwell
-    }
-
     /// Samples in one back-and-forth cycle.
     pub fn cycle_samples(&self) -> u64 {
         2 * (self.motion.total_samples() + self.dwell)
@@ -306,5 +307,19 @@ impl BackAndForth {
         (0..cycles * self.cycle_samples())
             .map(|k| self.at_sample(k).p)
             .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::TS;
+
+    #[test]
+    fn the_named_nominal_cycle_duration_is_the_planned_one() {
+        let samples = BackAndForth::preset(Preset::Nominal, TS).cycle_samples();
+        assert_eq!(samples, 39_340);
+        assert_eq!((NOMINAL_CYCLE_DURATION / TS).round() as u64, samples);
+        assert!((NOMINAL_CYCLE_DURATION - samples as f64 * TS).abs() < 1e-12);
     }
 }
