@@ -1,0 +1,56 @@
+//! The documentation page an FMU ships (`documentation/index.html`), generated from its
+//! model description so it always lists the variables the FMU has.
+
+use model_description::{ModelDescription, VariableType};
+
+/// A short HTML page: the model's name and description, `note` (one paragraph, e.g. how
+/// to step the FMU), and a table of the variables with causality, type, unit, start value
+/// and description.
+pub fn documentation(md: &ModelDescription, note: &str) -> String {
+    let mut rows = String::new();
+    for v in &md.model_variables.variables {
+        let (ty, unit, start) = match &v.kind {
+            VariableType::Real(r) => (
+                "Real",
+                r.unit.clone().unwrap_or_default(),
+                r.start.map(|s| s.to_string()).unwrap_or_default(),
+            ),
+            VariableType::Integer(i) => (
+                "Integer",
+                String::new(),
+                i.start.map(|s| s.to_string()).unwrap_or_default(),
+            ),
+            VariableType::Boolean(b) => (
+                "Boolean",
+                String::new(),
+                b.start.map(|s| s.to_string()).unwrap_or_default(),
+            ),
+            VariableType::String(s) => {
+                ("String", String::new(), s.start.clone().unwrap_or_default())
+            }
+            _ => ("", String::new(), String::new()),
+        };
+        rows += &format!(
+            "<tr><td>{}</td><td>{:?}</td><td>{ty}</td><td>{unit}</td><td>{}</td><td>{}</td></tr>\n",
+            html(&v.name),
+            v.causality,
+            html(&start),
+            html(v.description.as_deref().unwrap_or(""))
+        );
+    }
+    format!(
+        "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{name}</title></head><body>\n<h1>{name}</h1>\n<p>{desc}</p>\n\
+         <p>{note}</p>\n\
+         <table border=\"1\"><tr><th>name</th><th>causality</th><th>type</th><th>unit</th><th>start</th><th>description</th></tr>\n{rows}</table>\n</body></html>\n",
+        name = html(&md.model_name),
+        desc = html(md.description.as_deref().unwrap_or("")),
+        note = html(note),
+    )
+}
+
+/// Escapes text for HTML element content.
+fn html(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
