@@ -9,29 +9,10 @@ use pgnn_cosim::execution::{Execution, Experiment};
 use pgnn_cosim::observer::MemoryObserver;
 use pgnn_cosim::ssp::model::{Component, Connectors, DefaultExperiment};
 use pgnn_cosim::ssp::{
-    ConnectorKind, LoadOptions, SspConnection, SspConnector, SystemStructure, clm_loop_ssd, load,
-    parse_ssd, write_ssp,
+    ConnectorKind, LoadOptions, SspConnection, SspConnector, SystemStructure, load, parse_ssd,
+    write_ssp,
 };
 use pgnn_cosim::{Error, Value, ValueType};
-
-#[test]
-fn the_clm_loop_ssd_round_trips_and_says_what_xtask_needs() {
-    let ssd = clm_loop_ssd(4.0);
-    let xml = ssd.to_xml().unwrap();
-    for part in [
-        r#"xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription""#,
-        r#"<ssd:Component name="plant" type="application/x-fmu-sharedlibrary" source="resources/ClmPlant.fmu">"#,
-        r#"<ssd:Component name="controller" type="application/x-fmu-sharedlibrary" source="resources/PgnnController.fmu">"#,
-        r#"<ssd:Connector name="u" kind="input">"#,
-        "<ssc:Real/>",
-        r#"<ssd:Connection startElement="plant" startConnector="y" endElement="controller" endConnector="y"/>"#,
-        r#"<ssd:Connection startElement="controller" startConnector="u" endElement="plant" endConnector="u"/>"#,
-        r#"<ssd:DefaultExperiment startTime="0" stopTime="4"/>"#,
-    ] {
-        assert!(xml.contains(part), "{part} missing in\n{xml}");
-    }
-    assert_eq!(parse_ssd(&xml, Path::new("x.ssd")).unwrap(), ssd);
-}
 
 /// a.y -> b.u over two instances of the C FMU, a driven by a constant input.
 fn two_lags(source: &str) -> SystemStructure {
@@ -361,41 +342,35 @@ fn broken_ssp_files_are_clear_errors() {
 }
 
 #[test]
-fn write_ssp_refuses_a_component_whose_fmu_is_not_packed() {
-    let dir = tempfile::tempdir().unwrap();
-    let fmu = common::first_order_fmu(dir.path());
-    let out = dir.path().join("ClmLoop.ssp");
-    let err = write_ssp(
-        &out,
-        &clm_loop_ssd(4.0),
-        &[("resources/ClmPlant.fmu", &fmu)],
-    )
-    .unwrap_err();
-    assert!(
-        err.to_string().contains("component \"controller\" has source \"resources/PgnnController.fmu\", which is not among the packed files"),
-        "{err}"
-    );
+fn a_written_ssd_parses_back_to_the_same_system() {
+    let ssd = two_lags("resources/FirstOrder.fmu");
+    let xml = ssd.to_xml().unwrap();
+    for part in [
+        r#"xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription""#,
+        r#"<ssd:Component name="a" source="resources/FirstOrder.fmu">"#,
+        r#"<ssd:Connector name="u" kind="input">"#,
+        "<ssc:Real/>",
+        r#"<ssd:Connection startElement="a" startConnector="y" endElement="b" endConnector="u"/>"#,
+        r#"<ssd:DefaultExperiment startTime="0" stopTime="0.2"/>"#,
+    ] {
+        assert!(xml.contains(part), "{part} missing in\n{xml}");
+    }
+    assert_eq!(parse_ssd(&xml, Path::new("x.ssd")).unwrap(), ssd);
 }
 
 #[test]
-fn write_clm_loop_ssp_packs_both_fmus_and_the_ssd() {
+fn write_ssp_refuses_a_component_whose_fmu_is_not_packed() {
     let dir = tempfile::tempdir().unwrap();
     let fmu = common::first_order_fmu(dir.path());
-    let out = dir.path().join("ClmLoop.ssp");
-    pgnn_cosim::ssp::write_clm_loop_ssp(&out, &fmu, &fmu, 4.0).unwrap();
-    let mut zip = zip::ZipArchive::new(std::fs::File::open(&out).unwrap()).unwrap();
-    let mut names: Vec<String> = zip.file_names().map(str::to_owned).collect();
-    names.sort();
-    assert_eq!(
-        names,
-        [
-            "SystemStructure.ssd",
-            "resources/ClmPlant.fmu",
-            "resources/PgnnController.fmu"
-        ]
+    let out = dir.path().join("TwoLags.ssp");
+    let err = write_ssp(
+        &out,
+        &two_lags("resources/FirstOrder.fmu"),
+        &[("resources/Other.fmu", &fmu)],
+    )
+    .unwrap_err();
+    assert!(
+        err.to_string().contains("component \"a\" has source \"resources/FirstOrder.fmu\", which is not among the packed files"),
+        "{err}"
     );
-    let mut xml = String::new();
-    std::io::Read::read_to_string(&mut zip.by_name("SystemStructure.ssd").unwrap(), &mut xml)
-        .unwrap();
-    assert_eq!(parse_ssd(&xml, &out).unwrap(), clm_loop_ssd(4.0));
 }

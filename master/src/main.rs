@@ -5,7 +5,6 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod commands;
-mod study;
 
 /// Learned feedforward for linear motors, delivered as FMI 2.0 co-simulation FMUs.
 #[derive(Debug, Parser)]

@@ -1,8 +1,11 @@
 //! `cargo xtask fmu`: builds the FMU cdylibs in release mode and packages
-//! `target/fmu/ClmPlant.fmu` and `target/fmu/PgnnController.fmu`.
+//! `target/fmu/ClmPlant.fmu` and `target/fmu/PgnnController.fmu` (with `fmu-package`),
+//! and the loop of both as `target/fmu/ClmLoop.ssp` (with the study's loop topology).
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
+
+use pgnn_physics::trajectory::NOMINAL_CYCLE_DURATION;
 
 mod package;
 
@@ -48,7 +51,7 @@ fn fmu(root: &Path) -> Result<(), String> {
     let controller = package::controller(&release, &out)?;
     // The motor loop as a standard SSP system: one nominal back-and-forth motion.
     let ssp = out.join("ClmLoop.ssp");
-    pgnn_cosim::ssp::write_clm_loop_ssp(&ssp, &plant, &controller, 3.934)
+    pgnn_study::ssp::write_clm_loop_ssp(&ssp, &plant, &controller, NOMINAL_CYCLE_DURATION)
         .map_err(|e| format!("cannot write {}: {e}", ssp.display()))?;
     for path in [plant, controller, ssp] {
         println!("wrote {}", path.display());

@@ -6,8 +6,7 @@
 //! - [`validate`]: connections checked against the declared components and connectors.
 //! - [`load`]: opens the FMUs, instantiates the components, connects them and gathers the
 //!   parameter bindings into a runnable [`crate::system::System`].
-//! - [`write`]: writes `.ssd` text and packs `.ssp` archives, including the project's
-//!   `ClmLoop.ssp` ([`write::clm_loop_ssd`], [`write::write_clm_loop_ssp`]).
+//! - [`write`]: writes `.ssd` text and packs `.ssp` archives.
 
 pub mod load;
 pub mod model;
@@ -20,4 +19,4 @@ pub use model::{
     Component, ConnectorKind, ParameterSet, SspConnection, SspConnector, SspValue, SystemStructure,
 };
 pub use read::{SspSource, parse_ssd, parse_ssv};
-pub use write::{clm_loop_ssd, write_clm_loop_ssp, write_ssp};
+pub use write::write_ssp;

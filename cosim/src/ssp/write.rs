@@ -1,4 +1,4 @@
-//! Writing SSD text and packing `.ssp` archives, and the project's `ClmLoop` system.
+//! Writing SSD text and packing `.ssp` archives.
 
 use std::fs::File;
 use std::io::Write;
@@ -6,13 +6,9 @@ use std::path::Path;
 
 use serde::Serialize;
 
-use super::model::{
-    Component, ConnectorKind, Connectors, DefaultExperiment, SspConnection, SspConnector,
-    SystemStructure,
-};
+use super::model::SystemStructure;
 use super::validate::validate;
 use crate::error::{Error, Result};
-use crate::value::ValueType;
 
 const HEADER: &str = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
 
@@ -60,67 +56,4 @@ pub fn write_ssp(out: &Path, ssd: &SystemStructure, files: &[(&str, &Path)]) -> 
     }
     zip.finish()?;
     Ok(())
-}
-
-/// Component source names inside `ClmLoop.ssp`.
-pub const CLM_PLANT_SOURCE: &str = "resources/ClmPlant.fmu";
-pub const CLM_CONTROLLER_SOURCE: &str = "resources/PgnnController.fmu";
-
-/// The motor loop: component `plant` (`ClmPlant.fmu`: input `u`, output `y`) and
-/// `controller` (`PgnnController.fmu`: input `y`, output `u`), connected plant.y ->
-/// controller.y and controller.u -> plant.u, with a default experiment from 0 to
-/// `stop_time`.
-pub fn clm_loop_ssd(stop_time: f64) -> SystemStructure {
-    let mut ssd = SystemStructure::new("ClmLoop");
-    let component = |name: &str, source: &str, connectors: Vec<SspConnector>| Component {
-        name: name.into(),
-        component_type: Some("application/x-fmu-sharedlibrary".into()),
-        source: source.into(),
-        connectors: Connectors { connectors },
-        ..Default::default()
-    };
-    ssd.system.elements.components = vec![
-        component(
-            "plant",
-            CLM_PLANT_SOURCE,
-            vec![
-                SspConnector::new("u", ConnectorKind::Input, ValueType::Real),
-                SspConnector::new("y", ConnectorKind::Output, ValueType::Real),
-            ],
-        ),
-        component(
-            "controller",
-            CLM_CONTROLLER_SOURCE,
-            vec![
-                SspConnector::new("y", ConnectorKind::Input, ValueType::Real),
-                SspConnector::new("u", ConnectorKind::Output, ValueType::Real),
-            ],
-        ),
-    ];
-    ssd.system.connections.connections = vec![
-        SspConnection::new(("plant", "y"), ("controller", "y")),
-        SspConnection::new(("controller", "u"), ("plant", "u")),
-    ];
-    ssd.default_experiment = Some(DefaultExperiment {
-        start_time: Some(0.0),
-        stop_time: Some(stop_time),
-    });
-    ssd
-}
-
-/// Writes `ClmLoop.ssp` at `out` from the two FMUs: what `cargo xtask fmu` calls.
-pub fn write_clm_loop_ssp(
-    out: &Path,
-    plant_fmu: &Path,
-    controller_fmu: &Path,
-    stop_time: f64,
-) -> Result<()> {
-    write_ssp(
-        out,
-        &clm_loop_ssd(stop_time),
-        &[
-            (CLM_PLANT_SOURCE, plant_fmu),
-            (CLM_CONTROLLER_SOURCE, controller_fmu),
-        ],
-    )
 }

@@ -137,8 +137,9 @@ pub fn render(r: &Report) -> String {
     let p = &r.params;
     let mut s = String::new();
     s += &format!(
-        "Identification: {} samples, 4 nominal cycles, 80 N dither held 0.01 s (seed {}), ripple {} N\n\n",
+        "Identification: {} samples, {} (seed {}), ripple {} N\n\n",
         p.samples,
+        ExperimentConfig::paper(p.seed).describe(),
         p.seed,
         p.plant.ripple.bound()
     );

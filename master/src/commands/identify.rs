@@ -1,12 +1,12 @@
-//! `pgnn identify`: the identification experiment of SPEC 5 (four nominal cycles,
-//! 80 N dither held 0.01 s, feedback only), written as `time,u,y`.
+//! `pgnn identify`: the identification experiment in process (the paper's settings of
+//! `ExperimentConfig::paper`: four nominal cycles, 80 N dither held 0.01 s, feedback
+//! only), written as `time,u,y`.
 
 use std::path::PathBuf;
 
 use pgnn_physics::identification::{ExperimentConfig, run_experiment};
 use pgnn_physics::params::{PlantParams, Ripple};
-
-use super::io_csv;
+use pgnn_study::io_csv;
 
 /// Arguments of `pgnn identify`.
 #[derive(Debug, clap::Args)]
@@ -18,7 +18,7 @@ pub struct Args {
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
     /// Back-and-forth cycles of the nominal reference.
-    #[arg(long, default_value_t = 4)]
+    #[arg(long, default_value_t = ExperimentConfig::paper(0).cycles)]
     pub cycles: u64,
     /// Amplitude of the plant's force ripple [N].
     #[arg(long, default_value_t = Ripple::DEFAULT_AMPLITUDE)]

@@ -3,7 +3,6 @@
 pub mod baseline;
 pub mod batch;
 pub mod identify;
-pub mod io_csv;
 pub mod reproduce;
 pub mod run_loop;
 pub mod simulate;

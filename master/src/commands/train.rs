@@ -7,9 +7,8 @@ use indicatif::{ProgressBar, ProgressStyle};
 use pgnn_models::FeedforwardModel;
 use pgnn_network::{Activation, Kind};
 use pgnn_physics::identification::{IoData, Split, fit_friction};
+use pgnn_study::io_csv;
 use pgnn_training::train::{TrainConfig, Training, train};
-
-use super::io_csv;
 
 /// Arguments of `pgnn train`.
 #[derive(Debug, clap::Args)]

@@ -3,9 +3,11 @@
 
 use std::fmt::Write as _;
 
-use super::claims::Claim;
-use super::results::StudyResults;
-use super::tables::{table_ii, table_iii};
+use pgnn_physics::identification::ExperimentConfig;
+
+use crate::claims::Claim;
+use crate::results::StudyResults;
+use crate::tables::{table_ii, table_iii};
 
 /// Training statistics of one configuration.
 #[derive(Debug, Clone, PartialEq)]
@@ -35,8 +37,8 @@ pub struct ReportInput<'a> {
     pub evaluator: String,
     /// Restarts per configuration.
     pub restarts: usize,
-    /// Identification seed.
-    pub seed: u64,
+    /// The identification experiment (its dither seed included).
+    pub experiment: &'a ExperimentConfig,
     /// Training seed.
     pub train_seed: u64,
     /// Whether this was the quick run.
@@ -73,8 +75,9 @@ pub fn render(r: &ReportInput<'_>) -> String {
     let _ = writeln!(s, "- Simulation: {}, Ts = 1e-4 s.", r.evaluator);
     let _ = writeln!(
         s,
-        "- Identification: four nominal back-and-forth cycles, feedback only, 80 N dither held 0.01 s, seed {}.",
-        r.seed
+        "- Identification: {}, seed {}.",
+        r.experiment.describe(),
+        r.experiment.dither.seed
     );
     let _ = writeln!(s, "- Data split: 70/15/15 in contiguous blocks.");
     let _ = writeln!(
@@ -162,7 +165,7 @@ pub fn render(r: &ReportInput<'_>) -> String {
     let _ = writeln!(s, "## Deviations from the paper\n");
     let _ = writeln!(
         s,
-        "- The feedback controller as printed (eq:Feedback) is unstable on the motor; the series form with the same \
+        "- The feedback controller as printed in the paper is unstable on the motor; the series form with the same \
          corner frequencies is used (5 Hz crossover, 38 degrees phase margin).\n\
          - The force ripple of the paper's Simulink model is unpublished; the plant has a 0.05 N ripple at a 0.03 m pitch.\n\
          - MATLAB's random data division is replaced by contiguous blocks; Nguyen-Widrow initialization as MATLAB's initnw.\n\

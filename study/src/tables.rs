@@ -1,7 +1,7 @@
 //! Tables II (test MSE) and III (tracking MAE, best and second best marked), as Markdown.
 
-use super::models::label;
-use super::results::StudyResults;
+use crate::models::label;
+use crate::results::StudyResults;
 
 /// The references in the paper's order.
 pub const PRESETS: [&str; 3] = ["nominal", "fast", "slow"];

@@ -7,8 +7,8 @@
 
 use serde::Serialize;
 
-use super::results::StudyResults;
-use super::tables::PRESETS;
+use crate::results::StudyResults;
+use crate::tables::PRESETS;
 
 /// One claim and whether it holds.
 #[derive(Debug, Clone, PartialEq, Serialize)]

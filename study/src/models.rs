@@ -1,7 +1,17 @@
 //! The models of the study and their names: `none`, `mass`, `friction`, `ideal`, and
 //! `<kind>-n<neurons>-<activation>` for the twelve network configurations.
 
+use pgnn_models::FeedforwardModel;
 use pgnn_network::{Activation, Kind};
+
+/// A model of the study with its name.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NamedModel {
+    /// `none`, `mass`, ..., `pgnn2-n4-tanh`.
+    pub name: String,
+    /// The model file's content.
+    pub model: FeedforwardModel,
+}
 
 /// One network configuration.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -45,6 +55,15 @@ pub fn paper_configs() -> Vec<NetworkConfig> {
 
 /// The baselines, in table order.
 pub const BASELINES: [&str; 4] = ["none", "mass", "friction", "ideal"];
+
+/// Every model name of the study in table order: the baselines, then `configs`.
+pub fn table_order(configs: &[NetworkConfig]) -> Vec<String> {
+    BASELINES
+        .iter()
+        .map(|s| s.to_string())
+        .chain(configs.iter().map(NetworkConfig::name))
+        .collect()
+}
 
 /// Display name of a model for tables.
 pub fn label(name: &str) -> String {

@@ -1,4 +1,5 @@
-//! How the study simulates: the identification experiment and the tracking runs.
+//! How the study simulates: the identification experiment and the tracking runs, behind
+//! one trait so the study does not know whether a loop runs through FMUs or in process.
 
 use pgnn_models::FeedforwardModel;
 use pgnn_physics::closed_loop::{ClosedLoop, Reference, Trace};
@@ -8,16 +9,16 @@ use pgnn_physics::params::{PlantParams, TS};
 use pgnn_physics::plant::Plant;
 use pgnn_physics::trajectory::{BackAndForth, Preset};
 
-/// Error type of the study.
-pub type StudyError = Box<dyn std::error::Error + Send + Sync>;
+use crate::error::StudyError;
 
 /// Runs the study's simulations.
 pub trait Evaluator: Sync {
     /// A short description for the report ("FMUs co-simulated by the pgnn master").
     fn describe(&self) -> String;
 
-    /// The identification experiment (SPEC 5) with dither seed `seed`.
-    fn identify(&self, seed: u64) -> Result<IoData, StudyError>;
+    /// The identification experiment: the closed loop with feedback only and the dither of
+    /// `config` on the plant input; returns the sampled plant input and output.
+    fn identify(&self, config: &ExperimentConfig) -> Result<IoData, StudyError>;
 
     /// Makes whatever `track` needs for the model `name` (e.g. its controller FMU). Called
     /// once per model, before any `track` of it; the tracking runs may then go in parallel.
@@ -47,8 +48,8 @@ impl Evaluator for InProcess {
         "the in-process closed loop (pgnn-physics, no FMI)".into()
     }
 
-    fn identify(&self, seed: u64) -> Result<IoData, StudyError> {
-        Ok(run_experiment(&self.plant, &ExperimentConfig::paper(seed))?)
+    fn identify(&self, config: &ExperimentConfig) -> Result<IoData, StudyError> {
+        Ok(run_experiment(&self.plant, config)?)
     }
 
     fn track(

@@ -1,4 +1,4 @@
-//! PNG figures of the study (plotters, bitmap backend). Text uses a TrueType font loaded
+//! Plotting for the study's figures (plotters, bitmap backend). Text uses a TrueType font loaded
 //! at run time (DejaVu Sans from Debian's fonts-dejavu-core, which the set-up script
 //! installs), so no system font library is needed at build time.
 

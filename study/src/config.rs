@@ -1,0 +1,84 @@
+//! What a study run is given: where it writes, what it simulates, and its settings.
+
+use std::path::{Path, PathBuf};
+
+use pgnn_physics::identification::ExperimentConfig;
+use pgnn_physics::params::PlantParams;
+
+use crate::models::{NetworkConfig, paper_configs};
+use crate::topology::LoopTopology;
+
+/// How, and on which plant, the study simulates its loops.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Simulation {
+    /// The in-process closed loop of `pgnn-physics` on this plant (no FMI).
+    InProcess(PlantParams),
+    /// A plant FMU and the controller FMU, connected as `topology` says and co-simulated
+    /// by the pgnn master; each model goes into its own copy of `controller`.
+    CoSimulation {
+        /// The plant FMU.
+        plant: PathBuf,
+        /// `PgnnController.fmu` from `cargo xtask fmu`.
+        controller: PathBuf,
+        /// The plant's loop variables.
+        topology: LoopTopology,
+    },
+}
+
+impl Simulation {
+    /// `ClmPlant.fmu` and `PgnnController.fmu` in `fmu_dir` (what `cargo xtask fmu`
+    /// writes to `target/fmu`), in the loop of [`LoopTopology::clm`].
+    pub fn clm_fmus(fmu_dir: &Path) -> Self {
+        Simulation::CoSimulation {
+            plant: fmu_dir.join("ClmPlant.fmu"),
+            controller: fmu_dir.join("PgnnController.fmu"),
+            topology: LoopTopology::clm(),
+        }
+    }
+}
+
+/// The settings of one study run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StudyConfig {
+    /// Output folder: `report.md`, `results.json`, `identification.csv`, `models/`,
+    /// `fmus/` (co-simulation only) and the figures.
+    pub out: PathBuf,
+    /// The plant and how it is simulated.
+    pub simulation: Simulation,
+    /// The identification experiment, its dither seed included.
+    pub experiment: ExperimentConfig,
+    /// The network configurations to train, in table order.
+    pub configs: Vec<NetworkConfig>,
+    /// Restarts per configuration (the paper: 50).
+    pub restarts: usize,
+    /// Seed of the networks' initial weights.
+    pub train_seed: u64,
+    /// The plant's true parameters when they are known: adds the ideal feedforward (true
+    /// mass and friction, beyond the paper) to the tracking comparison.
+    pub ideal: Option<PlantParams>,
+    /// Whether this is the quick run (the report says so).
+    pub quick: bool,
+}
+
+impl StudyConfig {
+    /// The paper's restarts per configuration.
+    pub const PAPER_RESTARTS: usize = 50;
+    /// Restarts of the quick run.
+    pub const QUICK_RESTARTS: usize = 5;
+
+    /// The paper's study of the motor of Table I, written to `out`: identification with
+    /// dither seed 0, the twelve configurations with 50 restarts from seed 1, the ideal
+    /// feedforward of the default plant beside them.
+    pub fn paper(out: &Path, simulation: Simulation) -> Self {
+        Self {
+            out: out.to_owned(),
+            simulation,
+            experiment: ExperimentConfig::paper(0),
+            configs: paper_configs(),
+            restarts: Self::PAPER_RESTARTS,
+            train_seed: 1,
+            ideal: Some(PlantParams::default()),
+            quick: false,
+        }
+    }
+}

@@ -1,0 +1,97 @@
+//! The study's figures: the reference and the feedforward of the best model of each kind
+//! on the nominal reference (paper Fig. 5), their tracking errors, and the NNARX
+//! feedforward at constant velocity (paper Fig. 3).
+
+use std::path::Path;
+
+use pgnn_physics::closed_loop::Trace;
+
+use crate::claims;
+use crate::models::{NamedModel, label};
+use crate::plot::{self, Series};
+use crate::results::StudyResults;
+
+/// A figure written: file name (in the output folder) and caption.
+pub type Figure = (String, String);
+
+/// Writes the figures to `dir` from the nominal `traces` of `models`; returns the
+/// figures with captions. An error (e.g. no font) names what is missing.
+pub fn write_figures(
+    dir: &Path,
+    models: &[NamedModel],
+    traces: &[Trace],
+    results: &StudyResults,
+) -> Result<Vec<Figure>, String> {
+    let idx = |name: &str| models.iter().position(|e| e.name == name);
+    let mut shown: Vec<(String, usize)> = ["mass", "friction"]
+        .iter()
+        .filter_map(|n| idx(n).map(|i| (label(n), i)))
+        .collect();
+    for kind in ["nnarx", "pgnn1", "pgnn2"] {
+        if let Some(best) = claims::best_of(results, kind) {
+            if let Some(i) = idx(&best) {
+                shown.push((label(&best), i));
+            }
+        }
+    }
+    let t = &traces[0].t;
+    let r_mm: Vec<f64> = traces[0].r.iter().map(|x| x * 1e3).collect();
+    let e_um: Vec<Vec<f64>> = shown
+        .iter()
+        .map(|(_, i)| traces[*i].e.iter().map(|x| x * 1e6).collect())
+        .collect();
+    let ff: Vec<Series<'_>> = shown
+        .iter()
+        .map(|(n, i)| (n.as_str(), &t[..], &traces[*i].u_ff[..]))
+        .collect();
+    let mut figs = Vec::new();
+    plot::panels(
+        &dir.join("feedforward_nominal.png"),
+        "Nominal reference and feedforward of the best model of each kind (paper Fig. 5)",
+        "time [s]",
+        &[
+            ("r [mm]", vec![("reference", &t[..], &r_mm[..])]),
+            ("u_ff [N]", ff),
+        ],
+    )?;
+    figs.push((
+        "feedforward_nominal.png".into(),
+        "Reference and feedforward signals on the nominal reference (paper Fig. 5).".into(),
+    ));
+    let errs: Vec<Series<'_>> = shown
+        .iter()
+        .zip(&e_um)
+        .map(|((n, _), e)| (n.as_str(), &t[..], &e[..]))
+        .collect();
+    plot::panels(
+        &dir.join("tracking_errors_nominal.png"),
+        "Tracking error on the nominal reference",
+        "time [s]",
+        &[("e [um]", errs)],
+    )?;
+    figs.push((
+        "tracking_errors_nominal.png".into(),
+        "Tracking errors over time on the nominal reference.".into(),
+    ));
+    // Fig. 3: the NNARX feedforward during the forward move at constant velocity.
+    if let (Some(n), Some(f)) = (
+        idx("nnarx-n4-relu").or_else(|| claims::best_of(results, "nnarx").and_then(|b| idx(&b))),
+        idx("friction"),
+    ) {
+        let end = t.iter().position(|&x| x > 1.05).unwrap_or(t.len());
+        plot::panels(
+            &dir.join("nnarx_constant_velocity.png"),
+            "NNARX feedforward during the forward move (paper Fig. 3)",
+            "time [s]",
+            &[(
+                "u_ff [N]",
+                vec![
+                    (models[n].name.as_str(), &t[..end], &traces[n].u_ff[..end]),
+                    ("friction compensator", &t[..end], &traces[f].u_ff[..end]),
+                ],
+            )],
+        )?;
+        figs.push(("nnarx_constant_velocity.png".into(), "NNARX feedforward at constant velocity beside the friction compensator (paper Fig. 3): at constant velocity the force must have the sign of the velocity.".into()));
+    }
+    Ok(figs)
+}

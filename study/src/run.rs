@@ -1,0 +1,237 @@
+//! The study end to end: identification, least-squares baselines, training, closed-loop
+//! evaluation, `results.json`, figures and `report.md`.
+
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+use pgnn_models::FeedforwardModel;
+use pgnn_physics::closed_loop::Trace;
+use pgnn_physics::feedforward::{IdealFeedforward, NoFeedforward};
+use pgnn_physics::identification::{IoData, Split, fit_friction, fit_mass};
+use pgnn_physics::params::TS;
+
+use crate::claims::{self, Claim};
+use crate::config::{Simulation, StudyConfig};
+use crate::cosim_evaluator::CoSimulation;
+use crate::error::StudyError;
+use crate::evaluation::evaluate;
+use crate::evaluator::{Evaluator, InProcess};
+use crate::figures::{Figure, write_figures};
+use crate::io_csv;
+use crate::models::{NamedModel, table_order};
+use crate::progress::Progress;
+use crate::report::{self, ReportInput, TrainingSummary};
+use crate::results::StudyResults;
+use crate::tables::{table_ii, table_iii};
+use crate::training::train_all;
+
+/// What a study run found and wrote.
+#[derive(Debug, Clone)]
+pub struct StudyOutcome {
+    /// The numbers written to `results.json`.
+    pub results: StudyResults,
+    /// Model names in table order.
+    pub order: Vec<String>,
+    /// The paper's claims in the paper's reading.
+    pub claims: Vec<Claim>,
+    /// The claims with the best configuration of each kind over both sizes.
+    pub claims_any_size: Vec<Claim>,
+    /// Training statistics per configuration.
+    pub training: Vec<TrainingSummary>,
+    /// Wall time per part [s], ending with the total.
+    pub timings: Vec<(String, f64)>,
+    /// The figures written, with captions.
+    pub figures: Vec<Figure>,
+    /// What went wrong without stopping the study (e.g. figures skipped for want of a font).
+    pub warnings: Vec<String>,
+    /// Wall time of the whole run, report included.
+    pub wall_time: Duration,
+}
+
+impl StudyOutcome {
+    /// Table II (one-step test MSE) as Markdown.
+    pub fn table_ii(&self) -> String {
+        table_ii(&self.results, &self.order)
+    }
+
+    /// Table III (tracking MAE, best and second best marked) as Markdown.
+    pub fn table_iii(&self) -> String {
+        table_iii(&self.results, &self.order)
+    }
+}
+
+/// Runs the study `config` describes, reporting progress to `progress`.
+pub fn run(config: &StudyConfig, progress: &dyn Progress) -> Result<StudyOutcome, StudyError> {
+    let evaluator: Box<dyn Evaluator> = match &config.simulation {
+        Simulation::InProcess(plant) => Box::new(InProcess {
+            plant: plant.clone(),
+        }),
+        Simulation::CoSimulation {
+            plant,
+            controller,
+            topology,
+        } => {
+            let fmu_dir = config.out.join("fmus");
+            create_dir(&fmu_dir)?;
+            Box::new(CoSimulation::new(
+                plant,
+                controller,
+                topology.clone(),
+                &fmu_dir,
+            )?)
+        }
+    };
+    run_with(config, evaluator.as_ref(), progress)
+}
+
+/// Runs the study with `evaluator` instead of the one `config.simulation` names.
+pub fn run_with(
+    config: &StudyConfig,
+    evaluator: &dyn Evaluator,
+    progress: &dyn Progress,
+) -> Result<StudyOutcome, StudyError> {
+    let out = &config.out;
+    create_dir(&out.join("models"))?;
+    let mut timings = Vec::new();
+    let total = Instant::now();
+
+    let data = time(&mut timings, "identification experiment", || {
+        evaluator.identify(&config.experiment)
+    })?;
+    io_csv::write(&out.join("identification.csv"), &data)?;
+    let split = Split::paper(data.usable());
+    let mass = fit_mass(&data, split.train.clone());
+    let friction = fit_friction(&data, split.train.clone());
+
+    let part = format!("training ({} configurations)", config.configs.len());
+    let (learned, training) = time(&mut timings, &part, || {
+        train_all(
+            &data,
+            &split,
+            &friction,
+            &config.configs,
+            config.restarts,
+            config.train_seed,
+            progress,
+        )
+    });
+    let mut models = vec![
+        named("none", FeedforwardModel::None),
+        named("mass", FeedforwardModel::Mass(mass)),
+        named("friction", FeedforwardModel::Friction(friction)),
+    ];
+    if let Some(plant) = &config.ideal {
+        models.push(named(
+            "ideal",
+            FeedforwardModel::Ideal(IdealFeedforward {
+                plant: plant.clone(),
+                ts: TS,
+            }),
+        ));
+    }
+    models.extend(learned);
+    for m in &models {
+        let path = out.join("models").join(format!("{}.json", m.name));
+        m.model.write(&path).map_err(StudyError::file(&path))?;
+    }
+
+    let (mae, traces) = time(&mut timings, "evaluation (closed-loop runs)", || {
+        evaluate(evaluator, &models, progress)
+    })?;
+    let results = results(&data, &split, &models, &mae);
+    let path = out.join("results.json");
+    let json = serde_json::to_string_pretty(&results).expect("numbers and names serialize");
+    std::fs::write(&path, json).map_err(StudyError::file(&path))?;
+
+    let mut warnings = Vec::new();
+    let figures = time(&mut timings, "figures", || {
+        figures_or_warning(out, &models, &traces, &results, &mut warnings)
+    });
+    timings.push(("total".into(), total.elapsed().as_secs_f64()));
+
+    let order = table_order(&config.configs);
+    let claims = claims::check(&results);
+    let claims_any_size = claims::check_any_size(&results);
+    let text = report::render(&ReportInput {
+        evaluator: evaluator.describe(),
+        restarts: config.restarts,
+        experiment: &config.experiment,
+        train_seed: config.train_seed,
+        quick: config.quick,
+        results: &results,
+        order: &order,
+        claims: &claims,
+        claims_any_size: &claims_any_size,
+        training: &training,
+        timings: &timings,
+        figures: &figures,
+    });
+    let path = out.join("report.md");
+    std::fs::write(&path, text).map_err(StudyError::file(&path))?;
+    Ok(StudyOutcome {
+        results,
+        order,
+        claims,
+        claims_any_size,
+        training,
+        timings,
+        figures,
+        warnings,
+        wall_time: total.elapsed(),
+    })
+}
+
+fn named(name: &str, model: FeedforwardModel) -> NamedModel {
+    NamedModel {
+        name: name.into(),
+        model,
+    }
+}
+
+fn create_dir(dir: &Path) -> Result<(), StudyError> {
+    std::fs::create_dir_all(dir).map_err(StudyError::file(dir))
+}
+
+fn time<T>(timings: &mut Vec<(String, f64)>, part: &str, f: impl FnOnce() -> T) -> T {
+    let start = Instant::now();
+    let out = f();
+    timings.push((part.to_owned(), start.elapsed().as_secs_f64()));
+    out
+}
+
+/// The one-step test MSE of every identified model (`ideal` is not identified) and the
+/// tracking MAE of every model.
+fn results(
+    data: &IoData,
+    split: &Split,
+    models: &[NamedModel],
+    mae: &[crate::results::PerReference],
+) -> StudyResults {
+    let mut results = StudyResults::default();
+    results
+        .mse_n2
+        .insert("none".into(), data.mse(&NoFeedforward, split.test.clone()));
+    for (m, e) in models.iter().zip(mae) {
+        results.mae_um.insert(m.name.clone(), *e);
+        if m.name != "none" && m.name != "ideal" {
+            results
+                .mse_n2
+                .insert(m.name.clone(), data.mse(&m.model, split.test.clone()));
+        }
+    }
+    results
+}
+
+/// The figures, or none and a warning when they cannot be drawn.
+fn figures_or_warning(
+    out: &Path,
+    models: &[NamedModel],
+    traces: &[Trace],
+    results: &StudyResults,
+    warnings: &mut Vec<String>,
+) -> Vec<Figure> {
+    write_figures(out, models, traces, results).unwrap_or_else(|e| {
+        warnings.push(e);
+        Vec::new()
+    })
+}

@@ -1,0 +1,147 @@
+//! A whole study run in process on a small configuration: what it writes, what it
+//! reports, and that its baselines are the ones identified elsewhere from the same data.
+
+use std::sync::Mutex;
+
+use pgnn_models::FeedforwardModel;
+use pgnn_network::{Activation, Kind};
+use pgnn_physics::evaluation::tracking_mae;
+use pgnn_physics::identification::ExperimentConfig;
+use pgnn_physics::params::{PlantParams, TS};
+use pgnn_physics::trajectory::Preset;
+use pgnn_study::models::{NetworkConfig, paper_configs};
+use pgnn_study::{Progress, Simulation, Stage, StudyConfig, run};
+
+/// Records every progress call as text.
+#[derive(Default)]
+struct Recorder(Mutex<Vec<String>>);
+
+impl Progress for Recorder {
+    fn start(&self, stage: Stage<'_>, total: u64) {
+        self.0
+            .lock()
+            .unwrap()
+            .push(format!("start {stage:?} {total}"));
+    }
+    fn advance(&self, stage: Stage<'_>) {
+        self.0.lock().unwrap().push(format!("advance {stage:?}"));
+    }
+    fn finish(&self, stage: Stage<'_>) {
+        self.0.lock().unwrap().push(format!("finish {stage:?}"));
+    }
+}
+
+#[test]
+fn the_papers_settings_are_the_defaults() {
+    let c = StudyConfig::paper(
+        "out".as_ref(),
+        Simulation::InProcess(PlantParams::default()),
+    );
+    assert_eq!(c.experiment, ExperimentConfig::paper(0));
+    assert_eq!((c.restarts, c.train_seed, c.quick), (50, 1, false));
+    assert_eq!(c.configs, paper_configs());
+    assert_eq!(c.configs.len(), 12);
+    assert_eq!(c.ideal, Some(PlantParams::default()));
+    match Simulation::clm_fmus("target/fmu".as_ref()) {
+        Simulation::CoSimulation {
+            plant, controller, ..
+        } => {
+            assert!(plant.ends_with("target/fmu/ClmPlant.fmu"));
+            assert!(controller.ends_with("target/fmu/PgnnController.fmu"));
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn one_configuration_in_process_writes_everything_and_reports_progress() {
+    let dir = tempfile::tempdir().unwrap();
+    let config = StudyConfig {
+        configs: vec![NetworkConfig {
+            kind: Kind::Pgnn2,
+            hidden: 2,
+            activation: Activation::Tanh,
+        }],
+        restarts: 1,
+        ..StudyConfig::paper(dir.path(), Simulation::InProcess(PlantParams::default()))
+    };
+    let progress = Recorder::default();
+    let outcome = run(&config, &progress).unwrap();
+
+    let names = ["none", "mass", "friction", "ideal", "pgnn2-n2-tanh"];
+    assert_eq!(outcome.order, names);
+    assert_eq!(
+        outcome.results.mae_um.keys().collect::<Vec<_>>(),
+        ["friction", "ideal", "mass", "none", "pgnn2-n2-tanh"]
+    );
+    assert!(!outcome.results.mse_n2.contains_key("ideal"));
+    // The identified baselines are the controller FMU's default ones (same seed, same
+    // data), and their tracking is that of the in-process evaluation.
+    let defaults = pgnn_models::default_baselines();
+    let friction = defaults.iter().find(|m| m.kind() == "friction").unwrap();
+    let written = std::fs::read_to_string(dir.path().join("models/friction.json")).unwrap();
+    assert_eq!(written.trim_end(), friction.to_json().trim_end());
+    let FeedforwardModel::Friction(f) = friction else {
+        unreachable!()
+    };
+    for preset in Preset::ALL {
+        let mae = tracking_mae(&PlantParams::default(), *f, preset, TS).unwrap() * 1e6;
+        assert_eq!(
+            outcome.results.mae_um["friction"].get(preset.name()),
+            mae,
+            "{preset:?}"
+        );
+    }
+    // The paper's claims need all three kinds; with one configuration there are none.
+    assert!(outcome.claims.is_empty());
+    assert_eq!(outcome.training.len(), 1);
+    assert_eq!(outcome.training[0].restarts, 1);
+    let parts: Vec<&str> = outcome.timings.iter().map(|(p, _)| p.as_str()).collect();
+    assert_eq!(
+        parts,
+        [
+            "identification experiment",
+            "training (1 configurations)",
+            "evaluation (closed-loop runs)",
+            "figures",
+            "total"
+        ]
+    );
+
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("results.json")).unwrap())
+            .unwrap();
+    assert_eq!(
+        json["mae_um"]["friction"]["fast"].as_f64(),
+        Some(outcome.results.mae_um["friction"].fast)
+    );
+    let report = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
+    assert!(
+        report.contains("- Identification: 4 nominal back-and-forth cycles, feedback only, 80 N dither held 0.01 s, seed 0."),
+        "{report}"
+    );
+    assert!(report.contains("| pgnn2-n2-tanh | 1 |"), "{report}");
+    let data = pgnn_study::io_csv::read(&dir.path().join("identification.csv")).unwrap();
+    assert_eq!(data.u.len() as u64, ExperimentConfig::paper(0).samples());
+    for name in names {
+        assert!(
+            dir.path().join(format!("models/{name}.json")).exists(),
+            "{name}"
+        );
+    }
+    assert!(!dir.path().join("fmus").exists(), "in process: no FMUs");
+
+    let events = progress.0.into_inner().unwrap();
+    let expected_start = [
+        "start Training 1",
+        "start Configuration(\"pgnn2-n2-tanh\") 1",
+        "advance Configuration(\"pgnn2-n2-tanh\")",
+        "finish Configuration(\"pgnn2-n2-tanh\")",
+        "advance Training",
+        "finish Training",
+        "start Evaluation 15",
+    ];
+    assert_eq!(&events[..7], expected_start);
+    assert_eq!(events[7..22], ["advance Evaluation"; 15]);
+    assert_eq!(events[22..], ["finish Evaluation"]);
+}
