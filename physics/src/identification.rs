@@ -19,7 +19,7 @@ use crate::feedforward::{
 };
 use crate::params::{PlantParams, TS, sign};
 use crate::plant::{IntegratorConfig, Plant, PlantState};
-use crate::trajectory::{BackAndForth, Preset};
+use crate::trajectory::{BackAndForth, MotionLimits, Preset};
 
 /// Settings of the identification experiment.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -35,6 +35,10 @@ pub struct ExperimentConfig {
     /// Feedback gain and bandwidth (the paper: 6600 N/m, 5 Hz).
     #[serde(default)]
     pub feedback: FeedbackSettings,
+    /// A custom back-and-forth motion run instead of `preset` (for a motor whose stroke or
+    /// limits differ from the paper's); `None` runs the preset.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub custom: Option<MotionLimits>,
 }
 
 impl ExperimentConfig {
@@ -48,12 +52,33 @@ impl ExperimentConfig {
             dither: DitherConfig::paper(seed),
             ts: TS,
             feedback: FeedbackSettings::PAPER,
+            custom: None,
+        }
+    }
+
+    /// One back-and-forth cycle of the reference: the custom motion if set, else the preset.
+    pub fn cycle(&self) -> Result<BackAndForth, ParameterError> {
+        match &self.custom {
+            Some(limits) => BackAndForth::with_limits(*limits, self.ts),
+            None => Ok(BackAndForth::preset(self.preset, self.ts)),
         }
     }
 
     /// Samples of the experiment: `cycles` back-and-forth cycles of the reference.
-    pub fn samples(&self) -> u64 {
-        self.cycles * BackAndForth::preset(self.preset, self.ts).cycle_samples()
+    pub fn samples(&self) -> Result<u64, ParameterError> {
+        Ok(self.cycles * self.cycle()?.cycle_samples())
+    }
+
+    /// The reference's name in words: the preset's (`nominal`), or `custom (0.1 m, 0.2 m/s,
+    /// 5 m/s^2, 1000 m/s^3)`.
+    pub fn reference_name(&self) -> String {
+        match &self.custom {
+            Some(l) => format!(
+                "custom ({} m, {} m/s, {} m/s^2, {} m/s^3)",
+                l.distance, l.velocity, l.acceleration, l.jerk
+            ),
+            None => self.preset.name().to_owned(),
+        }
     }
 
     /// How long each dither value is held [s] (the controller FMU's `dither_hold`).
@@ -67,7 +92,7 @@ impl ExperimentConfig {
         format!(
             "{} {} back-and-forth cycles, feedback only, {} N dither held {} s",
             self.cycles,
-            self.preset.name(),
+            self.reference_name(),
             self.dither.std_dev,
             self.dither_hold_time()
         )
@@ -128,7 +153,7 @@ pub fn run_experiment(
     plant: &PlantParams,
     config: &ExperimentConfig,
 ) -> Result<IoData, ParameterError> {
-    let cycle = BackAndForth::preset(config.preset, config.ts);
+    let cycle = config.cycle()?;
     let reference = Reference::new(cycle.positions(config.cycles));
     let n = reference.len();
     let plant = Plant::new(
@@ -183,12 +208,105 @@ impl Split {
     }
 }
 
-/// Least-squares fit of `u(t) + u(t-1) = theta' phi(t)` over `range`.
+/// Why identification data cannot give a least-squares fit.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum FitError {
+    /// The fit's range holds no sample.
+    #[error("no usable samples to fit the {model} on (the data has {samples} samples)")]
+    NoSamples {
+        /// The model being fitted.
+        model: &'static str,
+        /// Samples in the data.
+        samples: usize,
+    },
+    /// A regressor is zero on every sample of the range: the data carry no information
+    /// on its parameter.
+    #[error(
+        "the identification data are too poor for the {model}: the regressor {regressor} is zero on every \
+         training sample, so its parameter {parameter} cannot be identified ({hint})"
+    )]
+    ZeroRegressor {
+        /// The model being fitted.
+        model: &'static str,
+        /// The regressor, as a formula.
+        regressor: &'static str,
+        /// The parameter it multiplies.
+        parameter: &'static str,
+        /// What the motion lacks.
+        hint: &'static str,
+    },
+    /// The regressor matrix is (nearly) rank-deficient: one regressor is (nearly) a linear
+    /// combination of others on the training samples.
+    #[error(
+        "the identification data are too poor for the {model}: the regressor {regressor} is (nearly) a linear \
+         combination of {others} on the training samples (reciprocal condition number {rcond:.1e} of the \
+         column-scaled regressors, below {RANK_TOLERANCE:.0e}), so its parameter {parameter} cannot be \
+         told apart ({hint})"
+    )]
+    RankDeficient {
+        /// The model being fitted.
+        model: &'static str,
+        /// The dependent regressor, as a formula.
+        regressor: &'static str,
+        /// Its parameter.
+        parameter: &'static str,
+        /// The regressors it depends on.
+        others: String,
+        /// Smallest over largest singular value of the column-scaled regressor matrix.
+        rcond: f64,
+        /// What the motion lacks.
+        hint: &'static str,
+    },
+}
+
+/// Smallest reciprocal condition number of the column-scaled regressor matrix a fit
+/// accepts. Scaled to unit columns, the paper's data have 0.34; a constant-velocity motion
+/// (velocity and sign regressors parallel up to rounding) has about 1e-14.
+pub const RANK_TOLERANCE: f64 = 1e-7;
+
+/// One column of a least-squares fit: its formula, its parameter, and what a motion must
+/// do for the column to carry information.
+#[derive(Debug, Clone, Copy)]
+struct Regressor {
+    formula: &'static str,
+    parameter: &'static str,
+    hint: &'static str,
+}
+
+const ACCELERATION: Regressor = Regressor {
+    formula: "ddy(t)",
+    parameter: "m",
+    hint: "the mover must accelerate and decelerate",
+};
+const VELOCITY: Regressor = Regressor {
+    formula: "dy(t) + dy(t-1)",
+    parameter: "fv",
+    hint: "the mover must move at more than one speed",
+};
+const SIGN: Regressor = Regressor {
+    formula: "sign(dy(t)) + sign(dy(t-1))",
+    parameter: "fc",
+    hint: "the motion must reverse: a motion that never reverses has no sign(v) information beyond the velocity's",
+};
+
+/// Least-squares fit of `u(t) + u(t-1) = theta' phi(t)` over `range`, by SVD of the
+/// column-scaled regressors. With `check`, a zero or (nearly) dependent regressor is an
+/// error naming it; without, the SVD's minimum-norm solution is returned whatever the
+/// data.
 fn least_squares(
     data: &IoData,
     range: Range<usize>,
+    model: &'static str,
+    columns: &[Regressor],
+    check: bool,
     regressors: impl Fn(&Window) -> Vec<f64>,
-) -> Vec<f64> {
+) -> Result<Vec<f64>, FitError> {
+    if check && range.is_empty() {
+        return Err(FitError::NoSamples {
+            model,
+            samples: data.u.len(),
+        });
+    }
     let rows: Vec<Vec<f64>> = range.clone().map(|t| regressors(&data.window(t))).collect();
     let p = rows.first().map_or(0, Vec::len);
     let a = DMatrix::from_fn(rows.len(), p, |i, j| rows[i][j]);
@@ -198,34 +316,155 @@ fn least_squares(
         .map(|j| a.column(j).norm().max(f64::MIN_POSITIVE))
         .collect();
     let a_scaled = DMatrix::from_fn(a.nrows(), p, |i, j| a[(i, j)] / scale[j]);
-    let theta = a_scaled
-        .svd(true, true)
-        .solve(&b, 1e-12)
-        .expect("SVD with U and V computed");
-    theta.iter().zip(&scale).map(|(x, s)| x / s).collect()
+    let svd = a_scaled.svd(true, true);
+    if check {
+        check_rank(&a, &svd, model, columns)?;
+    }
+    let theta = svd.solve(&b, 1e-12).expect("SVD with U and V computed");
+    Ok(theta.iter().zip(&scale).map(|(x, s)| x / s).collect())
 }
 
-/// Mass-acceleration feedforward by least squares: `u(t) + u(t-1) = m ddy(t)`.
+/// A zero column, or a (nearly) dependent one: the last regressor with weight in the
+/// right singular vector of the smallest singular value (the others it mixes with are
+/// named beside it).
+fn check_rank(
+    a: &DMatrix<f64>,
+    svd: &nalgebra::SVD<f64, nalgebra::Dyn, nalgebra::Dyn>,
+    model: &'static str,
+    columns: &[Regressor],
+) -> Result<(), FitError> {
+    if let Some(j) = (0..a.ncols()).find(|&j| a.column(j).iter().all(|&x| x == 0.0)) {
+        let r = columns[j];
+        return Err(FitError::ZeroRegressor {
+            model,
+            regressor: r.formula,
+            parameter: r.parameter,
+            hint: r.hint,
+        });
+    }
+    let s = &svd.singular_values;
+    let (Some(max), Some((k, min))) = (
+        s.iter().copied().reduce(f64::max),
+        s.iter()
+            .copied()
+            .enumerate()
+            .reduce(|a, b| if b.1 < a.1 { b } else { a }),
+    ) else {
+        return Ok(());
+    };
+    let rcond = min / max;
+    if rcond >= RANK_TOLERANCE {
+        return Ok(());
+    }
+    let v_t = svd.v_t.as_ref().expect("SVD with V computed");
+    let weights: Vec<f64> = (0..a.ncols()).map(|j| v_t[(k, j)].abs()).collect();
+    let top = weights.iter().copied().fold(0.0, f64::max);
+    let involved: Vec<usize> = (0..a.ncols())
+        .filter(|&j| weights[j] >= 0.2 * top)
+        .collect();
+    let (&dependent, others) = involved.split_last().expect("a unit vector has a weight");
+    let r = columns[dependent];
+    let others = if others.is_empty() {
+        "the other regressors".to_owned()
+    } else {
+        others
+            .iter()
+            .map(|&j| columns[j].formula)
+            .collect::<Vec<_>>()
+            .join(" and ")
+    };
+    Err(FitError::RankDeficient {
+        model,
+        regressor: r.formula,
+        parameter: r.parameter,
+        others,
+        rcond,
+        hint: r.hint,
+    })
+}
+
+const MASS_MODEL: &str = "mass-acceleration feedforward";
+const FRICTION_MODEL: &str = "friction compensator";
+
+fn mass_regressors(ts: f64) -> impl Fn(&Window) -> Vec<f64> {
+    move |w| vec![w.ddx(ts)]
+}
+
+fn friction_regressors(ts: f64) -> impl Fn(&Window) -> Vec<f64> {
+    move |w| {
+        let (v, v1) = (w.dx(ts), w.dx_prev(ts));
+        vec![w.ddx(ts), v + v1, sign(v) + sign(v1)]
+    }
+}
+
+/// Mass-acceleration feedforward by least squares: `u(t) + u(t-1) = m ddy(t)`. The SVD's
+/// minimum-norm solution whatever the data; [`try_fit_mass`] refuses poor data.
 pub fn fit_mass(data: &IoData, range: Range<usize>) -> MassFeedforward {
     let ts = data.ts;
-    let theta = least_squares(data, range, |w| vec![w.ddx(ts)]);
+    let theta = least_squares(
+        data,
+        range,
+        MASS_MODEL,
+        &[ACCELERATION],
+        false,
+        mass_regressors(ts),
+    )
+    .expect("an unchecked fit does not fail");
     MassFeedforward { m: theta[0], ts }
+}
+
+/// [`fit_mass`], refusing data whose acceleration regressor is zero (the mover never
+/// accelerated) or a range without samples.
+pub fn try_fit_mass(data: &IoData, range: Range<usize>) -> Result<MassFeedforward, FitError> {
+    let ts = data.ts;
+    let theta = least_squares(
+        data,
+        range,
+        MASS_MODEL,
+        &[ACCELERATION],
+        true,
+        mass_regressors(ts),
+    )?;
+    Ok(MassFeedforward { m: theta[0], ts })
 }
 
 /// Friction compensator by linear least squares (Yuen 2019b):
 /// `u(t) + u(t-1) = m ddy(t) + fv (dy(t) + dy(t-1)) + fc (sign dy(t) + sign dy(t-1))`.
+/// The SVD's minimum-norm solution whatever the data; [`try_fit_friction`] refuses poor
+/// data.
 pub fn fit_friction(data: &IoData, range: Range<usize>) -> FrictionCompensator {
+    friction(data, range, false).expect("an unchecked fit does not fail")
+}
+
+/// [`fit_friction`], refusing data on which a regressor is zero or (nearly) a linear
+/// combination of the others (e.g. a motion that never reverses), naming it.
+pub fn try_fit_friction(
+    data: &IoData,
+    range: Range<usize>,
+) -> Result<FrictionCompensator, FitError> {
+    friction(data, range, true)
+}
+
+fn friction(
+    data: &IoData,
+    range: Range<usize>,
+    check: bool,
+) -> Result<FrictionCompensator, FitError> {
     let ts = data.ts;
-    let theta = least_squares(data, range, |w| {
-        let (v, v1) = (w.dx(ts), w.dx_prev(ts));
-        vec![w.ddx(ts), v + v1, sign(v) + sign(v1)]
-    });
-    FrictionCompensator {
+    let theta = least_squares(
+        data,
+        range,
+        FRICTION_MODEL,
+        &[ACCELERATION, VELOCITY, SIGN],
+        check,
+        friction_regressors(ts),
+    )?;
+    Ok(FrictionCompensator {
         m: theta[0],
         fv: theta[1],
         fc: theta[2],
         ts,
-    }
+    })
 }
 
 #[cfg(test)]
@@ -235,12 +474,127 @@ mod tests {
     #[test]
     fn the_papers_experiment_in_numbers_and_words() {
         let c = ExperimentConfig::paper(3);
-        assert_eq!(c.samples(), 4 * 39_340);
+        assert_eq!(c.samples(), Ok(4 * 39_340));
         assert_eq!(c.dither_hold_time(), 0.01);
         assert_eq!(c.dither.seed, 3);
         assert_eq!(
             c.describe(),
             "4 nominal back-and-forth cycles, feedback only, 80 N dither held 0.01 s"
         );
+    }
+
+    fn data(y: Vec<f64>) -> IoData {
+        let u = y
+            .iter()
+            .enumerate()
+            .map(|(k, _)| (k as f64 * 0.37).sin())
+            .collect();
+        IoData { ts: TS, u, y }
+    }
+
+    #[test]
+    fn the_checked_fits_equal_the_unchecked_ones_on_the_papers_data() {
+        let data = run_experiment(&PlantParams::default(), &ExperimentConfig::paper(0)).unwrap();
+        let train = Split::paper(data.usable()).train;
+        assert_eq!(
+            try_fit_friction(&data, train.clone()).unwrap(),
+            fit_friction(&data, train.clone())
+        );
+        assert_eq!(
+            try_fit_mass(&data, train.clone()).unwrap(),
+            fit_mass(&data, train)
+        );
+    }
+
+    #[test]
+    fn a_motion_that_never_reverses_names_the_sign_regressor() {
+        // Constant velocity 0.02 m/s: dy and sign(dy) are parallel columns.
+        let ramp = data((0..2000).map(|k| 0.02 * TS * k as f64).collect());
+        let err = try_fit_friction(&ramp, ramp.usable()).unwrap_err();
+        let FitError::RankDeficient {
+            regressor,
+            parameter,
+            ref others,
+            rcond,
+            ..
+        } = err
+        else {
+            panic!("{err}");
+        };
+        assert_eq!(
+            (regressor, parameter),
+            ("sign(dy(t)) + sign(dy(t-1))", "fc")
+        );
+        assert_eq!(others, "dy(t) + dy(t-1)");
+        assert!(rcond < RANK_TOLERANCE, "{rcond}");
+        assert!(err.to_string().contains("never reverses"), "{err}");
+        // The unchecked fit still returns its minimum-norm solution.
+        assert!(fit_friction(&ramp, ramp.usable()).m.is_finite());
+    }
+
+    #[test]
+    fn a_mover_that_never_moves_names_the_acceleration_regressor() {
+        let stuck = data(vec![0.0; 500]);
+        for err in [
+            try_fit_friction(&stuck, stuck.usable()).unwrap_err(),
+            try_fit_mass(&stuck, stuck.usable()).unwrap_err(),
+        ] {
+            assert!(
+                matches!(
+                    err,
+                    FitError::ZeroRegressor {
+                        regressor: "ddy(t)",
+                        parameter: "m",
+                        ..
+                    }
+                ),
+                "{err}"
+            );
+            assert!(
+                err.to_string().contains("is zero on every training sample"),
+                "{err}"
+            );
+        }
+        let short = data(vec![0.0; 3]);
+        assert_eq!(
+            try_fit_mass(&short, short.usable()).unwrap_err(),
+            FitError::NoSamples {
+                model: MASS_MODEL,
+                samples: 3
+            }
+        );
+    }
+
+    #[test]
+    fn a_custom_motion_replaces_the_preset() {
+        let limits = MotionLimits {
+            distance: 0.1,
+            velocity: 0.1,
+            acceleration: 2.0,
+            jerk: 500.0,
+        };
+        let c = ExperimentConfig {
+            custom: Some(limits),
+            cycles: 2,
+            ..ExperimentConfig::paper(0)
+        };
+        let samples = BackAndForth::with_limits(limits, TS)
+            .unwrap()
+            .cycle_samples();
+        assert_eq!(c.samples(), Ok(2 * samples));
+        assert!(
+            c.describe()
+                .starts_with("2 custom (0.1 m, 0.1 m/s, 2 m/s^2, 500 m/s^3) back-and-forth")
+        );
+        let data = run_experiment(&PlantParams::default(), &c).unwrap();
+        assert_eq!(data.u.len() as u64, 2 * samples);
+        let bad = ExperimentConfig {
+            custom: Some(MotionLimits {
+                jerk: -1.0,
+                ..limits
+            }),
+            ..c
+        };
+        assert_eq!(bad.samples().unwrap_err().name, "jerk");
     }
 }
