@@ -15,6 +15,7 @@ use pgnn_physics::feedforward::{
 use serde::{Deserialize, Serialize};
 
 mod learned;
+pub mod shipped;
 
 pub use learned::{LearnedModel, TrainingRecord};
 
@@ -148,6 +149,36 @@ impl FeedforwardModel {
             Self::Friction(f) => Some(f.ts),
             Self::Ideal(i) => Some(i.ts),
             Self::Nnarx(m) | Self::Pgnn1(m) | Self::Pgnn2(m) => Some(m.network.ts),
+        }
+    }
+
+    /// The model in words, for the description and documentation of a controller FMU that
+    /// ships it: the kind, and the network's size, activation and training data (SHA-256)
+    /// for a learned model, or the parameters of a baseline.
+    pub fn describe(&self) -> String {
+        match self {
+            Self::None => "no feedforward".into(),
+            Self::Mass(m) => format!("mass-acceleration feedforward (m = {} kg)", m.m),
+            Self::Friction(f) => format!(
+                "friction compensator (m = {} kg, fv = {} N/(m/s), fc = {} N)",
+                f.m, f.fv, f.fc
+            ),
+            Self::Ideal(i) => format!(
+                "ideal feedforward (true mass {} kg and friction)",
+                i.plant.mass
+            ),
+            Self::Nnarx(m) | Self::Pgnn1(m) | Self::Pgnn2(m) => format!(
+                "{} (kind {}), {} hidden neurons, {} activation, trained on data with SHA-256 {}",
+                match m.network.kind {
+                    Kind::Nnarx => "NNARX",
+                    Kind::Pgnn1 => "PGNN-I",
+                    Kind::Pgnn2 => "PGNN-II",
+                },
+                self.kind(),
+                m.network.hidden,
+                m.network.activation.name(),
+                m.training.data_hash
+            ),
         }
     }
 
