@@ -1,7 +1,7 @@
 //! The [`Model`] trait: the few hooks a model implements. Everything FMI (call sequence,
 //! argument checks, logging filters, FMU states, panics) is the generic layer's job.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use serde::{Serialize, de::DeserializeOwned};
 
@@ -69,8 +69,24 @@ pub trait Model: Clone + Serialize + DeserializeOwned + 'static {
     const INFO: ModelInfo;
 
     /// Creates the model. The layer then applies every parameter's and input's `start`
-    /// from the table through the set hooks, so start values are written only there.
+    /// from the table through the set hooks, so start values are written only there, and
+    /// then calls [`Model::apply_shipped_start_values`].
     fn instantiate(ctx: &InstantiateContext) -> Result<Self, String>;
+
+    /// Whether `given`, a GUID other than the one generated from the table (`builtin`), is
+    /// still this model's, for an FMU repackaged with other resources: e.g. a GUID derived
+    /// from `builtin` and the files in `resources`. Asked at `fmi2Instantiate` before
+    /// anything is created; `false` (the default) refuses every other GUID.
+    fn accepts_guid(_given: &str, _builtin: &str, _resources: Option<&Path>) -> bool {
+        false
+    }
+
+    /// Called after the table's start values are applied (at `fmi2Instantiate` and
+    /// `fmi2Reset`): start values the FMU ships in its resources may replace them, since
+    /// the table's are compiled in. `Err` fails the call. The default does nothing.
+    fn apply_shipped_start_values(&mut self, _ctx: &InstantiateContext) -> Result<(), String> {
+        Ok(())
+    }
 
     fn get_real(&self, vr: u32) -> Result<f64, String>;
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String>;

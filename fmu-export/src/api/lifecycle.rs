@@ -110,13 +110,6 @@ fn prepare<M: Model>(
             "fmuType {fmu_type} is not fmi2CoSimulation ({FMI2_CO_SIMULATION})"
         ));
     }
-    let expected = guid::<M>();
-    if given_guid.as_deref() != Some(expected.as_str()) {
-        let given = given_guid.as_deref().unwrap_or("NULL");
-        return Err(format!(
-            "GUID {given} does not match this FMU's GUID {expected}"
-        ));
-    }
     let resources = match location.as_deref().map(resources_path) {
         Some(Ok(path)) => Some(path),
         Some(Err(why)) => {
@@ -128,13 +121,28 @@ fn prepare<M: Model>(
         }
         None => None,
     };
+    let builtin = guid::<M>();
+    let accepted = match given_guid {
+        Some(given)
+            if given == builtin || M::accepts_guid(&given, &builtin, resources.as_deref()) =>
+        {
+            given
+        }
+        given => {
+            let given = given.as_deref().unwrap_or("NULL");
+            return Err(format!(
+                "GUID {given} does not match this FMU's GUID {builtin}"
+            ));
+        }
+    };
     let ctx = InstantiateContext {
         instance_name: name,
         resources,
     };
     let mut model = M::instantiate(&ctx)?;
     apply_start_values(&mut model)?;
-    Ok((model, ctx, expected))
+    model.apply_shipped_start_values(&ctx)?;
+    Ok((model, ctx, accepted))
 }
 
 /// Applies the table's start value of every parameter and input through the set hooks.
@@ -304,7 +312,8 @@ pub unsafe fn reset<M: Model>(c: Fmi2Component) -> Fmi2Status {
             let result = inst
                 .model
                 .reset(&inst.ctx)
-                .and_then(|()| apply_start_values(&mut inst.model));
+                .and_then(|()| apply_start_values(&mut inst.model))
+                .and_then(|()| inst.model.apply_shipped_start_values(&inst.ctx));
             if let Err(why) = result {
                 return inst.fail(F, &why);
             }
