@@ -2,9 +2,10 @@
 //! `pgnn_physics::controller::Controller` stepping sample by sample.
 
 use std::cell::Cell;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use fmu_export::{DefaultExperimentDef, InstantiateContext, Logger, Model, ModelInfo, StepError};
+use pgnn_models::shipped::{ControllerDefaults, derived_guid, resource_files};
 use pgnn_models::{FeedforwardModel, KINDS};
 use pgnn_physics::closed_loop::Reference;
 use pgnn_physics::controller::{Controller, ControllerOutput};
@@ -213,6 +214,28 @@ impl Model for PgnnController {
             running: None,
             current: Cell::new(None),
         })
+    }
+
+    /// An exported controller's GUID: derived from the built-in one and the bytes of every
+    /// file in its resources folder (`pgnn_models::shipped`), recomputed here so that
+    /// resources changed after the export are refused.
+    fn accepts_guid(given: &str, builtin: &str, resources: Option<&Path>) -> bool {
+        resources
+            .and_then(|dir| resource_files(dir).ok())
+            .is_some_and(|files| derived_guid(builtin, &files) == given)
+    }
+
+    /// The feedback start values an export ships (`resources/defaults.json`) replace the
+    /// table's.
+    fn apply_shipped_start_values(&mut self, ctx: &InstantiateContext) -> Result<(), String> {
+        let Some(dir) = &ctx.resources else {
+            return Ok(());
+        };
+        if let Some(d) = ControllerDefaults::read(dir)? {
+            self.params.fb_gain = d.fb_gain;
+            self.params.fb_bandwidth = d.fb_bandwidth;
+        }
+        Ok(())
     }
 
     fn get_real(&self, vr: u32) -> Result<f64, String> {
