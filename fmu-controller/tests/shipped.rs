@@ -39,7 +39,7 @@ fn vr(name: &str) -> u32 {
 }
 
 const SHIPPED: ControllerDefaults = ControllerDefaults {
-    fb_gain: 2105.547_206_6,
+    fb_gain: 2_105.547_206_6,
     fb_bandwidth: 4.5,
 };
 

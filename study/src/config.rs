@@ -2,6 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
+use pgnn_physics::feedback::FeedbackSettings;
 use pgnn_physics::identification::ExperimentConfig;
 use pgnn_physics::params::PlantParams;
 
@@ -58,6 +59,9 @@ pub struct StudyConfig {
     pub ideal: Option<PlantParams>,
     /// Whether this is the quick run (the report says so).
     pub quick: bool,
+    /// Whether the plant is the paper's motor (`ClmPlant`): the report then compares with
+    /// the paper's numbers and lists the deviations from its set-up.
+    pub paper_plant: bool,
 }
 
 impl StudyConfig {
@@ -79,6 +83,22 @@ impl StudyConfig {
             train_seed: 1,
             ideal: Some(PlantParams::default()),
             quick: false,
+            paper_plant: true,
+        }
+    }
+
+    /// The paper's study on someone else's plant (`simulation`), written to `out`: the
+    /// paper's experiment, configurations, restarts and seeds with the feedback
+    /// `feedback`; no ideal feedforward, since the plant's true parameters are unknown.
+    pub fn plant(out: &Path, simulation: Simulation, feedback: FeedbackSettings) -> Self {
+        Self {
+            experiment: ExperimentConfig {
+                feedback,
+                ..ExperimentConfig::paper(0)
+            },
+            ideal: None,
+            paper_plant: false,
+            ..Self::paper(out, simulation)
         }
     }
 }

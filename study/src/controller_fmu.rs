@@ -1,35 +1,229 @@
-//! A controller FMU per model: the packaged `PgnnController.fmu` rebuilt from its parts
-//! with the model as the feedforward it ships (`resources/feedforward.json`, what
-//! `feedforward = "default"` runs). The archive layout is `fmu-package`'s.
+//! Exporting a controller FMU: the packaged `PgnnController.fmu` rebuilt from its parts
+//! with a model as the feedforward it ships (`resources/feedforward.json`, what
+//! `feedforward = "default"` runs) and feedback settings as its start values. `pgnn
+//! export` and the study's one FMU per model both come from [`export_controller`]. The
+//! archive layout is `fmu-package`'s.
+//!
+//! The binary's start values are compiled in and it checks the GUID at
+//! `fmi2Instantiate`, so the export ships the feedback start values in
+//! `resources/defaults.json` (declared with the same values in the modelDescription) and
+//! takes the GUID `pgnn_models::shipped::derived_guid` makes of the built-in GUID and the
+//! resources, which the controller recomputes from its resources folder.
 
 use std::path::Path;
 
-use fmu_package::{FmuContents, read_fmu, write_fmu};
+use fmu_package::{FmuContents, documentation, read_fmu, write_fmu};
+use model_description::{ModelDescription, VariableType};
 use pgnn_models::FeedforwardModel;
+use pgnn_models::shipped::{ControllerDefaults, DEFAULTS_FILE, derived_guid};
+use pgnn_physics::feedback::FeedbackSettings;
 
 use crate::error::StudyError;
 
-/// The parts of the controller FMU `template` (from `cargo xtask fmu`).
+/// The model name of the controller FMU.
+const CONTROLLER_MODEL: &str = "PgnnController";
+
+/// The parts of the controller FMU `template` (`PgnnController.fmu` from `cargo xtask
+/// fmu`), refused when it is not one: another model, no shipped feedforward, or itself an
+/// export (its GUID is no longer the binary's, so nothing can be derived from it).
 pub fn read_template(template: &Path) -> Result<FmuContents, StudyError> {
     let contents = read_fmu(template)?;
+    let refuse = |why: String| {
+        Err(StudyError::Setting(format!(
+            "{}: {why}; export from the PgnnController.fmu that `cargo xtask fmu` writes to target/fmu",
+            template.display()
+        )))
+    };
+    if contents.model_description.model_name != CONTROLLER_MODEL {
+        return refuse(format!(
+            "model \"{}\" is not a {CONTROLLER_MODEL}",
+            contents.model_description.model_name
+        ));
+    }
     if contents.resource(pgnn_models::DEFAULT_FILE).is_none() {
-        return Err(StudyError::Setting(format!(
-            "{}: no resources/{}: not a PgnnController FMU",
-            template.display(),
+        return refuse(format!(
+            "no resources/{}: not a PgnnController FMU",
             pgnn_models::DEFAULT_FILE
-        )));
+        ));
+    }
+    if contents.resource(DEFAULTS_FILE).is_some() {
+        return refuse(format!(
+            "it ships resources/{DEFAULTS_FILE}, so it is an exported controller, not the packaged one"
+        ));
     }
     Ok(contents)
 }
 
-/// Writes the controller FMU `out`: `template` with `model` as its shipped feedforward.
-pub fn write_controller_fmu(
+/// The start value of the Real parameter `name` of `md`.
+pub fn real_start(md: &ModelDescription, name: &str) -> Option<f64> {
+    md.model_variables
+        .variables
+        .iter()
+        .find(|v| v.name == name)
+        .and_then(|v| match &v.kind {
+            VariableType::Real(r) => r.start,
+            _ => None,
+        })
+}
+
+fn set_real_start(md: &mut ModelDescription, name: &str, value: f64) -> Result<(), StudyError> {
+    let var = md
+        .model_variables
+        .variables
+        .iter_mut()
+        .find(|v| v.name == name);
+    match var.map(|v| &mut v.kind) {
+        Some(VariableType::Real(r)) => {
+            r.start = Some(value);
+            Ok(())
+        }
+        _ => Err(StudyError::Setting(format!(
+            "the controller FMU has no Real parameter {name}"
+        ))),
+    }
+}
+
+/// The controller's sample time: the start of its `ts` parameter.
+pub fn controller_ts(md: &ModelDescription) -> Result<f64, StudyError> {
+    real_start(md, "ts").ok_or_else(|| {
+        StudyError::Setting("the controller FMU declares no Real parameter ts".into())
+    })
+}
+
+/// Refuses a model made for another sample time than `controller_ts`, with the tolerance
+/// of the controller's own check.
+pub fn check_sample_time(
+    model: &FeedforwardModel,
+    what: &str,
+    controller: &str,
+    controller_ts: f64,
+) -> Result<(), StudyError> {
+    match model.ts() {
+        Some(model_ts) if (model_ts - controller_ts).abs() > 1e-12 * controller_ts => {
+            Err(StudyError::SampleTime {
+                what: what.to_owned(),
+                model_ts,
+                controller: controller.to_owned(),
+                controller_ts,
+            })
+        }
+        _ => Ok(()),
+    }
+}
+
+/// The parts of the controller FMU that ships `model` and `feedback`, made from
+/// `template`: the model as `resources/feedforward.json`, the feedback as
+/// `resources/defaults.json` and as the start values of `fb_gain` and `fb_bandwidth`,
+/// the model named in the description and the documentation, and the derived GUID.
+/// Refuses a model of another sample time than the controller's and feedback settings
+/// the controller would refuse.
+pub fn exported_contents(
     template: &FmuContents,
     model: &FeedforwardModel,
-    out: &Path,
-) -> Result<(), StudyError> {
+    feedback: &FeedbackSettings,
+) -> Result<FmuContents, StudyError> {
+    let builtin = template.model_description.guid.clone();
+    let ts = controller_ts(&template.model_description)?;
+    check_sample_time(model, "the model", CONTROLLER_MODEL, ts)?;
+    feedback.validate(ts)?;
     let mut contents = template.clone();
     contents.set_resource(pgnn_models::DEFAULT_FILE, model.to_json().into_bytes());
+    let defaults = ControllerDefaults {
+        fb_gain: feedback.gain,
+        fb_bandwidth: feedback.bandwidth,
+    };
+    contents.set_resource(DEFAULTS_FILE, defaults.to_json().into_bytes());
+    let md = &mut contents.model_description;
+    set_real_start(md, "fb_gain", feedback.gain)?;
+    set_real_start(md, "fb_bandwidth", feedback.bandwidth)?;
+    let shipped = format!(
+        "This export ships {} as its default feedforward (feedforward = \"default\", resources/{}) and the \
+         feedback fb_gain = {} N/m, fb_bandwidth = {} Hz as start values (resources/{DEFAULTS_FILE}).",
+        model.describe(),
+        pgnn_models::DEFAULT_FILE,
+        feedback.gain,
+        feedback.bandwidth
+    );
+    md.description = Some(match md.description.take() {
+        Some(d) if !d.is_empty() => format!("{d}. {shipped}"),
+        _ => shipped,
+    });
+    md.guid = derived_guid(&builtin, &contents.resources);
+    let note = format!(
+        "Exported by pgnn export. FMI 2.0 co-simulation; the communication step must be a whole number of \
+         samples of ts = {ts} s. The GUID is derived from the binary's built-in GUID {builtin} and the bytes \
+         of every file under resources/, which the FMU checks at fmi2Instantiate: changing a resource makes it \
+         refuse to instantiate."
+    );
+    contents.documentation = Some(documentation(&contents.model_description, &note));
+    Ok(contents)
+}
+
+/// Writes the controller FMU `out` of [`exported_contents`].
+pub fn export_controller(
+    template: &FmuContents,
+    model: &FeedforwardModel,
+    feedback: &FeedbackSettings,
+    out: &Path,
+) -> Result<FmuContents, StudyError> {
+    let contents = exported_contents(template, model, feedback)?;
     write_fmu(out, &contents)?;
-    Ok(())
+    Ok(contents)
+}
+
+/// What a controller FMU ships: its model, its sample time, and its feedback start values.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShippedController {
+    /// The model of `resources/feedforward.json`.
+    pub model: FeedforwardModel,
+    /// The start of its `ts` parameter [s].
+    pub ts: f64,
+    /// The feedback its start values give (`resources/defaults.json` over the
+    /// modelDescription's starts).
+    pub feedback: FeedbackSettings,
+}
+
+/// Reads what the controller FMU `path` ships, refusing a shipped model whose sample time
+/// differs from the controller's.
+pub fn shipped(path: &Path) -> Result<ShippedController, StudyError> {
+    let contents = read_fmu(path)?;
+    let name = path.display().to_string();
+    let md = &contents.model_description;
+    let ts = controller_ts(md)?;
+    let resource = pgnn_models::DEFAULT_FILE;
+    let bytes = contents.resource(resource).ok_or_else(|| {
+        StudyError::Setting(format!(
+            "{name}: no resources/{resource}: not a PgnnController FMU"
+        ))
+    })?;
+    let text = String::from_utf8_lossy(bytes);
+    let model: FeedforwardModel = serde_json::from_str(&text)
+        .map_err(|e| StudyError::Setting(format!("{name}: malformed resources/{resource}: {e}")))?;
+    check_sample_time(
+        &model,
+        &format!("the model it ships (resources/{resource})"),
+        &name,
+        ts,
+    )?;
+    let declared = FeedbackSettings {
+        gain: real_start(md, "fb_gain").unwrap_or(FeedbackSettings::PAPER.gain),
+        bandwidth: real_start(md, "fb_bandwidth").unwrap_or(FeedbackSettings::PAPER.bandwidth),
+    };
+    let feedback = match contents.resource(DEFAULTS_FILE) {
+        Some(bytes) => {
+            let d = ControllerDefaults::from_json(bytes).map_err(|e| {
+                StudyError::Setting(format!("{name}: malformed resources/{DEFAULTS_FILE}: {e}"))
+            })?;
+            FeedbackSettings {
+                gain: d.fb_gain,
+                bandwidth: d.fb_bandwidth,
+            }
+        }
+        None => declared,
+    };
+    Ok(ShippedController {
+        model,
+        ts,
+        feedback,
+    })
 }

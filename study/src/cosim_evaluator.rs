@@ -1,41 +1,40 @@
 //! The study through the FMUs: a plant FMU and a `PgnnController.fmu` carrying the model
 //! as its shipped feedforward, connected as [`LoopTopology`] says and co-simulated by this
-//! project's master (Gauss-Seidel, h = Ts), recorded in memory.
+//! project's master (Gauss-Seidel, h = Ts, [`PlantLoop`]), recorded in memory.
 
 use std::path::{Path, PathBuf};
 
 use fmu_package::FmuContents;
 use pgnn_cosim::Value;
-use pgnn_cosim::algorithm::GaussSeidel;
-use pgnn_cosim::execution::{Execution, Experiment};
-use pgnn_cosim::import::Fmu;
-use pgnn_cosim::observer::MemoryObserver;
-use pgnn_cosim::system::System;
 use pgnn_models::FeedforwardModel;
 use pgnn_physics::closed_loop::Trace;
+use pgnn_physics::feedback::FeedbackSettings;
 use pgnn_physics::identification::{ExperimentConfig, IoData};
 use pgnn_physics::params::TS;
-use pgnn_physics::trajectory::{BackAndForth, Preset};
+use pgnn_physics::trajectory::Preset;
 
-use crate::controller_fmu::{read_template, write_controller_fmu};
+use crate::controller_fmu::{export_controller, read_template};
 use crate::error::StudyError;
 use crate::evaluator::Evaluator;
+use crate::motion::Motion;
+use crate::plant_loop::{PlantLoop, RunSpec};
 use crate::topology::LoopTopology;
 
 /// Co-simulation of a plant FMU and the controller FMUs by the pgnn master.
 #[derive(Debug, Clone)]
 pub struct CoSimulation {
-    plant: PathBuf,
+    plant_loop: PlantLoop,
     controller: PathBuf,
     template: FmuContents,
-    topology: LoopTopology,
     fmu_dir: PathBuf,
+    feedback: FeedbackSettings,
 }
 
 impl CoSimulation {
     /// The loop `topology` of the plant FMU `plant` and the controller FMU `controller`
     /// (`PgnnController.fmu` from `cargo xtask fmu`: the identification runs it as it is,
-    /// and each model goes into a copy of it written to `fmu_dir`).
+    /// and each model goes into an export of it written to `fmu_dir`), with the paper's
+    /// feedback.
     pub fn new(
         plant: &Path,
         controller: &Path,
@@ -43,12 +42,26 @@ impl CoSimulation {
         fmu_dir: &Path,
     ) -> Result<Self, StudyError> {
         Ok(Self {
-            plant: plant.to_owned(),
+            plant_loop: PlantLoop::new(plant, topology),
             controller: controller.to_owned(),
             template: read_template(controller)?,
-            topology,
             fmu_dir: fmu_dir.to_owned(),
+            feedback: FeedbackSettings::PAPER,
         })
+    }
+
+    /// The same with the feedback `feedback` in the models' controller FMUs (the
+    /// identification takes it from its [`ExperimentConfig`]).
+    pub fn with_feedback(mut self, feedback: FeedbackSettings) -> Self {
+        self.feedback = feedback;
+        self
+    }
+
+    /// The same with communication step `step` [s] (a whole number of the controller's
+    /// samples; default `TS`).
+    pub fn with_step(mut self, step: f64) -> Self {
+        self.plant_loop.step = step;
+        self
     }
 
     /// The controller FMU of model `name` (written by `prepare`).
@@ -56,65 +69,23 @@ impl CoSimulation {
         self.fmu_dir.join(format!("PgnnController-{name}.fmu"))
     }
 
-    /// Runs plant + controller for `steps` steps with the controller's start values,
-    /// recording `columns`; returns them by column (points 0..steps).
-    fn run(
+    /// The identification experiment, with the reference `r` the controller followed
+    /// (sampled like `u` and `y`, at the communication step).
+    pub fn identify_with_reference(
         &self,
-        controller: &Path,
-        start: &[(&str, Value)],
-        columns: &[String],
-        steps: u64,
-    ) -> Result<Vec<Vec<f64>>, StudyError> {
-        let plant = Fmu::open(&self.plant)?;
-        let ctrl = Fmu::open(controller)?;
-        let mut system = System::new();
-        system.add_slave(Box::new(plant.instantiate(LoopTopology::PLANT)?))?;
-        system.add_slave(Box::new(ctrl.instantiate(LoopTopology::CONTROLLER)?))?;
-        self.topology.connect(&mut system)?;
-        let cols = columns
-            .iter()
-            .map(|c| system.resolve(c))
-            .collect::<Result<Vec<_>, _>>()?;
-        let starts = start
-            .iter()
-            .map(|(name, v)| {
-                let port = LoopTopology::controller(name).to_string();
-                Ok((system.resolve(&port)?, v.clone()))
-            })
-            .collect::<Result<Vec<_>, pgnn_cosim::Error>>()?;
-        let mut observer = MemoryObserver::new(cols, 1);
-        let mut algorithm = GaussSeidel::new();
-        let experiment = Experiment {
-            start: 0.0,
-            stop: steps as f64 * TS,
-            step: TS,
-        };
-        let mut exec = Execution::new(&mut system, &mut algorithm, experiment);
-        exec.start_values = starts;
-        exec.observers.push(&mut observer);
-        exec.run()?;
-        Ok((0..columns.len())
-            .map(|i| observer.real_column(i)[..steps as usize].to_vec())
-            .collect())
-    }
-}
-
-impl Evaluator for CoSimulation {
-    fn describe(&self) -> String {
-        let plant = self.plant.file_name().map_or_else(
-            || self.plant.display().to_string(),
-            |n| n.to_string_lossy().into_owned(),
-        );
-        format!(
-            "{plant} and PgnnController.fmu co-simulated by the pgnn master (Gauss-Seidel, h = Ts)"
-        )
-    }
-
-    fn identify(&self, config: &ExperimentConfig) -> Result<IoData, StudyError> {
+        config: &ExperimentConfig,
+    ) -> Result<(IoData, Vec<f64>), StudyError> {
         if config.ts != TS {
             return Err(StudyError::Setting(format!(
                 "the controller FMU samples at {TS} s, the experiment at {} s",
                 config.ts
+            )));
+        }
+        let step = self.plant_loop.step;
+        let per_step = (step / TS).round();
+        if !(per_step >= 1.0 && (step - per_step * TS).abs() <= 1e-9 * TS) {
+            return Err(StudyError::Setting(format!(
+                "the communication step {step} s is not a whole number of the controller's samples of {TS} s"
             )));
         }
         let integer = |name: &str, value: u64| {
@@ -124,9 +95,10 @@ impl Evaluator for CoSimulation {
                 ))
             })
         };
-        let start = [
-            ("feedforward", Value::String("none".into())),
-            ("trajectory", Value::String(config.preset.name().into())),
+        let motion = Motion::of(config);
+        let mut start = vec![("feedforward", Value::String("none".into()))];
+        start.extend(motion.controller_start());
+        start.extend([
             (
                 "cycles",
                 Value::Integer(integer("cycle count", config.cycles)?),
@@ -137,19 +109,45 @@ impl Evaluator for CoSimulation {
                 "dither_seed",
                 Value::Integer(integer("dither seed", config.dither.seed)?),
             ),
-        ];
+            ("fb_gain", Value::Real(config.feedback.gain)),
+            ("fb_bandwidth", Value::Real(config.feedback.bandwidth)),
+        ]);
         let columns = [
             LoopTopology::controller(LoopTopology::CONTROLLER_OUTPUT).to_string(),
-            self.topology.plant_position().to_string(),
+            self.plant_loop.topology.plant_position().to_string(),
+            LoopTopology::controller("r").to_string(),
         ];
-        let mut cols = self.run(&self.controller, &start, &columns, config.samples())?;
-        let y = cols.pop().expect("two columns");
-        let u = cols.pop().expect("two columns");
-        Ok(IoData { ts: TS, u, y })
+        let samples = config.samples()?;
+        let spec = RunSpec {
+            controller: &self.controller,
+            start: &start,
+            columns: &columns,
+            steps: samples / per_step as u64,
+            bound: PlantLoop::bound(motion.distance()),
+        };
+        let mut cols = self.plant_loop.run(&spec)?;
+        let r = cols.pop().expect("three columns");
+        let y = cols.pop().expect("three columns");
+        let u = cols.pop().expect("three columns");
+        Ok((IoData { ts: step, u, y }, r))
+    }
+}
+
+impl Evaluator for CoSimulation {
+    fn describe(&self) -> String {
+        format!(
+            "{} and PgnnController.fmu co-simulated by the pgnn master (Gauss-Seidel, h = Ts)",
+            self.plant_loop.plant_name()
+        )
+    }
+
+    fn identify(&self, config: &ExperimentConfig) -> Result<IoData, StudyError> {
+        Ok(self.identify_with_reference(config)?.0)
     }
 
     fn prepare(&self, name: &str, model: &FeedforwardModel) -> Result<(), StudyError> {
-        write_controller_fmu(&self.template, model, &self.fmu_path(name))
+        export_controller(&self.template, model, &self.feedback, &self.fmu_path(name))?;
+        Ok(())
     }
 
     fn track(
@@ -158,34 +156,7 @@ impl Evaluator for CoSimulation {
         _model: &FeedforwardModel,
         preset: Preset,
     ) -> Result<Trace, StudyError> {
-        let fmu = self.fmu_path(name);
-        let steps = BackAndForth::preset(preset, TS).cycle_samples();
-        let start = [
-            ("feedforward", Value::String("default".into())),
-            ("trajectory", Value::String(preset.name().into())),
-            ("cycles", Value::Integer(1)),
-        ];
-        let controller = |v: &str| LoopTopology::controller(v).to_string();
-        let names = [
-            controller("r"),
-            self.topology.plant_position().to_string(),
-            controller("e"),
-            controller("u_ff"),
-            controller("u_fb"),
-            controller(LoopTopology::CONTROLLER_OUTPUT),
-        ];
-        let mut c = self.run(&fmu, &start, &names, steps)?.into_iter();
-        let mut next = || c.next().expect("six columns");
-        let (r, y, e, u_ff, u_fb, u) = (next(), next(), next(), next(), next(), next());
-        let t = (0..steps).map(|k| k as f64 * TS).collect();
-        Ok(Trace {
-            t,
-            r,
-            y,
-            e,
-            u_ff,
-            u_fb,
-            u,
-        })
+        self.plant_loop
+            .track(&self.fmu_path(name), &Motion::Preset(preset))
     }
 }

@@ -46,7 +46,50 @@ pub enum StudyError {
     /// A setting the simulation cannot take (e.g. a seed too large for the FMU's Integer).
     #[error("{0}")]
     Setting(String),
+    /// The plant FMU does not fit the loop (no Real force input or position output, an
+    /// unknown or ambiguous name, inputs the loop does not drive).
+    #[error(transparent)]
+    Plant(#[from] crate::plant_fmu::PlantError),
+    /// The identification data are too poor for a least-squares fit.
+    #[error(transparent)]
+    Fit(#[from] pgnn_physics::identification::FitError),
+    /// The closed loop diverged: the tracking error left the bound.
+    #[error(
+        "the closed loop of {plant} and the controller diverges: at t = {time} s the tracking error |e| = {error:e} m \
+         exceeds the bound {bound} m ({DIVERGENCE_STROKES} times the reference's stroke), so the run was stopped; \
+         the feedback does not suit this plant: set it for the plant's moving mass (--mass M) or set its gain \
+         (--fb-gain G, with --fb-bandwidth B)"
+    )]
+    Diverged {
+        /// The plant FMU's file name.
+        plant: String,
+        /// When the bound was crossed [s].
+        time: f64,
+        /// `|e|` there [m] (NaN if it was not a number).
+        error: f64,
+        /// The bound [m].
+        bound: f64,
+    },
+    /// A model made for another sample time than the controller's.
+    #[error(
+        "{what} was made for ts = {model_ts} s, but the controller {controller} samples at ts = {controller_ts} s; \
+         identify and train at the controller's sample time"
+    )]
+    SampleTime {
+        /// The model (file or FMU resource).
+        what: String,
+        /// The model's sample time [s].
+        model_ts: f64,
+        /// The controller FMU.
+        controller: String,
+        /// The controller's sample time [s].
+        controller_ts: f64,
+    },
 }
+
+/// The divergence bound in strokes of the reference: a loop whose error exceeds ten times
+/// the distance it is asked to move is not tracking.
+pub const DIVERGENCE_STROKES: f64 = 10.0;
 
 impl StudyError {
     /// A file error of `path`, for `map_err`.

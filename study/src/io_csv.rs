@@ -1,5 +1,7 @@
-//! The identification data as CSV: `time,u,y`, full precision (shortest round-trip
-//! decimal), so a file read back is the same data bit for bit.
+//! The identification data as CSV: `time,u,y` (plus `r`, the reference, from a plant
+//! FMU's identification), full precision (shortest round-trip decimal), so a file read
+//! back is the same data bit for bit. Reading takes the sample time from the time column
+//! and refuses one that is not uniform.
 
 use std::path::Path;
 
@@ -7,25 +9,52 @@ use pgnn_physics::identification::IoData;
 
 use crate::error::StudyError;
 
-/// Writes `data` to `path`.
+/// Writes `data` to `path` as `time,u,y`.
 pub fn write(path: &Path, data: &IoData) -> Result<(), StudyError> {
+    write_columns(path, data, None)
+}
+
+/// Writes `data` and the reference `r` (one value per sample) to `path` as `time,u,y,r`.
+pub fn write_with_reference(path: &Path, data: &IoData, r: &[f64]) -> Result<(), StudyError> {
+    if r.len() != data.u.len() {
+        return Err(StudyError::Data {
+            path: path.to_owned(),
+            problem: format!("{} reference samples for {} samples", r.len(), data.u.len()),
+        });
+    }
+    write_columns(path, data, Some(r))
+}
+
+fn write_columns(path: &Path, data: &IoData, r: Option<&[f64]>) -> Result<(), StudyError> {
     let csv_error = |source| StudyError::Csv {
         path: path.to_owned(),
         source,
     };
     let mut w = csv::Writer::from_path(path).map_err(csv_error)?;
-    w.write_record(["time", "u", "y"]).map_err(csv_error)?;
+    let header: &[&str] = if r.is_some() {
+        &["time", "u", "y", "r"]
+    } else {
+        &["time", "u", "y"]
+    };
+    w.write_record(header).map_err(csv_error)?;
     for k in 0..data.u.len() {
-        w.write_record([
+        let mut row = vec![
             (k as f64 * data.ts).to_string(),
             data.u[k].to_string(),
             data.y[k].to_string(),
-        ])
-        .map_err(csv_error)?;
+        ];
+        if let Some(r) = r {
+            row.push(r[k].to_string());
+        }
+        w.write_record(&row).map_err(csv_error)?;
     }
     w.flush().map_err(StudyError::file(path))?;
     Ok(())
 }
+
+/// How far a time step may be from the first one, relative to the mean one: decimal time stamps
+/// `k*ts` of up to 1e9 samples differ from `ts` by far less.
+const UNIFORM_TOLERANCE: f64 = 1e-6;
 
 /// Reads a `time,u,y` file; the sample time is taken from the time column.
 pub fn read(path: &Path) -> Result<IoData, StudyError> {
@@ -71,6 +100,20 @@ pub fn read(path: &Path) -> Result<IoData, StudyError> {
     let ts = (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64;
     if !(ts > 0.0) {
         return Err(data_error("time does not increase".into()));
+    }
+    let first = t[1] - t[0];
+    let uneven = |k: usize| !((t[k] - t[k - 1] - first).abs() <= UNIFORM_TOLERANCE * ts);
+    // Steps in messages to 1e-12 s, without the decimal noise of differences.
+    let shown = |dt: f64| (dt * 1e12).round() / 1e12;
+    if let Some(k) = (1..t.len()).find(|&k| uneven(k)) {
+        return Err(data_error(format!(
+            "the time column is not uniformly sampled: row {} steps {} s after row {}, but row 3 steps {} s \
+             after row 2; the sample time is taken from the time column, so every step must be the same",
+            k + 2,
+            shown(t[k] - t[k - 1]),
+            k + 1,
+            shown(first)
+        )));
     }
     // Round to the nearest multiple of 1e-9 s: the file's time column is k*ts in decimal.
     let ts = (ts * 1e9).round() / 1e9;

@@ -43,6 +43,8 @@ pub struct ReportInput<'a> {
     pub train_seed: u64,
     /// Whether this was the quick run.
     pub quick: bool,
+    /// Whether the plant is the paper's motor (compare with the paper, list deviations).
+    pub paper_plant: bool,
     /// The numbers.
     pub results: &'a StudyResults,
     /// Model order for the tables.
@@ -62,17 +64,35 @@ pub struct ReportInput<'a> {
 /// The Markdown text.
 pub fn render(r: &ReportInput<'_>) -> String {
     let mut s = String::new();
-    let _ = writeln!(
-        s,
-        "# Reproduction of Bolderman, Lazar, Butler (CCTA 2021)\n"
-    );
-    let _ = writeln!(
-        s,
-        "Physics-guided neural networks for inversion-based feedforward of a coreless linear motor, \
-         reproduced through the FMUs `ClmPlant` and `PgnnController`.\n"
-    );
+    if r.paper_plant {
+        let _ = writeln!(
+            s,
+            "# Reproduction of Bolderman, Lazar, Butler (CCTA 2021)\n"
+        );
+        let _ = writeln!(
+            s,
+            "Physics-guided neural networks for inversion-based feedforward of a coreless linear motor, \
+             reproduced through the FMUs `ClmPlant` and `PgnnController`.\n"
+        );
+    } else {
+        let _ = writeln!(
+            s,
+            "# The study of Bolderman, Lazar, Butler (CCTA 2021) on another plant\n"
+        );
+        let _ = writeln!(
+            s,
+            "Physics-guided neural networks for inversion-based feedforward, identified, trained and evaluated on \
+             the plant of the simulation below with the paper's method and settings. Its true parameters are \
+             unknown to the study, so there is no ideal feedforward; the paper's numbers are for another motor.\n"
+        );
+    }
     let _ = writeln!(s, "## Settings\n");
     let _ = writeln!(s, "- Simulation: {}, Ts = 1e-4 s.", r.evaluator);
+    let _ = writeln!(
+        s,
+        "- Feedback: the PID of eq:Feedback in series form, gain {} N/m, bandwidth {} Hz.",
+        r.experiment.feedback.gain, r.experiment.feedback.bandwidth
+    );
     let _ = writeln!(
         s,
         "- Identification: {}, seed {}.",
@@ -98,7 +118,9 @@ pub fn render(r: &ReportInput<'_>) -> String {
         "## Table II: one-step test MSE\n\n{}",
         table_ii(r.results, r.order)
     );
-    let _ = writeln!(s, "The paper reports 8.22e3 N^2 without feedforward.\n");
+    if r.paper_plant {
+        let _ = writeln!(s, "The paper reports 8.22e3 N^2 without feedforward.\n");
+    }
     let _ = writeln!(
         s,
         "## Table III: tracking MAE\n\nBest per reference in **bold**, second best in _italic_.\n\n{}",
@@ -163,12 +185,23 @@ pub fn render(r: &ReportInput<'_>) -> String {
         let _ = writeln!(s, "![{caption}]({file})\n\n{caption}\n");
     }
     let _ = writeln!(s, "## Deviations from the paper\n");
+    if r.paper_plant {
+        let _ = writeln!(
+            s,
+            "- The feedback controller as printed in the paper is unstable on the motor; the series form with the same \
+             corner frequencies is used (5 Hz crossover, 38 degrees phase margin).\n\
+             - The force ripple of the paper's Simulink model is unpublished; the plant has a 0.05 N ripple at a 0.03 m pitch."
+        );
+    } else {
+        let _ = writeln!(
+            s,
+            "- The plant is not the paper's motor; the feedback is the series form of eq:Feedback (the printed one is \
+             unstable on the paper's motor) with the gain and bandwidth above."
+        );
+    }
     let _ = writeln!(
         s,
-        "- The feedback controller as printed in the paper is unstable on the motor; the series form with the same \
-         corner frequencies is used (5 Hz crossover, 38 degrees phase margin).\n\
-         - The force ripple of the paper's Simulink model is unpublished; the plant has a 0.05 N ripple at a 0.03 m pitch.\n\
-         - MATLAB's random data division is replaced by contiguous blocks; Nguyen-Widrow initialization as MATLAB's initnw.\n\
+        "- MATLAB's random data division is replaced by contiguous blocks; Nguyen-Widrow initialization as MATLAB's initnw.\n\
          - Selection adds a guard to the validation MSE (see Training).\n\
          - The tables of the paper are images not included in its source, so only its stated relations are compared."
     );

@@ -7,7 +7,7 @@ use std::time::{Duration, Instant};
 use pgnn_models::FeedforwardModel;
 use pgnn_physics::closed_loop::Trace;
 use pgnn_physics::feedforward::{IdealFeedforward, NoFeedforward};
-use pgnn_physics::identification::{IoData, Split, fit_friction, fit_mass};
+use pgnn_physics::identification::{IoData, Split, try_fit_friction, try_fit_mass};
 use pgnn_physics::params::TS;
 
 use crate::claims::{self, Claim};
@@ -73,12 +73,10 @@ pub fn run(config: &StudyConfig, progress: &dyn Progress) -> Result<StudyOutcome
         } => {
             let fmu_dir = config.out.join("fmus");
             create_dir(&fmu_dir)?;
-            Box::new(CoSimulation::new(
-                plant,
-                controller,
-                topology.clone(),
-                &fmu_dir,
-            )?)
+            Box::new(
+                CoSimulation::new(plant, controller, topology.clone(), &fmu_dir)?
+                    .with_feedback(config.experiment.feedback),
+            )
         }
     };
     run_with(config, evaluator.as_ref(), progress)
@@ -100,8 +98,8 @@ pub fn run_with(
     })?;
     io_csv::write(&out.join("identification.csv"), &data)?;
     let split = Split::paper(data.usable());
-    let mass = fit_mass(&data, split.train.clone());
-    let friction = fit_friction(&data, split.train.clone());
+    let mass = try_fit_mass(&data, split.train.clone())?;
+    let friction = try_fit_friction(&data, split.train.clone())?;
 
     let part = format!("training ({} configurations)", config.configs.len());
     let (learned, training) = time(&mut timings, &part, || {
@@ -158,6 +156,7 @@ pub fn run_with(
         experiment: &config.experiment,
         train_seed: config.train_seed,
         quick: config.quick,
+        paper_plant: config.paper_plant,
         results: &results,
         order: &order,
         claims: &claims,

@@ -1,22 +1,54 @@
-//! A model's controller FMU: the template's parts with the model as the shipped
-//! feedforward, nothing else changed.
+//! Exporting a controller FMU: the template's parts with the model as the shipped
+//! feedforward, the feedback as shipped defaults and declared start values, the model
+//! named in the description and documentation, and a GUID derived from the content.
 
 use fmu_package::{FmuContents, Platform, documentation, read_fmu, write_fmu};
-use model_description::{CoSimulation, ModelDescription};
+use model_description::{
+    Causality, CoSimulation, ModelDescription, ModelVariables, RealVariable, ScalarVariable,
+    Variability, VariableType,
+};
+use pgnn_models::shipped::{ControllerDefaults, DEFAULTS_FILE, derived_guid};
 use pgnn_models::{DEFAULT_FILE, FeedforwardModel};
-use pgnn_physics::feedforward::MassFeedforward;
+use pgnn_physics::feedback::FeedbackSettings;
+use pgnn_physics::feedforward::{FrictionCompensator, MassFeedforward};
 use pgnn_study::StudyError;
-use pgnn_study::controller_fmu::{read_template, write_controller_fmu};
+use pgnn_study::controller_fmu::{
+    export_controller, exported_contents, read_template, real_start, shipped,
+};
+
+fn parameter(name: &str, vr: u32, start: f64) -> ScalarVariable {
+    ScalarVariable {
+        name: name.into(),
+        value_reference: vr,
+        description: None,
+        causality: Causality::Parameter,
+        variability: Some(Variability::Fixed),
+        initial: None,
+        can_handle_multiple_set_per_time_instant: None,
+        kind: VariableType::Real(RealVariable {
+            start: Some(start),
+            ..Default::default()
+        }),
+    }
+}
 
 fn template(resources: Vec<(String, Vec<u8>)>) -> FmuContents {
     let md = ModelDescription {
         fmi_version: "2.0".into(),
         model_name: "PgnnController".into(),
         guid: "{abc}".into(),
+        description: Some("Sampled-data motion controller".into()),
         co_simulation: Some(CoSimulation {
             model_identifier: "PgnnController".into(),
             ..Default::default()
         }),
+        model_variables: ModelVariables {
+            variables: vec![
+                parameter("ts", 18, 1e-4),
+                parameter("fb_gain", 19, 6600.0),
+                parameter("fb_bandwidth", 20, 5.0),
+            ],
+        },
         ..Default::default()
     };
     FmuContents {
@@ -27,38 +59,124 @@ fn template(resources: Vec<(String, Vec<u8>)>) -> FmuContents {
     }
 }
 
-#[test]
-fn the_model_replaces_the_shipped_feedforward_and_nothing_else() {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("PgnnController.fmu");
-    let original = template(vec![
+fn packaged() -> FmuContents {
+    template(vec![
         ("friction.json".into(), b"{\"kind\": \"friction\"}".to_vec()),
         (DEFAULT_FILE.into(), b"{\"kind\": \"friction\"}".to_vec()),
-    ]);
-    write_fmu(&path, &original).unwrap();
-    let model = FeedforwardModel::Mass(MassFeedforward { m: 19.5, ts: 1e-4 });
-    let out = dir.path().join("PgnnController-mass.fmu");
-    write_controller_fmu(&read_template(&path).unwrap(), &model, &out).unwrap();
+    ])
+}
+
+const MOTOR8: FeedbackSettings = FeedbackSettings {
+    gain: 2_631.894_506_957_162,
+    bandwidth: 5.0,
+};
+
+fn mass(m: f64) -> FeedforwardModel {
+    FeedforwardModel::Mass(MassFeedforward { m, ts: 1e-4 })
+}
+
+#[test]
+fn the_export_ships_the_model_and_the_feedback_and_names_them() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("PgnnController.fmu");
+    write_fmu(&path, &packaged()).unwrap();
+    let model = FeedforwardModel::Friction(FrictionCompensator {
+        m: 8.05,
+        fv: 12.3,
+        fc: 3.9,
+        ts: 1e-4,
+    });
+    let out = dir.path().join("Controller.fmu");
+    let made = export_controller(&read_template(&path).unwrap(), &model, &MOTOR8, &out).unwrap();
     let written = read_fmu(&out).unwrap();
+    assert_eq!(written, made);
     assert_eq!(
         written.resource(DEFAULT_FILE),
         Some(model.to_json().as_bytes())
     );
-    let mut expected = original.clone();
+    let defaults = ControllerDefaults::from_json(written.resource(DEFAULTS_FILE).unwrap()).unwrap();
+    assert_eq!(
+        (defaults.fb_gain, defaults.fb_bandwidth),
+        (MOTOR8.gain, MOTOR8.bandwidth)
+    );
+    let md = &written.model_description;
+    assert_eq!(real_start(md, "fb_gain"), Some(MOTOR8.gain));
+    assert_eq!(real_start(md, "fb_bandwidth"), Some(5.0));
+    assert_eq!(real_start(md, "ts"), Some(1e-4));
+    let description = md.description.as_deref().unwrap();
+    assert!(
+        description.starts_with("Sampled-data motion controller. This export ships friction compensator (m = 8.05 kg, fv = 12.3 N/(m/s), fc = 3.9 N)")
+            && description.contains("fb_gain = 2631.894506957162 N/m, fb_bandwidth = 5 Hz"),
+        "{description}"
+    );
+    let page = written.documentation.as_deref().unwrap();
+    assert!(page.contains("friction compensator (m = 8.05 kg"), "{page}");
+    assert!(page.contains("built-in GUID {abc}"), "{page}");
+    // The GUID is the one the controller derives from its resources folder.
+    assert_eq!(md.guid, derived_guid("{abc}", &written.resources));
+    assert_ne!(md.guid, "{abc}");
+    // Everything else is the template's.
+    let mut expected = packaged();
+    assert_eq!(written.binaries, expected.binaries);
     expected.set_resource(DEFAULT_FILE, model.to_json().into_bytes());
-    assert_eq!(written, expected);
-    assert_eq!(written.model_description.guid, "{abc}");
+    expected.set_resource(DEFAULTS_FILE, defaults.to_json().into_bytes());
+    assert_eq!(written.resources, expected.resources);
+    // What an evaluation reads back.
+    let s = shipped(&out).unwrap();
+    assert_eq!((s.model, s.ts, s.feedback), (model, 1e-4, MOTOR8));
 }
 
 #[test]
-fn a_template_without_a_shipped_feedforward_is_refused() {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("Other.fmu");
-    write_fmu(&path, &template(Vec::new())).unwrap();
-    let err = read_template(&path).unwrap_err();
-    assert!(matches!(err, StudyError::Setting(_)), "{err}");
-    assert!(
-        err.to_string().contains("no resources/feedforward.json"),
-        "{err}"
+fn the_guid_changes_with_the_model_and_the_feedback_and_only_with_them() {
+    let t = packaged();
+    let guid = |m: &FeedforwardModel, f: &FeedbackSettings| {
+        exported_contents(&t, m, f).unwrap().model_description.guid
+    };
+    let base = guid(&mass(8.0), &MOTOR8);
+    assert_eq!(guid(&mass(8.0), &MOTOR8), base);
+    assert_ne!(guid(&mass(8.000_000_000_001), &MOTOR8), base);
+    let other = FeedbackSettings {
+        bandwidth: 4.0,
+        ..MOTOR8
+    };
+    assert_ne!(guid(&mass(8.0), &other), base);
+}
+
+#[test]
+fn a_model_of_another_sample_time_and_unusable_feedback_are_refused() {
+    let t = packaged();
+    let slow = FeedforwardModel::Mass(MassFeedforward { m: 8.0, ts: 2e-4 });
+    let err = exported_contents(&t, &slow, &MOTOR8).unwrap_err();
+    assert!(matches!(err, StudyError::SampleTime { .. }), "{err}");
+    assert_eq!(
+        err.to_string(),
+        "the model was made for ts = 0.0002 s, but the controller PgnnController samples at ts = 0.0001 s; \
+         identify and train at the controller's sample time"
     );
+    // No feedforward has no sample time.
+    assert!(exported_contents(&t, &FeedforwardModel::None, &MOTOR8).is_ok());
+    let fast = FeedbackSettings {
+        bandwidth: 100.0,
+        ..MOTOR8
+    };
+    let err = exported_contents(&t, &mass(8.0), &fast).unwrap_err();
+    assert!(err.to_string().contains("fb_bandwidth"), "{err}");
+}
+
+#[test]
+fn templates_that_are_not_the_packaged_controller_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let refused = |contents: &FmuContents, why: &str| {
+        let path = dir.path().join("T.fmu");
+        write_fmu(&path, contents).unwrap();
+        let err = read_template(&path).unwrap_err();
+        assert!(matches!(err, StudyError::Setting(_)), "{err}");
+        assert!(err.to_string().contains(why), "{err}");
+    };
+    refused(&template(Vec::new()), "no resources/feedforward.json");
+    let mut other = packaged();
+    other.model_description.model_name = "ClmPlant".into();
+    refused(&other, "model \"ClmPlant\" is not a PgnnController");
+    let exported = exported_contents(&packaged(), &mass(8.0), &MOTOR8).unwrap();
+    refused(&exported, "it ships resources/defaults.json");
 }

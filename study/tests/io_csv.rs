@@ -2,7 +2,7 @@
 
 use pgnn_physics::identification::IoData;
 use pgnn_study::StudyError;
-use pgnn_study::io_csv::{read, write};
+use pgnn_study::io_csv::{read, write, write_with_reference};
 
 #[test]
 fn data_read_back_is_the_same_bit_for_bit() {
@@ -57,5 +57,45 @@ fn bad_files_are_refused_with_the_row_or_column() {
             .unwrap_err()
             .to_string()
             .contains("time does not increase")
+    );
+}
+
+#[test]
+fn the_reference_column_is_written_and_ignored_on_reading() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("ident.csv");
+    let data = IoData {
+        ts: 2e-4,
+        u: (0..20).map(f64::from).collect(),
+        y: (0..20).map(|k| f64::from(k) * 1e-6).collect(),
+    };
+    let r: Vec<f64> = (0..20).map(|k| f64::from(k) * 2e-6).collect();
+    write_with_reference(&path, &data, &r).unwrap();
+    let text = std::fs::read_to_string(&path).unwrap();
+    assert!(
+        text.starts_with("time,u,y,r\n0,0,0,0\n0.0002,1,0.000001,0.000002\n"),
+        "{text}"
+    );
+    // The sample time comes from the time column.
+    assert_eq!(read(&path).unwrap(), data);
+    assert!(write_with_reference(&path, &data, &r[1..]).is_err());
+}
+
+#[test]
+fn a_time_column_that_is_not_uniform_is_refused_naming_the_row() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("gap.csv");
+    let mut text = String::from("time,u,y\n");
+    for k in 0..30 {
+        // One sample missing after row 11 (time 0.0009 s).
+        let k = if k >= 10 { k + 1 } else { k };
+        text += &format!("{},0,0\n", k as f64 * 1e-4);
+    }
+    std::fs::write(&path, text).unwrap();
+    let err = read(&path).unwrap_err().to_string();
+    assert!(
+        err.contains("the time column is not uniformly sampled: row 12 steps 0.0002")
+            && err.contains("after row 11"),
+        "{err}"
     );
 }

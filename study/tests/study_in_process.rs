@@ -122,7 +122,10 @@ fn one_configuration_in_process_writes_everything_and_reports_progress() {
     );
     assert!(report.contains("| pgnn2-n2-tanh | 1 |"), "{report}");
     let data = pgnn_study::io_csv::read(&dir.path().join("identification.csv")).unwrap();
-    assert_eq!(data.u.len() as u64, ExperimentConfig::paper(0).samples());
+    assert_eq!(
+        data.u.len() as u64,
+        ExperimentConfig::paper(0).samples().unwrap()
+    );
     for name in names {
         assert!(
             dir.path().join(format!("models/{name}.json")).exists(),

@@ -1,0 +1,69 @@
+//! Stopping a closed loop that diverges: an observer that checks the controller's
+//! tracking error at every communication point and ends the run, with the time and the
+//! value, when `|e|` leaves a bound. Without it an unstable loop runs to the stop time
+//! with growing numbers (or until the plant gives up), and the user learns nothing.
+
+use pgnn_cosim::Value;
+use pgnn_cosim::observer::{Observer, Point};
+use pgnn_cosim::system::{System, VarRef};
+
+/// Where the error first left the bound.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Crossing {
+    /// Communication point time [s].
+    pub time: f64,
+    /// `|e|` there [m] (NaN if it was not a number).
+    pub error: f64,
+}
+
+/// Ends the run when `|e|` of `error` exceeds `bound` (or is not a number).
+#[derive(Debug, Clone)]
+pub struct DivergenceGuard {
+    error: VarRef,
+    bound: f64,
+    crossing: Option<Crossing>,
+}
+
+impl DivergenceGuard {
+    /// Watches the variable `error` (the controller's `e`) against `bound` [m].
+    pub fn new(error: VarRef, bound: f64) -> Self {
+        Self {
+            error,
+            bound,
+            crossing: None,
+        }
+    }
+
+    /// Where the run was stopped, if it was.
+    pub fn crossing(&self) -> Option<Crossing> {
+        self.crossing
+    }
+}
+
+impl Observer for DivergenceGuard {
+    fn observe(&mut self, point: Point, system: &mut System) -> pgnn_cosim::Result<()> {
+        let slave = &mut system.slaves_mut()[self.error.slave];
+        let e = match slave.get_value(self.error.value_reference, self.error.value_type)? {
+            Value::Real(x) => x.abs(),
+            _ => f64::NAN,
+        };
+        if e <= self.bound {
+            return Ok(());
+        }
+        self.crossing = Some(Crossing {
+            time: point.time,
+            error: e,
+        });
+        Err(pgnn_cosim::Error::Usage {
+            instance: slave.name().to_owned(),
+            why: format!(
+                "the tracking error |{}| = {e:e} m exceeds the divergence bound {} m",
+                self.error.name, self.bound
+            ),
+        })
+    }
+
+    fn flush(&mut self) -> pgnn_cosim::Result<()> {
+        Ok(())
+    }
+}

@@ -1,0 +1,160 @@
+//! One closed-loop run of a plant FMU and a controller FMU, co-simulated by this
+//! project's master (Gauss-Seidel, fixed step), recorded in memory and stopped when it
+//! diverges. The study's evaluator and the CLI's `identify --plant` and `evaluate` run
+//! their loops here.
+
+use std::path::{Path, PathBuf};
+
+use pgnn_cosim::Value;
+use pgnn_cosim::algorithm::GaussSeidel;
+use pgnn_cosim::execution::{Execution, Experiment};
+use pgnn_cosim::import::Fmu;
+use pgnn_cosim::observer::MemoryObserver;
+use pgnn_cosim::system::System;
+use pgnn_physics::closed_loop::Trace;
+use pgnn_physics::params::TS;
+
+use crate::divergence::DivergenceGuard;
+use crate::error::{DIVERGENCE_STROKES, StudyError};
+use crate::motion::Motion;
+use crate::topology::LoopTopology;
+
+/// A plant FMU in the loop of [`LoopTopology`] with some controller FMU.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlantLoop {
+    /// The plant FMU.
+    pub plant: PathBuf,
+    /// Its force input and position output.
+    pub topology: LoopTopology,
+    /// The communication step [s]: a whole number of the controller's samples.
+    pub step: f64,
+}
+
+/// What one run records and how it is told apart from a diverging one.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunSpec<'a> {
+    /// The controller FMU.
+    pub controller: &'a Path,
+    /// Controller start values, by variable name.
+    pub start: &'a [(&'a str, Value)],
+    /// `component.variable` names to record.
+    pub columns: &'a [String],
+    /// Communication steps; points 0..steps are returned.
+    pub steps: u64,
+    /// The run stops with [`StudyError::Diverged`] when the controller's `|e|` exceeds
+    /// this [m].
+    pub bound: f64,
+}
+
+impl PlantLoop {
+    /// The plant `plant` with loop variables `topology`, stepped at the controller's
+    /// sample time `TS`.
+    pub fn new(plant: &Path, topology: LoopTopology) -> Self {
+        Self {
+            plant: plant.to_owned(),
+            topology,
+            step: TS,
+        }
+    }
+
+    /// The plant FMU's file name, for messages.
+    pub fn plant_name(&self) -> String {
+        self.plant.file_name().map_or_else(
+            || self.plant.display().to_string(),
+            |n| n.to_string_lossy().into_owned(),
+        )
+    }
+
+    /// The divergence bound of a reference of stroke `distance` [m].
+    pub fn bound(distance: f64) -> f64 {
+        DIVERGENCE_STROKES * distance
+    }
+
+    /// Runs plant + controller; returns the recorded columns (points 0..steps).
+    pub fn run(&self, spec: &RunSpec<'_>) -> Result<Vec<Vec<f64>>, StudyError> {
+        let plant = Fmu::open(&self.plant)?;
+        let ctrl = Fmu::open(spec.controller)?;
+        let mut system = System::new();
+        system.add_slave(Box::new(plant.instantiate(LoopTopology::PLANT)?))?;
+        system.add_slave(Box::new(ctrl.instantiate(LoopTopology::CONTROLLER)?))?;
+        self.topology.connect(&mut system)?;
+        let cols = spec
+            .columns
+            .iter()
+            .map(|c| system.resolve(c))
+            .collect::<Result<Vec<_>, _>>()?;
+        let starts = spec
+            .start
+            .iter()
+            .map(|(name, v)| {
+                let port = LoopTopology::controller(name).to_string();
+                Ok((system.resolve(&port)?, v.clone()))
+            })
+            .collect::<Result<Vec<_>, pgnn_cosim::Error>>()?;
+        let error = system.resolve(&LoopTopology::controller("e").to_string())?;
+        let mut guard = DivergenceGuard::new(error, spec.bound);
+        let mut observer = MemoryObserver::new(cols, 1);
+        let mut algorithm = GaussSeidel::new();
+        let experiment = Experiment {
+            start: 0.0,
+            stop: spec.steps as f64 * self.step,
+            step: self.step,
+        };
+        let mut exec = Execution::new(&mut system, &mut algorithm, experiment);
+        exec.start_values = starts;
+        exec.observers.push(&mut observer);
+        exec.observers.push(&mut guard);
+        let result = exec.run();
+        if let Some(c) = guard.crossing() {
+            return Err(StudyError::Diverged {
+                plant: self.plant_name(),
+                time: c.time,
+                error: c.error,
+                bound: spec.bound,
+            });
+        }
+        result?;
+        Ok((0..spec.columns.len())
+            .map(|i| observer.real_column(i)[..spec.steps as usize].to_vec())
+            .collect())
+    }
+
+    /// One back-and-forth motion of `motion` with the controller FMU `controller` running
+    /// the feedforward it ships (`feedforward = "default"`), no dither: the study's
+    /// tracking run.
+    pub fn track(&self, controller: &Path, motion: &Motion) -> Result<Trace, StudyError> {
+        let steps = motion.cycle(self.step)?.cycle_samples();
+        let mut start = vec![("feedforward", Value::String("default".into()))];
+        start.extend(motion.controller_start());
+        start.push(("cycles", Value::Integer(1)));
+        let controller_port = |v: &str| LoopTopology::controller(v).to_string();
+        let names = [
+            controller_port("r"),
+            self.topology.plant_position().to_string(),
+            controller_port("e"),
+            controller_port("u_ff"),
+            controller_port("u_fb"),
+            controller_port(LoopTopology::CONTROLLER_OUTPUT),
+        ];
+        let spec = RunSpec {
+            controller,
+            start: &start,
+            columns: &names,
+            steps,
+            bound: Self::bound(motion.distance()),
+        };
+        let mut c = self.run(&spec)?.into_iter();
+        let mut next = || c.next().expect("six columns");
+        let (r, y, e, u_ff, u_fb, u) = (next(), next(), next(), next(), next(), next());
+        let t = (0..steps).map(|k| k as f64 * self.step).collect();
+        Ok(Trace {
+            t,
+            r,
+            y,
+            e,
+            u_ff,
+            u_fb,
+            u,
+        })
+    }
+}
