@@ -20,10 +20,17 @@ enum Command {
     Baseline(commands::baseline::Args),
     /// Run the closed loop in process (no FMI) and write it to CSV.
     Loop(commands::run_loop::Args),
-    /// Run the identification experiment and write its input and output.
+    /// Run the identification experiment (in process, or on your plant FMU with --plant)
+    /// and write its input and output.
     Identify(commands::identify::Args),
     /// Train a learned feedforward (NNARX, PGNN-I, PGNN-II) on identification data.
     Train(commands::train::Args),
+    /// Put a model file into a controller FMU with feedback settings for your plant.
+    Export(commands::export::Args),
+    /// Measure a controller FMU on a plant FMU: tracking MAE and largest error.
+    Evaluate(commands::evaluate::Args),
+    /// The paper's study on your plant FMU: Tables II and III, report, models, FMUs, figures.
+    Study(commands::study::Args),
     /// The paper's study through the FMUs: Tables II and III, report, figures.
     Reproduce(commands::reproduce::Args),
     /// Co-simulate an SSP system of FMI 2.0 co-simulation FMUs and write the results to CSV.
@@ -39,6 +46,9 @@ fn main() -> ExitCode {
         Command::Loop(args) => commands::run_loop::run(&args),
         Command::Identify(args) => commands::identify::run(&args),
         Command::Train(args) => commands::train::run(&args),
+        Command::Export(args) => commands::export::run(&args),
+        Command::Evaluate(args) => commands::evaluate::run(&args),
+        Command::Study(args) => commands::study::run(&args),
         Command::Reproduce(args) => commands::reproduce::run(&args),
         Command::Simulate(args) => commands::simulate::run(&args),
         Command::Batch(args) => commands::batch::run(&args),

@@ -1,32 +1,139 @@
-//! `pgnn identify`: the identification experiment in process (the paper's settings of
-//! `ExperimentConfig::paper`: four nominal cycles, 80 N dither held 0.01 s, feedback
-//! only), written as `time,u,y`.
+//! `pgnn identify`: the identification experiment, written as CSV.
+//!
+//! Without `--plant`, in process on the built-in motor (the paper's settings of
+//! `ExperimentConfig::paper`: four nominal cycles, 80 N dither held 0.01 s, feedback only),
+//! as `time,u,y`. With `--plant PLANT.fmu`, the same experiment on the user's plant FMU:
+//! co-simulated with the controller FMU (feedforward none, dither on) by the master,
+//! Gauss-Seidel, written as `time,u,y,r`.
 
 use std::path::PathBuf;
 
+use pgnn_physics::dither::DitherConfig;
 use pgnn_physics::identification::{ExperimentConfig, run_experiment};
-use pgnn_physics::params::{PlantParams, Ripple};
+use pgnn_physics::params::{PlantParams, Ripple, TS};
 use pgnn_study::io_csv;
+use pgnn_study::{CoSimulation, Motion, inspect_plant};
+
+use super::options::{DEFAULT_CONTROLLER, FeedbackArgs, LimitArgs, PortArgs, require_file};
 
 /// Arguments of `pgnn identify`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Output CSV (time, u, y).
+    /// Output CSV (time, u, y; plus r with --plant).
     #[arg(long)]
     pub out: PathBuf,
     /// Dither seed.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// Back-and-forth cycles of the nominal reference.
+    /// Back-and-forth cycles of the reference.
     #[arg(long, default_value_t = ExperimentConfig::paper(0).cycles)]
     pub cycles: u64,
-    /// Amplitude of the plant's force ripple [N].
-    #[arg(long, default_value_t = Ripple::DEFAULT_AMPLITUDE)]
+    /// Amplitude of the built-in plant's force ripple [N] (without --plant).
+    #[arg(long, default_value_t = Ripple::DEFAULT_AMPLITUDE, conflicts_with = "plant")]
     pub ripple_amplitude: f64,
+    /// Your plant FMU (FMI 2.0 co-simulation), identified in closed loop with the
+    /// controller FMU instead of the built-in plant in process.
+    #[arg(long)]
+    pub plant: Option<PathBuf>,
+    /// The controller FMU (with --plant).
+    #[arg(long, default_value = DEFAULT_CONTROLLER, requires = "plant")]
+    pub controller: PathBuf,
+    #[command(flatten)]
+    pub ports: PortArgs,
+    #[command(flatten)]
+    pub feedback: FeedbackArgs,
+    /// Standard deviation of the dither [N] (with --plant).
+    #[arg(long, default_value_t = DitherConfig::paper(0).std_dev, requires = "plant")]
+    pub dither_std: f64,
+    /// How long each dither value is held [s] (with --plant).
+    #[arg(long, default_value_t = ExperimentConfig::paper(0).dither_hold_time(), requires = "plant")]
+    pub dither_hold: f64,
+    /// Reference: nominal (the paper's), fast, slow, or custom (--distance, --max-velocity,
+    /// --max-acceleration, --max-jerk) (with --plant).
+    #[arg(long, default_value = "nominal", requires = "plant")]
+    pub trajectory: String,
+    #[command(flatten)]
+    pub limits: LimitArgs,
+    /// Communication step [s]: a whole number of the controller's 1e-4 s samples; the data
+    /// are sampled at it (with --plant).
+    #[arg(long, default_value_t = TS, requires = "plant")]
+    pub step: f64,
+}
+
+/// The experiment on the user's plant from the arguments.
+pub fn plant_experiment(args: &Args) -> Result<ExperimentConfig, Box<dyn std::error::Error>> {
+    let paper = ExperimentConfig::paper(args.seed);
+    let hold = (args.dither_hold / TS).round();
+    if !(hold >= 1.0 && hold <= f64::from(u32::MAX) && args.dither_std >= 0.0) {
+        return Err(format!(
+            "--dither-hold {} s must be at least one sample of {TS} s and --dither-std {} N not negative",
+            args.dither_hold, args.dither_std
+        )
+        .into());
+    }
+    let motion = args.limits.motion(&args.trajectory)?;
+    let (preset, custom) = match motion {
+        Motion::Preset(p) => (p, None),
+        Motion::Custom(l) => (paper.preset, Some(l)),
+    };
+    Ok(ExperimentConfig {
+        preset,
+        custom,
+        cycles: args.cycles,
+        dither: DitherConfig {
+            std_dev: args.dither_std,
+            hold_samples: hold as u32,
+            ..paper.dither
+        },
+        feedback: args.feedback.settings()?,
+        ..paper
+    })
+}
+
+fn on_plant(args: &Args, plant: &std::path::Path) -> Result<(), Box<dyn std::error::Error>> {
+    require_file(plant, "the plant FMU")?;
+    require_file(&args.controller, "the controller FMU")?;
+    let config = plant_experiment(args)?;
+    let ports = inspect_plant(
+        plant,
+        args.ports.input.as_deref(),
+        args.ports.output.as_deref(),
+    )?;
+    let topology = ports.topology;
+    let sim = CoSimulation::identification(plant, &args.controller, topology.clone())?
+        .with_step(args.step);
+    let (data, r) = sim.identify_with_reference(&config)?;
+    io_csv::write_with_reference(&args.out, &data, &r)?;
+    println!(
+        "{} samples of {} s: {} (force input {}, position output {}), {}, feedback {} N/m at {} Hz, seed {} -> {}",
+        data.u.len(),
+        data.ts,
+        plant.display(),
+        topology.plant_input,
+        topology.plant_output,
+        config.describe(),
+        config.feedback.gain,
+        config.feedback.bandwidth,
+        args.seed,
+        args.out.display()
+    );
+    Ok(())
 }
 
 /// Runs the subcommand.
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
+    if let Some(plant) = &args.plant {
+        return on_plant(args, plant);
+    }
+    let f = &args.feedback;
+    if f.mass.is_some() || f.fb_gain.is_some() || f.fb_bandwidth.is_some() {
+        return Err("--mass, --fb-gain and --fb-bandwidth set the controller FMU's feedback: they need --plant".into());
+    }
+    if args.ports.input.is_some() || args.ports.output.is_some() {
+        return Err(
+            "--input and --output name the plant FMU's variables: they need --plant".into(),
+        );
+    }
     let plant = PlantParams::with_ripple_amplitude(args.ripple_amplitude);
     let config = ExperimentConfig {
         cycles: args.cycles,

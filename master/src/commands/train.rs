@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use indicatif::{ProgressBar, ProgressStyle};
 use pgnn_models::FeedforwardModel;
 use pgnn_network::{Activation, Kind};
-use pgnn_physics::identification::{IoData, Split, fit_friction};
+use pgnn_physics::identification::{FitError, IoData, Split, try_fit_friction};
 use pgnn_study::io_csv;
 use pgnn_training::train::{TrainConfig, Training, train};
 
@@ -28,7 +28,8 @@ pub struct Args {
     /// Seed of the initial weights.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Identification data (time,u,y) from `pgnn identify`.
+    /// Identification data (time,u,y; other columns ignored) from `pgnn identify`; the
+    /// sample time is taken from the time column.
     #[arg(long)]
     pub data: PathBuf,
     /// Output model file (JSON).
@@ -65,17 +66,18 @@ pub fn config(args: &Args) -> Result<TrainConfig, String> {
     })
 }
 
-/// Trains on `data` and returns the training and the selected model file.
+/// Trains on `data` and returns the training and the selected model file; data too poor
+/// for the friction compensator (the PGNNs' physics) are refused.
 pub fn train_model(
     data: &IoData,
     config: &TrainConfig,
     progress: &(dyn Fn() + Sync),
-) -> (Training, FeedforwardModel) {
+) -> Result<(Training, FeedforwardModel), FitError> {
     let split = Split::paper(data.usable());
-    let friction = fit_friction(data, split.train.clone());
+    let friction = try_fit_friction(data, split.train.clone())?;
     let training = train(data, &split, config, &friction, progress);
     let model = training.model_file(config);
-    (training, model)
+    Ok((training, model))
 }
 
 fn quantiles(mut v: Vec<f64>) -> (f64, f64, f64) {
@@ -168,7 +170,8 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             .build()?
             .install(work),
         None => work(),
-    };
+    }
+    .map_err(|e| format!("{}: {e}", args.data.display()))?;
     bar.finish_and_clear();
     model
         .write(&args.out)

@@ -1,0 +1,114 @@
+//! Argument groups several subcommands share: the plant FMU and its loop variables, the
+//! feedback settings, and the reference motion.
+
+use pgnn_physics::ParameterError;
+use pgnn_physics::feedback::FeedbackSettings;
+use pgnn_physics::params::TS;
+use pgnn_physics::trajectory::{MotionLimits, Preset};
+use pgnn_study::Motion;
+
+/// The controller FMU `cargo xtask fmu` writes.
+pub const DEFAULT_CONTROLLER: &str = "target/fmu/PgnnController.fmu";
+
+/// The plant's force input and position output, when the defaults do not fit.
+#[derive(Debug, Clone, clap::Args)]
+pub struct PortArgs {
+    /// The plant's force input (default: its only Real input).
+    #[arg(long)]
+    pub input: Option<String>,
+    /// The plant's position output (default: its first Real output).
+    #[arg(long)]
+    pub output: Option<String>,
+}
+
+/// The feedback controller's gain and bandwidth.
+#[derive(Debug, Clone, Default, clap::Args)]
+pub struct FeedbackArgs {
+    /// Moving mass of the plant [kg]: sets the feedback gain to m (2 pi fb)^2 / 3, which
+    /// puts the crossover at the bandwidth fb.
+    #[arg(long, conflicts_with = "fb_gain")]
+    pub mass: Option<f64>,
+    /// Feedback gain [N/m] (default: the controller's 6600, tuned for 19.96 kg at 5 Hz).
+    #[arg(long)]
+    pub fb_gain: Option<f64>,
+    /// Feedback bandwidth [Hz] (default 5).
+    #[arg(long)]
+    pub fb_bandwidth: Option<f64>,
+}
+
+impl FeedbackArgs {
+    /// The settings: from the mass, or the gain, else the paper's; checked against the
+    /// controller's sample time.
+    pub fn settings(&self) -> Result<FeedbackSettings, ParameterError> {
+        let bandwidth = self
+            .fb_bandwidth
+            .unwrap_or(FeedbackSettings::PAPER.bandwidth);
+        let settings = match (self.mass, self.fb_gain) {
+            (Some(m), _) => FeedbackSettings::for_mass(m, bandwidth)?,
+            (None, gain) => FeedbackSettings {
+                gain: gain.unwrap_or(FeedbackSettings::PAPER.gain),
+                bandwidth,
+            },
+        };
+        settings.validate(TS)?;
+        Ok(settings)
+    }
+}
+
+/// The limits of a custom back-and-forth motion; each defaults to the nominal
+/// reference's.
+#[derive(Debug, Clone, clap::Args)]
+pub struct LimitArgs {
+    /// Stroke of the custom motion [m].
+    #[arg(long, default_value_t = Preset::Nominal.limits().distance)]
+    pub distance: f64,
+    /// Velocity limit of the custom motion [m/s].
+    #[arg(long, default_value_t = Preset::Nominal.limits().velocity)]
+    pub max_velocity: f64,
+    /// Acceleration limit of the custom motion [m/s^2].
+    #[arg(long, default_value_t = Preset::Nominal.limits().acceleration)]
+    pub max_acceleration: f64,
+    /// Jerk limit of the custom motion [m/s^3].
+    #[arg(long, default_value_t = Preset::Nominal.limits().jerk)]
+    pub max_jerk: f64,
+}
+
+impl LimitArgs {
+    fn limits(&self) -> MotionLimits {
+        MotionLimits {
+            distance: self.distance,
+            velocity: self.max_velocity,
+            acceleration: self.max_acceleration,
+            jerk: self.max_jerk,
+        }
+    }
+
+    /// The motion named `name`: a preset, or `custom` with these limits (checked).
+    pub fn motion(&self, name: &str) -> Result<Motion, String> {
+        if name == "custom" {
+            let limits = self.limits();
+            limits.validate().map_err(|e| e.to_string())?;
+            return Ok(Motion::Custom(limits));
+        }
+        Preset::from_name(name).map(Motion::Preset).ok_or_else(|| {
+            format!("unknown trajectory `{name}`; expected nominal, fast, slow or custom")
+        })
+    }
+}
+
+/// Refuses a missing FMU with what to do about it.
+pub fn require_file(path: &std::path::Path, what: &str) -> Result<(), String> {
+    if path.is_file() {
+        Ok(())
+    } else {
+        Err(format!(
+            "{} not found ({what}){}",
+            path.display(),
+            if path.ends_with("PgnnController.fmu") {
+                ": build it with `cargo xtask fmu`, or pass --controller"
+            } else {
+                ""
+            }
+        ))
+    }
+}

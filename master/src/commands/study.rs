@@ -1,0 +1,135 @@
+//! `pgnn study`: the paper's whole study on the user's plant FMU through
+//! `pgnn_study::run`, with the same outputs as `pgnn reproduce` (report.md, results.json,
+//! models, one exported controller FMU per model, figures). The plant's true parameters
+//! are unknown, so there is no ideal feedforward, except on this project's `ClmPlant`,
+//! which declares them: there `pgnn study` is `pgnn reproduce`.
+
+use std::path::PathBuf;
+
+use pgnn_physics::identification::ExperimentConfig;
+use pgnn_study::claims::Claim;
+use pgnn_study::{Simulation, StudyConfig, StudyOutcome, inspect_plant};
+
+use super::bars::Bars;
+use super::options::{DEFAULT_CONTROLLER, FeedbackArgs, PortArgs, require_file};
+
+/// Arguments of `pgnn study`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// The plant FMU.
+    #[arg(long)]
+    pub plant: PathBuf,
+    #[command(flatten)]
+    pub ports: PortArgs,
+    #[command(flatten)]
+    pub feedback: FeedbackArgs,
+    /// Quick run: 5 restarts per configuration (unless --restarts is given).
+    #[arg(long)]
+    pub quick: bool,
+    /// Restarts per network configuration (the paper: 50).
+    #[arg(long)]
+    pub restarts: Option<usize>,
+    /// Dither seed of the identification experiment.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Seed of the networks' initial weights.
+    #[arg(long, default_value_t = 1)]
+    pub train_seed: u64,
+    /// The controller FMU (from `cargo xtask fmu`).
+    #[arg(long, default_value = DEFAULT_CONTROLLER)]
+    pub controller: PathBuf,
+    /// Output folder (report.md, results.json, models/, fmus/, figures).
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+/// Restarts: `--restarts`, else 5 for `--quick`, else the paper's 50.
+pub fn restarts(restarts: Option<usize>, quick: bool) -> usize {
+    restarts.unwrap_or(if quick {
+        StudyConfig::QUICK_RESTARTS
+    } else {
+        StudyConfig::PAPER_RESTARTS
+    })
+}
+
+/// The study's settings from the arguments.
+pub fn config(args: &Args) -> Result<StudyConfig, Box<dyn std::error::Error>> {
+    require_file(&args.plant, "the plant FMU")?;
+    require_file(&args.controller, "the controller FMU")?;
+    let feedback = args.feedback.settings()?;
+    let ports = inspect_plant(
+        &args.plant,
+        args.ports.input.as_deref(),
+        args.ports.output.as_deref(),
+    )?;
+    let simulation = Simulation::CoSimulation {
+        plant: args.plant.clone(),
+        controller: args.controller.clone(),
+        topology: ports.topology,
+    };
+    let base = StudyConfig::plant(&args.out, simulation, feedback);
+    Ok(StudyConfig {
+        experiment: ExperimentConfig {
+            feedback,
+            ..ExperimentConfig::paper(args.seed)
+        },
+        restarts: restarts(args.restarts, args.quick),
+        train_seed: args.train_seed,
+        quick: args.quick,
+        paper_plant: ports.true_params.is_some(),
+        ideal: ports.true_params,
+        ..base
+    })
+}
+
+/// Runs the study `config` with progress bars, then prints Tables II and III and the
+/// claims.
+pub fn execute(config: &StudyConfig) -> Result<(), Box<dyn std::error::Error>> {
+    let outcome = pgnn_study::run(config, &Bars::new())?;
+    for w in &outcome.warnings {
+        eprintln!("pgnn: warning: {w}");
+    }
+    print(&outcome, config);
+    Ok(())
+}
+
+/// Runs the subcommand.
+pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
+    execute(&config(args)?)
+}
+
+fn print_claims(claims: &[Claim], with_detail: bool) {
+    for c in claims {
+        let verdict = if c.holds {
+            "holds:        "
+        } else {
+            "does not hold:"
+        };
+        if with_detail {
+            println!("  {verdict} {}: {}", c.statement, c.detail);
+        } else {
+            println!("  {verdict} {}", c.statement);
+        }
+    }
+}
+
+/// Prints Tables II and III and the claims.
+fn print(outcome: &StudyOutcome, config: &StudyConfig) {
+    println!(
+        "Table II: one-step test MSE [N^2]\n\n{}",
+        outcome.table_ii()
+    );
+    println!(
+        "Table III: tracking MAE [um] (best **bold**, second best _italic_)\n\n{}",
+        outcome.table_iii()
+    );
+    println!("The paper's claims (PGNN-I, PGNN-II, NNARX: n = 2, activation by nominal tracking):");
+    print_claims(&outcome.claims, true);
+    println!("Stricter reading (best nominal configuration of each kind over n = 2 and 4):");
+    print_claims(&outcome.claims_any_size, false);
+    println!(
+        "\nwall time {:.1} s; report, results, models and figures in {}",
+        outcome.wall_time.as_secs_f64(),
+        config.out.display()
+    );
+}
