@@ -1,5 +1,6 @@
-"""`pgnn reproduce --quick` through the FMUs: the paper's claims hold on its results, and
-the same seeds give the same results.json."""
+"""`pgnn reproduce --quick` through the FMUs: the paper's claims hold on its results; and
+`pgnn study --plant ClmPlant.fmu --quick`, the same study reached as a user's plant,
+gives the same results.json (so the same seeds give the same results)."""
 
 import json
 import subprocess
@@ -11,12 +12,12 @@ PRESETS = ("nominal", "fast", "slow")
 
 @pytest.fixture(scope="module")
 def runs(pgnn, fmus, tmp_path_factory):
-    out = []
-    for i in range(2):
-        d = tmp_path_factory.mktemp(f"reproduce{i}")
-        subprocess.run([str(pgnn), "reproduce", "--quick", "--out", str(d), "--fmu-dir", str(fmus[0].parent)], check=True)
-        out.append(d)
-    return out
+    """[reproduce, study on ClmPlant.fmu] output folders."""
+    plant, controller = fmus
+    reproduce, study = tmp_path_factory.mktemp("reproduce"), tmp_path_factory.mktemp("study")
+    subprocess.run([str(pgnn), "reproduce", "--quick", "--out", str(reproduce), "--fmu-dir", str(plant.parent)], check=True)
+    subprocess.run([str(pgnn), "study", "--plant", str(plant), "--controller", str(controller), "--quick", "--out", str(study)], check=True)
+    return [reproduce, study]
 
 
 def best_of(mae, kind):
@@ -60,5 +61,9 @@ def test_the_run_writes_report_models_fmus_and_figures(runs):
         assert (d / fig).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", fig
 
 
-def test_the_same_seeds_give_the_same_results(runs):
-    assert (runs[0] / "results.json").read_bytes() == (runs[1] / "results.json").read_bytes()
+def test_pgnn_study_on_clm_plant_gives_the_results_of_reproduce(runs):
+    reproduce, study = (d / "results.json" for d in runs)
+    assert study.read_bytes() == reproduce.read_bytes()
+    # ClmPlant declares its true parameters, so the study has the ideal feedforward too.
+    assert "ideal" in json.loads(study.read_text())["mae_um"]
+    assert (runs[1] / "fmus" / "PgnnController-ideal.fmu").exists()

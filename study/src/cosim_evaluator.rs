@@ -26,7 +26,8 @@ pub struct CoSimulation {
     plant_loop: PlantLoop,
     controller: PathBuf,
     template: FmuContents,
-    fmu_dir: PathBuf,
+    /// Where the models' controller FMUs go (`None`: identification only).
+    fmu_dir: Option<PathBuf>,
     feedback: FeedbackSettings,
 }
 
@@ -42,10 +43,23 @@ impl CoSimulation {
         fmu_dir: &Path,
     ) -> Result<Self, StudyError> {
         Ok(Self {
+            fmu_dir: Some(fmu_dir.to_owned()),
+            ..Self::identification(plant, controller, topology)?
+        })
+    }
+
+    /// The loop for the identification experiment only (no models' FMUs are written, so
+    /// `prepare` and `track` fail).
+    pub fn identification(
+        plant: &Path,
+        controller: &Path,
+        topology: LoopTopology,
+    ) -> Result<Self, StudyError> {
+        Ok(Self {
             plant_loop: PlantLoop::new(plant, topology),
             controller: controller.to_owned(),
             template: read_template(controller)?,
-            fmu_dir: fmu_dir.to_owned(),
+            fmu_dir: None,
             feedback: FeedbackSettings::PAPER,
         })
     }
@@ -65,8 +79,11 @@ impl CoSimulation {
     }
 
     /// The controller FMU of model `name` (written by `prepare`).
-    pub fn fmu_path(&self, name: &str) -> PathBuf {
-        self.fmu_dir.join(format!("PgnnController-{name}.fmu"))
+    pub fn fmu_path(&self, name: &str) -> Result<PathBuf, StudyError> {
+        let dir = self.fmu_dir.as_ref().ok_or_else(|| {
+            StudyError::Setting("this co-simulation runs the identification only".into())
+        })?;
+        Ok(dir.join(format!("PgnnController-{name}.fmu")))
     }
 
     /// The identification experiment, with the reference `r` the controller followed
@@ -124,6 +141,7 @@ impl CoSimulation {
             columns: &columns,
             steps: samples / per_step as u64,
             bound: PlantLoop::bound(motion.distance()),
+            feedback_only: true,
         };
         let mut cols = self.plant_loop.run(&spec)?;
         let r = cols.pop().expect("three columns");
@@ -146,7 +164,7 @@ impl Evaluator for CoSimulation {
     }
 
     fn prepare(&self, name: &str, model: &FeedforwardModel) -> Result<(), StudyError> {
-        export_controller(&self.template, model, &self.feedback, &self.fmu_path(name))?;
+        export_controller(&self.template, model, &self.feedback, &self.fmu_path(name)?)?;
         Ok(())
     }
 
@@ -157,6 +175,6 @@ impl Evaluator for CoSimulation {
         preset: Preset,
     ) -> Result<Trace, StudyError> {
         self.plant_loop
-            .track(&self.fmu_path(name), &Motion::Preset(preset))
+            .track(&self.fmu_path(name)?, &Motion::Preset(preset))
     }
 }

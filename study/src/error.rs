@@ -55,20 +55,29 @@ pub enum StudyError {
     Fit(#[from] pgnn_physics::identification::FitError),
     /// The closed loop diverged: the tracking error left the bound.
     #[error(
-        "the closed loop of {plant} and the controller diverges: at t = {time} s the tracking error |e| = {error:e} m \
-         exceeds the bound {bound} m ({DIVERGENCE_STROKES} times the reference's stroke), so the run was stopped; \
-         the feedback does not suit this plant: set it for the plant's moving mass (--mass M) or set its gain \
-         (--fb-gain G, with --fb-bandwidth B)"
+        "the closed loop of {plant} and {controller} diverges: at t = {time} s the tracking error |e| = {error:.3} m \
+         exceeds the bound {bound} m ({DIVERGENCE_STROKES} times the reference's stroke), so the run was stopped; {}",
+        if *.feedback_only {
+            "the feedback does not suit this plant: set it for the plant's moving mass (--mass M) or set its gain \
+             (--fb-gain G, with --fb-bandwidth B)"
+        } else {
+            "either the feedback does not suit this plant (export the controller with --mass M, or --fb-gain G and \
+             --fb-bandwidth B) or its feedforward diverges on this reference"
+        }
     )]
     Diverged {
         /// The plant FMU's file name.
         plant: String,
+        /// The controller FMU's file name.
+        controller: String,
         /// When the bound was crossed [s].
         time: f64,
         /// `|e|` there [m] (NaN if it was not a number).
         error: f64,
         /// The bound [m].
         bound: f64,
+        /// Whether the controller ran without feedforward (then the feedback diverges).
+        feedback_only: bool,
     },
     /// A model made for another sample time than the controller's.
     #[error(

@@ -1,4 +1,7 @@
-//! The closed-loop runs: every model on every reference, in parallel.
+//! The closed-loop runs: every model on every reference, in parallel. A run that
+//! diverges (a learned feedforward extrapolating beyond its data, say) does not stop the
+//! study: its MAE is infinite (`null` in results.json, "diverged" in the tables) and the
+//! error is kept as a note.
 
 use pgnn_physics::closed_loop::Trace;
 use pgnn_physics::trajectory::Preset;
@@ -10,16 +13,28 @@ use crate::models::NamedModel;
 use crate::progress::{Progress, Stage};
 use crate::results::PerReference;
 
-/// One closed-loop run: model index, reference, MAE [um], and the trace if nominal.
-type Run = (usize, Preset, f64, Option<Trace>);
+/// One closed-loop run: model index, reference, MAE [um], the trace if nominal, and why it
+/// was stopped if it diverged.
+type Run = (usize, Preset, f64, Option<Trace>, Option<String>);
+
+/// What the closed-loop runs gave, in model order.
+#[derive(Debug, Clone, Default)]
+pub struct Evaluation {
+    /// MAE [um] per reference (infinite for a run that diverged).
+    pub mae: Vec<PerReference>,
+    /// The nominal traces (empty for a run that diverged).
+    pub nominal: Vec<Trace>,
+    /// One line per diverged run: the model, the reference, and the error.
+    pub diverged: Vec<String>,
+}
 
 /// Evaluates every model on every reference with `evaluator` (after `prepare` of each
-/// model, in order); returns the MAEs [um] and the nominal traces, in model order.
+/// model, in order).
 pub fn evaluate(
     evaluator: &dyn Evaluator,
     models: &[NamedModel],
     progress: &dyn Progress,
-) -> Result<(Vec<PerReference>, Vec<Trace>), StudyError> {
+) -> Result<Evaluation, StudyError> {
     for m in models {
         evaluator.prepare(&m.name, &m.model)?;
     }
@@ -30,10 +45,25 @@ pub fn evaluate(
     let runs: Vec<Result<Run, StudyError>> = jobs
         .par_iter()
         .map(|&(i, p)| {
-            let trace = evaluator.track(&models[i].name, &models[i].model, p)?;
+            let run = evaluator.track(&models[i].name, &models[i].model, p);
             progress.advance(Stage::Evaluation);
-            let mae = trace.mae(0..trace.len()) * 1e6;
-            Ok((i, p, mae, (p == Preset::Nominal).then_some(trace)))
+            let (trace, mae, note) = match run {
+                Ok(trace) => {
+                    let mae = trace.mae(0..trace.len()) * 1e6;
+                    (trace, mae, None)
+                }
+                Err(e @ StudyError::Diverged { .. }) => (
+                    Trace::default(),
+                    f64::INFINITY,
+                    Some(format!(
+                        "{} on the {} reference: {e}",
+                        models[i].name,
+                        p.name()
+                    )),
+                ),
+                Err(e) => return Err(e),
+            };
+            Ok((i, p, mae, (p == Preset::Nominal).then_some(trace), note))
         })
         .collect();
     progress.finish(Stage::Evaluation);
@@ -46,8 +76,10 @@ pub fn evaluate(
         models.len()
     ];
     let mut nominal: Vec<Option<Trace>> = vec![None; models.len()];
+    let mut diverged = Vec::new();
     for run in runs {
-        let (i, p, m, trace) = run?;
+        let (i, p, m, trace, note) = run?;
+        diverged.extend(note);
         match p {
             Preset::Nominal => mae[i].nominal = m,
             Preset::Fast => mae[i].fast = m,
@@ -57,11 +89,12 @@ pub fn evaluate(
             nominal[i] = Some(t);
         }
     }
-    Ok((
+    Ok(Evaluation {
         mae,
-        nominal
+        nominal: nominal
             .into_iter()
             .map(|t| t.expect("every model ran nominal"))
             .collect(),
-    ))
+        diverged,
+    })
 }

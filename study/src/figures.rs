@@ -15,14 +15,21 @@ use crate::results::StudyResults;
 pub type Figure = (String, String);
 
 /// Writes the figures to `dir` from the nominal `traces` of `models`; returns the
-/// figures with captions. An error (e.g. no font) names what is missing.
+/// figures with captions. A model whose nominal run diverged (an empty trace) is left
+/// out. An error (e.g. no font) names what is missing.
 pub fn write_figures(
     dir: &Path,
     models: &[NamedModel],
     traces: &[Trace],
     results: &StudyResults,
 ) -> Result<Vec<Figure>, String> {
-    let idx = |name: &str| models.iter().position(|e| e.name == name);
+    let full = traces.iter().map(Trace::len).max().unwrap_or(0);
+    let idx = |name: &str| {
+        models
+            .iter()
+            .position(|e| e.name == name)
+            .filter(|&i| full > 0 && traces[i].len() == full)
+    };
     let mut shown: Vec<(String, usize)> = ["mass", "friction"]
         .iter()
         .filter_map(|n| idx(n).map(|i| (label(n), i)))
@@ -34,8 +41,11 @@ pub fn write_figures(
             }
         }
     }
-    let t = &traces[0].t;
-    let r_mm: Vec<f64> = traces[0].r.iter().map(|x| x * 1e3).collect();
+    let Some(whole) = traces.iter().find(|t| t.len() == full && full > 0) else {
+        return Err("every nominal run diverged: no figures".into());
+    };
+    let t = &whole.t;
+    let r_mm: Vec<f64> = whole.r.iter().map(|x| x * 1e3).collect();
     let e_um: Vec<Vec<f64>> = shown
         .iter()
         .map(|(_, i)| traces[*i].e.iter().map(|x| x * 1e6).collect())

@@ -44,6 +44,9 @@ pub struct RunSpec<'a> {
     /// The run stops with [`StudyError::Diverged`] when the controller's `|e|` exceeds
     /// this [m].
     pub bound: f64,
+    /// Whether the controller runs without feedforward (a divergence is then the
+    /// feedback's, which the error says).
+    pub feedback_only: bool,
 }
 
 impl PlantLoop {
@@ -59,10 +62,7 @@ impl PlantLoop {
 
     /// The plant FMU's file name, for messages.
     pub fn plant_name(&self) -> String {
-        self.plant.file_name().map_or_else(
-            || self.plant.display().to_string(),
-            |n| n.to_string_lossy().into_owned(),
-        )
+        file_name(&self.plant)
     }
 
     /// The divergence bound of a reference of stroke `distance` [m].
@@ -108,9 +108,12 @@ impl PlantLoop {
         if let Some(c) = guard.crossing() {
             return Err(StudyError::Diverged {
                 plant: self.plant_name(),
-                time: c.time,
+                controller: file_name(spec.controller),
+                // The communication point without the decimal noise of n*h.
+                time: (c.time * 1e9).round() / 1e9,
                 error: c.error,
                 bound: spec.bound,
+                feedback_only: spec.feedback_only,
             });
         }
         result?;
@@ -142,6 +145,7 @@ impl PlantLoop {
             columns: &names,
             steps,
             bound: Self::bound(motion.distance()),
+            feedback_only: false,
         };
         let mut c = self.run(&spec)?.into_iter();
         let mut next = || c.next().expect("six columns");
@@ -157,4 +161,12 @@ impl PlantLoop {
             u,
         })
     }
+}
+
+/// A path's file name, for messages (the whole path if it has none).
+fn file_name(path: &Path) -> String {
+    path.file_name().map_or_else(
+        || path.display().to_string(),
+        |n| n.to_string_lossy().into_owned(),
+    )
 }

@@ -45,6 +45,8 @@ pub struct ReportInput<'a> {
     pub quick: bool,
     /// Whether the plant is the paper's motor (compare with the paper, list deviations).
     pub paper_plant: bool,
+    /// The closed-loop runs stopped as diverged, one line each.
+    pub diverged: &'a [String],
     /// The numbers.
     pub results: &'a StudyResults,
     /// Model order for the tables.
@@ -126,6 +128,16 @@ pub fn render(r: &ReportInput<'_>) -> String {
         "## Table III: tracking MAE\n\nBest per reference in **bold**, second best in _italic_.\n\n{}",
         table_iii(r.results, r.order)
     );
+    if !r.diverged.is_empty() {
+        let _ = writeln!(
+            s,
+            "Runs stopped as diverged (MAE \"diverged\" above, `null` in results.json):\n"
+        );
+        for d in r.diverged {
+            let _ = writeln!(s, "- {d}");
+        }
+        let _ = writeln!(s);
+    }
     let _ = writeln!(s, "## The paper's claims\n");
     let _ = writeln!(
         s,

@@ -133,15 +133,20 @@ pub fn run_with(
         m.model.write(&path).map_err(StudyError::file(&path))?;
     }
 
-    let (mae, traces) = time(&mut timings, "evaluation (closed-loop runs)", || {
+    let evaluation = time(&mut timings, "evaluation (closed-loop runs)", || {
         evaluate(evaluator, &models, progress)
     })?;
-    let results = results(&data, &split, &models, &mae);
+    let results = results(&data, &split, &models, &evaluation.mae);
+    let traces = evaluation.nominal;
     let path = out.join("results.json");
     let json = serde_json::to_string_pretty(&results).expect("numbers and names serialize");
     std::fs::write(&path, json).map_err(StudyError::file(&path))?;
 
-    let mut warnings = Vec::new();
+    let mut warnings: Vec<String> = evaluation
+        .diverged
+        .iter()
+        .map(|d| format!("diverged: {d}"))
+        .collect();
     let figures = time(&mut timings, "figures", || {
         figures_or_warning(out, &models, &traces, &results, &mut warnings)
     });
@@ -157,6 +162,7 @@ pub fn run_with(
         train_seed: config.train_seed,
         quick: config.quick,
         paper_plant: config.paper_plant,
+        diverged: &evaluation.diverged,
         results: &results,
         order: &order,
         claims: &claims,

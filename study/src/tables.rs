@@ -47,7 +47,10 @@ pub fn table_iii(r: &StudyResults, order: &[String]) -> String {
             .iter()
             .zip(&marks)
             .map(|(p, (best, second))| {
-                let v = format!("{:.3}", m.get(p));
+                let v = match m.get(p) {
+                    x if x.is_finite() => format!("{x:.3}"),
+                    _ => "diverged".to_owned(),
+                };
                 if best.as_ref() == Some(name) {
                     format!("**{v}**")
                 } else if second.as_ref() == Some(name) {

@@ -138,3 +138,23 @@ fn names_and_labels_of_the_models() {
     assert_eq!(label("mass"), "mass-acceleration");
     assert_eq!(label("other"), "other");
 }
+
+#[test]
+fn a_diverged_run_is_diverged_in_table_iii_null_in_json_and_loses_every_claim() {
+    let mut r = results();
+    r.mae_um
+        .get_mut("nnarx-n4-relu")
+        .expect("in the results")
+        .fast = f64::INFINITY;
+    let order = table_order(&paper_configs());
+    let t3 = table_iii(&r, &order);
+    assert!(
+        t3.contains("| NNARX n4 relu | 1488.000 | diverged | 222.000 |"),
+        "{t3}"
+    );
+    let json = serde_json::to_value(&r).unwrap();
+    assert!(json["mae_um"]["nnarx-n4-relu"]["fast"].is_null());
+    assert_eq!(json["mae_um"]["nnarx-n4-relu"]["slow"], 222.0);
+    // A diverged NNARX does not change the verdicts: it is worse than everything.
+    assert_eq!(check(&r), check(&results()));
+}

@@ -47,6 +47,8 @@ pub struct Evaluation {
     mae_um: BTreeMap<String, f64>,
     /// Largest |e| over it [um], per reference.
     max_error_um: BTreeMap<String, f64>,
+    /// Samples of the motion, per reference.
+    samples: BTreeMap<String, usize>,
 }
 
 /// Runs the subcommand.
@@ -78,6 +80,7 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         fb_bandwidth: controller.feedback.bandwidth,
         mae_um: BTreeMap::new(),
         max_error_um: BTreeMap::new(),
+        samples: BTreeMap::new(),
     };
     println!(
         "{} with {} (force input {}, position output {})\n  feedforward: {}\n  feedback: {} N/m at {} Hz\n",
@@ -91,6 +94,7 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         println!("| {} | {mae:.3} | {max:.3} |", motion.name());
         e.mae_um.insert(motion.name().into(), mae);
         e.max_error_um.insert(motion.name().into(), max);
+        e.samples.insert(motion.name().into(), trace.len());
     }
     if let Some(path) = &args.json {
         let json = serde_json::to_string_pretty(&e)?;
