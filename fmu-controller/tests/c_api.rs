@@ -17,8 +17,8 @@ use pgnn_physics::plant::Plant;
 use pgnn_physics::trajectory::{BackAndForth, Preset};
 use tempfile::TempDir;
 
-const OK: Fmi2Status = Fmi2Status::Ok;
-const ERROR: Fmi2Status = Fmi2Status::Error;
+const OK: Fmi2Status = Fmi2Status::OK;
+const ERROR: Fmi2Status = Fmi2Status::ERROR;
 
 fn guid() -> String {
     fmu_export::guid::<PgnnController>()
@@ -268,7 +268,7 @@ fn a_step_that_is_not_a_whole_number_of_samples_is_an_error_and_reset_recovers()
     let long = initialized("long", dir.path());
     assert_eq!(long.step(0.0, 10.0 * TS), OK);
     assert_eq!(
-        long.real_status(fmi2_testkit::FMI2_LAST_SUCCESSFUL_TIME),
+        long.real_status(fmi2_testkit::Fmi2StatusKind::LAST_SUCCESSFUL_TIME),
         10.0 * TS
     );
 }
@@ -376,7 +376,7 @@ fn wrong_guid_null_logger_and_null_callbacks_return_null() {
         let c = unsafe {
             (fmi().instantiate)(
                 c"nolog".as_ptr(),
-                fmi2_testkit::FMI2_CO_SIMULATION,
+                fmi2_testkit::Fmi2Type::CO_SIMULATION,
                 g.as_ptr(),
                 std::ptr::null(),
                 functions,

@@ -75,14 +75,14 @@ fn the_fmu_runs_learned_models_bit_for_bit_like_the_rust_inference() {
         let inst = fmi().instantiate_in("learned", &file_uri(dir.path()));
         assert_eq!(
             inst.set_string(&[(vr("feedforward"), kind.name())]),
-            Fmi2Status::Ok
+            Fmi2Status::OK
         );
         inst.initialize(0.0);
         let mut plant = Plant::nominal(PlantParams::default()).unwrap();
         let mut max_ff: f64 = 0.0;
         for k in 0..n {
             let expected = in_process.step();
-            assert_eq!(inst.set_real(&[(vr("y"), plant.y())]), Fmi2Status::Ok);
+            assert_eq!(inst.set_real(&[(vr("y"), plant.y())]), Fmi2Status::OK);
             let [u, u_ff] = [vr("u"), vr("u_ff")].map(|v| inst.get_reals(&[v])[0]);
             assert_eq!(
                 u_ff.to_bits(),
@@ -90,7 +90,7 @@ fn the_fmu_runs_learned_models_bit_for_bit_like_the_rust_inference() {
                 "{kind:?} sample {k}"
             );
             assert_eq!(u.to_bits(), expected.u.to_bits(), "{kind:?} sample {k}");
-            assert_eq!(inst.step(k as f64 * TS, TS), Fmi2Status::Ok);
+            assert_eq!(inst.step(k as f64 * TS, TS), Fmi2Status::OK);
             plant.step(u);
             max_ff = max_ff.max(u_ff.abs());
         }
@@ -113,11 +113,11 @@ fn a_model_file_of_another_kind_or_a_broken_network_is_refused() {
         let inst = fmi().instantiate_in("refuse", &file_uri(dir.path()));
         assert_eq!(
             inst.set_string(&[(vr("feedforward"), kind)]),
-            Fmi2Status::Ok
+            Fmi2Status::OK
         );
-        assert_eq!(inst.setup(0.0), Fmi2Status::Ok);
-        assert_eq!(inst.enter_initialization_mode(), Fmi2Status::Ok);
-        assert_eq!(inst.exit_initialization_mode(), Fmi2Status::Error);
+        assert_eq!(inst.setup(0.0), Fmi2Status::OK);
+        assert_eq!(inst.enter_initialization_mode(), Fmi2Status::OK);
+        assert_eq!(inst.exit_initialization_mode(), Fmi2Status::ERROR);
         assert!(inst.last_error().contains(reason), "{}", inst.last_error());
     }
 }

@@ -48,7 +48,6 @@ pub mod mask {
         S::Error,
     ]);
     pub const SET_DEBUG_LOGGING: u16 = ANY;
-    pub const FREE_INSTANCE: u16 = ANY;
     pub const RESET: u16 = ANY;
     pub const SETUP_EXPERIMENT: u16 = bits(&[S::Instantiated]);
     pub const ENTER_INITIALIZATION_MODE: u16 = bits(&[S::Instantiated]);

@@ -2,7 +2,9 @@
 //!
 //! `#[no_mangle]` functions of a dependency rlib are not exported from a cdylib on Linux,
 //! so the symbols must be defined in the cdylib crate itself. The macro is thin on purpose:
-//! each symbol forwards to the generic function in [`crate::api`] for the model type.
+//! each symbol forwards to the generic function in [`crate::api`] for the model type. The
+//! C types come from [`crate::abi`], and every definition is checked at compile time against
+//! the function-pointer type the ABI crate declares for its symbol.
 
 /// Defines every FMI 2.0 common and co-simulation function for `$model: Model`.
 /// Use it once, at the top level of the model's cdylib crate:
@@ -16,8 +18,8 @@ macro_rules! export_fmi2 {
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         const _: () = {
             use ::std::ffi::c_char;
+            use $crate::abi::*;
             use $crate::api;
-            use $crate::ffi_types::*;
             type M = $model;
 
             #[unsafe(no_mangle)]
@@ -291,6 +293,43 @@ macro_rules! export_fmi2 {
             ) -> Fmi2Status {
                 unsafe { api::get_string_status::<M>(c, k, v) }
             }
+
+            // Each definition has the signature the ABI declares for its symbol (a
+            // mismatch does not compile).
+            const _: Fmi2GetTypesPlatform = fmi2GetTypesPlatform;
+            const _: Fmi2GetVersion = fmi2GetVersion;
+            const _: Fmi2SetDebugLogging = fmi2SetDebugLogging;
+            const _: Fmi2Instantiate = fmi2Instantiate;
+            const _: Fmi2FreeInstance = fmi2FreeInstance;
+            const _: Fmi2SetupExperiment = fmi2SetupExperiment;
+            const _: Fmi2EnterInitializationMode = fmi2EnterInitializationMode;
+            const _: Fmi2ExitInitializationMode = fmi2ExitInitializationMode;
+            const _: Fmi2Terminate = fmi2Terminate;
+            const _: Fmi2Reset = fmi2Reset;
+            const _: Fmi2GetReal = fmi2GetReal;
+            const _: Fmi2GetInteger = fmi2GetInteger;
+            const _: Fmi2GetBoolean = fmi2GetBoolean;
+            const _: Fmi2GetString = fmi2GetString;
+            const _: Fmi2SetReal = fmi2SetReal;
+            const _: Fmi2SetInteger = fmi2SetInteger;
+            const _: Fmi2SetBoolean = fmi2SetBoolean;
+            const _: Fmi2SetString = fmi2SetString;
+            const _: Fmi2GetFmuState = fmi2GetFMUstate;
+            const _: Fmi2SetFmuState = fmi2SetFMUstate;
+            const _: Fmi2FreeFmuState = fmi2FreeFMUstate;
+            const _: Fmi2SerializedFmuStateSize = fmi2SerializedFMUstateSize;
+            const _: Fmi2SerializeFmuState = fmi2SerializeFMUstate;
+            const _: Fmi2DeSerializeFmuState = fmi2DeSerializeFMUstate;
+            const _: Fmi2GetDirectionalDerivative = fmi2GetDirectionalDerivative;
+            const _: Fmi2SetRealInputDerivatives = fmi2SetRealInputDerivatives;
+            const _: Fmi2GetRealOutputDerivatives = fmi2GetRealOutputDerivatives;
+            const _: Fmi2DoStep = fmi2DoStep;
+            const _: Fmi2CancelStep = fmi2CancelStep;
+            const _: Fmi2GetStatus = fmi2GetStatus;
+            const _: Fmi2GetRealStatus = fmi2GetRealStatus;
+            const _: Fmi2GetIntegerStatus = fmi2GetIntegerStatus;
+            const _: Fmi2GetBooleanStatus = fmi2GetBooleanStatus;
+            const _: Fmi2GetStringStatus = fmi2GetStringStatus;
         };
     };
 }

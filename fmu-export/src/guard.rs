@@ -4,7 +4,7 @@
 use std::any::Any;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
-use crate::ffi_types::{Fmi2Component, Fmi2Status};
+use crate::abi::{Fmi2Component, Fmi2Status};
 use crate::instance::{ERROR_CATEGORY, Instance};
 use crate::model::Model;
 
@@ -22,7 +22,7 @@ pub(crate) unsafe fn with_instance<M: Model>(
     body: impl FnOnce(&mut Instance<M>) -> Fmi2Status,
 ) -> Fmi2Status {
     if c.is_null() {
-        return Fmi2Status::Error;
+        return Fmi2Status::ERROR;
     }
     // SAFETY: per the contract above.
     let inst = unsafe { &mut *c.cast::<Instance<M>>() };

@@ -3,8 +3,8 @@
 
 use std::ffi::CString;
 
+use crate::abi::Fmi2Status;
 use crate::call_state::CallState;
-use crate::ffi_types::Fmi2Status;
 use crate::logger::Logger;
 use crate::model::{InstantiateContext, Model};
 
@@ -36,12 +36,14 @@ impl<M: Model> Instance<M> {
     /// A usage error (illegal argument or call): logged, `fmi2Error`, instance unchanged.
     ///
     /// The standard says that after `fmi2Error` "the simulation cannot be continued"; that
-    /// binds the importer. Since nothing was changed, this layer (like the Reference FMUs)
-    /// keeps the instance usable rather than forcing the Error state.
+    /// binds the importer. The Reference FMUs move to Terminated on every `fmi2Error`; this
+    /// layer deviates on purpose for usage errors: nothing was changed, so the instance
+    /// stays usable (an importer probing with a wrong call can go on) rather than being
+    /// forced out of its state.
     pub(crate) fn reject(&self, function: &str, message: &str) -> Fmi2Status {
         self.log
             .error(ERROR_CATEGORY, &format!("{function}: {message}"));
-        Fmi2Status::Error
+        Fmi2Status::ERROR
     }
 
     /// A model failure (a hook returned an error or panicked): logged, `fmi2Error`, and the
@@ -50,6 +52,6 @@ impl<M: Model> Instance<M> {
         self.state = CallState::Error;
         self.log
             .error(ERROR_CATEGORY, &format!("{function}: {message}"));
-        Fmi2Status::Error
+        Fmi2Status::ERROR
     }
 }

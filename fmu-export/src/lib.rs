@@ -10,15 +10,16 @@
 //!
 //! Status rules: usage errors (illegal call sequence, NULL pointers, unknown value
 //! references, illegal set, non-finite or out-of-range value, bad step arguments) return
-//! `fmi2Error` with a logged reason and leave the instance unchanged; model failures (a
-//! hook's error or panic) return `fmi2Error` and move the instance to the Error state, from
-//! which only get, free, reset and restoring an FMU state are legal.
+//! `fmi2Error` with a logged reason and leave the instance unchanged; a get or set hook that
+//! refuses a value returns `fmi2Error` the same way and keeps the call state (values a set
+//! call wrote before the refused one stay written); model failures (an initialization, step
+//! or reset hook's error, or any panic) return `fmi2Error` and move the instance to the
+//! Error state, from which only get, free, reset and restoring an FMU state are legal.
 
 pub mod api;
 pub mod call_state;
 mod describe;
 mod export_macro;
-pub mod ffi_types;
 mod fields;
 mod guard;
 mod instance;
@@ -26,6 +27,10 @@ mod logger;
 mod model;
 mod resource_uri;
 mod variables;
+
+/// The FMI 2.0 C ABI (types, status, function types), re-exported for [`export_fmi2!`] and
+/// for tests that call the exported functions.
+pub use fmi2_abi as abi;
 
 pub use describe::{guid, model_description, model_description_xml};
 pub use instance::Instance;

@@ -3,7 +3,7 @@
 
 use std::ffi::CString;
 
-use crate::ffi_types::{Fmi2CallbackLogger, Fmi2ComponentEnvironment, Fmi2Status};
+use crate::abi::{Fmi2CallbackLogger, Fmi2ComponentEnvironment, Status};
 
 /// Categories every FMU declares (the names fmpy and the Reference FMUs use).
 pub const STANDARD_CATEGORIES: &[(&str, &str)] = &[
@@ -21,7 +21,7 @@ pub const STANDARD_CATEGORIES: &[(&str, &str)] = &[
 /// reason for such a return); others only when their category, or `logAll`, is enabled.
 #[derive(Debug)]
 pub struct Logger {
-    callback: Fmi2CallbackLogger,
+    callback: Option<Fmi2CallbackLogger>,
     env: Fmi2ComponentEnvironment,
     instance_name: CString,
     /// Every declared category with its on/off switch.
@@ -31,7 +31,7 @@ pub struct Logger {
 impl Logger {
     /// A logger for one instance; `logging_on` switches all categories.
     pub(crate) fn new(
-        callback: Fmi2CallbackLogger,
+        callback: Option<Fmi2CallbackLogger>,
         env: Fmi2ComponentEnvironment,
         instance_name: &str,
         declared: impl IntoIterator<Item = &'static str>,
@@ -46,19 +46,19 @@ impl Logger {
     }
 
     pub fn info(&self, category: &str, message: &str) {
-        self.log(Fmi2Status::Ok, category, message);
+        self.log(Status::Ok, category, message);
     }
 
     pub fn warning(&self, category: &str, message: &str) {
-        self.log(Fmi2Status::Warning, category, message);
+        self.log(Status::Warning, category, message);
     }
 
     pub fn error(&self, category: &str, message: &str) {
-        self.log(Fmi2Status::Error, category, message);
+        self.log(Status::Error, category, message);
     }
 
     /// Logs with an explicit status, if the filter lets it through.
-    pub fn log(&self, status: Fmi2Status, category: &str, message: &str) {
+    pub fn log(&self, status: Status, category: &str, message: &str) {
         if !self.passes(status, category) {
             return;
         }
@@ -74,7 +74,7 @@ impl Logger {
             callback(
                 self.env,
                 self.instance_name.as_ptr(),
-                status,
+                status.into(),
                 category.as_ptr(),
                 message.as_ptr(),
             );
@@ -82,8 +82,8 @@ impl Logger {
     }
 
     /// Whether a message of that status and category would be sent.
-    pub fn passes(&self, status: Fmi2Status, category: &str) -> bool {
-        status >= Fmi2Status::Discard || self.enabled(category) || self.enabled("logAll")
+    pub fn passes(&self, status: Status, category: &str) -> bool {
+        status >= Status::Discard || self.enabled(category) || self.enabled("logAll")
     }
 
     fn enabled(&self, category: &str) -> bool {

@@ -10,8 +10,8 @@ use fmu_plant::ClmPlant;
 use pgnn_physics::params::{PlantParams, TS};
 use pgnn_physics::plant::Plant;
 
-const OK: Fmi2Status = Fmi2Status::Ok;
-const ERROR: Fmi2Status = Fmi2Status::Error;
+const OK: Fmi2Status = Fmi2Status::OK;
+const ERROR: Fmi2Status = Fmi2Status::ERROR;
 
 fn guid() -> String {
     fmu_export::guid::<ClmPlant>()
@@ -340,7 +340,7 @@ fn null_logger_or_null_callbacks_return_null() {
         let c = unsafe {
             (fmi().instantiate)(
                 c"nolog".as_ptr(),
-                fmi2_testkit::FMI2_CO_SIMULATION,
+                fmi2_testkit::Fmi2Type::CO_SIMULATION,
                 g.as_ptr(),
                 std::ptr::null(),
                 functions,
@@ -371,7 +371,8 @@ fn restoring_a_saved_state_reproduces_the_outputs_bit_for_bit() {
     let first = run(&inst, 1234, 2000);
     assert_eq!(inst.set_fmu_state(&saved), OK);
     assert!(
-        (inst.real_status(fmi2_testkit::FMI2_LAST_SUCCESSFUL_TIME) - 1234.0 * TS).abs() < 1e-15
+        (inst.real_status(fmi2_testkit::Fmi2StatusKind::LAST_SUCCESSFUL_TIME) - 1234.0 * TS).abs()
+            < 1e-15
     );
     assert_eq!(run(&inst, 1234, 2000), first);
 

@@ -4,14 +4,14 @@
 mod common;
 
 use common::*;
-use fmu_export::ffi_types::*;
+use fmu_export::abi::*;
 use std::ffi::CStr;
 
 #[test]
 fn every_fmi2_function_is_exported() {
     let missing: Vec<&str> = ALL_SYMBOLS
         .iter()
-        .copied()
+        .map(|s| s.to_str().unwrap())
         .filter(|s| !has_symbol(s))
         .collect();
     assert!(missing.is_empty(), "missing exports: {missing:?}");
@@ -48,7 +48,7 @@ fn full_run_matches_the_exact_solution() {
     for n in 0..100 {
         assert_eq!(
             inst.step(t, h),
-            Fmi2Status::Ok,
+            Fmi2Status::OK,
             "step {n}: {:?}",
             inst.messages()
         );
@@ -66,18 +66,18 @@ fn full_run_matches_the_exact_solution() {
     );
     let mut last = 0.0;
     assert_eq!(
-        unsafe { (fmi().get_real_status)(inst.c, FMI2_LAST_SUCCESSFUL_TIME, &mut last) },
-        Fmi2Status::Ok
+        unsafe { (fmi().get_real_status)(inst.c, Fmi2StatusKind::LAST_SUCCESSFUL_TIME, &mut last) },
+        Fmi2Status::OK
     );
     assert!((last - 2.0).abs() < 1e-12);
-    assert_eq!(unsafe { (fmi().terminate)(inst.c) }, Fmi2Status::Ok);
+    assert_eq!(unsafe { (fmi().terminate)(inst.c) }, Fmi2Status::OK);
     assert_eq!(
         inst.get_real(VR_X),
         expected,
         "outputs stay readable after terminate"
     );
     assert!(
-        inst.messages().iter().all(|m| m.status == Fmi2Status::Ok),
+        inst.messages().iter().all(|m| m.status == Fmi2Status::OK),
         "{:?}",
         inst.messages()
     );
@@ -103,8 +103,8 @@ fn input_changes_between_steps_are_used() {
     let inst = initialized("inputs", 0.0, &[(VR_T, 2.0)]);
     let mut x = 0.0;
     for (n, u) in [1.0, -3.0, 0.5, 4.0].into_iter().enumerate() {
-        assert_eq!(inst.set_real(&[(VR_U, u)]), Fmi2Status::Ok);
-        assert_eq!(inst.step(n as f64 * 0.1, 0.1), Fmi2Status::Ok);
+        assert_eq!(inst.set_real(&[(VR_U, u)]), Fmi2Status::OK);
+        assert_eq!(inst.step(n as f64 * 0.1, 0.1), Fmi2Status::OK);
         x = exact(x, 1.0, 2.0, u, 0.1);
         assert_eq!(inst.get_real(VR_X), x);
     }
@@ -116,7 +116,7 @@ fn resource_uri_is_percent_decoded() {
     let mut p: Fmi2String = std::ptr::null();
     assert_eq!(
         unsafe { (fmi().get_string)(inst.c, &VR_RESOURCES, 1, &mut p) },
-        Fmi2Status::Ok
+        Fmi2Status::OK
     );
     assert_eq!(
         unsafe { CStr::from_ptr(p) }.to_str().unwrap(),
@@ -126,11 +126,11 @@ fn resource_uri_is_percent_decoded() {
     let one_slash = try_instantiate("res2", &guid(), "file:/a/resources").unwrap();
     assert_eq!(
         unsafe { (fmi().enter_initialization_mode)(one_slash.c) },
-        Fmi2Status::Ok
+        Fmi2Status::OK
     );
     assert_eq!(
         unsafe { (fmi().get_string)(one_slash.c, &VR_RESOURCES, 1, &mut p) },
-        Fmi2Status::Ok
+        Fmi2Status::OK
     );
     assert_eq!(
         unsafe { CStr::from_ptr(p) }.to_str().unwrap(),
@@ -149,20 +149,20 @@ fn a_non_file_resource_uri_is_a_logged_warning() {
         try_instantiate_logging("http", &guid(), "http://example.org/resources", true).unwrap();
     let msgs = inst.messages();
     assert_eq!(msgs.len(), 1, "{msgs:?}");
-    assert_eq!(msgs[0].status, Fmi2Status::Warning);
+    assert_eq!(msgs[0].status, Fmi2Status::WARNING);
     assert!(msgs[0].text.contains("scheme \"http\""), "{}", msgs[0].text);
 }
 
 #[test]
 fn reset_returns_to_start_values() {
     let inst = initialized("reset", 0.0, &[(VR_K, 3.0), (VR_U, 1.0)]);
-    assert_eq!(inst.step(0.0, 0.5), Fmi2Status::Ok);
+    assert_eq!(inst.step(0.0, 0.5), Fmi2Status::OK);
     assert!(inst.get_real(VR_X) > 0.0);
-    assert_eq!(unsafe { (fmi().reset)(inst.c) }, Fmi2Status::Ok);
-    assert_eq!(inst.setup(0.0), Fmi2Status::Ok);
+    assert_eq!(unsafe { (fmi().reset)(inst.c) }, Fmi2Status::OK);
+    assert_eq!(inst.setup(0.0), Fmi2Status::OK);
     assert_eq!(
         unsafe { (fmi().enter_initialization_mode)(inst.c) },
-        Fmi2Status::Ok
+        Fmi2Status::OK
     );
     assert_eq!(
         [
@@ -181,16 +181,16 @@ fn debug_logging_enables_info_messages() {
     let cats = [cat.as_ptr()];
     assert_eq!(
         unsafe { (fmi().set_debug_logging)(inst.c, FMI2_TRUE, 1, cats.as_ptr()) },
-        Fmi2Status::Ok
+        Fmi2Status::OK
     );
-    assert_eq!(inst.set_real(&[(VR_K, 2.5)]), Fmi2Status::Ok);
+    assert_eq!(inst.set_real(&[(VR_K, 2.5)]), Fmi2Status::OK);
     assert_eq!(
         unsafe { (fmi().enter_initialization_mode)(inst.c) },
-        Fmi2Status::Ok
+        Fmi2Status::OK
     );
     assert_eq!(
         unsafe { (fmi().exit_initialization_mode)(inst.c) },
-        Fmi2Status::Ok
+        Fmi2Status::OK
     );
     let msgs = inst.messages();
     assert_eq!(msgs.len(), 1, "{msgs:?}");
@@ -200,7 +200,7 @@ fn debug_logging_enables_info_messages() {
             msgs[0].category.as_str(),
             msgs[0].instance.as_str()
         ),
-        (Fmi2Status::Ok, "logEvents", "logging")
+        (Fmi2Status::OK, "logEvents", "logging")
     );
     assert_eq!(msgs[0].text, "initialized: k=2.5 T=1 x0=0");
 }
@@ -212,7 +212,7 @@ fn info_messages_are_off_by_default_and_unknown_categories_rejected() {
     let cats = [c"noSuchCategory".as_ptr()];
     assert_eq!(
         unsafe { (fmi().set_debug_logging)(inst.c, FMI2_TRUE, 1, cats.as_ptr()) },
-        Fmi2Status::Error
+        Fmi2Status::ERROR
     );
     assert!(
         inst.last_error()

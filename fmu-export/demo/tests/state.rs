@@ -4,7 +4,7 @@
 mod common;
 
 use common::*;
-use fmu_export::ffi_types::*;
+use fmu_export::abi::*;
 
 const PARAMS: &[(u32, f64)] = &[(VR_K, 2.0), (VR_T, 0.3), (VR_X0, 1.0), (VR_U, 0.5)];
 
@@ -14,7 +14,7 @@ fn run(inst: &Instance, t0: f64, h: f64, n: u32) -> Vec<f64> {
         .map(|i| {
             assert_eq!(
                 inst.step(t0 + f64::from(i) * h, h),
-                Fmi2Status::Ok,
+                Fmi2Status::OK,
                 "{:?}",
                 inst.messages()
             );
@@ -30,15 +30,15 @@ fn get_and_set_fmu_state_round_trip() {
     let mut s: Fmi2FmuState = std::ptr::null_mut();
     assert_eq!(
         unsafe { (fmi().get_fmu_state)(inst.c, &mut s) },
-        Fmi2Status::Ok
+        Fmi2Status::OK
     );
     assert!(!s.is_null());
     let first = run(&inst, 0.3, 0.1, 5);
-    assert_eq!(unsafe { (fmi().set_fmu_state)(inst.c, s) }, Fmi2Status::Ok);
+    assert_eq!(unsafe { (fmi().set_fmu_state)(inst.c, s) }, Fmi2Status::OK);
     let mut last = 0.0;
     assert_eq!(
-        unsafe { (fmi().get_real_status)(inst.c, FMI2_LAST_SUCCESSFUL_TIME, &mut last) },
-        Fmi2Status::Ok
+        unsafe { (fmi().get_real_status)(inst.c, Fmi2StatusKind::LAST_SUCCESSFUL_TIME, &mut last) },
+        Fmi2Status::OK
     );
     assert!((last - 0.3).abs() < 1e-15, "time restored too: {last}");
     let again = run(&inst, 0.3, 0.1, 5);
@@ -47,11 +47,11 @@ fn get_and_set_fmu_state_round_trip() {
     // Overwriting an existing state in place, then freeing it.
     assert_eq!(
         unsafe { (fmi().get_fmu_state)(inst.c, &mut s) },
-        Fmi2Status::Ok
+        Fmi2Status::OK
     );
     assert_eq!(
         unsafe { (fmi().free_fmu_state)(inst.c, &mut s) },
-        Fmi2Status::Ok
+        Fmi2Status::OK
     );
     assert!(s.is_null());
 }
@@ -63,22 +63,22 @@ fn serialized_state_round_trips_into_another_instance() {
     let mut s: Fmi2FmuState = std::ptr::null_mut();
     assert_eq!(
         unsafe { (fmi().get_fmu_state)(a.c, &mut s) },
-        Fmi2Status::Ok
+        Fmi2Status::OK
     );
     let mut size = 0;
     assert_eq!(
         unsafe { (fmi().serialized_size)(a.c, s, &mut size) },
-        Fmi2Status::Ok
+        Fmi2Status::OK
     );
     assert!(size > 0);
     let mut bytes = vec![0 as Fmi2Byte; size];
     assert_eq!(
         unsafe { (fmi().serialize)(a.c, s, bytes.as_mut_ptr(), size) },
-        Fmi2Status::Ok
+        Fmi2Status::OK
     );
     assert_eq!(
         unsafe { (fmi().serialize)(a.c, s, bytes.as_mut_ptr(), size - 1) },
-        Fmi2Status::Error
+        Fmi2Status::ERROR
     );
     assert!(a.last_error().contains("size is"), "{}", a.last_error());
     let expected = run(&a, 0.2, 0.05, 6);
@@ -88,11 +88,11 @@ fn serialized_state_round_trips_into_another_instance() {
     let mut restored: Fmi2FmuState = std::ptr::null_mut();
     assert_eq!(
         unsafe { (fmi().deserialize)(b.c, bytes.as_ptr(), size, &mut restored) },
-        Fmi2Status::Ok
+        Fmi2Status::OK
     );
     assert_eq!(
         unsafe { (fmi().set_fmu_state)(b.c, restored) },
-        Fmi2Status::Ok
+        Fmi2Status::OK
     );
     assert_eq!(b.get_real(VR_K), 2.0);
     assert_eq!(run(&b, 0.2, 0.05, 6), expected);
@@ -109,7 +109,7 @@ fn garbage_bytes_do_not_deserialize() {
     let mut s: Fmi2FmuState = std::ptr::null_mut();
     assert_eq!(
         unsafe { (fmi().deserialize)(inst.c, junk.as_ptr(), junk.len(), &mut s) },
-        Fmi2Status::Error
+        Fmi2Status::ERROR
     );
     assert!(
         inst.last_error()
@@ -126,13 +126,13 @@ fn restoring_a_state_leaves_the_error_state() {
     let mut s: Fmi2FmuState = std::ptr::null_mut();
     assert_eq!(
         unsafe { (fmi().get_fmu_state)(inst.c, &mut s) },
-        Fmi2Status::Ok
+        Fmi2Status::OK
     );
     // Provoke a model failure: a Discard would not do; a panic moves to Error.
     let bad = initialized("recover-src", 0.0, &[(VR_K, PANIC_TRIGGER_GAIN)]);
-    assert_eq!(bad.step(0.0, 0.1), Fmi2Status::Error);
-    assert_eq!(unsafe { (fmi().set_fmu_state)(bad.c, s) }, Fmi2Status::Ok);
+    assert_eq!(bad.step(0.0, 0.1), Fmi2Status::ERROR);
+    assert_eq!(unsafe { (fmi().set_fmu_state)(bad.c, s) }, Fmi2Status::OK);
     assert_eq!(bad.get_real(VR_K), 1.0);
-    assert_eq!(bad.step(0.0, 0.1), Fmi2Status::Ok, "{:?}", bad.messages());
+    assert_eq!(bad.step(0.0, 0.1), Fmi2Status::OK, "{:?}", bad.messages());
     unsafe { (fmi().free_fmu_state)(inst.c, &mut s) };
 }

@@ -4,8 +4,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::abi::*;
 use crate::call_state::{CallState, mask};
-use crate::ffi_types::*;
 use crate::guard::with_instance;
 use crate::instance::Instance;
 use crate::model::Model;
@@ -73,7 +73,7 @@ pub unsafe fn get_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FmuState
                 return inst.reject(F, "FMUstate is NULL");
             }
             store(state, SavedState::of(inst));
-            Fmi2Status::Ok
+            Fmi2Status::OK
         })
     }
 }
@@ -92,7 +92,7 @@ pub unsafe fn set_fmu_state<M: Model>(c: Fmi2Component, state: Fmi2FmuState) -> 
             }
             let saved = &*state.cast::<SavedState<M>>();
             saved.restore_into(inst);
-            Fmi2Status::Ok
+            Fmi2Status::OK
         })
     }
 }
@@ -113,7 +113,7 @@ pub unsafe fn free_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FmuStat
                 drop(Box::from_raw((*state).cast::<SavedState<M>>()));
                 *state = std::ptr::null_mut();
             }
-            Fmi2Status::Ok
+            Fmi2Status::OK
         })
     }
 }
@@ -137,7 +137,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
             match (*state.cast::<SavedState<M>>()).to_bytes() {
                 Ok(bytes) => {
                     *size = bytes.len();
-                    Fmi2Status::Ok
+                    Fmi2Status::OK
                 }
                 Err(why) => inst.reject(F, &why),
             }
@@ -176,7 +176,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
                 );
             }
             std::ptr::copy_nonoverlapping(data.as_ptr(), bytes.cast::<u8>(), size);
-            Fmi2Status::Ok
+            Fmi2Status::OK
         })
     }
 }
@@ -212,7 +212,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
                 );
             }
             store(state, saved);
-            Fmi2Status::Ok
+            Fmi2Status::OK
         })
     }
 }

@@ -2,9 +2,9 @@
 
 use std::ffi::c_char;
 
+use crate::abi::*;
 use crate::call_state::{CallState, mask};
 use crate::describe::guid;
-use crate::ffi_types::*;
 use crate::guard::{catch_or, log_panic_to, with_instance};
 use crate::instance::{ERROR_CATEGORY, Instance};
 use crate::logger::{Logger, STANDARD_CATEGORIES};
@@ -15,11 +15,11 @@ use crate::variables::VarKind;
 use super::c_str;
 
 pub fn get_types_platform() -> *const c_char {
-    c"default".as_ptr()
+    FMI2_TYPES_PLATFORM.as_ptr()
 }
 
 pub fn get_version() -> *const c_char {
-    c"2.0".as_ptr()
+    FMI2_VERSION.as_ptr()
 }
 
 /// `fmi2Instantiate`. NULL when `functions` or its logger is NULL (nobody to tell why), and,
@@ -105,9 +105,11 @@ fn prepare<M: Model>(
     let name = name
         .filter(|n| !n.is_empty())
         .ok_or("instanceName is missing")?;
-    if fmu_type != FMI2_CO_SIMULATION {
+    if fmu_type != Fmi2Type::CO_SIMULATION {
         return Err(format!(
-            "fmuType {fmu_type} is not fmi2CoSimulation ({FMI2_CO_SIMULATION})"
+            "fmuType {} is not fmi2CoSimulation ({})",
+            fmu_type.0,
+            Fmi2Type::CO_SIMULATION.0
         ));
     }
     let expected = guid::<M>();
@@ -195,7 +197,7 @@ pub unsafe fn set_debug_logging<M: Model>(
                 return inst.reject(F, "a category is NULL");
             };
             match inst.log.set_debug_logging(logging_on != FMI2_FALSE, &names) {
-                Ok(()) => Fmi2Status::Ok,
+                Ok(()) => Fmi2Status::OK,
                 Err(why) => inst.reject(F, &why),
             }
         })
@@ -233,7 +235,7 @@ pub unsafe fn setup_experiment<M: Model>(
             inst.start_time = start_time;
             inst.time = start_time;
             inst.stop_time = stop;
-            Fmi2Status::Ok
+            Fmi2Status::OK
         })
     }
 }
@@ -251,7 +253,7 @@ pub unsafe fn enter_initialization_mode<M: Model>(c: Fmi2Component) -> Fmi2Statu
             mask::ENTER_INITIALIZATION_MODE,
             |inst| {
                 inst.state = CallState::InitializationMode;
-                Fmi2Status::Ok
+                Fmi2Status::OK
             },
         )
     }
@@ -270,7 +272,7 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: Fmi2Component) -> Fmi2Status
             match inst.model.exit_initialization(&inst.log) {
                 Ok(()) => {
                     inst.state = CallState::StepComplete;
-                    Fmi2Status::Ok
+                    Fmi2Status::OK
                 }
                 Err(why) => inst.fail(F, &why),
             }
@@ -287,7 +289,7 @@ pub unsafe fn terminate<M: Model>(c: Fmi2Component) -> Fmi2Status {
     unsafe {
         with_instance::<M>(c, "fmi2Terminate", mask::TERMINATE, |inst| {
             inst.state = CallState::Terminated;
-            Fmi2Status::Ok
+            Fmi2Status::OK
         })
     }
 }
@@ -314,7 +316,7 @@ pub unsafe fn reset<M: Model>(c: Fmi2Component) -> Fmi2Status {
             inst.stop_time = None;
             inst.tolerance = None;
             inst.terminate_requested = false;
-            Fmi2Status::Ok
+            Fmi2Status::OK
         })
     }
 }

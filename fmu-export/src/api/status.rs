@@ -2,25 +2,29 @@
 //! successful time (Real) and whether the slave wants to terminate (Boolean); the others
 //! return fmi2Discard with a logged reason, as the Reference FMUs do.
 
+use crate::abi::*;
 use crate::call_state::mask;
-use crate::ffi_types::*;
 use crate::guard::with_instance;
 use crate::instance::Instance;
 use crate::model::Model;
 
 fn unanswered<M: Model>(inst: &Instance<M>, function: &str, kind: Fmi2StatusKind) -> Fmi2Status {
     let why = match kind {
-        FMI2_DO_STEP_STATUS | FMI2_PENDING_STATUS => "there is no pending asynchronous step",
-        FMI2_LAST_SUCCESSFUL_TIME => "fmi2LastSuccessfulTime is answered by fmi2GetRealStatus",
-        FMI2_TERMINATED => "fmi2Terminated is answered by fmi2GetBooleanStatus",
+        Fmi2StatusKind::DO_STEP_STATUS | Fmi2StatusKind::PENDING_STATUS => {
+            "there is no pending asynchronous step"
+        }
+        Fmi2StatusKind::LAST_SUCCESSFUL_TIME => {
+            "fmi2LastSuccessfulTime is answered by fmi2GetRealStatus"
+        }
+        Fmi2StatusKind::TERMINATED => "fmi2Terminated is answered by fmi2GetBooleanStatus",
         _ => "unknown fmi2StatusKind",
     };
     inst.log.log(
-        Fmi2Status::Discard,
+        Status::Discard,
         "logStatusDiscard",
-        &format!("{function}: status kind {kind}: {why}"),
+        &format!("{function}: status kind {}: {why}", kind.0),
     );
-    Fmi2Status::Discard
+    Fmi2Status::DISCARD
 }
 
 /// # Safety
@@ -41,7 +45,7 @@ unsafe fn status_query<M: Model, T>(
             match answer(inst, kind) {
                 Some(v) => {
                     value.write(v);
-                    Fmi2Status::Ok
+                    Fmi2Status::OK
                 }
                 None => unanswered(inst, function, kind),
             }
@@ -74,7 +78,7 @@ pub unsafe fn get_real_status<M: Model>(
     // SAFETY: per the contract.
     unsafe {
         status_query::<M, _>(c, "fmi2GetRealStatus", kind, value, |inst, k| {
-            (k == FMI2_LAST_SUCCESSFUL_TIME).then_some(inst.time)
+            (k == Fmi2StatusKind::LAST_SUCCESSFUL_TIME).then_some(inst.time)
         })
     }
 }
@@ -104,11 +108,7 @@ pub unsafe fn get_boolean_status<M: Model>(
     // SAFETY: per the contract.
     unsafe {
         status_query::<M, _>(c, "fmi2GetBooleanStatus", kind, value, |inst, k| {
-            (k == FMI2_TERMINATED).then_some(if inst.terminate_requested {
-                FMI2_TRUE
-            } else {
-                FMI2_FALSE
-            })
+            (k == Fmi2StatusKind::TERMINATED).then_some(fmi2_boolean(inst.terminate_requested))
         })
     }
 }

@@ -1,8 +1,8 @@
 //! `fmi2DoStep` and the co-simulation functions this layer declines (cancel, input and
 //! output derivatives, directional derivatives), each with a logged reason.
 
+use crate::abi::*;
 use crate::call_state::{CallState, mask};
-use crate::ffi_types::*;
 use crate::guard::with_instance;
 use crate::model::{Model, StepError};
 
@@ -68,18 +68,15 @@ pub unsafe fn do_step<M: Model>(
             match inst.model.do_step(t, h, &inst.log) {
                 Ok(()) => {
                     inst.time = t + h;
-                    Fmi2Status::Ok
+                    Fmi2Status::OK
                 }
                 Err(StepError::Discard(why)) => {
                     inst.state = CallState::StepFailed;
                     inst.terminate_requested = true;
                     inst.time = t;
-                    inst.log.log(
-                        Fmi2Status::Discard,
-                        "logStatusDiscard",
-                        &format!("{F}: {why}"),
-                    );
-                    Fmi2Status::Discard
+                    inst.log
+                        .log(Status::Discard, "logStatusDiscard", &format!("{F}: {why}"));
+                    Fmi2Status::DISCARD
                 }
                 Err(StepError::Error(why)) => inst.fail(F, &why),
             }

@@ -3,14 +3,18 @@
 //! call.
 //!
 //! A set call is checked completely (known value reference, settable now, legal value)
-//! before any value is written, so a rejected call changes nothing.
+//! before any value is written, so a call these checks reject changes nothing. The model's
+//! set hook can still refuse a value that passed them (its own consistency rules): the call
+//! then returns `fmi2Error` naming the value, and the values before it in the same call stay
+//! written (undoing them would mean cloning the model on every set). The instance keeps its
+//! state, since every value it holds is one its hooks accepted.
 
 use std::ffi::{CString, c_char};
 
 use model_description::BaseType;
 
+use crate::abi::*;
 use crate::call_state::mask;
-use crate::ffi_types::*;
 use crate::guard::with_instance;
 use crate::instance::Instance;
 use crate::model::Model;
@@ -34,7 +38,7 @@ unsafe fn get_values<M: Model, T>(
     unsafe {
         with_instance::<M>(c, function, mask::GET, |inst| {
             if nvr == 0 {
-                return Fmi2Status::Ok;
+                return Fmi2Status::OK;
             }
             if vr.is_null() || out.is_null() {
                 return inst.reject(function, "vr[] or value[] is NULL but nvr > 0");
@@ -49,7 +53,7 @@ unsafe fn get_values<M: Model, T>(
                     Err(why) => return inst.reject(function, &why),
                 }
             }
-            Fmi2Status::Ok
+            Fmi2Status::OK
         })
     }
 }
@@ -72,7 +76,7 @@ unsafe fn set_values<M: Model, R: Copy, T>(
     unsafe {
         with_instance::<M>(c, function, mask::SET, |inst| {
             if nvr == 0 {
-                return Fmi2Status::Ok;
+                return Fmi2Status::OK;
             }
             if vr.is_null() || values.is_null() {
                 return inst.reject(function, "vr[] or value[] is NULL but nvr > 0");
@@ -100,7 +104,7 @@ unsafe fn set_values<M: Model, R: Copy, T>(
                     return inst.reject(function, &why);
                 }
             }
-            Fmi2Status::Ok
+            Fmi2Status::OK
         })
     }
 }
@@ -166,11 +170,7 @@ pub unsafe fn get_boolean<M: Model>(
             vr,
             nvr,
             value,
-            |i, r| {
-                i.model
-                    .get_boolean(r)
-                    .map(|b| if b { FMI2_TRUE } else { FMI2_FALSE })
-            },
+            |i, r| i.model.get_boolean(r).map(fmi2_boolean),
         )
     }
 }

@@ -83,12 +83,12 @@ fn plant() {
                 let mut out = 0.0;
                 // SAFETY: a live instance, one value each.
                 unsafe {
-                    assert_eq!((fmi.set_real)(inst.c, &u, 1, f), Fmi2Status::Ok);
+                    assert_eq!((fmi.set_real)(inst.c, &u, 1, f), Fmi2Status::OK);
                     assert_eq!(
                         (fmi.do_step)(inst.c, k as f64 * TS, TS, FMI2_TRUE),
-                        Fmi2Status::Ok
+                        Fmi2Status::OK
                     );
-                    assert_eq!((fmi.get_real)(inst.c, &y, 1, &mut out), Fmi2Status::Ok);
+                    assert_eq!((fmi.get_real)(inst.c, &y, 1, &mut out), Fmi2Status::OK);
                 }
                 black_box(out);
             }
@@ -140,11 +140,11 @@ fn controller() {
                 let mut out = 0.0;
                 // SAFETY: a live instance, one value each.
                 unsafe {
-                    assert_eq!((fmi.set_real)(inst.c, &vy, 1, y), Fmi2Status::Ok);
-                    assert_eq!((fmi.get_real)(inst.c, &vu, 1, &mut out), Fmi2Status::Ok);
+                    assert_eq!((fmi.set_real)(inst.c, &vy, 1, y), Fmi2Status::OK);
+                    assert_eq!((fmi.get_real)(inst.c, &vu, 1, &mut out), Fmi2Status::OK);
                     assert_eq!(
                         (fmi.do_step)(inst.c, k as f64 * TS, TS, FMI2_TRUE),
-                        Fmi2Status::Ok
+                        Fmi2Status::OK
                     );
                 }
                 black_box(out);

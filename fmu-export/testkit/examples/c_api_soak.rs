@@ -22,7 +22,7 @@ fn vr<M: Model>(name: &str) -> u32 {
 }
 
 fn check(inst: &Instance<'_>, status: Fmi2Status, what: &str) {
-    assert_eq!(status, Fmi2Status::Ok, "{what}: {:?}", inst.messages());
+    assert_eq!(status, Fmi2Status::OK, "{what}: {:?}", inst.messages());
 }
 
 /// The common part: states and a rejected call midway, terminate at the end.
@@ -33,7 +33,7 @@ fn soak(inst: &Instance<'_>, steps: usize, mut step: impl FnMut(usize)) {
             let bytes = inst.serialize(&state).unwrap();
             let restored = inst.deserialize(&bytes).unwrap();
             check(inst, inst.set_fmu_state(&restored), "fmi2SetFMUstate");
-            assert_eq!(inst.set_real(&[(9999, 1.0)]), Fmi2Status::Error);
+            assert_eq!(inst.set_real(&[(9999, 1.0)]), Fmi2Status::ERROR);
             inst.clear_messages();
         }
         step(k);

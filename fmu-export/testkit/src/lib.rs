@@ -9,61 +9,25 @@
 //! let fmi = FMI.get_or_init(|| Fmi::load(&cdylib("fmu_plant", "fmu-plant"), guid).unwrap());
 //! let inst = fmi.instantiate("plant");
 //! inst.initialize(0.0);
-//! assert_eq!(inst.step(0.0, 1e-4), Fmi2Status::Ok);
+//! assert_eq!(inst.step(0.0, 1e-4), Fmi2Status::OK);
 //! ```
 //!
-//! Logger choice: Rust cannot define a variadic function on stable, so the capturing logger
-//! is a non-variadic `extern "C" fn(env, name, status, category, message)` transmuted to the
-//! variadic callback type. The FMUs pass no variadic arguments (they log preformatted text
-//! with `%` escaped), and on the SysV x86_64 and AArch64 Linux ABIs the fixed arguments of a
-//! variadic call travel exactly like those of a non-variadic one, so reading them is sound
-//! there (no C compiler needed for the tests).
+//! The C types, the function table and the logger come from `fmi2-abi` (re-exported here):
+//! statuses arrive as [`Fmi2Status`] numbers, so an FMU returning a value outside the
+//! enumeration fails an assertion instead of being undefined behaviour, and the logger is
+//! the ABI crate's C shim, which formats each message with `vsnprintf` as a C importer
+//! (fmpy) would.
 
-use std::ffi::{CStr, CString, c_char, c_int, c_void};
+use std::ffi::{CStr, CString, c_char, c_void};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
-pub use fmu_export::ffi_types::*;
+pub use fmi2_abi::*;
 use libloading::Library;
 
 /// Every symbol of the FMI 2.0 co-simulation interface (fmpy binds them all, so a missing
 /// one fails its load).
-pub const ALL_SYMBOLS: &[&str] = &[
-    "fmi2GetTypesPlatform",
-    "fmi2GetVersion",
-    "fmi2SetDebugLogging",
-    "fmi2Instantiate",
-    "fmi2FreeInstance",
-    "fmi2SetupExperiment",
-    "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode",
-    "fmi2Terminate",
-    "fmi2Reset",
-    "fmi2GetReal",
-    "fmi2GetInteger",
-    "fmi2GetBoolean",
-    "fmi2GetString",
-    "fmi2SetReal",
-    "fmi2SetInteger",
-    "fmi2SetBoolean",
-    "fmi2SetString",
-    "fmi2GetFMUstate",
-    "fmi2SetFMUstate",
-    "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize",
-    "fmi2SerializeFMUstate",
-    "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative",
-    "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep",
-    "fmi2CancelStep",
-    "fmi2GetStatus",
-    "fmi2GetRealStatus",
-    "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus",
-    "fmi2GetStringStatus",
-];
+pub const ALL_SYMBOLS: &[&CStr] = symbols::ALL;
 
 /// Finds the cdylib `lib<lib_name>.so` of workspace package `package` built with the
 /// profile of the running executable.
@@ -120,12 +84,6 @@ pub fn file_uri(dir: &Path) -> String {
     uri
 }
 
-type Logger =
-    unsafe extern "C" fn(*mut c_void, Fmi2String, Fmi2Status, Fmi2String, Fmi2String, ...);
-type GetFn<T> = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *mut T) -> Fmi2Status;
-type SetFn<T> = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *const T) -> Fmi2Status;
-type StatusFn<T> = unsafe extern "C" fn(Fmi2Component, Fmi2StatusKind, *mut T) -> Fmi2Status;
-
 /// A loaded FMU library: every exported function, resolved once, and the GUID to
 /// instantiate with. `Send + Sync`: instances may live in any thread.
 pub struct Fmi {
@@ -134,63 +92,40 @@ pub struct Fmi {
     pub guid: String,
     /// Passed as `fmuResourceLocation` by [`Fmi::instantiate`] (`None`: NULL).
     pub resources: Option<String>,
-    pub get_version: unsafe extern "C" fn() -> *const c_char,
-    pub get_types_platform: unsafe extern "C" fn() -> *const c_char,
-    pub instantiate: unsafe extern "C" fn(
-        Fmi2String,
-        Fmi2Type,
-        Fmi2String,
-        Fmi2String,
-        *const Fmi2CallbackFunctions,
-        Fmi2Boolean,
-        Fmi2Boolean,
-    ) -> Fmi2Component,
-    pub free_instance: unsafe extern "C" fn(Fmi2Component),
-    pub set_debug_logging:
-        unsafe extern "C" fn(Fmi2Component, Fmi2Boolean, usize, *const Fmi2String) -> Fmi2Status,
-    pub setup_experiment:
-        unsafe extern "C" fn(Fmi2Component, Fmi2Boolean, f64, f64, Fmi2Boolean, f64) -> Fmi2Status,
-    pub enter_initialization_mode: unsafe extern "C" fn(Fmi2Component) -> Fmi2Status,
-    pub exit_initialization_mode: unsafe extern "C" fn(Fmi2Component) -> Fmi2Status,
-    pub terminate: unsafe extern "C" fn(Fmi2Component) -> Fmi2Status,
-    pub reset: unsafe extern "C" fn(Fmi2Component) -> Fmi2Status,
-    pub get_real: GetFn<f64>,
-    pub get_integer: GetFn<c_int>,
-    pub get_boolean: GetFn<Fmi2Boolean>,
-    pub get_string: GetFn<Fmi2String>,
-    pub set_real: SetFn<f64>,
-    pub set_integer: SetFn<c_int>,
-    pub set_boolean: SetFn<Fmi2Boolean>,
-    pub set_string: SetFn<Fmi2String>,
-    pub get_fmu_state: unsafe extern "C" fn(Fmi2Component, *mut Fmi2FmuState) -> Fmi2Status,
-    pub set_fmu_state: unsafe extern "C" fn(Fmi2Component, Fmi2FmuState) -> Fmi2Status,
-    pub free_fmu_state: unsafe extern "C" fn(Fmi2Component, *mut Fmi2FmuState) -> Fmi2Status,
-    pub serialized_size:
-        unsafe extern "C" fn(Fmi2Component, Fmi2FmuState, *mut usize) -> Fmi2Status,
-    pub serialize:
-        unsafe extern "C" fn(Fmi2Component, Fmi2FmuState, *mut Fmi2Byte, usize) -> Fmi2Status,
-    pub deserialize: unsafe extern "C" fn(
-        Fmi2Component,
-        *const Fmi2Byte,
-        usize,
-        *mut Fmi2FmuState,
-    ) -> Fmi2Status,
-    pub get_directional_derivative: unsafe extern "C" fn(
-        Fmi2Component,
-        *const u32,
-        usize,
-        *const u32,
-        usize,
-        *const f64,
-        *mut f64,
-    ) -> Fmi2Status,
-    pub do_step: unsafe extern "C" fn(Fmi2Component, f64, f64, Fmi2Boolean) -> Fmi2Status,
-    pub cancel_step: unsafe extern "C" fn(Fmi2Component) -> Fmi2Status,
-    pub get_status: StatusFn<Fmi2Status>,
-    pub get_real_status: StatusFn<f64>,
-    pub get_integer_status: StatusFn<c_int>,
-    pub get_boolean_status: StatusFn<Fmi2Boolean>,
-    pub get_string_status: StatusFn<Fmi2String>,
+    pub get_version: Fmi2GetVersion,
+    pub get_types_platform: Fmi2GetTypesPlatform,
+    pub instantiate: Fmi2Instantiate,
+    pub free_instance: Fmi2FreeInstance,
+    pub set_debug_logging: Fmi2SetDebugLogging,
+    pub setup_experiment: Fmi2SetupExperiment,
+    pub enter_initialization_mode: Fmi2EnterInitializationMode,
+    pub exit_initialization_mode: Fmi2ExitInitializationMode,
+    pub terminate: Fmi2Terminate,
+    pub reset: Fmi2Reset,
+    pub get_real: Fmi2GetReal,
+    pub get_integer: Fmi2GetInteger,
+    pub get_boolean: Fmi2GetBoolean,
+    pub get_string: Fmi2GetString,
+    pub set_real: Fmi2SetReal,
+    pub set_integer: Fmi2SetInteger,
+    pub set_boolean: Fmi2SetBoolean,
+    pub set_string: Fmi2SetString,
+    pub get_fmu_state: Fmi2GetFmuState,
+    pub set_fmu_state: Fmi2SetFmuState,
+    pub free_fmu_state: Fmi2FreeFmuState,
+    pub serialized_size: Fmi2SerializedFmuStateSize,
+    pub serialize: Fmi2SerializeFmuState,
+    pub deserialize: Fmi2DeSerializeFmuState,
+    pub get_directional_derivative: Fmi2GetDirectionalDerivative,
+    pub set_real_input_derivatives: Fmi2SetRealInputDerivatives,
+    pub get_real_output_derivatives: Fmi2GetRealOutputDerivatives,
+    pub do_step: Fmi2DoStep,
+    pub cancel_step: Fmi2CancelStep,
+    pub get_status: Fmi2GetStatus,
+    pub get_real_status: Fmi2GetRealStatus,
+    pub get_integer_status: Fmi2GetIntegerStatus,
+    pub get_boolean_status: Fmi2GetBooleanStatus,
+    pub get_string_status: Fmi2GetStringStatus,
 }
 
 impl std::fmt::Debug for Fmi {
@@ -204,57 +139,59 @@ impl std::fmt::Debug for Fmi {
 }
 
 impl Fmi {
-    /// Loads the library at `path` and resolves every function of [`ALL_SYMBOLS`] the
-    /// harness calls; instances are created with `guid`.
+    /// Loads the library at `path` and resolves every function of [`ALL_SYMBOLS`] (an FMU
+    /// without one fails, as in fmpy); instances are created with `guid`.
     pub fn load(path: &Path, guid: impl Into<String>) -> Result<Fmi, libloading::Error> {
-        // SAFETY: loading an FMU runs no initializers beyond Rust's; the symbols are the
-        // FMI 2.0 functions with the C signatures declared by the fields.
-        unsafe {
+        // SAFETY: loading an FMU runs no initializers beyond Rust's; the table resolves each
+        // symbol as the type the ABI crate declares for it, and the pointers are used only
+        // while `lib`, kept in the same struct, is loaded.
+        let (lib, f) = unsafe {
             let lib = Library::new(path)?;
-            macro_rules! sym {
-                ($name:literal) => {
-                    *lib.get(concat!($name, "\0").as_bytes())?
-                };
-            }
-            Ok(Fmi {
-                path: path.to_path_buf(),
-                guid: guid.into(),
-                resources: None,
-                get_version: sym!("fmi2GetVersion"),
-                get_types_platform: sym!("fmi2GetTypesPlatform"),
-                instantiate: sym!("fmi2Instantiate"),
-                free_instance: sym!("fmi2FreeInstance"),
-                set_debug_logging: sym!("fmi2SetDebugLogging"),
-                setup_experiment: sym!("fmi2SetupExperiment"),
-                enter_initialization_mode: sym!("fmi2EnterInitializationMode"),
-                exit_initialization_mode: sym!("fmi2ExitInitializationMode"),
-                terminate: sym!("fmi2Terminate"),
-                reset: sym!("fmi2Reset"),
-                get_real: sym!("fmi2GetReal"),
-                get_integer: sym!("fmi2GetInteger"),
-                get_boolean: sym!("fmi2GetBoolean"),
-                get_string: sym!("fmi2GetString"),
-                set_real: sym!("fmi2SetReal"),
-                set_integer: sym!("fmi2SetInteger"),
-                set_boolean: sym!("fmi2SetBoolean"),
-                set_string: sym!("fmi2SetString"),
-                get_fmu_state: sym!("fmi2GetFMUstate"),
-                set_fmu_state: sym!("fmi2SetFMUstate"),
-                free_fmu_state: sym!("fmi2FreeFMUstate"),
-                serialized_size: sym!("fmi2SerializedFMUstateSize"),
-                serialize: sym!("fmi2SerializeFMUstate"),
-                deserialize: sym!("fmi2DeSerializeFMUstate"),
-                get_directional_derivative: sym!("fmi2GetDirectionalDerivative"),
-                do_step: sym!("fmi2DoStep"),
-                cancel_step: sym!("fmi2CancelStep"),
-                get_status: sym!("fmi2GetStatus"),
-                get_real_status: sym!("fmi2GetRealStatus"),
-                get_integer_status: sym!("fmi2GetIntegerStatus"),
-                get_boolean_status: sym!("fmi2GetBooleanStatus"),
-                get_string_status: sym!("fmi2GetStringStatus"),
-                lib,
-            })
-        }
+            let f = Fmi2Functions::load_every(&lib).map_err(|missing| missing.source)?;
+            (lib, f)
+        };
+        // `load_every` resolved every optional function too.
+        let every = "load_every resolves every function";
+        Ok(Fmi {
+            path: path.to_path_buf(),
+            guid: guid.into(),
+            resources: None,
+            get_version: f.get_version,
+            get_types_platform: f.get_types_platform,
+            instantiate: f.instantiate,
+            free_instance: f.free_instance,
+            set_debug_logging: f.set_debug_logging,
+            setup_experiment: f.setup_experiment,
+            enter_initialization_mode: f.enter_initialization_mode,
+            exit_initialization_mode: f.exit_initialization_mode,
+            terminate: f.terminate,
+            reset: f.reset,
+            get_real: f.get_real,
+            get_integer: f.get_integer,
+            get_boolean: f.get_boolean,
+            get_string: f.get_string,
+            set_real: f.set_real,
+            set_integer: f.set_integer,
+            set_boolean: f.set_boolean,
+            set_string: f.set_string,
+            get_fmu_state: f.get_fmu_state.expect(every),
+            set_fmu_state: f.set_fmu_state.expect(every),
+            free_fmu_state: f.free_fmu_state.expect(every),
+            serialized_size: f.serialized_fmu_state_size.expect(every),
+            serialize: f.serialize_fmu_state.expect(every),
+            deserialize: f.deserialize_fmu_state.expect(every),
+            get_directional_derivative: f.get_directional_derivative.expect(every),
+            set_real_input_derivatives: f.set_real_input_derivatives.expect(every),
+            get_real_output_derivatives: f.get_real_output_derivatives.expect(every),
+            do_step: f.do_step,
+            cancel_step: f.cancel_step.expect(every),
+            get_status: f.get_status.expect(every),
+            get_real_status: f.get_real_status.expect(every),
+            get_integer_status: f.get_integer_status.expect(every),
+            get_boolean_status: f.get_boolean_status.expect(every),
+            get_string_status: f.get_string_status.expect(every),
+            lib,
+        })
     }
 
     /// The same FMU with `uri` as the default `fmuResourceLocation`.
@@ -265,12 +202,7 @@ impl Fmi {
 
     /// Whether the library exports `name`.
     pub fn has_symbol(&self, name: &str) -> bool {
-        // SAFETY: only the address is looked up, nothing is called.
-        unsafe {
-            self.lib
-                .get::<*const c_void>(format!("{name}\0").as_bytes())
-        }
-        .is_ok()
+        CString::new(name).is_ok_and(|name| loader::exports(&self.lib, &name))
     }
 
     /// `fmi2GetVersion`.
@@ -317,7 +249,7 @@ impl Fmi {
         resources: Option<&str>,
         logging_on: bool,
     ) -> Result<Instance<'_>, Vec<Message>> {
-        let logging_on = if logging_on { FMI2_TRUE } else { FMI2_FALSE };
+        let logging_on = fmi2_boolean(logging_on);
         let messages = Box::new(Mutex::new(Vec::new()));
         let functions = callbacks(&messages);
         let name = CString::new(name).unwrap();
@@ -328,10 +260,10 @@ impl Fmi {
         let c = unsafe {
             (self.instantiate)(
                 name.as_ptr(),
-                FMI2_CO_SIMULATION,
+                Fmi2Type::CO_SIMULATION,
                 guid.as_ptr(),
                 res.as_ref().map_or(std::ptr::null(), |r| r.as_ptr()),
-                &*functions,
+                functions.functions(),
                 FMI2_FALSE,
                 logging_on,
             )
@@ -352,9 +284,10 @@ impl Fmi {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Message {
     pub instance: String,
+    /// As the FMU passed it (a number outside the enumeration shows as `fmi2Status(n)`).
     pub status: Fmi2Status,
     pub category: String,
-    /// With the `%%` escapes of the printf format undone.
+    /// Formatted by the C library's `vsnprintf`, as a C importer shows it.
     pub text: String,
     /// As received: the printf format string.
     pub raw: String,
@@ -367,55 +300,67 @@ unsafe fn text(p: *const c_char) -> String {
     unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
 }
 
-extern "C" fn capture(
-    env: *mut c_void,
+/// # Safety
+/// `p` is NULL or a valid NUL-terminated string.
+unsafe fn text_or_empty(p: *const c_char) -> String {
+    if p.is_null() {
+        String::new()
+    } else {
+        // SAFETY: non-null, per the contract.
+        unsafe { text(p) }
+    }
+}
+
+/// The [`FormattedLogger`] the shim calls: appends to the `Mutex<Vec<Message>>` behind
+/// `context`.
+unsafe extern "C" fn capture(
+    context: *mut c_void,
     name: Fmi2String,
     status: Fmi2Status,
     category: Fmi2String,
     message: Fmi2String,
+    format: Fmi2String,
 ) {
-    // SAFETY: `env` is the `Mutex<Vec<Message>>` given to `callbacks`, alive while the
-    // instance is; the FMU passes valid NUL-terminated strings.
-    let log = unsafe { &*env.cast::<Mutex<Vec<Message>>>() };
-    let msg = unsafe {
-        let raw = text(message);
-        Message {
-            instance: text(name),
-            status,
-            category: text(category),
-            text: raw.replace("%%", "%"),
-            raw,
-        }
-    };
-    log.lock().unwrap().push(msg);
+    // Unwinding into the FMU's C frames would abort the test process: contain any panic.
+    let _ = std::panic::catch_unwind(|| {
+        // SAFETY: `context` is the `Mutex<Vec<Message>>` given to `callbacks`, alive while
+        // the instance is; the shim passes NULL or NUL-terminated strings.
+        let (log, msg) = unsafe {
+            let text = text_or_empty(message);
+            let raw = if format.is_null() {
+                text.clone()
+            } else {
+                self::text(format)
+            };
+            (
+                &*context.cast::<Mutex<Vec<Message>>>(),
+                Message {
+                    instance: text_or_empty(name),
+                    status,
+                    category: text_or_empty(category),
+                    text,
+                    raw,
+                },
+            )
+        };
+        log.lock().unwrap_or_else(|e| e.into_inner()).push(msg);
+    });
 }
 
 /// Callback functions whose logger appends to `messages` (which must outlive every
-/// instance created with them).
-pub fn callbacks(messages: &Mutex<Vec<Message>>) -> Box<Fmi2CallbackFunctions> {
-    // SAFETY: see the module docs on the non-variadic logger.
-    let logger: Logger = unsafe {
-        std::mem::transmute::<
-            extern "C" fn(*mut c_void, Fmi2String, Fmi2Status, Fmi2String, Fmi2String),
-            Logger,
-        >(capture)
-    };
-    Box::new(Fmi2CallbackFunctions {
-        logger: Some(logger),
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: (messages as *const Mutex<Vec<Message>>).cast_mut().cast(),
-    })
+/// instance created with them). Dereferences to the [`Fmi2CallbackFunctions`] to pass to
+/// `fmi2Instantiate`.
+pub fn callbacks(messages: &Mutex<Vec<Message>>) -> ShimCallbacks {
+    ShimCallbacks::new(capture, std::ptr::from_ref(messages).cast_mut().cast())
 }
 
 /// An instance with its captured messages; freed on drop.
 pub struct Instance<'a> {
     pub fmi: &'a Fmi,
     pub c: Fmi2Component,
-    // Boxed so the address handed to the FMU as componentEnvironment stays put.
+    // Boxed so the address handed to the FMU as the logger's context stays put.
     messages: Box<Mutex<Vec<Message>>>,
-    _functions: Box<Fmi2CallbackFunctions>,
+    _functions: ShimCallbacks,
 }
 
 // SAFETY: the component is only used by the thread owning the Instance (FMI's rule), and
@@ -437,11 +382,34 @@ macro_rules! ok {
         let status = $call;
         assert_eq!(
             status,
-            Fmi2Status::Ok,
+            Fmi2Status::OK,
             "{} failed; messages: {:?}",
             $what,
             $self.messages()
         );
+    }};
+}
+
+/// `fmi2Get*` of one value reference into one slot initialized to `$init`: `Ok(value)` or
+/// `Err(status)`.
+macro_rules! get_one {
+    ($self:ident, $function:ident, $vr:expr, $init:expr) => {{
+        let (vr, mut value) = ($vr, $init);
+        // SAFETY: a live component, one value reference, one slot.
+        match unsafe { ($self.fmi.$function)($self.c, &vr, 1, &mut value) } {
+            Fmi2Status::OK => Ok(value),
+            status => Err(status),
+        }
+    }};
+}
+
+/// `fmi2Set*` of parallel arrays of value references and values.
+macro_rules! set_all {
+    ($self:ident, $function:ident, $vr:expr, $values:expr) => {{
+        let (vr, values) = (&$vr, &$values);
+        assert_eq!(vr.len(), values.len());
+        // SAFETY: a live component, arrays of `len` elements.
+        unsafe { ($self.fmi.$function)($self.c, vr.as_ptr(), vr.len(), values.as_ptr()) }
     }};
 }
 
@@ -458,7 +426,7 @@ impl<'a> Instance<'a> {
         start: f64,
         stop: Option<f64>,
     ) -> Fmi2Status {
-        let flag = |o: Option<f64>| if o.is_some() { FMI2_TRUE } else { FMI2_FALSE };
+        let flag = |o: Option<f64>| fmi2_boolean(o.is_some());
         // SAFETY: a live component.
         unsafe {
             (self.fmi.setup_experiment)(
@@ -525,23 +493,9 @@ impl<'a> Instance<'a> {
         unsafe { (self.fmi.set_debug_logging)(self.c, on, ptrs.len(), ptrs.as_ptr()) }
     }
 
-    fn set_raw<T>(&self, f: SetFn<T>, vr: &[u32], values: &[T]) -> Fmi2Status {
-        assert_eq!(vr.len(), values.len());
-        // SAFETY: a live component, arrays of `len` elements.
-        unsafe { f(self.c, vr.as_ptr(), vr.len(), values.as_ptr()) }
-    }
-
-    fn try_get_raw<T: Copy>(&self, f: GetFn<T>, vr: u32, init: T) -> Result<T, Fmi2Status> {
-        let mut v = init;
-        // SAFETY: a live component, one value reference, one slot.
-        match unsafe { f(self.c, &vr, 1, &mut v) } {
-            Fmi2Status::Ok => Ok(v),
-            status => Err(status),
-        }
-    }
-
-    fn get_raw<T: Copy>(&self, f: GetFn<T>, what: &str, vr: u32, init: T) -> T {
-        self.try_get_raw(f, vr, init).unwrap_or_else(|status| {
+    /// The value of a getter's `Result`, or a panic naming the call and the messages.
+    fn got<T>(&self, what: &str, vr: u32, got: Result<T, Fmi2Status>) -> T {
+        got.unwrap_or_else(|status| {
             panic!(
                 "{what}({vr}) returned {status:?}; messages: {:?}",
                 self.messages()
@@ -552,17 +506,17 @@ impl<'a> Instance<'a> {
     /// `fmi2SetReal` of `(value reference, value)` pairs in one call.
     pub fn set_real(&self, values: &[(u32, f64)]) -> Fmi2Status {
         let (vr, v): (Vec<u32>, Vec<f64>) = values.iter().copied().unzip();
-        self.set_raw(self.fmi.set_real, &vr, &v)
+        set_all!(self, set_real, vr, v)
     }
 
     /// `fmi2GetReal` of one variable; panics unless `Ok`.
     pub fn get_real(&self, vr: u32) -> f64 {
-        self.get_raw(self.fmi.get_real, "fmi2GetReal", vr, f64::NAN)
+        self.got("fmi2GetReal", vr, self.try_get_real(vr))
     }
 
     /// `fmi2GetReal` of one variable, with the status on failure.
     pub fn try_get_real(&self, vr: u32) -> Result<f64, Fmi2Status> {
-        self.try_get_raw(self.fmi.get_real, vr, f64::NAN)
+        get_one!(self, get_real, vr, f64::NAN)
     }
 
     /// `fmi2GetReal` of several variables in one call; panics unless `Ok`.
@@ -575,33 +529,30 @@ impl<'a> Instance<'a> {
     }
 
     pub fn set_integer(&self, values: &[(u32, i32)]) -> Fmi2Status {
-        let (vr, v): (Vec<u32>, Vec<c_int>) = values.iter().copied().unzip();
-        self.set_raw(self.fmi.set_integer, &vr, &v)
+        let (vr, v): (Vec<u32>, Vec<Fmi2Integer>) = values.iter().copied().unzip();
+        set_all!(self, set_integer, vr, v)
     }
 
     pub fn get_integer(&self, vr: u32) -> i32 {
-        self.get_raw(self.fmi.get_integer, "fmi2GetInteger", vr, 0)
+        self.got("fmi2GetInteger", vr, self.try_get_integer(vr))
     }
 
     pub fn try_get_integer(&self, vr: u32) -> Result<i32, Fmi2Status> {
-        self.try_get_raw(self.fmi.get_integer, vr, 0)
+        get_one!(self, get_integer, vr, 0)
     }
 
     pub fn set_boolean(&self, values: &[(u32, bool)]) -> Fmi2Status {
-        let (vr, v): (Vec<u32>, Vec<Fmi2Boolean>) = values
-            .iter()
-            .map(|&(r, b)| (r, if b { FMI2_TRUE } else { FMI2_FALSE }))
-            .unzip();
-        self.set_raw(self.fmi.set_boolean, &vr, &v)
+        let (vr, v): (Vec<u32>, Vec<Fmi2Boolean>) =
+            values.iter().map(|&(r, b)| (r, fmi2_boolean(b))).unzip();
+        set_all!(self, set_boolean, vr, v)
     }
 
     pub fn get_boolean(&self, vr: u32) -> bool {
-        self.get_raw(self.fmi.get_boolean, "fmi2GetBoolean", vr, FMI2_FALSE) != FMI2_FALSE
+        self.got("fmi2GetBoolean", vr, self.try_get_boolean(vr))
     }
 
     pub fn try_get_boolean(&self, vr: u32) -> Result<bool, Fmi2Status> {
-        self.try_get_raw(self.fmi.get_boolean, vr, FMI2_FALSE)
-            .map(|b| b != FMI2_FALSE)
+        get_one!(self, get_boolean, vr, FMI2_FALSE).map(|b| b != FMI2_FALSE)
     }
 
     pub fn set_string(&self, values: &[(u32, &str)]) -> Fmi2Status {
@@ -611,7 +562,7 @@ impl<'a> Instance<'a> {
             .collect();
         let vr: Vec<u32> = values.iter().map(|(r, _)| *r).collect();
         let ptrs: Vec<Fmi2String> = owned.iter().map(|c| c.as_ptr()).collect();
-        self.set_raw(self.fmi.set_string, &vr, &ptrs)
+        set_all!(self, set_string, vr, ptrs)
     }
 
     /// `fmi2GetString` of one variable, copied out; panics unless `Ok`.
@@ -625,7 +576,7 @@ impl<'a> Instance<'a> {
     }
 
     pub fn try_get_string(&self, vr: u32) -> Result<String, Fmi2Status> {
-        let p = self.try_get_raw(self.fmi.get_string, vr, std::ptr::null())?;
+        let p: Fmi2String = get_one!(self, get_string, vr, std::ptr::null())?;
         assert!(!p.is_null(), "fmi2GetString({vr}) returned Ok and NULL");
         // SAFETY: the FMU returns a NUL-terminated string valid until its next call.
         Ok(unsafe { text(p) })
@@ -677,12 +628,12 @@ impl<'a> Instance<'a> {
         // SAFETY: a live component and state; `bytes` has room for `size` bytes.
         unsafe {
             match (self.fmi.serialized_size)(self.c, state.s, &mut size) {
-                Fmi2Status::Ok => {}
+                Fmi2Status::OK => {}
                 status => return Err(status),
             }
             let mut bytes = vec![0u8; size];
             match (self.fmi.serialize)(self.c, state.s, bytes.as_mut_ptr().cast(), size) {
-                Fmi2Status::Ok => Ok(bytes),
+                Fmi2Status::OK => Ok(bytes),
                 status => Err(status),
             }
         }
@@ -694,7 +645,7 @@ impl<'a> Instance<'a> {
         // SAFETY: a live component; `bytes` holds `len` bytes.
         match unsafe { (self.fmi.deserialize)(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s) }
         {
-            Fmi2Status::Ok => Ok(FmuState { inst: self, s }),
+            Fmi2Status::OK => Ok(FmuState { inst: self, s }),
             status => {
                 assert!(
                     s.is_null(),
@@ -718,7 +669,7 @@ impl<'a> Instance<'a> {
     /// The text of the last message with status Error, which must exist.
     pub fn last_error(&self) -> String {
         let msgs = self.messages();
-        let e = msgs.iter().rev().find(|m| m.status == Fmi2Status::Error);
+        let e = msgs.iter().rev().find(|m| m.status == Fmi2Status::ERROR);
         e.unwrap_or_else(|| panic!("no error logged; messages: {msgs:?}"))
             .text
             .clone()
@@ -751,7 +702,7 @@ impl Drop for FmuState<'_, '_> {
             // SAFETY: a live state of the live instance it was made by.
             let status = unsafe { (self.inst.fmi.free_fmu_state)(self.inst.c, &mut self.s) };
             if !std::thread::panicking() {
-                assert_eq!(status, Fmi2Status::Ok, "fmi2FreeFMUstate");
+                assert_eq!(status, Fmi2Status::OK, "fmi2FreeFMUstate");
                 assert!(self.s.is_null(), "fmi2FreeFMUstate left the pointer set");
             }
         }

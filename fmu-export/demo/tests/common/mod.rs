@@ -42,15 +42,15 @@ pub fn instance(name: &str) -> Instance {
 /// Instantiated, set up at `start`, parameters set, initialized.
 pub fn initialized(name: &str, start: f64, params: &[(u32, f64)]) -> Instance {
     let inst = instance(name);
-    assert_eq!(inst.setup(start), fmu_export::ffi_types::Fmi2Status::Ok);
-    assert_eq!(inst.set_real(params), fmu_export::ffi_types::Fmi2Status::Ok);
+    assert_eq!(inst.setup(start), fmu_export::abi::Fmi2Status::OK);
+    assert_eq!(inst.set_real(params), fmu_export::abi::Fmi2Status::OK);
     assert_eq!(
         inst.enter_initialization_mode(),
-        fmu_export::ffi_types::Fmi2Status::Ok
+        fmu_export::abi::Fmi2Status::OK
     );
     assert_eq!(
         inst.exit_initialization_mode(),
-        fmu_export::ffi_types::Fmi2Status::Ok
+        fmu_export::abi::Fmi2Status::OK
     );
     inst
 }
