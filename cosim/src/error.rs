@@ -52,8 +52,6 @@ pub enum Error {
         #[source]
         source: model_description::Error,
     },
-    #[error(transparent)]
-    ModelDescription(#[from] model_description::Error),
     #[error("{fmu}: modelDescription.xml breaks FMI 2.0 rules: {problems}")]
     InvalidModelDescription { fmu: PathBuf, problems: String },
     #[error("{fmu}: not an FMI 2.0 co-simulation FMU ({why})")]
@@ -84,6 +82,17 @@ pub enum Error {
         instance: String,
         function: String,
         status: Status,
+        log: FmuLog,
+    },
+    /// The FMU returned a number outside `fmi2Status`: it broke the ABI, so the instance is
+    /// treated as after fmi2Fatal.
+    #[error(
+        "FMU instance '{instance}': {function} returned {value}, which is not an fmi2Status{log}"
+    )]
+    UnknownStatus {
+        instance: String,
+        function: String,
+        value: std::ffi::c_int,
         log: FmuLog,
     },
     #[error("FMU instance '{instance}': {function} called in state {state}")]
@@ -139,7 +148,8 @@ impl Error {
         move |source| Error::File { path, source }
     }
 
-    /// The fmi2Status of a failed FMI call, looking through the run context.
+    /// The fmi2Status of a failed FMI call, looking through the run context (`None` also
+    /// for [`Error::UnknownStatus`], a number that is no status).
     pub fn status(&self) -> Option<Status> {
         match self {
             Error::Fmi { status, .. } => Some(*status),

@@ -145,3 +145,83 @@ fn the_demo_and_the_c_fmu_run_in_a_loop_from_an_ssp() {
     }
     assert_eq!(n, 101);
 }
+
+/// `fmi2GetBooleanStatus(fmi2Terminated)` through the importer: false while the demo runs,
+/// true once it discarded a step (its state would overflow), and no answer (`None`) from
+/// an FMU that answers fmi2Discard, as the C test FMU does.
+#[test]
+fn boolean_status_says_whether_the_fmu_terminated_itself() {
+    use pgnn_cosim::import::{Fmi2StatusKind, InstanceState, Status};
+
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = Fmu::open(demo_fmu(dir.path())).unwrap();
+    let mut inst = fmu.instantiate("discarding").unwrap();
+    let err = inst.boolean_status(Fmi2StatusKind::TERMINATED).unwrap_err();
+    assert!(
+        matches!(err, pgnn_cosim::Error::CallSequence { .. }),
+        "{err}"
+    );
+    inst.set_real(&[fmu_demo::VR_K, fmu_demo::VR_U], &[1e300, 1e300])
+        .unwrap();
+    inst.setup_experiment(0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    assert_eq!(
+        inst.boolean_status(Fmi2StatusKind::TERMINATED).unwrap(),
+        Some(false)
+    );
+    let discarded = inst.do_step(0.0, 0.1).unwrap_err();
+    assert_eq!(discarded.status(), Some(Status::Discard));
+    assert_eq!(inst.state(), InstanceState::StepMode);
+    assert_eq!(
+        inst.boolean_status(Fmi2StatusKind::TERMINATED).unwrap(),
+        Some(true)
+    );
+    // The demo answers fmi2LastSuccessfulTime only through fmi2GetRealStatus.
+    assert_eq!(
+        inst.boolean_status(Fmi2StatusKind::LAST_SUCCESSFUL_TIME)
+            .unwrap(),
+        None
+    );
+
+    let c_fmu = Fmu::open(common::first_order_fmu(dir.path())).unwrap();
+    let mut lag = c_fmu.instantiate("lag").unwrap();
+    lag.setup_experiment(0.0, None).unwrap();
+    lag.enter_initialization_mode().unwrap();
+    lag.exit_initialization_mode().unwrap();
+    assert_eq!(
+        lag.boolean_status(Fmi2StatusKind::TERMINATED).unwrap(),
+        None
+    );
+}
+
+/// After fmi2Error the importer keeps to the standard's state machine: gets still reach
+/// the FMU, sets and steps are refused before they do.
+#[test]
+fn after_an_error_only_reads_reach_the_fmu() {
+    use pgnn_cosim::import::InstanceState;
+
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = Fmu::open(common::first_order_fmu(dir.path())).unwrap();
+    let mut inst = fmu.instantiate("failing").unwrap();
+    inst.set_real(&[5], &[0.0]).unwrap();
+    inst.setup_experiment(0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.set_real(&[0], &[1.0]).unwrap();
+    inst.exit_initialization_mode().unwrap();
+    inst.do_step(0.0, 0.125).unwrap_err();
+    assert_eq!(inst.state(), InstanceState::Error);
+    let mut y = [f64::NAN];
+    inst.get_real(&[1], &mut y).unwrap();
+    assert_eq!(y, [0.0], "the output before the failed step");
+    for err in [
+        inst.set_real(&[0], &[2.0]).unwrap_err(),
+        inst.do_step(0.0, 0.125).unwrap_err(),
+        inst.terminate().unwrap_err(),
+    ] {
+        assert!(
+            matches!(err, pgnn_cosim::Error::CallSequence { .. }),
+            "{err}"
+        );
+    }
+}

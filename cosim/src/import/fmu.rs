@@ -3,11 +3,12 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+use fmi2_abi::{FMI2_TYPES_PLATFORM, FMI2_VERSION, Fmi2Functions};
 use libloading::Library;
 use model_description::ModelDescription;
 use tempfile::TempDir;
 
-use super::ffi::{Functions, string_from};
+use super::c_text::string_from;
 use super::instance::Fmu2Instance;
 use crate::error::{Error, Result};
 
@@ -17,9 +18,9 @@ use crate::error::{Error, Result};
 /// is removed.
 #[derive(Debug)]
 pub(crate) struct Loaded {
-    pub functions: Functions,
+    pub functions: Fmi2Functions,
     _library: Library,
-    _unpacked: Option<TempDir>,
+    _unpacked: TempDir,
     /// `file:///.../resources/`, percent-encoded, for fmi2Instantiate.
     pub resources_uri: String,
     pub description: ModelDescription,
@@ -65,18 +66,13 @@ impl Fmu {
     /// bend a rule the master does not depend on.
     pub fn open_lenient(path: impl AsRef<Path>) -> Result<Fmu> {
         let path = path.as_ref().to_owned();
-        let dir = crate::unzip::extract_to_temp(&path, "pgnn-fmu-")?;
-        let root = dir.path().to_owned();
-        Self::load(path, &root, Some(dir))
+        let unpacked = crate::unzip::extract_to_temp(&path, "pgnn-fmu-")?;
+        Self::load(path, unpacked)
     }
 
-    /// Opens an FMU that is already unpacked in `dir` (left in place when dropped).
-    pub fn open_unpacked(dir: impl AsRef<Path>) -> Result<Fmu> {
-        let dir = dir.as_ref().to_owned();
-        Self::load(dir.clone(), &dir, None)
-    }
-
-    fn load(path: PathBuf, root: &Path, unpacked: Option<TempDir>) -> Result<Fmu> {
+    /// Parses, checks and loads the FMU unpacked in `unpacked`.
+    fn load(path: PathBuf, unpacked: TempDir) -> Result<Fmu> {
+        let root = unpacked.path();
         let md_path = root.join("modelDescription.xml");
         if !md_path.is_file() {
             return Err(Error::MissingEntry {
@@ -122,10 +118,17 @@ impl Fmu {
             path: binary.clone(),
             source,
         })?;
-        let functions = Functions::resolve(&library, &binary)?;
+        // SAFETY: an FMI 2.0 binary (the modelDescription says so) exports the fmi2 symbols
+        // with the standard's signatures; the table lives in `Loaded`, beside the library.
+        let functions =
+            unsafe { Fmi2Functions::load(&library) }.map_err(|missing| Error::MissingFunction {
+                path: binary.clone(),
+                function: missing.name.to_string_lossy().into_owned(),
+                source: missing.source,
+            })?;
         // SAFETY: fmi2GetVersion takes no arguments and returns a static C string.
         let version = unsafe { string_from((functions.get_version)()) };
-        if version.as_deref() != Some("2.0") {
+        if version.as_deref() != FMI2_VERSION.to_str().ok() {
             return Err(Error::NotCoSimulation {
                 fmu: path,
                 why: format!("fmi2GetVersion returned {version:?}"),
@@ -134,13 +137,18 @@ impl Fmu {
         // SAFETY: as above; "default" means the standard header's C types, the only ones
         // the function table assumes.
         let platform = unsafe { string_from((functions.get_types_platform)()) };
-        if platform.as_deref() != Some("default") {
+        if platform.as_deref() != FMI2_TYPES_PLATFORM.to_str().ok() {
             return Err(Error::NotCoSimulation {
                 fmu: path,
                 why: format!("fmi2GetTypesPlatform returned {platform:?}, not \"default\""),
             });
         }
-        let absent_functions = Functions::absent_unused(&library);
+        // The symbol names are ASCII identifiers.
+        let absent_functions = functions
+            .absent()
+            .into_iter()
+            .filter_map(|name| name.to_str().ok())
+            .collect();
         let resources = root.join("resources");
         let resources_uri = url::Url::from_directory_path(&resources)
             .map_err(|()| Error::NotCoSimulation {

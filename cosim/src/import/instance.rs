@@ -1,17 +1,19 @@
 //! [`Fmu2Instance`]: one FMU instance behind a safe, typed API. Every call maps its
 //! `fmi2Status` to a `Result`; Drop terminates (when needed) and frees the instance.
 
-use std::ffi::{CString, c_int};
+use std::ffi::CString;
 use std::fmt;
 use std::ptr::NonNull;
 use std::sync::Arc;
 
-use super::ffi::{
-    self, Component, FMI2_CO_SIMULATION, FMI2_FALSE, FMI2_TRUE, FmiBoolean, RawStatus,
+use fmi2_abi::{
+    FMI2_FALSE, Fmi2Boolean, Fmi2Component, Fmi2Status, Fmi2StatusKind, Fmi2String, Fmi2Type,
+    ShimCallbacks, Status, UnknownStatus, fmi2_boolean,
 };
+
+use super::c_text::string_from;
 use super::fmu::{InstantiateOptions, Loaded};
-use super::logger::{Callbacks, LogMessage, LogSink};
-use super::status::Status;
+use super::logger::{LogMessage, LogSink, callbacks};
 use crate::error::{Error, FmuLog, Result};
 use crate::value::ValueType;
 
@@ -23,9 +25,13 @@ pub enum InstanceState {
     InitializationMode,
     StepMode,
     Terminated,
-    /// A call returned fmi2Error: only fmi2FreeInstance (and gets) remain legal.
+    /// A call returned fmi2Error. The FMU may be inconsistent now (the Reference FMUs move
+    /// to their Terminated state), so, as in the standard's state machine, only reading
+    /// values for diagnostics, fmi2SetDebugLogging, fmi2Reset and fmi2FreeInstance remain:
+    /// sets, steps and terminate fail here without reaching the FMU.
     Error,
-    /// A call returned fmi2Fatal: no call at all is legal any more, not even the free.
+    /// A call returned fmi2Fatal (or a number that is no fmi2Status): no call at all is
+    /// legal any more, not even the free.
     Fatal,
 }
 
@@ -43,7 +49,7 @@ pub struct Fmu2Instance {
     state: InstanceState,
     loaded: Arc<Loaded>,
     sink: Arc<LogSink>,
-    _callbacks: Box<Callbacks>,
+    _callbacks: ShimCallbacks,
     pub(crate) variables: Vec<crate::slave::VariableInfo>,
 }
 
@@ -77,23 +83,22 @@ impl Fmu2Instance {
         options: InstantiateOptions,
     ) -> Result<Self> {
         let sink = Arc::new(LogSink::new(options.echo_log));
-        let callbacks = Callbacks::new(&sink);
+        let callbacks = callbacks(&sink);
         let c_name = c_string(name, "instance name", name)?;
         let c_guid = c_string(name, "GUID", &loaded.description.guid)?;
         let c_uri = c_string(name, "resource URI", &loaded.resources_uri)?;
-        let flag = |b: bool| if b { FMI2_TRUE } else { FMI2_FALSE };
         // SAFETY: the strings are NUL-terminated and live through the call; `callbacks`
-        // is boxed (stable address) and kept in the instance until after
-        // fmi2FreeInstance, and so is `sink`, which its environment points to.
+        // (stable addresses) is kept in the instance until after fmi2FreeInstance, and so
+        // is `sink`, which its environment points to.
         let component = unsafe {
             (loaded.functions.instantiate)(
                 c_name.as_ptr(),
-                FMI2_CO_SIMULATION,
+                Fmi2Type::CO_SIMULATION,
                 c_guid.as_ptr(),
                 c_uri.as_ptr(),
-                &callbacks.functions,
-                flag(options.visible),
-                flag(options.logging_on),
+                callbacks.functions(),
+                fmi2_boolean(options.visible),
+                fmi2_boolean(options.logging_on),
             )
         };
         let Some(component) = NonNull::new(component) else {
@@ -131,7 +136,7 @@ impl Fmu2Instance {
         self.sink.messages()
     }
 
-    fn raw(&self) -> Component {
+    fn raw(&self) -> Fmi2Component {
         self.component.as_ptr()
     }
 
@@ -149,20 +154,32 @@ impl Fmu2Instance {
     }
 
     /// Maps a returned status to `Result`, recording a warning and moving to the Error or
-    /// Fatal state as the standard says.
+    /// Fatal state as the standard says. A number that is no fmi2Status means the FMU broke
+    /// the ABI: treated as fatal.
     fn check(
         &mut self,
         function: impl FnOnce(&Self) -> String,
         mark: u64,
-        raw: RawStatus,
+        raw: Fmi2Status,
     ) -> Result<()> {
-        let status = Status::from_raw(raw);
+        let status = match Status::try_from(raw) {
+            Ok(status) => status,
+            Err(UnknownStatus(value)) => {
+                self.state = InstanceState::Fatal;
+                return Err(Error::UnknownStatus {
+                    instance: self.name.clone(),
+                    function: function(self),
+                    value,
+                    log: FmuLog(self.sink.since(mark)),
+                });
+            }
+        };
         match status {
             Status::Ok => Ok(()),
             Status::Warning => {
                 self.sink.push(LogMessage {
                     instance: self.name.clone(),
-                    status,
+                    status: raw,
                     category: "master".into(),
                     message: format!("{} returned fmi2Warning", function(self)),
                 });
@@ -171,7 +188,7 @@ impl Fmu2Instance {
             _ => {
                 match status {
                     Status::Error => self.state = InstanceState::Error,
-                    Status::Fatal | Status::Invalid(_) => self.state = InstanceState::Fatal,
+                    Status::Fatal => self.state = InstanceState::Fatal,
                     _ => {}
                 }
                 Err(Error::Fmi {
@@ -220,11 +237,7 @@ impl Fmu2Instance {
                 FMI2_FALSE,
                 0.0,
                 start,
-                if stop.is_some() {
-                    FMI2_TRUE
-                } else {
-                    FMI2_FALSE
-                },
+                fmi2_boolean(stop.is_some()),
                 stop.unwrap_or(0.0),
             )
         };
@@ -266,7 +279,7 @@ impl Fmu2Instance {
         self.require("fmi2DoStep", &[InstanceState::StepMode])?;
         let mark = self.sink.mark();
         // SAFETY: a live component of this library, in step mode.
-        let raw = unsafe { (self.loaded.functions.do_step)(self.raw(), t, h, FMI2_TRUE) };
+        let raw = unsafe { (self.loaded.functions.do_step)(self.raw(), t, h, fmi2_boolean(true)) };
         self.check(|_| format!("fmi2DoStep(t={t}, h={h})"), mark, raw)
     }
 
@@ -307,14 +320,20 @@ impl Fmu2Instance {
     pub fn set_debug_logging(&mut self, on: bool) -> Result<()> {
         self.require_alive("fmi2SetDebugLogging")?;
         let mark = self.sink.mark();
-        let flag = if on { FMI2_TRUE } else { FMI2_FALSE };
         // SAFETY: a live component; zero categories with a NULL array means "all".
         let raw = unsafe {
-            (self.loaded.functions.set_debug_logging)(self.raw(), flag, 0, std::ptr::null())
+            (self.loaded.functions.set_debug_logging)(
+                self.raw(),
+                fmi2_boolean(on),
+                0,
+                std::ptr::null(),
+            )
         };
         self.check(|_| format!("fmi2SetDebugLogging({on})"), mark, raw)
     }
 
+    /// For the calls legal in every state but Fatal: gets (the FMU itself refuses those
+    /// it cannot answer yet) and fmi2SetDebugLogging.
     fn require_alive(&self, function: &str) -> Result<()> {
         if self.state == InstanceState::Fatal {
             return Err(Error::CallSequence {
@@ -324,6 +343,18 @@ impl Fmu2Instance {
             });
         }
         Ok(())
+    }
+
+    /// For the sets: legal before and during stepping, not after terminate or an error.
+    fn require_settable(&self, function: &str) -> Result<()> {
+        self.require(
+            function,
+            &[
+                InstanceState::Instantiated,
+                InstanceState::InitializationMode,
+                InstanceState::StepMode,
+            ],
+        )
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
@@ -342,7 +373,7 @@ impl Fmu2Instance {
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
-        self.require_alive("fmi2SetReal")?;
+        self.require_settable("fmi2SetReal")?;
         self.check_len("fmi2SetReal", vrs.len(), values.len())?;
         let mark = self.sink.mark();
         // SAFETY: both slices have `vrs.len()` elements (checked above).
@@ -377,7 +408,7 @@ impl Fmu2Instance {
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
-        self.require_alive("fmi2SetInteger")?;
+        self.require_settable("fmi2SetInteger")?;
         self.check_len("fmi2SetInteger", vrs.len(), values.len())?;
         let mark = self.sink.mark();
         // SAFETY: both slices have `vrs.len()` elements; fmi2Integer is C int (i32).
@@ -399,7 +430,7 @@ impl Fmu2Instance {
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<()> {
         self.require_alive("fmi2GetBoolean")?;
         self.check_len("fmi2GetBoolean", vrs.len(), out.len())?;
-        let mut raw_values: Vec<FmiBoolean> = vec![FMI2_FALSE; vrs.len()];
+        let mut raw_values: Vec<Fmi2Boolean> = vec![FMI2_FALSE; vrs.len()];
         let mark = self.sink.mark();
         // SAFETY: `raw_values` has `vrs.len()` fmi2Boolean (C int) elements.
         let raw = unsafe {
@@ -422,12 +453,9 @@ impl Fmu2Instance {
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<()> {
-        self.require_alive("fmi2SetBoolean")?;
+        self.require_settable("fmi2SetBoolean")?;
         self.check_len("fmi2SetBoolean", vrs.len(), values.len())?;
-        let raw_values: Vec<c_int> = values
-            .iter()
-            .map(|b| if *b { FMI2_TRUE } else { FMI2_FALSE })
-            .collect();
+        let raw_values: Vec<Fmi2Boolean> = values.iter().map(|b| fmi2_boolean(*b)).collect();
         let mark = self.sink.mark();
         // SAFETY: both arrays have `vrs.len()` elements.
         let raw = unsafe {
@@ -448,7 +476,7 @@ impl Fmu2Instance {
     /// Copies the strings at once: the FMU's pointers are valid only until its next call.
     pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>> {
         self.require_alive("fmi2GetString")?;
-        let mut ptrs: Vec<ffi::FmiString> = vec![std::ptr::null(); vrs.len()];
+        let mut ptrs: Vec<Fmi2String> = vec![std::ptr::null(); vrs.len()];
         let mark = self.sink.mark();
         // SAFETY: `ptrs` has `vrs.len()` elements for the FMU to fill.
         let raw = unsafe {
@@ -468,18 +496,42 @@ impl Fmu2Instance {
         // FMU, valid until its next call; it is copied here, before any other call.
         Ok(ptrs
             .iter()
-            .map(|p| unsafe { ffi::string_from(*p) }.unwrap_or_default())
+            .map(|p| unsafe { string_from(*p) }.unwrap_or_default())
             .collect())
     }
 
+    /// `fmi2GetBooleanStatus(kind)`, the way to learn, after `fmi2DoStep` returned
+    /// `fmi2Discard`, whether the FMU ended the simulation itself
+    /// ([`Fmi2StatusKind::TERMINATED`]). `None` when the FMU cannot tell: it does not export
+    /// the function (optional for an importer) or answers `fmi2Discard` (the standard's
+    /// "not available"; the Reference FMUs answer so to every kind).
+    pub fn boolean_status(&mut self, kind: Fmi2StatusKind) -> Result<Option<bool>> {
+        self.require(
+            "fmi2GetBooleanStatus",
+            &[InstanceState::StepMode, InstanceState::Terminated],
+        )?;
+        let Some(get_boolean_status) = self.loaded.functions.get_boolean_status else {
+            return Ok(None);
+        };
+        let mut value = FMI2_FALSE;
+        let mark = self.sink.mark();
+        // SAFETY: a live component in step mode or terminated; one slot for the answer.
+        let raw = unsafe { get_boolean_status(self.raw(), kind, &mut value) };
+        if raw == Fmi2Status::DISCARD {
+            return Ok(None);
+        }
+        self.check(|_| format!("fmi2GetBooleanStatus({kind:?})"), mark, raw)?;
+        Ok(Some(value != FMI2_FALSE))
+    }
+
     pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<()> {
-        self.require_alive("fmi2SetString")?;
+        self.require_settable("fmi2SetString")?;
         self.check_len("fmi2SetString", vrs.len(), values.len())?;
         let owned = values
             .iter()
             .map(|s| c_string(&self.name, "string value", s))
             .collect::<Result<Vec<_>>>()?;
-        let ptrs: Vec<ffi::FmiString> = owned.iter().map(|c| c.as_ptr()).collect();
+        let ptrs: Vec<Fmi2String> = owned.iter().map(|c| c.as_ptr()).collect();
         let mark = self.sink.mark();
         // SAFETY: `ptrs` has `vrs.len()` NUL-terminated strings that outlive the call.
         let raw = unsafe {

@@ -1,34 +1,22 @@
-//! Receiving what FMUs log. The C shim (`csrc/logger_shim.c`) formats the variadic message
-//! and calls [`forward`] with the finished string; the messages land in a per-instance
-//! [`LogSink`], so an error can cite what the FMU said just before it.
+//! Receiving what FMUs log. `fmi2-abi`'s C shim formats the variadic message and calls
+//! [`forward`] with the finished string; the messages land in a per-instance [`LogSink`],
+//! so an error can cite what the FMU said just before it.
 
 use std::collections::VecDeque;
-use std::ffi::{c_char, c_int, c_void};
-use std::sync::Mutex;
+use std::ffi::c_void;
 use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Arc, Mutex};
 
-use super::ffi::{CallbackFunctions, CallbackLogger, ComponentEnvironment, string_from};
-use super::status::Status;
+use fmi2_abi::{Fmi2Status, Fmi2String, ShimCallbacks, Status};
 
-unsafe extern "C" {
-    /// The shim's `fmi2CallbackLogger` (C-variadic).
-    fn pgnn_cosim_logger(
-        env: ComponentEnvironment,
-        instance: *const c_char,
-        status: c_int,
-        category: *const c_char,
-        message: *const c_char,
-        ...
-    );
-    fn pgnn_cosim_calloc(count: usize, size: usize) -> *mut c_void;
-    fn pgnn_cosim_free(ptr: *mut c_void);
-}
+use super::c_text::string_from;
 
 /// One message an FMU sent to the logger.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LogMessage {
     pub instance: String,
-    pub status: Status,
+    /// As the FMU passed it: a number outside the enumeration is kept (and shown) as is.
+    pub status: Fmi2Status,
     pub category: String,
     pub message: String,
 }
@@ -57,7 +45,8 @@ impl LogSink {
 
     pub fn push(&self, message: LogMessage) {
         // Errors are not echoed: they come back in the failing call's error, with context.
-        if self.echo && message.status < Status::Discard {
+        let below_discard = Status::try_from(message.status).is_ok_and(|s| s < Status::Discard);
+        if self.echo && below_discard {
             eprintln!(
                 "[{}] {} {}: {}",
                 message.instance, message.status, message.category, message.message
@@ -96,29 +85,22 @@ impl LogSink {
     }
 }
 
-/// What the shim receives as the component environment (layout of `pgnn_log_env`).
-#[repr(C)]
-#[derive(Debug)]
-struct LogEnv {
-    forward: extern "C" fn(*const c_void, *const c_char, c_int, *const c_char, *const c_char),
-    ctx: *const c_void,
-}
-
 /// The shim calls this with the formatted message; `ctx` is the instance's [`LogSink`].
-extern "C" fn forward(
-    ctx: *const c_void,
-    instance: *const c_char,
-    status: c_int,
-    category: *const c_char,
-    message: *const c_char,
+unsafe extern "C" fn forward(
+    ctx: *mut c_void,
+    instance: Fmi2String,
+    status: Fmi2Status,
+    category: Fmi2String,
+    message: Fmi2String,
+    _format: Fmi2String,
 ) {
     // Unwinding into the FMU's C frames would abort the process: contain any panic.
     let _ = std::panic::catch_unwind(|| {
         if ctx.is_null() {
             return;
         }
-        // SAFETY: ctx is the `Arc<LogSink>` pointer stored in `Callbacks`, which outlives
-        // the instance (it is dropped only after fmi2FreeInstance). The strings are NULL or
+        // SAFETY: ctx is the `Arc<LogSink>` pointer given to `callbacks`, which outlives the
+        // instance (it is dropped only after fmi2FreeInstance). The strings are NULL or
         // NUL-terminated for the duration of the call, as FMI requires.
         let (sink, instance, category, message) = unsafe {
             (
@@ -130,41 +112,16 @@ extern "C" fn forward(
         };
         sink.push(LogMessage {
             instance,
-            status: Status::from_raw(status),
+            status,
             category,
             message,
         });
     });
 }
 
-/// The callback struct passed to fmi2Instantiate together with the environment it points
-/// to. Boxed so both keep their addresses while the FMU holds pointers to them.
-#[derive(Debug)]
-pub struct Callbacks {
-    env: LogEnv,
-    pub functions: CallbackFunctions,
-}
-
-impl Callbacks {
-    /// Callbacks that log into `sink`. The caller keeps `sink` alive at least as long as
-    /// the returned box (the instance holds both, sink dropped last).
-    pub fn new(sink: &std::sync::Arc<LogSink>) -> Box<Callbacks> {
-        let logger: CallbackLogger = pgnn_cosim_logger;
-        let mut callbacks = Box::new(Callbacks {
-            env: LogEnv {
-                forward,
-                ctx: std::sync::Arc::as_ptr(sink).cast(),
-            },
-            functions: CallbackFunctions {
-                logger: Some(logger),
-                allocate_memory: Some(pgnn_cosim_calloc),
-                free_memory: Some(pgnn_cosim_free),
-                step_finished: None,
-                component_environment: std::ptr::null_mut(),
-            },
-        });
-        let env: *mut LogEnv = &mut callbacks.env;
-        callbacks.functions.component_environment = env.cast();
-        callbacks
-    }
+/// The callback functions passed to fmi2Instantiate: the shim as the logger, forwarding to
+/// `sink`. The caller keeps `sink` alive at least as long as the returned callbacks (the
+/// instance holds both, sink dropped last).
+pub fn callbacks(sink: &Arc<LogSink>) -> ShimCallbacks {
+    ShimCallbacks::new(forward, Arc::as_ptr(sink).cast_mut().cast())
 }
