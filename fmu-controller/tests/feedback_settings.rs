@@ -19,8 +19,8 @@ use pgnn_physics::plant::Plant;
 use pgnn_physics::trajectory::{BackAndForth, Preset};
 use tempfile::TempDir;
 
-const OK: Fmi2Status = Fmi2Status::Ok;
-const ERROR: Fmi2Status = Fmi2Status::Error;
+const OK: Fmi2Status = Fmi2Status::OK;
+const ERROR: Fmi2Status = Fmi2Status::ERROR;
 
 /// The 8 kg mover the settings are tuned for (the rest of the plant as the default).
 const LIGHT: f64 = 8.0;
