@@ -1,14 +1,16 @@
-//! PgnnController through its exported C functions (the cdylib cargo built next to this
-//! test), in closed loop with the in-process plant: rejected calls and bad model files with
-//! logged reasons and the state they leave, two instances in two threads, FMU states with
-//! dither, and bit-for-bit equality with the in-process closed loop.
+//! PgnnController through its exported C functions, what is specific to this model, in
+//! closed loop with the in-process plant: the whole-sample step rule, bad model files and
+//! mode names with logged reasons and the state they leave, FMU states with dither, and
+//! bit-for-bit equality with the in-process closed loop. The generic C contract (rejected
+//! calls, threads, FMU states, ...) is `tests/conformance.rs`.
+
+mod common;
 
 use std::path::Path;
 use std::sync::OnceLock;
 
-use fmi2_testkit::{Fmi, Fmi2Status, Instance, file_uri};
-use fmu_controller::PgnnController;
-use fmu_export::Model;
+use common::{fmi, guid, vr};
+use fmi2_testkit::{Fmi2Status, Instance, file_uri};
 use pgnn_models::FeedforwardModel;
 use pgnn_physics::closed_loop::{ClosedLoop, Reference};
 use pgnn_physics::feedback::FeedbackController;
@@ -19,30 +21,6 @@ use tempfile::TempDir;
 
 const OK: Fmi2Status = Fmi2Status::Ok;
 const ERROR: Fmi2Status = Fmi2Status::Error;
-
-fn guid() -> String {
-    fmu_export::guid::<PgnnController>()
-}
-
-fn fmi() -> &'static Fmi {
-    static FMI: OnceLock<Fmi> = OnceLock::new();
-    FMI.get_or_init(|| {
-        Fmi::load(
-            &fmi2_testkit::cdylib("fmu_controller", "fmu-controller"),
-            guid(),
-        )
-        .unwrap()
-    })
-}
-
-fn vr(name: &str) -> u32 {
-    PgnnController::INFO
-        .variables
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .value_reference
-}
 
 /// The default baseline models (identified once per test binary).
 fn baselines() -> &'static [FeedforwardModel] {
@@ -133,114 +111,6 @@ fn assert_init_fails(inst: &Instance<'_>, reason: &str) {
         "fmi2DoStep: illegal call sequence: not allowed in state Error"
     );
     assert_eq!(inst.reset(), OK);
-}
-
-#[test]
-fn nan_and_infinite_inputs_are_rejected_by_name() {
-    let dir = resources();
-    let inst = initialized("nan", dir.path());
-    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-        for input in ["y", "r_next"] {
-            assert_eq!(inst.set_real(&[(vr(input), bad)]), ERROR);
-            assert_eq!(
-                inst.last_error(),
-                format!("fmi2SetReal: variable \"{input}\": value {bad} is not finite")
-            );
-        }
-    }
-    assert_eq!(inst.get_real(vr("y")), 0.0, "nothing was written");
-    assert_behaves_like_fresh(&inst, dir.path());
-}
-
-#[test]
-fn unknown_value_references_are_named() {
-    let dir = resources();
-    let inst = initialized("unknown", dir.path());
-    assert_eq!(inst.set_real(&[(vr("y"), 1e-3), (99, 1.0)]), ERROR);
-    assert_eq!(
-        inst.last_error(),
-        "fmi2SetReal: unknown Real value reference 99"
-    );
-    assert_eq!(inst.get_real(vr("y")), 0.0, "a rejected set writes nothing");
-    assert_eq!(inst.try_get_real(8), Err(ERROR));
-    assert_eq!(
-        inst.last_error(),
-        "fmi2GetReal: unknown Real value reference 8"
-    );
-    assert_eq!(inst.try_get_integer(2), Err(ERROR));
-    assert_eq!(
-        inst.last_error(),
-        "fmi2GetInteger: unknown Integer value reference 2"
-    );
-    assert_eq!(inst.try_get_string(3), Err(ERROR));
-    assert_eq!(
-        inst.last_error(),
-        "fmi2GetString: unknown String value reference 3"
-    );
-    assert_eq!(inst.set_boolean(&[(0, true)]), ERROR);
-    assert_eq!(
-        inst.last_error(),
-        "fmi2SetBoolean: unknown Boolean value reference 0"
-    );
-    assert_behaves_like_fresh(&inst, dir.path());
-}
-
-#[test]
-fn fixed_parameters_cannot_be_set_after_initialization() {
-    let dir = resources();
-    let inst = initialized("fixed", dir.path());
-    assert_eq!(inst.set_string(&[(vr("feedforward"), "mass")]), ERROR);
-    assert_eq!(
-        inst.last_error(),
-        "fmi2SetString: variable \"feedforward\" is a fixed parameter and cannot be set after initialization"
-    );
-    assert_eq!(inst.set_real(&[(vr("ts"), 2e-4)]), ERROR);
-    assert!(
-        inst.last_error()
-            .contains("variable \"ts\" is a fixed parameter")
-    );
-    assert_eq!(inst.set_integer(&[(vr("cycles"), 2)]), ERROR);
-    assert!(
-        inst.last_error()
-            .contains("variable \"cycles\" is a fixed parameter")
-    );
-    assert_eq!(inst.get_string(vr("feedforward")), "default");
-    assert_behaves_like_fresh(&inst, dir.path());
-}
-
-#[test]
-fn do_step_before_initialization_is_rejected_and_the_instance_still_initializes() {
-    let dir = resources();
-    let inst = instance_in("early", dir.path());
-    assert_eq!(inst.step(0.0, TS), ERROR);
-    assert_eq!(
-        inst.last_error(),
-        "fmi2DoStep: illegal call sequence: not allowed in state Instantiated"
-    );
-    inst.initialize(0.0);
-    assert_behaves_like_fresh(&inst, dir.path());
-}
-
-#[test]
-fn zero_negative_and_skipping_steps_are_rejected() {
-    let dir = resources();
-    let inst = initialized("steps", dir.path());
-    for h in [0.0, -TS, f64::NAN] {
-        assert_eq!(inst.step(0.0, h), ERROR);
-        assert_eq!(
-            inst.last_error(),
-            format!("fmi2DoStep: communicationStepSize must be > 0 and finite, is {h}")
-        );
-    }
-    assert_eq!(inst.step(2.0 * TS, TS), ERROR);
-    assert!(
-        inst.last_error().starts_with(
-            "fmi2DoStep: currentCommunicationPoint 0.0002 skips ahead of the instance time 0"
-        ),
-        "{}",
-        inst.last_error()
-    );
-    assert_behaves_like_fresh(&inst, dir.path());
 }
 
 #[test]
@@ -349,80 +219,12 @@ fn unknown_feedforward_or_trajectory_is_refused_at_set() {
     assert_behaves_like_fresh(&inst, dir.path());
 }
 
-#[test]
-fn wrong_guid_null_logger_and_null_callbacks_return_null() {
-    let msgs = fmi()
-        .try_instantiate("guid", "{00000000-0000-0000-0000-000000000000}", None)
-        .unwrap_err();
-    assert_eq!(msgs.len(), 1, "{msgs:?}");
-    assert_eq!(msgs[0].status, ERROR);
-    assert_eq!(
-        msgs[0].text,
-        format!(
-            "fmi2Instantiate: GUID {{00000000-0000-0000-0000-000000000000}} does not match this FMU's GUID {}",
-            guid()
-        )
-    );
-    let g = std::ffi::CString::new(guid()).unwrap();
-    let no_logger = fmi2_testkit::Fmi2CallbackFunctions {
-        logger: None,
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: std::ptr::null_mut(),
-    };
-    for functions in [&no_logger as *const _, std::ptr::null()] {
-        // SAFETY: valid strings; the callbacks are NULL or a valid struct.
-        let c = unsafe {
-            (fmi().instantiate)(
-                c"nolog".as_ptr(),
-                fmi2_testkit::FMI2_CO_SIMULATION,
-                g.as_ptr(),
-                std::ptr::null(),
-                functions,
-                0,
-                0,
-            )
-        };
-        assert!(c.is_null());
-    }
-}
-
-/// A closed loop of `n` samples with a controller configured by `setup`.
-fn configured_loop(name: &str, dir: &Path, setup: impl Fn(&Instance<'_>), n: usize) -> Vec<Sample> {
-    let inst = instance_in(name, dir);
-    setup(&inst);
-    inst.initialize(0.0);
-    closed_loop(&inst, &mut nominal_plant(), 0, n)
-}
-
-fn fast_mass(inst: &Instance<'_>) {
-    assert_eq!(
-        inst.set_string(&[(vr("feedforward"), "mass"), (vr("trajectory"), "fast")]),
-        OK
-    );
-}
-
 fn dithered(inst: &Instance<'_>) {
     assert_eq!(
         inst.set_real(&[(vr("dither_std"), 80.0), (vr("dither_hold"), 0.01)]),
         OK
     );
     assert_eq!(inst.set_integer(&[(vr("dither_seed"), 7)]), OK);
-}
-
-#[test]
-fn two_instances_in_two_threads_equal_one_alone() {
-    let dir = resources();
-    let n = 8000;
-    let a = configured_loop("alone-a", dir.path(), |_| {}, n);
-    let b = configured_loop("alone-b", dir.path(), fast_mass, n);
-    assert_ne!(a, b);
-    let (pa, pb) = (dir.path().to_path_buf(), dir.path().to_path_buf());
-    let ta = std::thread::spawn(move || configured_loop("thread-a", &pa, |_| {}, n));
-    let tb = std::thread::spawn(move || configured_loop("thread-b", &pb, fast_mass, n));
-    assert_eq!(ta.join().unwrap(), a);
-    assert_eq!(tb.join().unwrap(), b);
 }
 
 #[test]

@@ -2,11 +2,10 @@
 //! written as a model file runs in the FMU exactly as the Rust inference runs it, bit for
 //! bit, for every network kind.
 
-use std::sync::OnceLock;
+mod common;
 
-use fmi2_testkit::{Fmi, Fmi2Status, file_uri};
-use fmu_controller::PgnnController;
-use fmu_export::Model;
+use common::{fmi, vr};
+use fmi2_testkit::{Fmi2Status, file_uri};
 use pgnn_models::FeedforwardModel;
 use pgnn_network::{Activation, Kind};
 use pgnn_physics::closed_loop::{ClosedLoop, Reference};
@@ -16,26 +15,6 @@ use pgnn_physics::params::{PlantParams, TS};
 use pgnn_physics::plant::Plant;
 use pgnn_physics::trajectory::{BackAndForth, Preset};
 use pgnn_training::train::{TrainConfig, train};
-
-fn fmi() -> &'static Fmi {
-    static FMI: OnceLock<Fmi> = OnceLock::new();
-    FMI.get_or_init(|| {
-        Fmi::load(
-            &fmi2_testkit::cdylib("fmu_controller", "fmu-controller"),
-            fmu_export::guid::<PgnnController>(),
-        )
-        .unwrap()
-    })
-}
-
-fn vr(name: &str) -> u32 {
-    PgnnController::INFO
-        .variables
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap()
-        .value_reference
-}
 
 fn trained(kind: Kind, activation: Activation) -> FeedforwardModel {
     let data = run_experiment(&PlantParams::default(), &ExperimentConfig::paper(0)).unwrap();

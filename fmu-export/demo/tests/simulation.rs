@@ -1,38 +1,12 @@
-//! A full run through the C API with exact expected values, and the positive paths:
-//! exports, version, start values, resources, reset, logging.
+//! FirstOrder through the C API with exact expected values: a full run against the
+//! closed-form solution, inputs between steps, the resources folder it was given, and its
+//! logged event. The generic C contract is `tests/conformance.rs`.
 
 mod common;
 
 use common::*;
 use fmu_export::ffi_types::*;
 use std::ffi::CStr;
-
-#[test]
-fn every_fmi2_function_is_exported() {
-    let missing: Vec<&str> = ALL_SYMBOLS
-        .iter()
-        .copied()
-        .filter(|s| !has_symbol(s))
-        .collect();
-    assert!(missing.is_empty(), "missing exports: {missing:?}");
-    assert_eq!(ALL_SYMBOLS.len(), 34);
-}
-
-#[test]
-fn version_and_platform() {
-    unsafe {
-        assert_eq!(
-            CStr::from_ptr((fmi().get_version)()).to_str().unwrap(),
-            "2.0"
-        );
-        assert_eq!(
-            CStr::from_ptr((fmi().get_types_platform)())
-                .to_str()
-                .unwrap(),
-            "default"
-        );
-    }
-}
 
 #[test]
 fn full_run_matches_the_exact_solution() {
@@ -84,21 +58,6 @@ fn full_run_matches_the_exact_solution() {
 }
 
 #[test]
-fn start_values_come_from_the_table() {
-    let inst = initialized("starts", 0.0, &[]);
-    assert_eq!(
-        [
-            inst.get_real(VR_K),
-            inst.get_real(VR_T),
-            inst.get_real(VR_X0),
-            inst.get_real(VR_U),
-            inst.get_real(VR_X)
-        ],
-        [1.0, 1.0, 0.0, 0.0, 0.0]
-    );
-}
-
-#[test]
 fn input_changes_between_steps_are_used() {
     let inst = initialized("inputs", 0.0, &[(VR_T, 2.0)]);
     let mut x = 0.0;
@@ -139,42 +98,6 @@ fn resource_uri_is_percent_decoded() {
 }
 
 #[test]
-fn a_non_file_resource_uri_is_a_logged_warning() {
-    let quiet = try_instantiate("http-quiet", &guid(), "http://example.org/resources").unwrap();
-    assert!(
-        quiet.messages().is_empty(),
-        "warnings are debug logging, off by default"
-    );
-    let inst =
-        try_instantiate_logging("http", &guid(), "http://example.org/resources", true).unwrap();
-    let msgs = inst.messages();
-    assert_eq!(msgs.len(), 1, "{msgs:?}");
-    assert_eq!(msgs[0].status, Fmi2Status::Warning);
-    assert!(msgs[0].text.contains("scheme \"http\""), "{}", msgs[0].text);
-}
-
-#[test]
-fn reset_returns_to_start_values() {
-    let inst = initialized("reset", 0.0, &[(VR_K, 3.0), (VR_U, 1.0)]);
-    assert_eq!(inst.step(0.0, 0.5), Fmi2Status::Ok);
-    assert!(inst.get_real(VR_X) > 0.0);
-    assert_eq!(unsafe { (fmi().reset)(inst.c) }, Fmi2Status::Ok);
-    assert_eq!(inst.setup(0.0), Fmi2Status::Ok);
-    assert_eq!(
-        unsafe { (fmi().enter_initialization_mode)(inst.c) },
-        Fmi2Status::Ok
-    );
-    assert_eq!(
-        [
-            inst.get_real(VR_K),
-            inst.get_real(VR_U),
-            inst.get_real(VR_X)
-        ],
-        [1.0, 0.0, 0.0]
-    );
-}
-
-#[test]
 fn debug_logging_enables_info_messages() {
     let inst = instance("logging");
     let cat = c"logEvents";
@@ -203,21 +126,4 @@ fn debug_logging_enables_info_messages() {
         (Fmi2Status::Ok, "logEvents", "logging")
     );
     assert_eq!(msgs[0].text, "initialized: k=2.5 T=1 x0=0");
-}
-
-#[test]
-fn info_messages_are_off_by_default_and_unknown_categories_rejected() {
-    let inst = initialized("quiet", 0.0, &[]);
-    assert!(inst.messages().is_empty(), "{:?}", inst.messages());
-    let cats = [c"noSuchCategory".as_ptr()];
-    assert_eq!(
-        unsafe { (fmi().set_debug_logging)(inst.c, FMI2_TRUE, 1, cats.as_ptr()) },
-        Fmi2Status::Error
-    );
-    assert!(
-        inst.last_error()
-            .contains("unknown log category \"noSuchCategory\""),
-        "{}",
-        inst.last_error()
-    );
 }

@@ -26,6 +26,8 @@ use std::sync::Mutex;
 pub use fmu_export::ffi_types::*;
 use libloading::Library;
 
+pub mod conformance;
+
 /// Every symbol of the FMI 2.0 co-simulation interface (fmpy binds them all, so a missing
 /// one fails its load).
 pub const ALL_SYMBOLS: &[&str] = &[

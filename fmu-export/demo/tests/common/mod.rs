@@ -4,8 +4,7 @@
 
 use std::sync::OnceLock;
 
-#[allow(unused_imports)]
-pub use fmi2_testkit::{ALL_SYMBOLS, Fmi, Message, callbacks};
+pub use fmi2_testkit::{Fmi, Message};
 
 #[allow(unused_imports)]
 pub use fmu_demo::{PANIC_TRIGGER_GAIN, VR_K, VR_RESOURCES, VR_T, VR_U, VR_X, VR_X0};
@@ -16,22 +15,19 @@ pub fn guid() -> String {
     fmu_export::guid::<fmu_demo::FirstOrder>()
 }
 
-pub fn resources_uri() -> String {
-    "file:///tmp/first%20order/resources".into()
+pub const RESOURCES_URI: &str = "file:///tmp/first%20order/resources";
+
+/// The FirstOrder cdylib cargo built next to the test, with [`RESOURCES_URI`].
+pub fn load() -> Fmi {
+    Fmi::load(&fmi2_testkit::cdylib("fmu_demo", "fmu-demo"), guid())
+        .unwrap()
+        .with_resources(RESOURCES_URI)
 }
 
-/// The FirstOrder cdylib, loaded once.
+/// [`load`], once per test binary.
 pub fn fmi() -> &'static Fmi {
     static FMI: OnceLock<Fmi> = OnceLock::new();
-    FMI.get_or_init(|| {
-        Fmi::load(&fmi2_testkit::cdylib("fmu_demo", "fmu-demo"), guid())
-            .unwrap()
-            .with_resources(resources_uri())
-    })
-}
-
-pub fn has_symbol(name: &str) -> bool {
-    fmi().has_symbol(name)
+    FMI.get_or_init(load)
 }
 
 /// Instantiated with the demo's GUID and resource URI.
@@ -59,16 +55,6 @@ pub fn initialized(name: &str, start: f64, params: &[(u32, f64)]) -> Instance {
 /// FMU returned NULL.
 pub fn try_instantiate(name: &str, guid: &str, resources: &str) -> Result<Instance, Vec<Message>> {
     fmi().try_instantiate(name, guid, Some(resources))
-}
-
-/// [`try_instantiate`] with `loggingOn` chosen.
-pub fn try_instantiate_logging(
-    name: &str,
-    guid: &str,
-    resources: &str,
-    logging_on: bool,
-) -> Result<Instance, Vec<Message>> {
-    fmi().try_instantiate_logging(name, guid, Some(resources), logging_on)
 }
 
 /// The exact solution of dx/dt = (k*u - x)/T over `h` from `x`.

@@ -1,0 +1,57 @@
+//! fmu-export's generic C contract (`fmi2_testkit::conformance`) on PgnnController.
+
+mod common;
+
+use std::path::PathBuf;
+
+use fmi2_testkit::conformance::{Refusal, Subject, Value};
+use fmi2_testkit::file_uri;
+use fmu_controller::PgnnController;
+use fmu_export::Model;
+use pgnn_models::FeedforwardModel;
+use pgnn_physics::feedforward::{FrictionCompensator, MassFeedforward};
+use pgnn_physics::params::TS;
+
+/// A resources folder as `cargo xtask fmu` packages it, with the models the two
+/// configurations use (fixed coefficients near the identified ones: the suite needs
+/// legal models, not identified ones).
+fn resources() -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("controller-conformance");
+    std::fs::create_dir_all(&dir).unwrap();
+    let friction = FeedforwardModel::Friction(FrictionCompensator {
+        m: 19.97,
+        fv: 41.2,
+        fc: 8.72,
+        ts: TS,
+    });
+    let mass = FeedforwardModel::Mass(MassFeedforward { m: 19.97, ts: TS });
+    std::fs::write(dir.join("friction.json"), friction.to_json()).unwrap();
+    std::fs::write(dir.join(pgnn_models::DEFAULT_FILE), friction.to_json()).unwrap();
+    std::fs::write(dir.join("mass.json"), mass.to_json()).unwrap();
+    dir
+}
+
+fn subject() -> Subject {
+    Subject {
+        fmi: common::load().with_resources(file_uri(&resources())),
+        info: &PgnnController::INFO,
+        step: TS,
+        // A measured position of a few mm that the PID and the reference both act on.
+        inputs: |k| vec![(common::vr("y"), 2e-3 * (k as f64 * 1e-3).sin())],
+        other: vec![
+            ("feedforward", Value::String("mass".into())),
+            ("trajectory", Value::String("fast".into())),
+            ("dither_std", Value::Real(80.0)),
+            ("dither_hold", Value::Real(0.01)),
+            ("dither_seed", Value::Integer(7)),
+        ],
+        refused_at_init: Refusal {
+            name: "ts",
+            value: Value::Real(0.0),
+            reason: "invalid parameter `ts` = 0: must be > 0",
+        },
+        long_run: 8000,
+    }
+}
+
+fmi2_testkit::conformance_tests!(subject);

@@ -1,0 +1,32 @@
+//! fmu-export's generic C contract (`fmi2_testkit::conformance`) on ClmPlant.
+
+mod common;
+
+use fmi2_testkit::conformance::{Refusal, Subject, Value};
+use fmu_export::Model;
+use fmu_plant::ClmPlant;
+use pgnn_physics::params::TS;
+
+fn subject() -> Subject {
+    Subject {
+        fmi: common::load(),
+        info: &ClmPlant::INFO,
+        step: TS,
+        // From the first break-away on, so the short comparisons see the mover move; the
+        // long runs reach the pause in which it sticks again.
+        inputs: |k| vec![(common::vr("u"), common::force(k + 300))],
+        other: vec![
+            ("m", Value::Real(5.0)),
+            ("y0", Value::Real(0.3)),
+            ("substeps", Value::Integer(3)),
+        ],
+        refused_at_init: Refusal {
+            name: "m",
+            value: Value::Real(0.0),
+            reason: "invalid parameter `m` = 0: must be finite and > 0",
+        },
+        long_run: 5000,
+    }
+}
+
+fmi2_testkit::conformance_tests!(subject);
