@@ -27,6 +27,8 @@ pub use fmu_export::ffi_types::*;
 use libloading::Library;
 
 pub mod conformance;
+pub mod soak;
+pub mod timing;
 
 /// Every symbol of the FMI 2.0 co-simulation interface (fmpy binds them all, so a missing
 /// one fails its load).
