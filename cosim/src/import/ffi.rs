@@ -18,6 +18,9 @@ pub type RawStatus = c_int;
 /// `fmi2Type`: `fmi2ModelExchange = 0`, `fmi2CoSimulation = 1`.
 pub type FmiType = c_int;
 pub const FMI2_CO_SIMULATION: FmiType = 1;
+/// `fmi2StatusKind`; `fmi2Terminated = 3`.
+pub type StatusKind = c_int;
+pub const FMI2_TERMINATED: StatusKind = 3;
 pub const FMI2_TRUE: FmiBoolean = 1;
 pub const FMI2_FALSE: FmiBoolean = 0;
 
@@ -69,6 +72,7 @@ type GetString =
 type SetString =
     unsafe extern "C" fn(Component, *const ValueReference, usize, *const FmiString) -> RawStatus;
 type DoStep = unsafe extern "C" fn(Component, FmiReal, FmiReal, FmiBoolean) -> RawStatus;
+type GetBooleanStatus = unsafe extern "C" fn(Component, StatusKind, *mut FmiBoolean) -> RawStatus;
 
 /// The functions the master calls, as plain function pointers. They stay valid while the
 /// [`Library`] they came from is loaded; [`super::fmu`] keeps both in one struct for that.
@@ -93,11 +97,15 @@ pub struct Functions {
     pub get_string: GetString,
     pub set_string: SetString,
     pub do_step: DoStep,
+    /// Asked after fmi2Discard whether the slave has terminated; optional, since an FMU
+    /// that never discards need not answer (absent: it has not terminated).
+    pub get_boolean_status: Option<GetBooleanStatus>,
 }
 
 /// FMI 2.0 functions every FMU must export but that this master never calls (FMU states,
-/// derivatives, asynchronous status). Their absence is reported, not fatal, so FMUs that
-/// leave out unused capabilities still run.
+/// derivatives, asynchronous status) or calls only when present (fmi2GetBooleanStatus).
+/// Their absence is reported, not fatal, so FMUs that leave out unused capabilities still
+/// run.
 pub const UNUSED_FUNCTIONS: &[&str] = &[
     "fmi2GetFMUstate",
     "fmi2SetFMUstate",
@@ -162,6 +170,7 @@ impl Functions {
                 get_string: symbol(lib, path, "fmi2GetString")?,
                 set_string: symbol(lib, path, "fmi2SetString")?,
                 do_step: symbol(lib, path, "fmi2DoStep")?,
+                get_boolean_status: symbol(lib, path, "fmi2GetBooleanStatus").ok(),
             })
         }
     }

@@ -7,7 +7,8 @@ use std::ptr::NonNull;
 use std::sync::Arc;
 
 use super::ffi::{
-    self, Component, FMI2_CO_SIMULATION, FMI2_FALSE, FMI2_TRUE, FmiBoolean, RawStatus,
+    self, Component, FMI2_CO_SIMULATION, FMI2_FALSE, FMI2_TERMINATED, FMI2_TRUE, FmiBoolean,
+    RawStatus,
 };
 use super::fmu::{InstantiateOptions, Loaded};
 use super::logger::{Callbacks, LogMessage, LogSink};
@@ -268,6 +269,24 @@ impl Fmu2Instance {
         // SAFETY: a live component of this library, in step mode.
         let raw = unsafe { (self.loaded.functions.do_step)(self.raw(), t, h, FMI2_TRUE) };
         self.check(|_| format!("fmi2DoStep(t={t}, h={h})"), mark, raw)
+    }
+
+    /// `fmi2GetBooleanStatus(fmi2Terminated)`: whether the slave says it cannot go further
+    /// (asked after fmi2Discard). `false` when the FMU does not export the function.
+    pub fn terminated(&mut self) -> Result<bool> {
+        self.require(
+            "fmi2GetBooleanStatus",
+            &[InstanceState::StepMode, InstanceState::Terminated],
+        )?;
+        let Some(get_boolean_status) = self.loaded.functions.get_boolean_status else {
+            return Ok(false);
+        };
+        let mut value = FMI2_FALSE;
+        let mark = self.sink.mark();
+        // SAFETY: a live component of this library; one fmi2Boolean slot.
+        let raw = unsafe { get_boolean_status(self.raw(), FMI2_TERMINATED, &mut value) };
+        self.check(|_| "fmi2GetBooleanStatus(fmi2Terminated)".into(), mark, raw)?;
+        Ok(value != FMI2_FALSE)
     }
 
     pub fn terminate(&mut self) -> Result<()> {
