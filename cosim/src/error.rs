@@ -86,6 +86,10 @@ pub enum Error {
         status: Status,
         log: FmuLog,
     },
+    #[error(
+        "FMU instance '{instance}' did not complete the step (fmi2Discard) and has not terminated: {reason}"
+    )]
+    Discarded { instance: String, reason: String },
     #[error("FMU instance '{instance}': {function} called in state {state}")]
     CallSequence {
         instance: String,
@@ -143,6 +147,7 @@ impl Error {
     pub fn status(&self) -> Option<Status> {
         match self {
             Error::Fmi { status, .. } => Some(*status),
+            Error::Discarded { .. } => Some(Status::Discard),
             Error::Run { source, .. } => source.status(),
             _ => None,
         }

@@ -1,14 +1,14 @@
 //! The run loop: set up, apply start values, initialize, exchange/observe/step until the
-//! stop time, terminate.
+//! stop time (or until a slave says it has terminated), terminate.
 //!
 //! Communication points are t_n = start + n*h, computed from n each time and never
 //! accumulated, so after a million steps the time is still exactly start + n*h.
 
 use std::time::{Duration, Instant};
 
-use crate::algorithm::Algorithm;
+use crate::algorithm::{Algorithm, SystemStep};
 use crate::error::{Error, Result};
-use crate::observer::{Observer, Point};
+use crate::observer::{Observer, Point, SystemView};
 use crate::system::{System, VarRef};
 use crate::value::Value;
 
@@ -67,11 +67,25 @@ pub struct Progress {
 }
 
 /// What a completed run did.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Summary {
     pub steps: u64,
     pub end_time: f64,
     pub wall: Duration,
+    /// The slave that ended the run before the stop time, if one did.
+    pub ended_by: Option<EndedBy>,
+}
+
+/// A slave that ended the run by saying it cannot go further (fmi2Discard with
+/// fmi2Terminated): the run ends cleanly at `time`, the last communication point every
+/// slave completed, with every row up to there recorded. (The row at `time` was observed
+/// before the step that ended the run, so with a decimation it is there only if `time` is
+/// on the decimation grid: after the step, some slaves may have moved on.)
+#[derive(Debug, Clone, PartialEq)]
+pub struct EndedBy {
+    pub slave: String,
+    pub time: f64,
+    pub reason: String,
 }
 
 impl Summary {
@@ -94,7 +108,15 @@ impl std::fmt::Display for Summary {
             self.end_time,
             self.wall.as_secs_f64(),
             self.steps_per_second()
-        )
+        )?;
+        if let Some(e) = &self.ended_by {
+            write!(
+                f,
+                "; ended at t = {} by '{}', which terminated ({})",
+                e.time, e.slave, e.reason
+            )?;
+        }
+        Ok(())
     }
 }
 
@@ -151,13 +173,15 @@ impl<'a> Execution<'a> {
         }
     }
 
-    /// Runs to the stop time. On failure the observers are flushed first, so what they
+    /// Runs to the stop time, or to the last completed communication point when a slave
+    /// says it has terminated ([`Summary::ended_by`]). On failure (including a slave that
+    /// discards a step without terminating) the observers are flushed first, so what they
     /// recorded before the failure is kept, and the error says at which step and time.
     pub fn run(mut self) -> Result<Summary> {
         let wall = Instant::now();
         let result = self.run_inner(wall);
         let flushed = self.observers.iter_mut().try_for_each(|o| o.flush());
-        let steps = result?;
+        let (steps, ended_by) = result?;
         flushed?;
         for slave in self.system.slaves_mut() {
             slave.terminate()?;
@@ -166,10 +190,12 @@ impl<'a> Execution<'a> {
             steps,
             end_time: self.experiment.time(steps),
             wall: wall.elapsed(),
+            ended_by,
         })
     }
 
-    fn run_inner(&mut self, wall: Instant) -> Result<u64> {
+    /// The loop; the number of steps completed and who ended it early.
+    fn run_inner(&mut self, wall: Instant) -> Result<(u64, Option<EndedBy>)> {
         let steps = self.experiment.steps()?;
         self.algorithm.prepare(self.system)?;
         let start = self.experiment.start;
@@ -191,9 +217,26 @@ impl<'a> Execution<'a> {
             let t = self.experiment.time(n);
             let h = self.experiment.time(n + 1) - t;
             self.point(n, t, false).map_err(|e| at(e, n, t))?;
-            self.algorithm
+            let outcome = self
+                .algorithm
                 .step(self.system, t, h)
                 .map_err(|e| at(e, n, t))?;
+            let name = |slave: usize| self.system.slaves()[slave].name().to_owned();
+            match outcome {
+                SystemStep::Completed => {}
+                SystemStep::Terminated { slave, reason } => {
+                    let ended_by = EndedBy {
+                        slave: name(slave),
+                        time: t,
+                        reason,
+                    };
+                    return Ok((n, Some(ended_by)));
+                }
+                SystemStep::Discarded { slave, reason } => {
+                    let instance = name(slave);
+                    return Err(at(Error::Discarded { instance, reason }, n, t));
+                }
+            }
             if let Some(p) = &mut self.progress {
                 if p.every > 0 && (n + 1) % p.every == 0 {
                     (p.callback)(&Progress {
@@ -207,7 +250,7 @@ impl<'a> Execution<'a> {
         }
         let t = self.experiment.time(steps);
         self.point(steps, t, true).map_err(|e| at(e, steps, t))?;
-        Ok(steps)
+        Ok((steps, None))
     }
 
     /// Exchange, then observe, at point n.
@@ -218,8 +261,9 @@ impl<'a> Execution<'a> {
             time: t,
             last,
         };
+        let mut view = SystemView::new(self.system, point);
         for o in &mut self.observers {
-            o.observe(point, self.system)?;
+            o.observe(&mut view)?;
         }
         Ok(())
     }

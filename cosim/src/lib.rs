@@ -26,5 +26,5 @@ pub mod value;
 
 pub use error::{Error, FmuLog, Result};
 pub use model_description::{Causality, Variability};
-pub use slave::{Slave, VariableInfo};
+pub use slave::{Slave, StepOutcome, VariableInfo};
 pub use value::{Value, ValueType};

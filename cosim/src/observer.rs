@@ -1,5 +1,7 @@
 //! Recording: observers see the system at each communication point, after the exchange
 //! (every input set for t_n) and before the step, so a row holds each variable at t_n.
+//! They see it through a [`SystemView`], which reads variables but cannot set inputs or
+//! step, so recording cannot change a run.
 //!
 //! [`CsvObserver`] writes fmpy-compatible CSV (first column `time`, then
 //! `component.variable` columns) with decimation; it flushes periodically and on failure,
@@ -11,6 +13,7 @@ use std::path::Path;
 use std::time::{Duration, Instant};
 
 use crate::error::{Error, Result};
+use crate::slave::VariableInfo;
 use crate::system::{System, VarRef};
 use crate::value::Value;
 
@@ -23,19 +26,69 @@ pub struct Point {
     pub last: bool,
 }
 
+/// The system at one communication point, read-only: values by [`VarRef`], names, the
+/// slaves' variables and the time. (Reading goes through `&mut self` because an FMU's get
+/// functions need the instance exclusively.)
+pub struct SystemView<'a> {
+    system: &'a mut System,
+    point: Point,
+}
+
+impl std::fmt::Debug for SystemView<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SystemView")
+            .field("system", &self.system)
+            .field("point", &self.point)
+            .finish()
+    }
+}
+
+impl<'a> SystemView<'a> {
+    pub fn new(system: &'a mut System, point: Point) -> Self {
+        SystemView { system, point }
+    }
+
+    pub fn point(&self) -> Point {
+        self.point
+    }
+
+    pub fn time(&self) -> f64 {
+        self.point.time
+    }
+
+    /// The names of the slaves, in system order (the `slave` index of a [`VarRef`]).
+    pub fn slave_names(&self) -> Vec<&str> {
+        self.system.slaves().iter().map(|s| s.name()).collect()
+    }
+
+    /// The variables of slave `slave`.
+    pub fn variables(&self, slave: usize) -> &[VariableInfo] {
+        self.system.slaves()[slave].variables()
+    }
+
+    /// Resolves `component.variable`.
+    pub fn resolve(&self, name: &str) -> Result<VarRef> {
+        self.system.resolve(name)
+    }
+
+    /// The value of `var` at this point.
+    pub fn get(&mut self, var: &VarRef) -> Result<Value> {
+        self.system.slaves_mut()[var.slave].get_value(var.value_reference, var.value_type)
+    }
+}
+
 /// Something that looks at the system at communication points.
 pub trait Observer {
-    fn observe(&mut self, point: Point, system: &mut System) -> Result<()>;
+    fn observe(&mut self, system: &mut SystemView<'_>) -> Result<()>;
     /// Makes everything observed so far durable; called at the end and when a run fails.
     fn flush(&mut self) -> Result<()>;
 }
 
 /// Reads the chosen variables.
-fn read_all(columns: &[VarRef], system: &mut System, row: &mut Vec<Value>) -> Result<()> {
+fn read_all(columns: &[VarRef], system: &mut SystemView<'_>, row: &mut Vec<Value>) -> Result<()> {
     row.clear();
     for c in columns {
-        let slave = &mut system.slaves_mut()[c.slave];
-        row.push(slave.get_value(c.value_reference, c.value_type)?);
+        row.push(system.get(c)?);
     }
     Ok(())
 }
@@ -89,7 +142,8 @@ impl<W: Write> CsvObserver<W> {
 }
 
 impl<W: Write> Observer for CsvObserver<W> {
-    fn observe(&mut self, point: Point, system: &mut System) -> Result<()> {
+    fn observe(&mut self, system: &mut SystemView<'_>) -> Result<()> {
+        let point = system.point();
         if point.step % self.decimation != 0 && !point.last {
             return Ok(());
         }
@@ -144,7 +198,8 @@ impl MemoryObserver {
 }
 
 impl Observer for MemoryObserver {
-    fn observe(&mut self, point: Point, system: &mut System) -> Result<()> {
+    fn observe(&mut self, system: &mut SystemView<'_>) -> Result<()> {
+        let point = system.point();
         if point.step % self.decimation != 0 && !point.last {
             return Ok(());
         }

@@ -48,6 +48,23 @@ impl VariableInfo {
     }
 }
 
+/// What a slave's `do_step` from t did. fmi2OK and fmi2Warning complete the step; an
+/// fmi2Discard does not, and then the slave either can still be driven (from a restored
+/// state or with another step: [`StepOutcome::Discarded`]) or says it cannot go further
+/// (`fmi2GetBooleanStatus(fmi2Terminated)`: [`StepOutcome::Terminated`]). fmi2Error and
+/// fmi2Fatal are errors, not outcomes.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum StepOutcome {
+    /// The slave is at t + h.
+    Completed,
+    /// fmi2Discard: the slave did not complete the step; `reason` is what it logged.
+    Discarded { reason: String },
+    /// fmi2Discard and fmi2Terminated: the slave ends at t, the last communication point it
+    /// completed (the FMI 2.0 way for an FMU to stop a simulation); `reason` is what it
+    /// logged.
+    Terminated { reason: String },
+}
+
 /// A co-simulation unit driven by the master. The calling sequence is that of FMI 2.0:
 /// `setup_experiment`, sets of start values, `enter_initialization_mode`,
 /// `exit_initialization_mode`, then gets, sets and `do_step`s, and `terminate`.
@@ -62,7 +79,8 @@ pub trait Slave: Send {
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<()>;
     fn enter_initialization_mode(&mut self) -> Result<()>;
     fn exit_initialization_mode(&mut self) -> Result<()>;
-    fn do_step(&mut self, t: f64, h: f64) -> Result<()>;
+    /// Steps from `t` by `h`; an `Err` is a failure of the slave (fmi2Error, fmi2Fatal).
+    fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome>;
     fn terminate(&mut self) -> Result<()>;
 
     fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()>;

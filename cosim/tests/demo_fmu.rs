@@ -145,3 +145,54 @@ fn the_demo_and_the_c_fmu_run_in_a_loop_from_an_ssp() {
     }
     assert_eq!(n, 101);
 }
+
+#[test]
+fn a_demo_fmu_that_discards_and_terminates_ends_the_run_at_the_last_completed_point() {
+    // FirstOrder discards a step whose state overflows and then reports fmi2Terminated:
+    // with k = 1e308, the step from the point where the input passes 1.8 overflows.
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = Fmu::open(demo_fmu(dir.path())).unwrap();
+    let log = common::mock::Log::default();
+    let mut system = System::new();
+    system
+        .add_slave(Box::new(common::mock::source("ramp", &log)))
+        .unwrap();
+    system
+        .add_slave(Box::new(fmu.instantiate("demo").unwrap()))
+        .unwrap();
+    system.connect("ramp.y", "demo.u").unwrap();
+    let columns = vec![
+        system.resolve("ramp.y").unwrap(),
+        system.resolve("demo.x").unwrap(),
+    ];
+    let k = system.resolve("demo.k").unwrap();
+    let mut memory = MemoryObserver::new(columns, 1);
+    let mut gs = GaussSeidel::new();
+    let experiment = Experiment {
+        start: 0.0,
+        stop: 3.0,
+        step: 0.1,
+    };
+    let mut exec = Execution::new(&mut system, &mut gs, experiment);
+    exec.start_values = vec![(k, Value::Real(1e308))];
+    exec.observers.push(&mut memory);
+    let summary = exec.run().unwrap();
+    let end = experiment.time(18);
+    assert_eq!((summary.steps, summary.end_time), (18, end));
+    let ended = summary.ended_by.unwrap();
+    assert_eq!((ended.slave.as_str(), ended.time), ("demo", end));
+    assert!(
+        ended.reason.starts_with(&format!(
+            "fmi2DoStep(t={end}, h={}) returned fmi2Discard: fmi2DoStep: state overflows",
+            experiment.time(19) - end
+        )),
+        "{}",
+        ended.reason
+    );
+    // Every row up to the end, the state finite in each.
+    let times: Vec<f64> = (0..=18).map(|n| experiment.time(n)).collect();
+    assert_eq!(memory.times, times);
+    assert_eq!(memory.real_column(0), times);
+    assert!(memory.real_column(1).iter().all(|x| x.is_finite()));
+    assert!(memory.real_column(1)[18] > 1e307, "the state was growing");
+}

@@ -1,7 +1,7 @@
 //! Gauss-Seidel at a communication point: connections resolved in feedthrough order, then
 //! every slave steps.
 
-use super::{Algorithm, exchange_order, read, step_all, write};
+use super::{Algorithm, SystemStep, exchange_order, read, step_all, write};
 use crate::error::Result;
 use crate::system::{Connection, System};
 
@@ -47,7 +47,7 @@ impl Algorithm for GaussSeidel {
         Ok(())
     }
 
-    fn step(&mut self, system: &mut System, t: f64, h: f64) -> Result<()> {
+    fn step(&mut self, system: &mut System, t: f64, h: f64) -> Result<SystemStep> {
         step_all(system, t, h)
     }
 }

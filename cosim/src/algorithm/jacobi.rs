@@ -3,7 +3,7 @@
 
 use rayon::prelude::*;
 
-use super::{Algorithm, read, step_all, write};
+use super::{Algorithm, SystemStep, read, step_all, write};
 use crate::error::Result;
 use crate::system::{Connection, System};
 use crate::value::Value;
@@ -52,12 +52,16 @@ impl Algorithm for Jacobi {
         Ok(())
     }
 
-    fn step(&mut self, system: &mut System, t: f64, h: f64) -> Result<()> {
+    /// In parallel every slave steps; the first error, else the first incomplete step, in
+    /// system order, is the outcome.
+    fn step(&mut self, system: &mut System, t: f64, h: f64) -> Result<SystemStep> {
         if self.parallel {
-            system
+            let outcomes: Vec<_> = system
                 .slaves_mut()
                 .par_iter_mut()
-                .try_for_each(|s| s.do_step(t, h))
+                .map(|s| s.do_step(t, h))
+                .collect();
+            SystemStep::first_of(outcomes)
         } else {
             step_all(system, t, h)
         }

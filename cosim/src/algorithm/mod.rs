@@ -22,6 +22,7 @@ pub use jacobi::Jacobi;
 pub use order::exchange_order;
 
 use crate::error::{Error, Result};
+use crate::slave::StepOutcome;
 use crate::system::{Connection, System};
 use crate::value::{Value, ValueType};
 
@@ -32,8 +33,48 @@ pub trait Algorithm: Send {
     fn prepare(&mut self, system: &System) -> Result<()>;
     /// Sets every connected input for the current communication point.
     fn exchange(&mut self, system: &mut System) -> Result<()>;
-    /// Steps every slave from `t` by `h`.
-    fn step(&mut self, system: &mut System, t: f64, h: f64) -> Result<()>;
+    /// Steps every slave from `t` by `h`, and says whether all of them completed the step.
+    fn step(&mut self, system: &mut System, t: f64, h: f64) -> Result<SystemStep>;
+}
+
+/// What stepping the whole system from t did: every slave completed, or the first slave (in
+/// system order) that did not, and what it said.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum SystemStep {
+    Completed,
+    /// Slave `slave` returned [`StepOutcome::Discarded`].
+    Discarded {
+        slave: usize,
+        reason: String,
+    },
+    /// Slave `slave` returned [`StepOutcome::Terminated`].
+    Terminated {
+        slave: usize,
+        reason: String,
+    },
+}
+
+impl SystemStep {
+    /// The system's outcome when slave `slave` had `outcome`.
+    pub fn of(slave: usize, outcome: StepOutcome) -> SystemStep {
+        match outcome {
+            StepOutcome::Completed => SystemStep::Completed,
+            StepOutcome::Discarded { reason } => SystemStep::Discarded { slave, reason },
+            StepOutcome::Terminated { reason } => SystemStep::Terminated { slave, reason },
+        }
+    }
+
+    /// The first error, else the first incomplete step, of outcomes in system order.
+    fn first_of(outcomes: Vec<Result<StepOutcome>>) -> Result<SystemStep> {
+        let mut first = SystemStep::Completed;
+        for (slave, outcome) in outcomes.into_iter().enumerate() {
+            let outcome = outcome?;
+            if first == SystemStep::Completed {
+                first = SystemStep::of(slave, outcome);
+            }
+        }
+        Ok(first)
+    }
 }
 
 /// The algorithms by name, for the command line.
@@ -87,10 +128,14 @@ fn write(system: &mut System, c: &Connection, value: &Value) -> Result<()> {
     slave.set_value(c.target.value_reference, value)
 }
 
-/// Steps all slaves one after the other.
-fn step_all(system: &mut System, t: f64, h: f64) -> Result<()> {
-    for slave in system.slaves_mut() {
-        slave.do_step(t, h)?;
+/// Steps the slaves one after the other, up to the first that does not complete the step
+/// (the others stay at t, where the run then ends or fails).
+fn step_all(system: &mut System, t: f64, h: f64) -> Result<SystemStep> {
+    for (i, slave) in system.slaves_mut().iter_mut().enumerate() {
+        match slave.do_step(t, h)? {
+            StepOutcome::Completed => {}
+            outcome => return Ok(SystemStep::of(i, outcome)),
+        }
     }
-    Ok(())
+    Ok(SystemStep::Completed)
 }

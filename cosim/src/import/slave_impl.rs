@@ -3,8 +3,9 @@
 use model_description::{Causality, ModelDescription};
 
 use super::instance::Fmu2Instance;
-use crate::error::Result;
-use crate::slave::{Slave, VariableInfo};
+use super::status::Status;
+use crate::error::{Error, Result};
+use crate::slave::{Slave, StepOutcome, VariableInfo};
 
 /// The variables of a description, with each output's direct-feedthrough inputs from
 /// `<ModelStructure><Outputs>`. An output whose `dependencies` attribute is absent depends
@@ -69,8 +70,31 @@ impl Slave for Fmu2Instance {
     fn exit_initialization_mode(&mut self) -> Result<()> {
         Fmu2Instance::exit_initialization_mode(self)
     }
-    fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
-        Fmu2Instance::do_step(self, t, h)
+    /// fmi2Discard becomes an outcome, Terminated when the FMU answers
+    /// `fmi2GetBooleanStatus(fmi2Terminated)` with true, with what it logged as the reason.
+    fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome> {
+        match Fmu2Instance::do_step(self, t, h) {
+            Ok(()) => Ok(StepOutcome::Completed),
+            Err(Error::Fmi {
+                status: Status::Discard,
+                function,
+                log,
+                ..
+            }) => {
+                let logged: Vec<&str> = log.0.iter().map(|m| m.message.as_str()).collect();
+                let reason = if logged.is_empty() {
+                    format!("{function} returned fmi2Discard")
+                } else {
+                    format!("{function} returned fmi2Discard: {}", logged.join("; "))
+                };
+                if self.terminated()? {
+                    Ok(StepOutcome::Terminated { reason })
+                } else {
+                    Ok(StepOutcome::Discarded { reason })
+                }
+            }
+            Err(e) => Err(e),
+        }
     }
     fn terminate(&mut self) -> Result<()> {
         Fmu2Instance::terminate(self)

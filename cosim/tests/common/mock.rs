@@ -1,11 +1,12 @@
 //! Mock slaves: a few real variables, outputs computed from inputs on get (direct
-//! feedthrough where declared), a state updated by `do_step`, and a shared call log.
+//! feedthrough where declared), a state updated by `do_step`, and a shared call log. A mock
+//! can fail, discard or terminate from a given time on.
 
 use std::sync::{Arc, Mutex};
 
 use pgnn_cosim::Causality;
 use pgnn_cosim::import::Status;
-use pgnn_cosim::{Error, FmuLog, Result, Slave, ValueType, VariableInfo};
+use pgnn_cosim::{Error, FmuLog, Result, Slave, StepOutcome, ValueType, VariableInfo};
 
 pub type Log = Arc<Mutex<Vec<String>>>;
 
@@ -20,7 +21,12 @@ pub struct Mock {
     reals: Vec<f64>,
     outputs: Outputs,
     step: Step,
+    /// From this time on, do_step fails with fmi2Error.
     pub fail_at: Option<f64>,
+    /// From this time on, do_step returns Discarded (fmi2Discard, not terminated).
+    pub discard_at: Option<f64>,
+    /// From this time on, do_step returns Terminated (fmi2Discard and fmi2Terminated).
+    pub terminate_at: Option<f64>,
     log: Log,
     /// Every (t, h) passed to do_step.
     pub steps: Arc<Mutex<Vec<(f64, f64)>>>,
@@ -46,6 +52,8 @@ impl Mock {
             outputs,
             step,
             fail_at: None,
+            discard_at: None,
+            terminate_at: None,
             log: Arc::clone(log),
             steps: Arc::default(),
         }
@@ -147,7 +155,7 @@ impl Slave for Mock {
     fn exit_initialization_mode(&mut self) -> Result<()> {
         Ok(())
     }
-    fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
+    fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome> {
         self.log.lock().unwrap().push(format!("step {}", self.name));
         if self.fail_at.is_some_and(|f| t >= f) {
             return Err(Error::Fmi {
@@ -157,11 +165,23 @@ impl Slave for Mock {
                 log: FmuLog::default(),
             });
         }
+        if self.discard_at.is_some_and(|f| t >= f) {
+            let reason = format!("mock discards at t = {t}");
+            return Ok(StepOutcome::Discarded { reason });
+        }
+        if self.terminate_at.is_some_and(|f| t >= f) {
+            let reason = format!("mock ends at t = {t}");
+            return Ok(StepOutcome::Terminated { reason });
+        }
         self.steps.lock().unwrap().push((t, h));
         (self.step)(&mut self.reals, t, h);
-        Ok(())
+        Ok(StepOutcome::Completed)
     }
     fn terminate(&mut self) -> Result<()> {
+        self.log
+            .lock()
+            .unwrap()
+            .push(format!("terminate {}", self.name));
         Ok(())
     }
     fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
