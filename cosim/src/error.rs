@@ -95,6 +95,10 @@ pub enum Error {
         value: std::ffi::c_int,
         log: FmuLog,
     },
+    #[error(
+        "FMU instance '{instance}' did not complete the step (fmi2Discard) and has not terminated: {reason}"
+    )]
+    Discarded { instance: String, reason: String },
     #[error("FMU instance '{instance}': {function} called in state {state}")]
     CallSequence {
         instance: String,
@@ -153,6 +157,7 @@ impl Error {
     pub fn status(&self) -> Option<Status> {
         match self {
             Error::Fmi { status, .. } => Some(*status),
+            Error::Discarded { .. } => Some(Status::Discard),
             Error::Run { source, .. } => source.status(),
             _ => None,
         }

@@ -25,6 +25,10 @@ use std::sync::Mutex;
 pub use fmi2_abi::*;
 use libloading::Library;
 
+pub mod conformance;
+pub mod soak;
+pub mod timing;
+
 /// Every symbol of the FMI 2.0 co-simulation interface (fmpy binds them all, so a missing
 /// one fails its load).
 pub const ALL_SYMBOLS: &[&CStr] = symbols::ALL;
