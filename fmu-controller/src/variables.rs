@@ -72,11 +72,11 @@ pub const VARIABLES: &[Variable] = &[
         .depends_on(&["y", "r_next"]),
     Variable::real("u_ff", vr::U_FF, OUT, DISCRETE)
         .unit("N")
-        .describe("Feedforward force (recursive inverse model, eq. CLMFeedforward of the paper)")
+        .describe("Feedforward force (recursive inverse model, eq. (7) of the paper)")
         .depends_on(&["r_next"]),
     Variable::real("u_fb", vr::U_FB, OUT, DISCRETE)
         .unit("N")
-        .describe("Feedback force of the PID (series form of eq. Feedback, Tustin at ts)")
+        .describe("Feedback force of the PID (series form of eq. (3) of the paper, Tustin at ts)")
         .depends_on(&["y"]),
     Variable::real("r", vr::R, OUT, DISCRETE).unit("m").describe("Reference position r(t_k)"),
     Variable::real("e", vr::E, OUT, DISCRETE)

@@ -95,17 +95,17 @@ pub const DEFAULT_FILE: &str = "feedforward.json";
 pub enum FeedforwardModel {
     /// No feedforward.
     None,
-    /// Mass-acceleration, eq:MassFeedforward.
+    /// Mass-acceleration, eq. (8).
     Mass(MassFeedforward),
-    /// Friction compensator, eq:FrictionCompensatorFeedforward.
+    /// Friction compensator, eq. (9).
     Friction(FrictionCompensator),
     /// The true plant's mass and friction (ripple excluded).
     Ideal(IdealFeedforward),
-    /// Black-box NNARX, eq:NNARXFeedforward.
+    /// Black-box NNARX, eq. (10).
     Nnarx(LearnedModel),
-    /// PGNN-I, eq:PGNNIFeedforward.
+    /// PGNN-I, eq. (15).
     Pgnn1(LearnedModel),
-    /// PGNN-II, eq:PGNNIIFeedforward.
+    /// PGNN-II, eq. (16).
     Pgnn2(LearnedModel),
 }
 

@@ -14,9 +14,9 @@ pub type Features = [f64; MAX_FEATURES];
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum FeatureMap {
-    /// eq:NNARXFeedforward: `r(t+1), r(t), r(t-1), r(t-2), u(t-1)`.
+    /// eq. (10): `r(t+1), r(t), r(t-1), r(t-2), u(t-1)`.
     Nnarx,
-    /// eq:PGNNIFeedforward, the physics-guided input transformation:
+    /// eq. (15), the physics-guided input transformation:
     /// `ddr(t), u(t-1), r(t), r(t-1), dr(t), dr(t-1), sign(dr(t)), sign(dr(t-1))`.
     PhysicsGuided,
 }
@@ -74,7 +74,7 @@ impl FeatureMap {
 
     /// Physical weights of the friction compensator `u = -u(t-1) + m ddr + fv (dr + dr1)
     /// + fc (sign dr + sign dr1)` on these inputs: the PGNN-II physics-layer start
-    /// (SPEC 4: `[0, m, fv, fv, fc, fc]` on the matching inputs, -1 on `u(t-1)`).
+    /// (docs/paper.md §4: `[0, m, fv, fv, fc, fc]` on the matching inputs, -1 on `u(t-1)`).
     pub fn friction_compensator_weights(self, m: f64, fv: f64, fc: f64) -> Option<Features> {
         match self {
             FeatureMap::PhysicsGuided => Some([m, -1.0, 0.0, 0.0, fv, fv, fc, fc]),

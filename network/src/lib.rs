@@ -1,5 +1,5 @@
-//! The learned inverse models of the paper (SPEC 4): NNARX (eq:NNARXFeedforward),
-//! PGNN-I (eq:PGNNIFeedforward) and PGNN-II (eq:PGNNIIFeedforward): a multi-layer
+//! The learned inverse models of the paper (docs/paper.md §4): NNARX (eq. (10)),
+//! PGNN-I (eq. (15)) and PGNN-II (eq. (16)): a multi-layer
 //! perceptron with one hidden layer, inputs and output normalized to [-1, 1], and for
 //! PGNN-II a parallel linear physics-guided layer on the same inputs.
 //!

@@ -1,5 +1,5 @@
 //! The network: normalized inputs `xn`, hidden layer `h = f(W1 xn + b1)`, output
-//! `un = W2 h + b2` (+ `Wp xn` for PGNN-II, eq:PGNNIIFeedforward with `T(x1) = x1`),
+//! `un = W2 h + b2` (+ `Wp xn` for PGNN-II, eq. (16) with `T(x1) = x1`),
 //! denormalized to a force.
 
 use pgnn_physics::feedforward::{InverseModel, Window};
@@ -14,11 +14,11 @@ use crate::normalization::MinMax;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Kind {
-    /// Black-box NNARX, eq:NNARXFeedforward.
+    /// Black-box NNARX, eq. (10).
     Nnarx,
-    /// Physics-guided inputs, eq:PGNNIFeedforward.
+    /// Physics-guided inputs, eq. (15).
     Pgnn1,
-    /// Physics-guided inputs plus the parallel physics layer, eq:PGNNIIFeedforward.
+    /// Physics-guided inputs plus the parallel physics layer, eq. (16).
     Pgnn2,
 }
 

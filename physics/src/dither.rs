@@ -1,4 +1,4 @@
-//! Dither for the identification experiment (SPEC 5): zero-mean white noise added to
+//! Dither for the identification experiment (docs/paper.md §5): zero-mean white noise added to
 //! the plant input, held constant over `hold` samples (0.01 s = 100 samples gives the
 //! paper's 100 Hz), from a seeded generator so that an experiment is reproducible.
 

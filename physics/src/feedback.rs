@@ -1,8 +1,8 @@
-//! The PID feedback controller of eq:Feedback, corrected, discretized by Tustin, for
+//! The PID feedback controller of eq. (3), corrected, discretized by Tustin, for
 //! any mover: parameterised by a gain and a bandwidth.
 //!
 //! # Deviation from the paper
-//! Printed, eq:Feedback reads
+//! Printed, eq. (3) reads
 //! `C(s) = 6600*((s + 5/6*2pi)/s + (s + 5/3*2pi)/(s + 30pi)) * 1/(s + 60pi)`.
 //! On the plant `1/(m s^2 + fv s)` that loop is unstable (closed-loop poles near
 //! `+0.29 +/- 1.84j` rad/s; see [`PRINTED`] and the tests). Its corner frequencies are
@@ -31,9 +31,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{ParameterError, positive};
 
-/// Gain of eq:Feedback [N/m].
+/// Gain of eq. (3) [N/m].
 pub const GAIN: f64 = 6600.0;
-/// Bandwidth the corner frequencies of eq:Feedback are placed for [Hz].
+/// Bandwidth the corner frequencies of eq. (3) are placed for [Hz].
 pub const BANDWIDTH: f64 = 5.0;
 
 /// The low-pass corner `6 fb` may be at most this fraction of the Nyquist frequency
@@ -182,7 +182,7 @@ pub fn series() -> TransferFunction {
     FeedbackSettings::PAPER.series()
 }
 
-/// eq:Feedback as printed: `6600*((s+wi)/s + (s+wz)/(s+wp)) / (s+wl)`. Unstable in
+/// eq. (3) as printed: `6600*((s+wi)/s + (s+wz)/(s+wp)) / (s+wl)`. Unstable in
 /// the loop; kept to document and test the deviation.
 pub fn printed() -> TransferFunction {
     let w = FeedbackSettings::PAPER.corners();
@@ -203,7 +203,7 @@ pub fn printed() -> TransferFunction {
 
 /// The two forms, for documentation: [`SERIES`] is what the project runs.
 pub const SERIES: &str = "6600*(s+5/6*2pi)/s*(s/(5/3*2pi)+1)/(s/(30pi)+1)/(s/(60pi)+1)";
-/// eq:Feedback as printed in the paper.
+/// eq. (3) as printed in the paper.
 pub const PRINTED: &str = "6600*((s+5/6*2pi)/s+(s+5/3*2pi)/(s+30pi))/(s+60pi)";
 
 /// Order of the feedback controller.
@@ -292,7 +292,7 @@ pub struct FeedbackController {
 }
 
 impl FeedbackController {
-    /// The corrected series PID of eq:Feedback (6600 N/m, 5 Hz) discretized with `ts`.
+    /// The corrected series PID of eq. (3) (6600 N/m, 5 Hz) discretized with `ts`.
     /// Not validated, as before settings existed; [`Self::new`] checks.
     pub fn pid(ts: f64) -> Self {
         Self::discretized(&FeedbackSettings::PAPER, ts)

@@ -1,14 +1,14 @@
-//! Inversion-based feedforward in the paper's recursive form (SPEC 4).
+//! Inversion-based feedforward in the paper's recursive form (docs/paper.md §4).
 //!
 //! Every feedforward of the paper is an inverse model
-//! `u(t) = f(r(t+1), r(t), r(t-1), r(t-2), u(t-1))` (eq:GeneralFeedforward). The same
+//! `u(t) = f(r(t+1), r(t), r(t-1), r(t-2), u(t-1))` (eq. (5)). The same
 //! function is used two ways:
 //! - in identification and training, series-parallel, on measured `y` and the measured
-//!   previous input (eq:InverseDynamics);
+//!   previous input (eq. (4));
 //! - as feedforward, recursively, on the reference and its own previous output
 //!   ([`RecursiveFeedforward`]).
 //!
-//! The physics-based forms come from eq:CLMFeedforward:
+//! The physics-based forms come from eq. (7):
 //! `u(t) = -u(t-1) + m ddr(t) + F(t) + F(t-1)` with `ddr(t) = 2/Ts^2 (r(t+1) - 2 r(t) + r(t-1))`
 //! and `dr(t) = (r(t+1) - r(t-1))/(2 Ts)`. The `-u(t-1)` makes the recursion's pole sit at
 //! `z = -1` (it inverts the ZOH zero): its output stays bounded only because the
@@ -73,7 +73,7 @@ impl Window {
     }
 }
 
-/// An inverse model `u(t) = f(window(t), u(t-1))` (eq:GeneralFeedforward).
+/// An inverse model `u(t) = f(window(t), u(t-1))` (eq. (5)).
 pub trait InverseModel: Send + Sync {
     /// The force at time `t` [N].
     fn force(&self, w: &Window, u_prev: f64) -> f64;
@@ -89,7 +89,7 @@ impl InverseModel for NoFeedforward {
     }
 }
 
-/// Mass-acceleration feedforward, eq:MassFeedforward: `u(t) = -u(t-1) + m ddr(t)`.
+/// Mass-acceleration feedforward, eq. (8): `u(t) = -u(t-1) + m ddr(t)`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct MassFeedforward {
     /// Estimated mass [kg].
@@ -105,7 +105,7 @@ impl InverseModel for MassFeedforward {
     }
 }
 
-/// Friction compensator, eq:FrictionCompensatorFeedforward (Yuen 2019b):
+/// Friction compensator, eq. (9) (Yuen 2019b):
 /// `u(t) = -u(t-1) + m ddr(t) + fv (dr(t) + dr(t-1)) + fc (sign dr(t) + sign dr(t-1))`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct FrictionCompensator {
@@ -127,7 +127,7 @@ impl InverseModel for FrictionCompensator {
     }
 }
 
-/// eq:CLMFeedforward with the true plant's mass and full friction model (Stribeck and
+/// eq. (7) with the true plant's mass and full friction model (Stribeck and
 /// the position sinusoid), ripple excluded: the best a friction model can do.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct IdealFeedforward {

@@ -5,9 +5,9 @@
 //!
 //! - [`params`]: Table I and the force ripple;
 //! - [`plant`]: the motor with an exact stick/slip integrator;
-//! - [`feedback`]: the (corrected) PID of eq:Feedback, Tustin-discretized;
+//! - [`feedback`]: the (corrected) PID of eq. (3), Tustin-discretized;
 //! - [`trajectory`]: third-order references and back-and-forth cycles;
-//! - [`feedforward`]: the recursive inverse-model feedforwards (eq:CLMFeedforward);
+//! - [`feedforward`]: the recursive inverse-model feedforwards (eq. (7));
 //! - [`closed_loop`]: the sampled-data loop of Fig. 2;
 //! - [`identification`]: the dithered experiment and least-squares baselines.
 //!

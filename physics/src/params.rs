@@ -7,7 +7,7 @@ use crate::error::{ParameterError, finite, non_negative, positive};
 /// Sampling time of the whole study, `Ts = 1e-4 s` (paper, Sec. II-A).
 pub const TS: f64 = 1e-4;
 
-/// Friction of eq:FrictionModel:
+/// Friction of eq. (2):
 /// `F = fv*dy + fc*sign(dy) + (fs - fc)*sign(dy)*exp(-(dy/vs)^2) + c1*sin(omega*y)`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct FrictionParams {
@@ -69,8 +69,8 @@ pub struct RippleHarmonic {
 /// Position-periodic force ripple with the magnet pitch as period.
 ///
 /// The paper's data come from a Simulink model with commutation and a Fourier model
-/// of the electromagnetics whose ripple parameters are not published (SPEC 1), so
-/// the ripple is a configurable Fourier series. An empty series reproduces eq:CLM
+/// of the electromagnetics whose ripple parameters are not published (docs/paper.md §1), so
+/// the ripple is a configurable Fourier series. An empty series reproduces eq. (1)
 /// exactly.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Ripple {
@@ -86,7 +86,7 @@ impl Ripple {
     /// Default amplitude of the fundamental [N]; see the crate docs for why.
     pub const DEFAULT_AMPLITUDE: f64 = 0.05;
 
-    /// No ripple: the plant is exactly eq:CLM.
+    /// No ripple: the plant is exactly eq. (1).
     pub fn none() -> Self {
         Self {
             period: Self::DEFAULT_PERIOD,
@@ -144,14 +144,14 @@ impl Ripple {
 pub struct PlantParams {
     /// Moving mass `m` [kg].
     pub mass: f64,
-    /// Friction of eq:FrictionModel.
+    /// Friction of eq. (2).
     pub friction: FrictionParams,
     /// Force ripple.
     pub ripple: Ripple,
 }
 
 impl PlantParams {
-    /// Table I of the paper, no ripple: exactly eq:CLM with eq:FrictionModel.
+    /// Table I of the paper, no ripple: exactly eq. (1) with eq. (2).
     pub fn table_i() -> Self {
         Self {
             mass: 19.96,
@@ -175,7 +175,7 @@ impl PlantParams {
         self.ripple.validate()
     }
 
-    /// Friction of eq:FrictionModel at velocity `v` and position `y`, with
+    /// Friction of eq. (2) at velocity `v` and position `y`, with
     /// `sign(0) = 0` (the value at rest is then just the position-dependent term).
     pub fn friction_force(&self, v: f64, y: f64) -> f64 {
         let f = &self.friction;
@@ -186,7 +186,7 @@ impl PlantParams {
     }
 
     /// Forces that depend on position only, acting also at rest: the sinusoid of
-    /// eq:FrictionModel plus the ripple [N].
+    /// eq. (2) plus the ripple [N].
     pub fn position_force(&self, y: f64) -> f64 {
         self.friction.c1 * (self.friction.omega * y).sin() + self.ripple.force(y)
     }

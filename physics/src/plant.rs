@@ -1,5 +1,5 @@
-//! The coreless linear motor: `m*ddy = u - F_fric(dy, y) - F_rip(y)` (eq:CLM with
-//! eq:FrictionModel and the ripple), input force held over each sample (ZOH),
+//! The coreless linear motor: `m*ddy = u - F_fric(dy, y) - F_rip(y)` (eq. (1) with
+//! eq. (2) and the ripple), input force held over each sample (ZOH),
 //! position sampled at the sample instants.
 //!
 //! # Integration

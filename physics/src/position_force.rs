@@ -1,4 +1,4 @@
-//! Position-dependent forces (the sinusoid of eq:FrictionModel and the ripple),
+//! Position-dependent forces (the sinusoid of eq. (2) and the ripple),
 //! evaluated cheaply near a base point.
 //!
 //! Inside one sample the mover travels a few micrometres, so every sinusoid
@@ -41,7 +41,7 @@ pub struct PositionForce {
 }
 
 impl PositionForce {
-    /// Collects the sinusoid of eq:FrictionModel and every ripple harmonic.
+    /// Collects the sinusoid of eq. (2) and every ripple harmonic.
     pub fn new(params: &PlantParams) -> Self {
         let mut terms = Vec::new();
         let f = &params.friction;

@@ -49,7 +49,7 @@ fn estimates_on_the_simulated_motor_are_close_to_table_i() {
         (fric.fc - plant.friction.fc).abs() < 0.1 * plant.friction.fc,
         "{fric:?}"
     );
-    // Mass explains most of the input, friction most of what remains (SPEC 6).
+    // Mass explains most of the input, friction most of what remains (as the paper reports).
     let none = data.mse(&NoFeedforward, split.test.clone());
     let m = data.mse(&mass, split.test.clone());
     let f = data.mse(&fric, split.test.clone());

@@ -210,7 +210,7 @@ fn ripple_off_is_exactly_eq_clm() {
         closed_loop_positions(IntegratorConfig::default(), &no_ripple),
         closed_loop_positions(IntegratorConfig::default(), &zero_amplitude)
     );
-    // eq:FrictionModel term by term at one point.
+    // eq. (2) term by term at one point.
     let f = FrictionParams::TABLE_I;
     let (v, y) = (2e-3, 0.03);
     let expected = f.fv * v

@@ -1,11 +1,11 @@
-//! Third-order references: SPEC 3 durations, limits respected, exact endpoints.
+//! Third-order references: docs/paper.md §3 durations, limits respected, exact endpoints.
 
 use pgnn_physics::params::TS;
 use pgnn_physics::trajectory::{BackAndForth, MotionLimits, PointToPoint, Preset};
 
 #[test]
 fn durations_are_those_of_the_spec() {
-    // SPEC 3: about 0.0040/0.0085/0.9835 (nominal), 0.0142/0.0001/0.2215 (fast),
+    // docs/paper.md §3: about 0.0040/0.0085/0.9835 (nominal), 0.0142/0.0001/0.2215 (fast),
     // 0.0010/0.0115/3.9865 (slow). Fast's t2 is 0 here: the continuous t2 is zero
     // up to rounding and is not rounded up to a whole sample.
     let expected = [

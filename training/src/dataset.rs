@@ -1,4 +1,4 @@
-//! Series-parallel regression data from the identification experiment (eq:InverseDynamics):
+//! Series-parallel regression data from the identification experiment (eq. (4)):
 //! features from the measured `y` and the measured previous input `u(t-1)`, target
 //! `u(t)`; stored by column (one vector per feature) for the block kernels.
 

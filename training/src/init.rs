@@ -1,7 +1,7 @@
 //! Seeded initial weights. Hidden layer: Nguyen-Widrow (MATLAB's `initnw`), which
 //! spreads the neurons' active regions over the normalized input range [-1, 1]; output
 //! layer uniform in [-0.5, 0.5]. PGNN-II's physics layer starts at the friction
-//! compensator (SPEC 4), expressed in normalized units.
+//! compensator (docs/paper.md §4), expressed in normalized units.
 
 use pgnn_network::Network;
 use rand::{Rng, SeedableRng};

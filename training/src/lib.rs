@@ -1,4 +1,4 @@
-//! Training of the learned feedforwards (SPEC 5): the identification data turned into
+//! Training of the learned feedforwards (docs/paper.md §5): the identification data turned into
 //! series-parallel regression data, Levenberg-Marquardt as MATLAB's `trainlm`, seeded
 //! restarts across all cores, and a selection that guards against networks that
 //! misbehave where the data are thin.

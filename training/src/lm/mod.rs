@@ -1,4 +1,4 @@
-//! Levenberg-Marquardt as MATLAB's `trainlm` does it (SPEC 5): the problem as a trait,
+//! Levenberg-Marquardt as MATLAB's `trainlm` does it (docs/paper.md §5): the problem as a trait,
 //! the solver as a builder of `with_*` settings, the termination reason as an enum.
 //!
 //! Why not the `levenberg-marquardt` crate: it is MINPACK's trust-region method on an
