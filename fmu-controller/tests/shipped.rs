@@ -3,40 +3,16 @@
 //! exported, and `resources/defaults.json` gives the feedback start values (at
 //! instantiation and after a reset), a malformed one failing instantiation with the reason.
 
-use std::path::Path;
-use std::sync::OnceLock;
+mod common;
 
-use fmi2_testkit::{Fmi, Fmi2Status, file_uri};
-use fmu_controller::PgnnController;
-use fmu_export::Model;
+use std::path::Path;
+
+use common::{fmi, guid as builtin, vr};
+use fmi2_testkit::{Fmi2Status, file_uri};
 use pgnn_models::FeedforwardModel;
 use pgnn_models::shipped::{ControllerDefaults, DEFAULTS_FILE, derived_guid, resource_files};
 use pgnn_physics::feedforward::MassFeedforward;
 use pgnn_physics::params::TS;
-
-fn builtin() -> String {
-    fmu_export::guid::<PgnnController>()
-}
-
-fn fmi() -> &'static Fmi {
-    static FMI: OnceLock<Fmi> = OnceLock::new();
-    FMI.get_or_init(|| {
-        Fmi::load(
-            &fmi2_testkit::cdylib("fmu_controller", "fmu-controller"),
-            builtin(),
-        )
-        .unwrap()
-    })
-}
-
-fn vr(name: &str) -> u32 {
-    PgnnController::INFO
-        .variables
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap()
-        .value_reference
-}
 
 const SHIPPED: ControllerDefaults = ControllerDefaults {
     fb_gain: 2_105.547_206_6,
@@ -61,19 +37,19 @@ fn the_derived_guid_is_accepted_and_the_shipped_feedback_is_the_start() {
         .try_instantiate_logging("exported", &guid, Some(&uri), true)
         .unwrap_or_else(|m| panic!("{m:?}"));
     let enter = || {
-        assert_eq!(inst.setup(0.0), Fmi2Status::Ok);
-        assert_eq!(inst.enter_initialization_mode(), Fmi2Status::Ok);
+        assert_eq!(inst.setup(0.0), Fmi2Status::OK);
+        assert_eq!(inst.enter_initialization_mode(), Fmi2Status::OK);
     };
     enter();
     assert_eq!(inst.get_real(vr("fb_gain")), SHIPPED.fb_gain);
     assert_eq!(inst.get_real(vr("fb_bandwidth")), SHIPPED.fb_bandwidth);
     // A set before initialization still wins, and a reset brings the shipped value back.
-    assert_eq!(inst.set_real(&[(vr("fb_gain"), 3000.0)]), Fmi2Status::Ok);
+    assert_eq!(inst.set_real(&[(vr("fb_gain"), 3000.0)]), Fmi2Status::OK);
     assert_eq!(inst.get_real(vr("fb_gain")), 3000.0);
-    assert_eq!(inst.reset(), Fmi2Status::Ok);
+    assert_eq!(inst.reset(), Fmi2Status::OK);
     enter();
     assert_eq!(inst.get_real(vr("fb_gain")), SHIPPED.fb_gain);
-    assert_eq!(inst.exit_initialization_mode(), Fmi2Status::Ok);
+    assert_eq!(inst.exit_initialization_mode(), Fmi2Status::OK);
     assert!(
         inst.messages()
             .iter()

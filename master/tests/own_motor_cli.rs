@@ -1,8 +1,8 @@
 //! Bad input to the own-motor commands that needs no FMU: identification data too poor
 //! for the least-squares fits (the regressor named), a time column that is not uniform,
-//! a model file of another sample time, feedback settings the controller refuses, and
-//! plant options without a plant. Each is a clear message and a non-zero exit. (The
-//! FMU cases, on the C test plant Motor8, are in tests/test_own_motor.py.)
+//! feedback settings the controller refuses, and plant options without a plant. Each is a clear message and a non-zero exit. (The
+//! FMU cases, on the C test plant Motor8, and a model of another sample time are in
+//! tests/test_own_motor.py.)
 
 use std::path::Path;
 use std::process::{Command, Output};
@@ -26,24 +26,6 @@ fn refused_with(code: i32, args: &[&str], expected: &str) -> String {
 /// A refusal by `pgnn` itself (exit code 1; the argument parser's are 2).
 fn refused(args: &[&str], expected: &str) -> String {
     refused_with(1, args, expected)
-}
-
-/// The packaged controller FMU's parts as `cargo xtask fmu` writes them (a stand-in
-/// binary: export only copies it).
-fn template(dir: &Path) -> std::path::PathBuf {
-    let md = fmu_export::model_description::<fmu_controller::PgnnController>();
-    let contents = fmu_package::FmuContents {
-        documentation: Some(fmu_package::documentation(&md, "note")),
-        model_description: md,
-        binaries: vec![(fmu_package::Platform::Linux64, b"library".to_vec())],
-        resources: vec![(
-            pgnn_models::DEFAULT_FILE.into(),
-            b"{\"kind\": \"none\"}".to_vec(),
-        )],
-    };
-    let path = dir.join("PgnnController.fmu");
-    fmu_package::write_fmu(&path, &contents).unwrap();
-    path
 }
 
 /// A `time,u,y,r` file of `y(k)` at 1e-4 s (the time column as `pgnn identify` writes it).
@@ -118,27 +100,6 @@ fn a_time_column_that_is_not_uniform_is_refused() {
         &args(&train(&gap, &dir.path().join("m.json"))),
         "the time column is not uniformly sampled: row 52 steps 0.0002 s after row 51, but row 3 steps 0.0001 s after row 2",
     );
-}
-
-#[test]
-fn a_model_of_another_sample_time_is_refused_at_export() {
-    let dir = tempfile::tempdir().unwrap();
-    let model = dir.path().join("mass.json");
-    std::fs::write(&model, "{\"kind\": \"mass\", \"m\": 8.0, \"ts\": 0.0002}").unwrap();
-    let template = template(dir.path());
-    refused(
-        &[
-            "export",
-            "--model",
-            model.to_str().unwrap(),
-            "--controller",
-            template.to_str().unwrap(),
-            "--out",
-            dir.path().join("C.fmu").to_str().unwrap(),
-        ],
-        "mass.json: the model was made for ts = 0.0002 s, but the controller PgnnController samples at ts = 0.0001 s",
-    );
-    assert!(!dir.path().join("C.fmu").exists());
 }
 
 #[test]

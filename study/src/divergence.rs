@@ -4,8 +4,8 @@
 //! with growing numbers (or until the plant gives up), and the user learns nothing.
 
 use pgnn_cosim::Value;
-use pgnn_cosim::observer::{Observer, Point};
-use pgnn_cosim::system::{System, VarRef};
+use pgnn_cosim::observer::{Observer, SystemView};
+use pgnn_cosim::system::VarRef;
 
 /// Where the error first left the bound.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -41,9 +41,8 @@ impl DivergenceGuard {
 }
 
 impl Observer for DivergenceGuard {
-    fn observe(&mut self, point: Point, system: &mut System) -> pgnn_cosim::Result<()> {
-        let slave = &mut system.slaves_mut()[self.error.slave];
-        let e = match slave.get_value(self.error.value_reference, self.error.value_type)? {
+    fn observe(&mut self, system: &mut SystemView<'_>) -> pgnn_cosim::Result<()> {
+        let e = match system.get(&self.error)? {
             Value::Real(x) => x.abs(),
             _ => f64::NAN,
         };
@@ -51,11 +50,11 @@ impl Observer for DivergenceGuard {
             return Ok(());
         }
         self.crossing = Some(Crossing {
-            time: point.time,
+            time: system.time(),
             error: e,
         });
         Err(pgnn_cosim::Error::Usage {
-            instance: slave.name().to_owned(),
+            instance: system.slave_names()[self.error.slave].to_owned(),
             why: format!(
                 "the tracking error |{}| = {e:e} m exceeds the divergence bound {} m",
                 self.error.name, self.bound
