@@ -340,11 +340,20 @@ def fmpy_jacobi_loop(plant_fmu, controller_fmu, steps, h=H):
     return out
 
 
-def fmpy_plant_loop(plant_fmu, controller_fmu, steps, plant_input, plant_output, h=H, controller_start=None, plant_start=None):
+def master_grid(steps, h=H):
+    """The communication points and steps of our master: t_n = n*h computed from n (never
+    accumulated) and the step t_(n+1) - t_n, which differs from h in the last bits (a plant
+    that divides its step into substeps sees the difference)."""
+    t = [n * h for n in range(steps + 1)]
+    return t[:-1], [t[n + 1] - t[n] for n in range(steps)]
+
+
+def fmpy_plant_loop(plant_fmu, controller_fmu, steps, plant_input, plant_output, h=H, controller_start=None, plant_start=None, on_master_grid=False):
     """PgnnController on any plant FMU with fmpy's FMU2Slave, Gauss-Seidel at each point:
     read the plant's output `plant_output`, set it as the controller's y, read the
     controller's u, set it as the plant's `plant_input`, step both. Returns arrays of
-    time, y, u, r, e (the controller's values at each point)."""
+    time, y, u, r, e (the controller's values at each point). With `on_master_grid`, the
+    steps are those of our master (`master_grid`) instead of h each."""
     from fmi_loop import Slave
 
     plant = Slave(plant_fmu, "plant", plant_start)
@@ -352,14 +361,15 @@ def fmpy_plant_loop(plant_fmu, controller_fmu, steps, plant_input, plant_output,
     py, pu = plant.vr[plant_output], plant.vr[plant_input]
     cy, cu, cr, ce = (ctrl.vr[n] for n in ("y", "u", "r", "e"))
     out = {k: np.empty(steps) for k in ("time", "y", "u", "r", "e")}
+    times, sizes = master_grid(steps, h) if on_master_grid else ([k * h for k in range(steps)], [h] * steps)
     for k in range(steps):
-        t = k * h
+        t, dt = times[k], sizes[k]
         y = plant.s.getReal([py])[0]
         ctrl.s.setReal([cy], [y])
         u, r, e = ctrl.s.getReal([cu, cr, ce])
         plant.s.setReal([pu], [u])
-        ctrl.s.doStep(t, h)
-        plant.s.doStep(t, h)
+        ctrl.s.doStep(t, dt)
+        plant.s.doStep(t, dt)
         out["time"][k], out["y"][k], out["u"][k], out["r"][k], out["e"][k] = t, y, u, r, e
     plant.close()
     ctrl.close()

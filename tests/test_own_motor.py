@@ -149,6 +149,8 @@ def test_evaluate_prints_and_writes_mae_and_largest_error_per_reference(chain):
 
 
 def test_the_exported_fmu_in_an_fmpy_loop_with_motor8_tracks_as_pgnn_evaluate_says_bit_for_bit(chain, motor8):
+    """fmpy steps the FMUs on our master's grid (t_n = n h, steps t_(n+1) - t_n): Motor8
+    splits each step into substeps, so it sees the last bits of the step size."""
     ev = chain["eval"]
     for ref in ("nominal", "fast", "slow"):
         steps = ev["samples"][ref]
@@ -159,6 +161,7 @@ def test_the_exported_fmu_in_an_fmpy_loop_with_motor8_tracks_as_pgnn_evaluate_sa
             plant_input="F",
             plant_output="x",
             controller_start={"feedforward": "default", "trajectory": ref, "cycles": 1},
+            on_master_grid=True,
         )
         # The MAE as pgnn computes it: |e| summed in order, divided by the samples.
         total = 0.0
@@ -167,6 +170,10 @@ def test_the_exported_fmu_in_an_fmpy_loop_with_motor8_tracks_as_pgnn_evaluate_sa
         assert total / steps * 1e6 == ev["mae_um"][ref], ref
         assert float(np.max(np.abs(out["e"]))) * 1e6 == ev["max_error_um"][ref], ref
     assert ev["samples"]["nominal"] == NOMINAL_CYCLE
+    # With exactly h per step, only those last bits differ.
+    plain = fmpy_plant_loop(motor8, chain["fmu"], NOMINAL_CYCLE, plant_input="F", plant_output="x",
+                            controller_start={"feedforward": "default", "trajectory": "nominal", "cycles": 1})
+    assert abs(np.mean(np.abs(plain["e"])) * 1e6 / ev["mae_um"]["nominal"] - 1) < 1e-9
 
 
 # ----------------------------------------------------------------------------- the study
