@@ -32,6 +32,19 @@ pub enum Error {
         #[source]
         source: model_description::Error,
     },
+    /// The archive's modelDescription.xml does not parse (the parser's message cut to an
+    /// excerpt: it may quote the file).
+    #[error("{path}: invalid modelDescription.xml: {problem}")]
+    InvalidModelDescription {
+        /// The archive.
+        path: PathBuf,
+        /// What the parser said, cut.
+        problem: String,
+    },
+    /// The archive breaks the policy for archives from others (a link, a name that
+    /// leaves the folder, a duplicate, a limit).
+    #[error(transparent)]
+    Archive(#[from] untrusted_input::Error),
     /// The parts do not make an FMU of this layout (a missing or unexpected entry, a
     /// resource name that leaves `resources/`, a description without co-simulation).
     #[error("{path}: {problem}")]

@@ -21,7 +21,7 @@ pub use contents::FmuContents;
 pub use documentation::documentation;
 pub use error::Error;
 pub use platform::Platform;
-pub use read::{MAX_ENTRY_BYTES, read_fmu};
+pub use read::{read_fmu, read_fmu_with};
 pub use write::write_fmu;
 
 /// The archive entry of the model description.

@@ -1,16 +1,17 @@
 //! Reading an FMU of this crate's layout back into its parts, so that an FMU can be
 //! rebuilt from another one's (the study's controller FMUs from the packaged template).
 //!
-//! The archive may come from anyone: every entry is checked against the layout, a
-//! resource name must stay inside `resources/`, and no entry is read past
-//! [`MAX_ENTRY_BYTES`]. What the layout does not hold (another platform's binary, a
-//! `sources/` folder, further documentation files) is refused by name rather than
-//! dropped, so writing the parts back loses nothing.
+//! The archive may come from anyone: it is opened under the policy of `untrusted-input`
+//! (names, types, duplicates and sizes checked before anything is read, every entry
+//! streamed through the limits), every entry is checked against the layout, and a
+//! resource name must stay inside `resources/`. What the layout does not hold (another
+//! platform's binary, a `sources/` folder, further documentation files) is refused by
+//! name rather than dropped, so writing the parts back loses nothing.
 
-use std::io::Read;
 use std::path::Path;
 
 use model_description::ModelDescription;
+use untrusted_input::{Archive, EXCERPT_CHARS, EntryKind, Limits, check_file_name, excerpt};
 
 use crate::contents::FmuContents;
 use crate::error::Error;
@@ -18,52 +19,32 @@ use crate::platform::Platform;
 use crate::write::check_resource_name;
 use crate::{BINARIES, DOCUMENTATION, MODEL_DESCRIPTION, RESOURCES};
 
-/// The largest entry read (uncompressed): far above any model's library or resources,
-/// far below what would exhaust memory.
-pub const MAX_ENTRY_BYTES: u64 = 512 << 20;
-
-/// Reads the FMU `path` into its parts.
+/// Reads the FMU `path` into its parts, within the default [`Limits`].
 pub fn read_fmu(path: &Path) -> Result<FmuContents, Error> {
+    read_fmu_with(path, &Limits::default())
+}
+
+/// Reads the FMU `path` into its parts, within `limits`.
+pub fn read_fmu_with(path: &Path, limits: &Limits) -> Result<FmuContents, Error> {
     let layout = |problem: String| Error::Layout {
         path: path.to_owned(),
         problem,
     };
-    let zip_error = |source| Error::Zip {
-        path: path.to_owned(),
-        source,
-    };
-    let file = std::fs::File::open(path).map_err(|source| Error::File {
-        path: path.to_owned(),
-        source,
-    })?;
-    let mut zip = zip::ZipArchive::new(file).map_err(zip_error)?;
+    let mut archive = Archive::open(path, limits)?;
+    let entries: Vec<(String, EntryKind)> = archive
+        .entries()
+        .map(|(name, kind)| (name.to_owned(), kind))
+        .collect();
 
     let mut xml = None;
     let mut documentation = None;
     let mut binaries: Vec<(Platform, String, Vec<u8>)> = Vec::new();
     let mut resources: Vec<(String, Vec<u8>)> = Vec::new();
-    for i in 0..zip.len() {
-        let mut entry = zip.by_index(i).map_err(zip_error)?;
-        let name = entry.name().to_owned();
-        if entry.is_dir() {
+    for (position, (name, kind)) in entries.into_iter().enumerate() {
+        if kind == EntryKind::Folder {
             continue;
         }
-        if entry.size() > MAX_ENTRY_BYTES {
-            return Err(layout(format!(
-                "entry \"{name}\" is {} bytes, more than the {MAX_ENTRY_BYTES} read",
-                entry.size()
-            )));
-        }
-        let mut bytes = Vec::new();
-        (&mut entry)
-            .take(MAX_ENTRY_BYTES + 1)
-            .read_to_end(&mut bytes)
-            .map_err(|e| layout(format!("entry \"{name}\": {e}")))?;
-        if bytes.len() as u64 > MAX_ENTRY_BYTES {
-            return Err(layout(format!(
-                "entry \"{name}\" holds more than the {MAX_ENTRY_BYTES} bytes read"
-            )));
-        }
+        let bytes = archive.read(position)?;
         let text = |bytes: Vec<u8>| {
             String::from_utf8(bytes).map_err(|_| layout(format!("entry \"{name}\" is not UTF-8")))
         };
@@ -103,9 +84,9 @@ pub fn read_fmu(path: &Path) -> Result<FmuContents, Error> {
 
     let xml = xml.ok_or_else(|| layout(format!("no {MODEL_DESCRIPTION}")))?;
     let model_description =
-        ModelDescription::from_xml(&xml).map_err(|source| Error::ModelDescription {
+        ModelDescription::from_xml(&xml).map_err(|e| Error::InvalidModelDescription {
             path: path.to_owned(),
-            source,
+            problem: excerpt(&e.to_string(), EXCERPT_CHARS).into_owned(),
         })?;
     let contents = FmuContents {
         model_description,
@@ -117,6 +98,12 @@ pub fn read_fmu(path: &Path) -> Result<FmuContents, Error> {
         .model_identifier()
         .ok_or_else(|| layout("the model description has no <CoSimulation> element".into()))?
         .to_owned();
+    check_file_name(&identifier).map_err(|why| {
+        layout(format!(
+            "modelIdentifier \"{}\" is not a plain file name: {why}",
+            excerpt(&identifier, EXCERPT_CHARS)
+        ))
+    })?;
     let binaries = binaries
         .into_iter()
         .map(|(platform, file, bytes)| {

@@ -189,11 +189,18 @@ fn read_refuses_archives_outside_the_layout_by_entry_name() {
     let path = dir.path().join("x.fmu");
     let xml = description().to_xml().unwrap();
     let md = ("modelDescription.xml", xml.as_bytes());
-    let cases: [(Entries<'_>, &str); 6] = [
-        (
-            &[md, ("resources/../../etc/passwd", b"x")],
-            "resources/../../etc/passwd",
-        ),
+    // The archive policy (untrusted-input) refuses a name that leaves the folder before
+    // the layout is looked at.
+    raw_zip(&path, &[md, ("resources/../../etc/passwd", b"x")]);
+    let err = read_fmu(&path).unwrap_err();
+    assert!(
+        matches!(err, Error::Archive(_))
+            && err.to_string().contains(
+                "entry \"resources/../../etc/passwd\" refused: the name has a \"..\" part"
+            ),
+        "{err}"
+    );
+    let cases: [(Entries<'_>, &str); 5] = [
         (
             &[md, ("binaries/darwin64/Lag.dylib", b"x")],
             "platform \"darwin64\"",
@@ -221,7 +228,12 @@ fn read_refuses_archives_outside_the_layout_by_entry_name() {
         );
     }
     std::fs::write(&path, b"not a zip").unwrap();
-    assert!(matches!(read_fmu(&path).unwrap_err(), Error::Zip { .. }));
+    let err = read_fmu(&path).unwrap_err();
+    assert!(
+        matches!(err, Error::Archive(_))
+            && err.to_string().contains("is not a readable zip archive"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -235,4 +247,43 @@ fn platforms_name_their_folders_and_libraries() {
         assert_eq!(Platform::from_folder(p.folder()), Some(p));
     }
     assert_eq!(Platform::from_folder("win64"), None);
+}
+
+#[test]
+fn read_applies_the_archive_policy_shared_with_the_master() {
+    use untrusted_input::craft::{RawEntry, raw_zip as crafted};
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("x.fmu");
+    let xml = description().to_xml().unwrap();
+    let md = RawEntry::file("modelDescription.xml", xml.as_bytes());
+    let read = |entries: &[RawEntry]| {
+        std::fs::write(&path, crafted(entries)).unwrap();
+        read_fmu(&path).unwrap_err().to_string()
+    };
+    let err = read(&[
+        md.clone(),
+        RawEntry::symlink("resources/model.json", "/etc/passwd"),
+    ]);
+    assert!(
+        err.contains("entry \"resources/model.json\" refused: it is a symbolic link"),
+        "{err}"
+    );
+    let err = read(&[md.clone(), md.clone()]);
+    assert!(err.contains("the archive holds it twice"), "{err}");
+    let err = read(&[
+        md.clone(),
+        RawEntry::file("binaries/linux64/Lag.so", b"x").declaring(16 << 40),
+    ]);
+    assert!(err.contains("max-unpacked-size"), "{err}");
+    // A modelIdentifier that is a path.
+    let mut md_evil = description();
+    md_evil.co_simulation.as_mut().unwrap().model_identifier = "../Lag".into();
+    let evil = md_evil.to_xml().unwrap();
+    let err = read(&[RawEntry::file("modelDescription.xml", evil.as_bytes())]);
+    assert!(
+        err.contains(
+            "modelIdentifier \"../Lag\" is not a plain file name: it holds a path separator"
+        ),
+        "{err}"
+    );
 }
