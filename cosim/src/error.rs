@@ -36,26 +36,30 @@ pub enum Error {
     },
     #[error(transparent)]
     Io(#[from] std::io::Error),
-    #[error("{path} is not a readable zip archive: {source}")]
-    Zip {
-        path: PathBuf,
-        #[source]
-        source: zip::result::ZipError,
-    },
     #[error(transparent)]
     ZipRaw(#[from] zip::result::ZipError),
     #[error("{archive} holds no {entry}")]
     MissingEntry { archive: PathBuf, entry: String },
-    #[error("{fmu}: invalid modelDescription.xml: {source}")]
-    ModelDescriptionXml {
-        fmu: PathBuf,
-        #[source]
-        source: model_description::Error,
-    },
+    /// The parser's message, cut to an excerpt: it may quote the file.
+    #[error("{fmu}: invalid modelDescription.xml: {problem}")]
+    ModelDescriptionXml { fmu: PathBuf, problem: String },
     #[error("{fmu}: modelDescription.xml breaks FMI 2.0 rules: {problems}")]
     InvalidModelDescription { fmu: PathBuf, problems: String },
     #[error("{fmu}: not an FMI 2.0 co-simulation FMU ({why})")]
     NotCoSimulation { fmu: PathBuf, why: String },
+    #[error("{fmu}: modelIdentifier \"{identifier}\" is not a plain file name: {why}")]
+    ModelIdentifier {
+        fmu: PathBuf,
+        identifier: String,
+        why: String,
+    },
+    #[error("{fmu}: {binary} is not an {expected} ELF shared object (found {found})")]
+    WrongBinary {
+        fmu: PathBuf,
+        binary: String,
+        expected: &'static str,
+        found: String,
+    },
     #[error("{fmu}: no linux64 binary {expected} (the archive's binaries: {available})")]
     MissingBinary {
         fmu: PathBuf,
@@ -125,18 +129,34 @@ pub enum Error {
     AlgebraicLoop { cycle: Vec<String> },
     #[error("{path}: invalid SSP system description: {problem}")]
     Ssp { path: PathBuf, problem: String },
-    #[error("{path}: cannot parse XML: {source}")]
-    Xml {
-        path: PathBuf,
-        #[source]
-        source: quick_xml::DeError,
-    },
+    /// The parser's message, cut to an excerpt: it may quote the file.
+    #[error("{path}: cannot parse XML: {problem}")]
+    Xml { path: PathBuf, problem: String },
+    #[error("{path} is not an SSP system: {why}")]
+    NotAnSsp { path: PathBuf, why: String },
+    /// An archive or text file refused by the policy of `untrusted-input`.
+    #[error(transparent)]
+    Untrusted(#[from] untrusted_input::Error),
     #[error(transparent)]
     XmlWrite(#[from] quick_xml::SeError),
     #[error(transparent)]
     Csv(#[from] csv::Error),
     #[error("invalid experiment: {0}")]
     Experiment(String),
+    #[error("--out {out} is an input of the run ({input}): refusing to overwrite it")]
+    OutputIsInput { out: PathBuf, input: PathBuf },
+    /// SIGINT or SIGTERM: the run stopped after a whole row.
+    #[error("interrupted by {signal}")]
+    Interrupted { signal: &'static str },
+    /// A run that failed after recording started: its rows are kept in `partial`, the
+    /// previous results in `out` are untouched.
+    #[error("{source}; the rows recorded before that are in {partial} ({out} is unchanged)")]
+    Partial {
+        #[source]
+        source: Box<Error>,
+        partial: PathBuf,
+        out: PathBuf,
+    },
     #[error("at t = {time} (step {step}): {source}")]
     Run {
         time: f64,
@@ -152,13 +172,22 @@ impl Error {
         move |source| Error::File { path, source }
     }
 
+    /// The signal that interrupted the run, looking through the context.
+    pub fn interrupted(&self) -> Option<&'static str> {
+        match self {
+            Error::Interrupted { signal, .. } => Some(signal),
+            Error::Run { source, .. } | Error::Partial { source, .. } => source.interrupted(),
+            _ => None,
+        }
+    }
+
     /// The fmi2Status of a failed FMI call, looking through the run context (`None` also
     /// for [`Error::UnknownStatus`], a number that is no status).
     pub fn status(&self) -> Option<Status> {
         match self {
             Error::Fmi { status, .. } => Some(*status),
             Error::Discarded { .. } => Some(Status::Discard),
-            Error::Run { source, .. } => source.status(),
+            Error::Run { source, .. } | Error::Partial { source, .. } => source.status(),
             _ => None,
         }
     }

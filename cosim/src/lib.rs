@@ -8,7 +8,8 @@
 //! - [`ssp`]: reads and writes SSP 1.0 system structure files (`.ssd`, `.ssp`).
 //! - [`algorithm`]: Gauss-Seidel (ordered by declared direct feedthrough) and Jacobi, fixed
 //!   communication step.
-//! - [`observer`]: CSV recording with decimation.
+//! - [`observer`]: CSV recording with decimation, whole rows only.
+//! - [`result_file`]: the result CSV written beside its target, renamed into place at the end.
 //! - [`execution`]: the run loop, start values, progress and summary.
 //! - [`simulate`]: SSP file in, result CSV out, in one call (the CLI's back end).
 
@@ -17,6 +18,7 @@ pub mod error;
 pub mod execution;
 pub mod import;
 pub mod observer;
+pub mod result_file;
 pub mod simulate;
 pub mod slave;
 pub mod ssp;

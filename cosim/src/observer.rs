@@ -4,11 +4,12 @@
 //! step, so recording cannot change a run.
 //!
 //! [`CsvObserver`] writes fmpy-compatible CSV (first column `time`, then
-//! `component.variable` columns) with decimation; it flushes periodically and on failure,
-//! so a failed run keeps every row recorded before the failure.
+//! `component.variable` columns) with decimation; it writes whole rows only, periodically
+//! and on failure, so a failed run keeps every row recorded before the failure and a
+//! crashed one every row but those of the last [`FLUSH_INTERVAL`].
 
 use std::fs::File;
-use std::io::{BufWriter, Write};
+use std::io::Write;
 use std::path::Path;
 use std::time::{Duration, Instant};
 
@@ -93,14 +94,25 @@ fn read_all(columns: &[VarRef], system: &mut SystemView<'_>, row: &mut Vec<Value
     Ok(())
 }
 
-/// How often buffered rows are pushed to the file even without a failure, so that a crash
+/// How often recorded rows are pushed to the file even without a failure, so that a crash
 /// inside an FMU (which no error path sees) loses at most this much.
-const FLUSH_INTERVAL: Duration = Duration::from_millis(250);
+pub const FLUSH_INTERVAL: Duration = Duration::from_millis(250);
+
+/// Rows held back at most (bytes) before they are written, whatever the interval.
+const MAX_PENDING: usize = 1 << 20;
 
 /// CSV recording of chosen variables at every `decimation`-th communication point.
+///
+/// Rows are formatted whole into a buffer and the buffer goes to the writer in one
+/// `write_all` at a row boundary, at least every [`FLUSH_INTERVAL`]: a process that dies
+/// (a crashing FMU, a kill) leaves a file of whole rows, short of at most the last
+/// interval, never a torn row.
 #[derive(Debug)]
 pub struct CsvObserver<W: Write> {
-    writer: csv::Writer<W>,
+    out: W,
+    /// Whole rows not yet written.
+    pending: Vec<u8>,
+    format: csv::WriterBuilder,
     columns: Vec<VarRef>,
     decimation: u64,
     row: Vec<Value>,
@@ -108,36 +120,55 @@ pub struct CsvObserver<W: Write> {
     last_flush: Instant,
 }
 
-impl CsvObserver<BufWriter<File>> {
+impl CsvObserver<File> {
     /// Creates (truncates) `path` and writes the header.
     pub fn create(path: impl AsRef<Path>, columns: Vec<VarRef>, decimation: u64) -> Result<Self> {
         let path = path.as_ref();
         let file = File::create(path).map_err(Error::file(path))?;
-        Self::new(BufWriter::new(file), columns, decimation)
+        Self::new(file, columns, decimation)
     }
 }
 
 impl<W: Write> CsvObserver<W> {
-    /// Writes the header `time,<columns>`; `decimation` 0 is taken as 1.
-    pub fn new(writer: W, columns: Vec<VarRef>, decimation: u64) -> Result<Self> {
-        let mut writer = csv::WriterBuilder::new().from_writer(writer);
-        let header = std::iter::once("time").chain(columns.iter().map(|c| c.name.as_str()));
-        writer.write_record(header)?;
-        Ok(CsvObserver {
-            writer,
+    /// Writes the header `time,<columns>` (at once); `decimation` 0 is taken as 1.
+    pub fn new(out: W, columns: Vec<VarRef>, decimation: u64) -> Result<Self> {
+        let mut format = csv::WriterBuilder::new();
+        // A row's own buffer: what does not fit goes on to `pending` in pieces, still
+        // before the row is written.
+        format.buffer_capacity(1024);
+        let mut observer = CsvObserver {
+            out,
+            pending: Vec::with_capacity(64 << 10),
+            format,
             fields: Vec::with_capacity(columns.len() + 1),
             row: Vec::with_capacity(columns.len()),
             columns,
             decimation: decimation.max(1),
             last_flush: Instant::now(),
-        })
+        };
+        let header: Vec<String> = std::iter::once("time".to_owned())
+            .chain(observer.columns.iter().map(|c| c.name.clone()))
+            .collect();
+        observer.push_row(&header)?;
+        observer.flush()?;
+        Ok(observer)
     }
 
-    /// The underlying writer, flushed.
-    pub fn into_inner(self) -> Result<W> {
-        self.writer
+    /// Formats one record onto `pending`.
+    fn push_row(&mut self, fields: &[String]) -> Result<()> {
+        // The buffer moves into a writer for the one record and back: no copy.
+        let mut writer = self.format.from_writer(std::mem::take(&mut self.pending));
+        writer.write_record(fields)?;
+        self.pending = writer
             .into_inner()
-            .map_err(|e| Error::Io(std::io::Error::other(e.to_string())))
+            .map_err(|e| Error::Io(std::io::Error::other(e.to_string())))?;
+        Ok(())
+    }
+
+    /// The underlying writer, every row written.
+    pub fn into_inner(mut self) -> Result<W> {
+        self.flush()?;
+        Ok(self.out)
     }
 }
 
@@ -148,18 +179,25 @@ impl<W: Write> Observer for CsvObserver<W> {
             return Ok(());
         }
         read_all(&self.columns, system, &mut self.row)?;
-        self.fields.clear();
-        self.fields.push(format!("{:?}", point.time));
-        self.fields.extend(self.row.iter().map(ToString::to_string));
-        self.writer.write_record(&self.fields)?;
-        if self.last_flush.elapsed() >= FLUSH_INTERVAL {
+        let mut fields = std::mem::take(&mut self.fields);
+        fields.clear();
+        fields.push(format!("{:?}", point.time));
+        fields.extend(self.row.iter().map(ToString::to_string));
+        let pushed = self.push_row(&fields);
+        self.fields = fields;
+        pushed?;
+        if self.pending.len() >= MAX_PENDING || self.last_flush.elapsed() >= FLUSH_INTERVAL {
             self.flush()?;
         }
         Ok(())
     }
 
     fn flush(&mut self) -> Result<()> {
-        self.writer.flush()?;
+        if !self.pending.is_empty() {
+            self.out.write_all(&self.pending)?;
+            self.pending.clear();
+        }
+        self.out.flush()?;
         self.last_flush = Instant::now();
         Ok(())
     }

@@ -1,11 +1,19 @@
 //! One call from an SSP file to a result CSV: what `pgnn simulate` and `pgnn batch` run.
+//!
+//! Nothing is lost on the way: the options, the experiment, the `--set` values, the
+//! recorded columns, the algorithm's plan (an algebraic loop) and the output path are all
+//! checked before the output is touched; rows go to a [`ResultFile`] beside the target;
+//! an interrupt (a flag the CLI's signal handler sets) ends the run after a whole row.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use crate::algorithm::{Algorithm, AlgorithmKind, GaussSeidel, Jacobi};
 use crate::error::{Error, Result};
 use crate::execution::{Execution, Experiment, ProgressHook, Summary};
-use crate::observer::CsvObserver;
+use crate::observer::{CsvObserver, Observer, SystemView};
+use crate::result_file::ResultFile;
 use crate::ssp::{LoadOptions, load};
 use crate::system::{System, VarRef};
 use crate::value::{Value, ValueType};
@@ -28,6 +36,8 @@ pub struct SimulateOptions {
     pub record: Vec<String>,
     pub decimation: u64,
     pub load: LoadOptions,
+    /// Set to a signal number (SIGINT 2, SIGTERM 15) to end the run after the current row.
+    pub interrupt: Option<Arc<AtomicUsize>>,
 }
 
 impl Default for SimulateOptions {
@@ -42,6 +52,7 @@ impl Default for SimulateOptions {
             record: Vec::new(),
             decimation: 1,
             load: LoadOptions::default(),
+            interrupt: None,
         }
     }
 }
@@ -78,13 +89,122 @@ pub fn all_outputs(system: &System) -> Vec<VarRef> {
     out
 }
 
-/// Loads `system_path`, runs it and writes the CSV `out`.
+/// The name of a signal number, for messages.
+pub fn signal_name(signal: usize) -> &'static str {
+    match signal {
+        1 => "SIGHUP",
+        2 => "SIGINT",
+        15 => "SIGTERM",
+        _ => "a signal",
+    }
+}
+
+/// Ends the run at the first communication point after the flag is set; observed after
+/// the CSV, so the row of that point is recorded whole first.
+struct Interrupt<'a>(&'a AtomicUsize);
+
+impl Observer for Interrupt<'_> {
+    fn observe(&mut self, _: &mut SystemView<'_>) -> Result<()> {
+        match self.0.load(Ordering::Relaxed) {
+            0 => Ok(()),
+            signal => Err(Error::Interrupted {
+                signal: signal_name(signal),
+            }),
+        }
+    }
+
+    fn flush(&mut self) -> Result<()> {
+        Ok(())
+    }
+}
+
+/// The experiment has at least one step and distinct communication points whose spacing
+/// is the step (a start time so large that `t + h` rounds to `t`, or a step longer than
+/// the run, would record the same time twice or nothing at all).
+pub fn check_experiment(experiment: &Experiment) -> Result<u64> {
+    let steps = experiment.steps()?;
+    let Experiment { start, stop, step } = *experiment;
+    if steps == 0 {
+        return Err(Error::Experiment(format!(
+            "the step {step} s does not fit between the start time {start} s and the stop time {stop} s: no communication step"
+        )));
+    }
+    for n in [0, steps - 1] {
+        let t = experiment.time(n);
+        let h = experiment.time(n + 1) - t;
+        if !((h - step).abs() <= 1e-6 * step) {
+            return Err(Error::Experiment(format!(
+                "at t = {t} s the step {step} s is lost to rounding (the time grid gives {h} s): times this large cannot be resolved to this step"
+            )));
+        }
+    }
+    Ok(steps)
+}
+
+/// The options a user gives, checked before anything is loaded.
+fn check_options(options: &SimulateOptions) -> Result<()> {
+    if !(options.step > 0.0 && options.step.is_finite()) {
+        return Err(Error::Experiment(format!(
+            "the step must be positive and finite, got {}",
+            options.step
+        )));
+    }
+    for (name, t) in [("start", options.start_time), ("stop", options.stop_time)] {
+        if let Some(t) = t {
+            if !t.is_finite() {
+                return Err(Error::Experiment(format!(
+                    "the {name} time must be finite, got {t}"
+                )));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The `--out` file must not be one of the run's inputs (the system or an FMU), nor a
+/// folder; its folder must exist.
+fn check_output(out: &Path, inputs: &[PathBuf]) -> Result<()> {
+    use std::os::unix::fs::MetadataExt;
+    if let Ok(meta) = std::fs::metadata(out) {
+        if meta.is_dir() {
+            return Err(Error::Experiment(format!(
+                "--out {} is a folder, not a file",
+                out.display()
+            )));
+        }
+        for input in inputs {
+            if let Ok(m) = std::fs::metadata(input) {
+                if m.dev() == meta.dev() && m.ino() == meta.ino() {
+                    return Err(Error::OutputIsInput {
+                        out: out.to_owned(),
+                        input: input.clone(),
+                    });
+                }
+            }
+        }
+    }
+    if let Some(dir) = out.parent().filter(|p| !p.as_os_str().is_empty()) {
+        if !dir.is_dir() {
+            return Err(Error::Experiment(format!(
+                "--out {}: the folder {} does not exist",
+                out.display(),
+                dir.display()
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Loads `system_path`, runs it and writes the CSV `out`. On a failure after the run
+/// started, the rows recorded so far are in `<out>.partial` ([`Error::Partial`]) and
+/// `out` is as it was.
 pub fn simulate_ssp(
     system_path: &Path,
     out: &Path,
     options: &SimulateOptions,
     progress: Option<ProgressHook<'_>>,
 ) -> Result<Summary> {
+    check_options(options)?;
     let mut loaded = load(system_path, &options.load)?;
     let experiment = Experiment {
         start: options.start_time.or(loaded.start_time).unwrap_or(0.0),
@@ -96,6 +216,7 @@ pub fn simulate_ssp(
         })?,
         step: options.step,
     };
+    check_experiment(&experiment)?;
     let mut start_values = loaded.parameters.clone();
     for (name, text) in &options.sets {
         let var = loaded.system.resolve(name)?;
@@ -111,7 +232,6 @@ pub fn simulate_ssp(
             .map(|name| loaded.system.resolve(name))
             .collect::<Result<Vec<_>>>()?
     };
-    let mut csv = CsvObserver::create(out, columns, options.decimation)?;
     let mut gs = GaussSeidel::new();
     let mut jacobi = if options.parallel {
         Jacobi::parallel()
@@ -122,6 +242,18 @@ pub fn simulate_ssp(
         AlgorithmKind::GaussSeidel => &mut gs,
         AlgorithmKind::Jacobi => &mut jacobi,
     };
+    // An algebraic loop is found here, before the output is touched (the execution plans
+    // again, to the same result).
+    algorithm.prepare(&loaded.system)?;
+    let mut inputs = vec![
+        system_path.to_owned(),
+        system_path.join("SystemStructure.ssd"),
+    ];
+    inputs.extend(loaded.fmus.iter().map(|(p, _)| p.clone()));
+    check_output(out, &inputs)?;
+
+    let result = ResultFile::create(out)?;
+    let mut csv = CsvObserver::new(result.file()?, columns, options.decimation)?;
     let every = progress.as_ref().map_or(0, |p| p.every);
     let mut outer = progress;
     // A local closure, so the hook's lifetime is that of the execution's borrows.
@@ -130,14 +262,32 @@ pub fn simulate_ssp(
             (hook.callback)(p);
         }
     };
+    let never = AtomicUsize::new(0);
+    let mut interrupt = Interrupt(options.interrupt.as_deref().unwrap_or(&never));
     let mut exec = Execution::new(&mut loaded.system, algorithm, experiment);
     exec.start_values = start_values;
     exec.observers.push(&mut csv);
+    exec.observers.push(&mut interrupt);
     if every > 0 {
         exec.progress = Some(ProgressHook {
             every,
             callback: &mut forward,
         });
     }
-    exec.run()
+    let run = exec.run();
+    let written = csv.into_inner();
+    match (run, written) {
+        (Ok(summary), Ok(_)) => {
+            result.commit()?;
+            Ok(summary)
+        }
+        (Ok(_), Err(e)) | (Err(e), _) => {
+            let partial = result.keep_partial()?;
+            Err(Error::Partial {
+                source: Box::new(e),
+                partial,
+                out: out.to_owned(),
+            })
+        }
+    }
 }

@@ -175,7 +175,10 @@ fn a_corrupt_zip_is_a_clear_error() {
     let path = dir.path().join("Corrupt.fmu");
     std::fs::write(&path, b"PK\x03\x04 this is not really a zip archive").unwrap();
     let err = Fmu::open(&path).unwrap_err();
-    assert!(matches!(err, Error::Zip { .. }), "{err}");
+    assert!(
+        matches!(err, Error::Untrusted(untrusted_input::Error::Zip { .. })),
+        "{err}"
+    );
     assert!(
         err.to_string()
             .contains("Corrupt.fmu is not a readable zip archive"),

@@ -7,7 +7,9 @@ use fmi2_abi::{FMI2_TYPES_PLATFORM, FMI2_VERSION, Fmi2Functions};
 use libloading::Library;
 use model_description::ModelDescription;
 use tempfile::TempDir;
+use untrusted_input::{EXCERPT_CHARS, Limits, check_file_name, excerpt, read_text};
 
+use super::binary::{check_shared_object, expected};
 use super::c_text::string_from;
 use super::instance::Fmu2Instance;
 use crate::error::{Error, Result};
@@ -36,6 +38,16 @@ pub struct InstantiateOptions {
     pub echo_log: bool,
 }
 
+/// How to open an FMU.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct OpenOptions {
+    /// Keep FMI rule violations of the modelDescription in [`Fmu::problems`] instead of
+    /// failing (see [`Fmu::open_lenient`]).
+    pub lenient: bool,
+    /// What the archive may unpack to and the modelDescription may hold.
+    pub limits: Limits,
+}
+
 /// An FMI 2.0 co-simulation FMU, opened and loaded.
 #[derive(Debug)]
 pub struct Fmu {
@@ -50,28 +62,41 @@ impl Fmu {
     /// instances are gone), parses and validates its modelDescription and loads
     /// `binaries/linux64/<modelIdentifier>.so`.
     pub fn open(path: impl AsRef<Path>) -> Result<Fmu> {
-        let fmu = Self::open_lenient(path)?;
-        if fmu.problems.is_empty() {
-            Ok(fmu)
-        } else {
-            Err(Error::InvalidModelDescription {
-                fmu: fmu.path.clone(),
-                problems: fmu.problems.join("; "),
-            })
-        }
+        Self::open_with(path, &OpenOptions::default())
     }
 
     /// Like [`Fmu::open`], but FMI rule violations of the modelDescription (not parse
     /// errors) are kept in [`Fmu::problems`] instead of failing, for third-party FMUs that
     /// bend a rule the master does not depend on.
     pub fn open_lenient(path: impl AsRef<Path>) -> Result<Fmu> {
+        let options = OpenOptions {
+            lenient: true,
+            ..OpenOptions::default()
+        };
+        Self::open_with(path, &options)
+    }
+
+    /// Opens `path` with the given strictness and limits. The archive is unpacked under
+    /// the policy of `untrusted-input`: links, special files and names that leave the
+    /// folder are refused and the sizes are bounded, so nothing outside the temporary
+    /// folder is read or loaded.
+    pub fn open_with(path: impl AsRef<Path>, options: &OpenOptions) -> Result<Fmu> {
         let path = path.as_ref().to_owned();
-        let unpacked = crate::unzip::extract_to_temp(&path, "pgnn-fmu-")?;
-        Self::load(path, unpacked)
+        let unpacked = crate::unzip::extract_to_temp(&path, "pgnn-fmu-", &options.limits)?;
+        let fmu = Self::load(path, unpacked, &options.limits)?;
+        if options.lenient || fmu.problems.is_empty() {
+            Ok(fmu)
+        } else {
+            Err(Error::InvalidModelDescription {
+                fmu: fmu.path.clone(),
+                // Each problem may quote the file: the list is cut like any excerpt.
+                problems: excerpt(&fmu.problems.join("; "), 4 * EXCERPT_CHARS).into_owned(),
+            })
+        }
     }
 
     /// Parses, checks and loads the FMU unpacked in `unpacked`.
-    fn load(path: PathBuf, unpacked: TempDir) -> Result<Fmu> {
+    fn load(path: PathBuf, unpacked: TempDir, limits: &Limits) -> Result<Fmu> {
         let root = unpacked.path();
         let md_path = root.join("modelDescription.xml");
         if !md_path.is_file() {
@@ -80,12 +105,13 @@ impl Fmu {
                 entry: "modelDescription.xml".into(),
             });
         }
-        let xml = std::fs::read_to_string(&md_path).map_err(Error::file(&md_path))?;
+        let xml = read_text(&md_path, limits.max_text_size)?;
         let description =
-            ModelDescription::from_xml(&xml).map_err(|source| Error::ModelDescriptionXml {
+            ModelDescription::from_xml(&xml).map_err(|e| Error::ModelDescriptionXml {
                 fmu: path.clone(),
-                source,
+                problem: excerpt(&e.to_string(), EXCERPT_CHARS).into_owned(),
             })?;
+        drop(xml);
         let problems = match description.validate() {
             Ok(()) => Vec::new(),
             Err(list) => list.iter().map(ToString::to_string).collect(),
@@ -102,6 +128,12 @@ impl Fmu {
                 why: format!("fmiVersion is \"{}\"", description.fmi_version),
             });
         }
+        // The identifier names the binary: it must not name a path.
+        check_file_name(&cs.model_identifier).map_err(|why| Error::ModelIdentifier {
+            fmu: path.clone(),
+            identifier: excerpt(&cs.model_identifier, EXCERPT_CHARS).into_owned(),
+            why,
+        })?;
         let relative = format!("binaries/linux64/{}.so", cs.model_identifier);
         let binary = root.join(&relative);
         if !binary.is_file() {
@@ -111,6 +143,12 @@ impl Fmu {
                 available: list_binaries(root),
             });
         }
+        check_shared_object(&binary).map_err(|found| Error::WrongBinary {
+            fmu: path.clone(),
+            binary: relative.clone(),
+            expected: expected(),
+            found,
+        })?;
         // SAFETY: loading runs the library's initializers; an FMU binary is trusted as much
         // as the functions the master is about to call. libloading loads with RTLD_LOCAL,
         // so two FMUs exporting the same fmi2 names do not interfere.

@@ -5,6 +5,7 @@
 //! `unsafe` code of this crate is here: [`logger`] (the callback the shim forwards to),
 //! [`fmu`] (loading the binary) and [`instance`] (the calls).
 
+mod binary;
 mod c_text;
 pub mod fmu;
 pub mod instance;
@@ -14,6 +15,6 @@ mod slave_impl;
 /// `fmi2Status` as the importer reasons with it (what [`crate::Error::Fmi`] carries), as
 /// an FMU passes it (in a [`LogMessage`]), and the question of an `fmi2Get*Status` call.
 pub use fmi2_abi::{Fmi2Status, Fmi2StatusKind, Status};
-pub use fmu::{Fmu, InstantiateOptions};
+pub use fmu::{Fmu, InstantiateOptions, OpenOptions};
 pub use instance::{Fmu2Instance, InstanceState};
 pub use logger::{LogMessage, LogSink};

@@ -6,10 +6,10 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
 use super::model::{ParameterBinding, ParameterSet};
-use super::read::SspSource;
+use super::read::{SourceOptions, SspSource};
 use super::validate::validate;
 use crate::error::{Error, Result};
-use crate::import::{Fmu, InstantiateOptions};
+use crate::import::{Fmu, InstantiateOptions, OpenOptions};
 use crate::system::{System, VarRef};
 use crate::value::Value;
 
@@ -19,6 +19,8 @@ pub struct LoadOptions {
     pub instantiate: InstantiateOptions,
     /// Accept FMUs whose modelDescription breaks an FMI rule (see [`Fmu::open_lenient`]).
     pub lenient: bool,
+    /// The limits of the SSP and its FMUs, and whether their resources may lie outside.
+    pub source: SourceOptions,
 }
 
 /// A loaded SSP system, ready for [`crate::execution::Execution`].
@@ -36,7 +38,11 @@ pub struct LoadedSystem {
 
 /// Loads the `.ssp`, `.ssd` or unpacked directory at `path`.
 pub fn load(path: impl AsRef<Path>, options: &LoadOptions) -> Result<LoadedSystem> {
-    let source = SspSource::open(path)?;
+    let source = SspSource::open_with(path, &options.source)?;
+    let open = OpenOptions {
+        lenient: options.lenient,
+        limits: options.source.limits,
+    };
     validate(&source.ssd, &source.path)?;
     let mut system = System::new();
     let mut fmus: Vec<(PathBuf, Fmu)> = Vec::new();
@@ -46,11 +52,7 @@ pub fn load(path: impl AsRef<Path>, options: &LoadOptions) -> Result<LoadedSyste
         let index = match by_path.get(&fmu_path) {
             Some(i) => *i,
             None => {
-                let fmu = if options.lenient {
-                    Fmu::open_lenient(&fmu_path)?
-                } else {
-                    Fmu::open(&fmu_path)?
-                };
+                let fmu = Fmu::open_with(&fmu_path, &open)?;
                 fmus.push((fmu_path.clone(), fmu));
                 by_path.insert(fmu_path, fmus.len() - 1);
                 fmus.len() - 1
@@ -60,6 +62,7 @@ pub fn load(path: impl AsRef<Path>, options: &LoadOptions) -> Result<LoadedSyste
             .1
             .instantiate_with(&component.name, options.instantiate)?;
         system.add_slave(Box::new(instance))?;
+        check_connector_types(&source, &system, component)?;
     }
     for c in &source.ssd.system.connections.connections {
         // Validation guarantees both elements are named.
@@ -99,6 +102,34 @@ pub fn load(path: impl AsRef<Path>, options: &LoadOptions) -> Result<LoadedSyste
         stop_time: experiment.stop_time,
         fmus,
     })
+}
+
+/// Every connector that declares a type must match the FMU variable it names: an Integer
+/// connector on a Real variable would be exchanged as the wrong type.
+fn check_connector_types(
+    source: &SspSource,
+    system: &System,
+    component: &super::model::Component,
+) -> Result<()> {
+    for connector in &component.connectors.connectors {
+        let Some(declared) = connector.value_type() else {
+            continue;
+        };
+        // A connector without a variable is reported by the connection that uses it.
+        let Ok(var) = system.resolve(&format!("{}.{}", component.name, connector.name)) else {
+            continue;
+        };
+        if var.value_type != declared {
+            return Err(Error::Ssp {
+                path: source.path.clone(),
+                problem: format!(
+                    "component \"{}\": connector \"{}\" is declared {declared}, but the FMU's variable is {}",
+                    component.name, connector.name, var.value_type
+                ),
+            });
+        }
+    }
+    Ok(())
 }
 
 /// Resolves one binding's parameters. For a component's binding the names are its

@@ -18,5 +18,5 @@ pub use load::{LoadOptions, LoadedSystem, load};
 pub use model::{
     Component, ConnectorKind, ParameterSet, SspConnection, SspConnector, SspValue, SystemStructure,
 };
-pub use read::{SspSource, parse_ssd, parse_ssv};
+pub use read::{SourceOptions, SspSource, parse_ssd, parse_ssv};
 pub use write::write_ssp;
