@@ -29,4 +29,6 @@ pub mod value;
 pub use error::{Error, FmuLog, Result};
 pub use model_description::{Causality, Variability};
 pub use slave::{Slave, StepOutcome, VariableInfo};
+/// The archive and input policy the master applies (its limits are the CLI's flags).
+pub use untrusted_input;
 pub use value::{Value, ValueType};

@@ -126,7 +126,7 @@ pub fn check_experiment(experiment: &Experiment) -> Result<u64> {
     let Experiment { start, stop, step } = *experiment;
     if steps == 0 {
         return Err(Error::Experiment(format!(
-            "the step {step} s does not fit between the start time {start} s and the stop time {stop} s: no communication step"
+            "the step {step:?} s does not fit between the start time {start:?} s and the stop time {stop:?} s: no communication step"
         )));
     }
     for n in [0, steps - 1] {
@@ -134,7 +134,7 @@ pub fn check_experiment(experiment: &Experiment) -> Result<u64> {
         let h = experiment.time(n + 1) - t;
         if !((h - step).abs() <= 1e-6 * step) {
             return Err(Error::Experiment(format!(
-                "at t = {t} s the step {step} s is lost to rounding (the time grid gives {h} s): times this large cannot be resolved to this step"
+                "at t = {t:?} s the step {step:?} s is lost to rounding (the time grid gives {h:?} s): times this large cannot be resolved to this step"
             )));
         }
     }

@@ -1,74 +1,9 @@
 //! `pgnn simulate` and `pgnn batch` end to end, on an SSP of the cosim crate's C test FMU
 //! (a first-order lag with an exact step solution).
 
-use std::io::Write;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-use pgnn_cosim::ValueType;
-use pgnn_cosim::ssp::model::{Component, Connectors, DefaultExperiment};
-use pgnn_cosim::ssp::{ConnectorKind, SspConnection, SspConnector, SystemStructure, write_ssp};
-
-fn c_fmu(dir: &Path) -> PathBuf {
-    let c_dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../cosim/tests/c_fmu");
-    let so = dir.join("first_order.so");
-    let status = Command::new("cc")
-        .args(["-shared", "-fPIC", "-O2", "-fvisibility=hidden", "-o"])
-        .arg(&so)
-        .arg(c_dir.join("first_order.c"))
-        .arg("-lm")
-        .status()
-        .expect("a C compiler `cc` on PATH");
-    assert!(status.success());
-    let fmu = dir.join("FirstOrder.fmu");
-    let mut zip = zip::ZipWriter::new(std::fs::File::create(&fmu).unwrap());
-    let options = zip::write::SimpleFileOptions::default();
-    zip.start_file("modelDescription.xml", options).unwrap();
-    zip.write_all(&std::fs::read(c_dir.join("modelDescription.xml")).unwrap())
-        .unwrap();
-    zip.start_file("binaries/linux64/first_order.so", options)
-        .unwrap();
-    zip.write_all(&std::fs::read(&so).unwrap()).unwrap();
-    zip.finish().unwrap();
-    fmu
-}
-
-/// src.y -> dst.u, both lags; stop time 1 s.
-fn chain_ssp(dir: &Path) -> PathBuf {
-    let fmu = c_fmu(dir);
-    let mut ssd = SystemStructure::new("Chain");
-    let lag = |name: &str| Component {
-        name: name.into(),
-        source: "resources/FirstOrder.fmu".into(),
-        connectors: Connectors {
-            connectors: vec![
-                SspConnector::new("u", ConnectorKind::Input, ValueType::Real),
-                SspConnector::new("y", ConnectorKind::Output, ValueType::Real),
-            ],
-        },
-        ..Default::default()
-    };
-    ssd.system.elements.components = vec![lag("src"), lag("dst")];
-    ssd.system.connections.connections = vec![SspConnection::new(("src", "y"), ("dst", "u"))];
-    ssd.default_experiment = Some(DefaultExperiment {
-        start_time: Some(0.0),
-        stop_time: Some(1.0),
-    });
-    let ssp = dir.join("Chain.ssp");
-    write_ssp(&ssp, &ssd, &[("resources/FirstOrder.fmu", &fmu)]).unwrap();
-    ssp
-}
-
-fn pgnn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_pgnn"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
+use common::{chain_ssp, pgnn, s};
 
 #[test]
 fn simulate_writes_the_recorded_variables_and_a_summary() {
@@ -144,6 +79,7 @@ fn a_failing_fmu_exits_non_zero_naming_fmu_time_and_status_and_keeps_the_csv() {
     let dir = tempfile::tempdir().unwrap();
     let ssp = chain_ssp(dir.path());
     let out = dir.path().join("run.csv");
+    std::fs::write(&out, "the previous results\n").unwrap();
     let o = pgnn(&[
         "simulate",
         s(&ssp),
@@ -167,8 +103,22 @@ fn a_failing_fmu_exits_non_zero_naming_fmu_time_and_status_and_keeps_the_csv() {
     ] {
         assert!(stderr.contains(part), "{part:?} missing in {stderr}");
     }
-    let text = std::fs::read_to_string(&out).unwrap();
+    // The rows up to the failure are kept beside the previous results, which stay.
+    let partial = dir.path().join("run.csv.partial");
+    assert!(
+        stderr.contains(&format!(
+            "the rows recorded before that are in {} ({} is unchanged)",
+            partial.display(),
+            out.display()
+        )),
+        "{stderr}"
+    );
+    let text = std::fs::read_to_string(&partial).unwrap();
     assert_eq!(text.lines().count(), 1 + 51, "rows of steps 0..=50");
+    assert_eq!(
+        std::fs::read_to_string(&out).unwrap(),
+        "the previous results\n"
+    );
 }
 
 #[test]

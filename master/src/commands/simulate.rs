@@ -2,6 +2,8 @@
 //! result CSV (fmpy-compatible header: `time`, then `component.variable` columns).
 
 use std::path::PathBuf;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, AtomicUsize};
 use std::time::Duration;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -9,19 +11,20 @@ use pgnn_cosim::algorithm::AlgorithmKind;
 use pgnn_cosim::execution::{Progress, ProgressHook};
 use pgnn_cosim::import::InstantiateOptions;
 use pgnn_cosim::simulate::{SimulateOptions, parse_assignment, simulate_ssp};
-use pgnn_cosim::ssp::LoadOptions;
+use pgnn_cosim::ssp::{LoadOptions, SourceOptions};
+use pgnn_cosim::untrusted_input::{Limits, parse_size};
 
 /// Options shared by `simulate` and `batch`.
 #[derive(Debug, clap::Args)]
 pub struct RunArgs {
     /// Communication step [s].
-    #[arg(long, default_value_t = 1e-4)]
+    #[arg(long, default_value_t = 1e-4, value_parser = positive_finite)]
     pub step: f64,
     /// Start time [s]; default: the SSD's DefaultExperiment, else 0.
-    #[arg(long)]
+    #[arg(long, value_parser = finite)]
     pub start_time: Option<f64>,
     /// Stop time [s]; default: the SSD's DefaultExperiment.
-    #[arg(long)]
+    #[arg(long, value_parser = finite)]
     pub stop_time: Option<f64>,
     /// Co-simulation algorithm: gauss-seidel (inputs see outputs of the same point through
     /// direct feedthrough) or jacobi (all outputs read first: one step of delay).
@@ -37,7 +40,7 @@ pub struct RunArgs {
     #[arg(long = "record", value_name = "COMPONENT.VARIABLE")]
     pub record: Vec<String>,
     /// Record every k-th communication point (and the last).
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
     pub decimation: u64,
     /// Switch the FMUs' debug logging on and print what they log.
     #[arg(long)]
@@ -45,6 +48,59 @@ pub struct RunArgs {
     /// Accept FMUs whose modelDescription breaks an FMI rule the master does not need.
     #[arg(long)]
     pub lenient: bool,
+    /// Let component and parameter sources of the SSD name files outside the SSP archive
+    /// or folder (`../x.fmu`, `file:///...`).
+    #[arg(long)]
+    pub allow_outside_paths: bool,
+    /// Most bytes one archive (SSP or FMU) may unpack to, e.g. 2G.
+    #[arg(long, value_name = "SIZE", default_value = "1G", value_parser = parse_size)]
+    pub max_unpacked_size: u64,
+    /// Most entries one archive may hold.
+    #[arg(long, value_name = "N", default_value_t = Limits::default().max_entries)]
+    pub max_entries: u64,
+    /// Largest compression ratio of an archive entry past its first MiB.
+    #[arg(long, value_name = "N", default_value_t = Limits::default().max_ratio)]
+    pub max_ratio: u64,
+    /// Largest text file read whole (SSD, modelDescription.xml, .ssv), e.g. 64M.
+    #[arg(long, value_name = "SIZE", default_value = "64M", value_parser = parse_size)]
+    pub max_text_size: u64,
+}
+
+fn positive_finite(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(x) if x > 0.0 && x.is_finite() => Ok(x),
+        Ok(x) => Err(format!("{x} is not a positive finite number")),
+        Err(e) => Err(e.to_string()),
+    }
+}
+
+fn finite(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(x) if x.is_finite() => Ok(x),
+        Ok(x) => Err(format!("{x} is not finite")),
+        Err(e) => Err(e.to_string()),
+    }
+}
+
+/// SIGINT and SIGTERM as a flag the run polls (it ends after the current row, keeps the
+/// rows, cleans up and exits 130 or 143); a second signal ends the process at once.
+pub fn interrupt_flag() -> Result<Arc<AtomicUsize>, std::io::Error> {
+    use signal_hook::consts::{SIGINT, SIGTERM};
+    let signal = Arc::new(AtomicUsize::new(0));
+    let seen = Arc::new(AtomicBool::new(false));
+    for sig in [SIGINT, SIGTERM] {
+        signal_hook::flag::register_conditional_shutdown(sig, 128 + sig, Arc::clone(&seen))?;
+        signal_hook::flag::register(sig, Arc::clone(&seen))?;
+        signal_hook::flag::register_usize(sig, Arc::clone(&signal), sig as usize)?;
+    }
+    Ok(signal)
+}
+
+/// The exit code of a run ended by a signal: 128 + its number (130 SIGINT, 143 SIGTERM).
+pub fn interrupted_exit(error: &pgnn_cosim::Error, flag: &AtomicUsize) -> Option<i32> {
+    error.interrupted()?;
+    let signal = flag.load(std::sync::atomic::Ordering::Relaxed);
+    Some(128 + i32::try_from(signal).unwrap_or(0))
 }
 
 fn parse_algorithm(s: &str) -> Result<AlgorithmKind, String> {
@@ -74,7 +130,17 @@ impl RunArgs {
                     echo_log: true,
                 },
                 lenient: self.lenient,
+                source: SourceOptions {
+                    limits: Limits {
+                        max_unpacked_size: self.max_unpacked_size,
+                        max_entries: self.max_entries,
+                        max_ratio: self.max_ratio,
+                        max_text_size: self.max_text_size,
+                    },
+                    allow_outside_paths: self.allow_outside_paths,
+                },
             },
+            interrupt: None,
         })
     }
 }
@@ -126,7 +192,9 @@ impl LateBar {
 }
 
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
-    let options = args.run.options()?;
+    let mut options = args.run.options()?;
+    let flag = interrupt_flag()?;
+    options.interrupt = Some(Arc::clone(&flag));
     let mut bar = LateBar::new();
     let mut update = |p: &Progress| bar.update(p);
     let hook = (!args.quiet).then_some(ProgressHook {
@@ -135,6 +203,14 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     });
     let summary = simulate_ssp(&args.system, &args.out, &options, hook);
     bar.bar.finish_and_clear();
+    // Interrupted: everything the run held (unpacked folders, instances) is freed by
+    // now and its rows are in the partial file; exit with the signal's code.
+    if let Err(e) = &summary {
+        if let Some(code) = interrupted_exit(e, &flag) {
+            eprintln!("pgnn: {e}");
+            std::process::exit(code);
+        }
+    }
     let summary = summary?;
     if !args.quiet {
         println!(
