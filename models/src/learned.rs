@@ -4,6 +4,10 @@
 use pgnn_network::Network;
 use serde::{Deserialize, Serialize};
 
+/// The most hidden neurons a model file may declare: far above any network worth running
+/// at 10 kHz (the paper's have 2 and 4), far below sizes whose arithmetic could overflow.
+pub const MAX_HIDDEN: usize = 4096;
+
 /// Where a learned model came from.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TrainingRecord {
@@ -57,8 +61,29 @@ impl LearnedModel {
         }
     }
 
-    /// Checks the network against its declared kind and inputs.
+    /// Checks the network against its declared kind and inputs. The sizes come from the
+    /// file, so they are bounded and counted with checked arithmetic before the network's
+    /// own validation computes with them (a `hidden` near 2^63 would wrap the parameter
+    /// count to a small number and pass).
     pub fn check(&self, kind: &str) -> Result<(), String> {
+        let hidden = self.network.hidden;
+        if hidden > MAX_HIDDEN {
+            return Err(format!(
+                "{hidden} hidden neurons, more than the {MAX_HIDDEN} a model file may have"
+            ));
+        }
+        let layout = self.network.layout();
+        let expected = hidden
+            .checked_mul(layout.inputs)
+            .and_then(|n| n.checked_add(hidden.checked_mul(2)?))
+            .and_then(|n| n.checked_add(if layout.linear { layout.inputs } else { 0 } + 1));
+        if expected != Some(self.network.params.len()) {
+            return Err(format!(
+                "{hidden} hidden neurons need {} parameters, the file has {}",
+                expected.map_or("more than usize::MAX".into(), |n| n.to_string()),
+                self.network.params.len()
+            ));
+        }
         self.network.validate().map_err(|e| e.to_string())?;
         if self.network.kind.name() != kind {
             return Err(format!(

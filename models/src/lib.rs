@@ -16,7 +16,11 @@ use serde::{Deserialize, Serialize};
 
 mod learned;
 
-pub use learned::{LearnedModel, TrainingRecord};
+pub use learned::{LearnedModel, MAX_HIDDEN, TrainingRecord};
+
+/// The largest model file read (bytes): a learned model of [`MAX_HIDDEN`] neurons is
+/// below 1 MiB of JSON.
+pub const MAX_MODEL_FILE_BYTES: u64 = 16 << 20;
 
 /// Why a model file was refused.
 #[derive(Debug, thiserror::Error)]
@@ -29,13 +33,14 @@ pub enum ModelFileError {
         "no resources folder is known (fmuResourceLocation), so the default model file cannot be found; set `model_file`"
     )]
     NoResources,
-    /// Reading failed.
+    /// Reading failed, or the file is no regular file, or is too large (FIFOs, devices
+    /// and files over [`MAX_MODEL_FILE_BYTES`] are refused before they are read).
     #[error("cannot read the feedforward model file {path}: {source}")]
     Read {
         /// The file.
         path: PathBuf,
-        /// The I/O error.
-        source: std::io::Error,
+        /// What the reader said.
+        source: untrusted_input::Error,
     },
     /// Not valid JSON of a model.
     #[error("malformed feedforward model file {path}: {source}")]
@@ -158,9 +163,11 @@ impl FeedforwardModel {
 
     /// Reads a model file and checks that a learned model holds together.
     pub fn read(path: &Path) -> Result<Self, ModelFileError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ModelFileError::Read {
-            path: path.into(),
-            source,
+        let text = untrusted_input::read_text(path, MAX_MODEL_FILE_BYTES).map_err(|source| {
+            ModelFileError::Read {
+                path: path.into(),
+                source,
+            }
         })?;
         let model: Self =
             serde_json::from_str(&text).map_err(|source| ModelFileError::Malformed {
@@ -177,9 +184,39 @@ impl FeedforwardModel {
         Ok(model)
     }
 
-    /// Writes the model file.
+    /// Writes the model file; refused (`InvalidData`, naming the field) if the file would
+    /// not read back: JSON has no NaN or infinity, so a non-finite number (a training
+    /// whose losses overflowed) would be written as `null`, which [`Self::read`] refuses.
     pub fn write(&self, path: &Path) -> std::io::Result<()> {
+        let value = serde_json::to_value(self).expect("models serialize");
+        if let Some(field) = first_null(&value, String::new()) {
+            return Err(std::io::Error::new(
+                std::io::ErrorKind::InvalidData,
+                format!("{field} is not a finite number: the model file would not load"),
+            ));
+        }
         std::fs::write(path, self.to_json())
+    }
+}
+
+/// The path (`training.test_mse`, `network.params[3]`) of the first `null` in `value`.
+fn first_null(value: &serde_json::Value, at: String) -> Option<String> {
+    use serde_json::Value;
+    match value {
+        Value::Null => Some(at),
+        Value::Array(items) => items
+            .iter()
+            .enumerate()
+            .find_map(|(i, v)| first_null(v, format!("{at}[{i}]"))),
+        Value::Object(fields) => fields.iter().find_map(|(k, v)| {
+            let path = if at.is_empty() {
+                k.clone()
+            } else {
+                format!("{at}.{k}")
+            };
+            first_null(v, path)
+        }),
+        _ => None,
     }
 }
 
