@@ -17,8 +17,8 @@ pub struct Args {
     /// Dither seed.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// Back-and-forth cycles of the nominal reference.
-    #[arg(long, default_value_t = ExperimentConfig::paper(0).cycles)]
+    /// Back-and-forth cycles of the nominal reference (1 to 100: 39,340 samples each).
+    #[arg(long, default_value_t = ExperimentConfig::paper(0).cycles, value_parser = clap::value_parser!(u64).range(1..=100))]
     pub cycles: u64,
     /// Amplitude of the plant's force ripple [N].
     #[arg(long, default_value_t = Ripple::DEFAULT_AMPLITUDE)]

@@ -8,6 +8,7 @@ use pgnn_models::FeedforwardModel;
 use pgnn_network::{Activation, Kind};
 use pgnn_physics::identification::{IoData, Split, fit_friction};
 use pgnn_study::io_csv;
+use pgnn_training::dataset::check_data;
 use pgnn_training::train::{TrainConfig, Training, train};
 
 /// Arguments of `pgnn train`.
@@ -16,14 +17,14 @@ pub struct Args {
     /// Network: nnarx, pgnn1 or pgnn2.
     #[arg(long)]
     pub kind: String,
-    /// Hidden neurons.
-    #[arg(long, default_value_t = 2)]
+    /// Hidden neurons (1 to 64: the paper's are 2 and 4, and J'J grows as their square).
+    #[arg(long, default_value_t = 2, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..=64))]
     pub neurons: usize,
     /// Hidden activation: relu or tanh.
     #[arg(long, default_value = "tanh")]
     pub activation: String,
-    /// Restarts from seeded random initial weights.
-    #[arg(long, default_value_t = 50)]
+    /// Restarts from seeded random initial weights (1 to 10000).
+    #[arg(long, default_value_t = 50, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..=10_000))]
     pub restarts: usize,
     /// Seed of the initial weights.
     #[arg(long, default_value_t = 1)]
@@ -34,8 +35,8 @@ pub struct Args {
     /// Output model file (JSON).
     #[arg(long)]
     pub out: PathBuf,
-    /// Worker threads (default: all cores); the result does not depend on it.
-    #[arg(long)]
+    /// Worker threads (default: all cores, at most 1024); the result does not depend on it.
+    #[arg(long, value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..=1024))]
     pub threads: Option<usize>,
     /// Print one line per restart.
     #[arg(long)]
@@ -152,6 +153,8 @@ pub fn summary(t: &Training, verbose: bool) -> String {
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let config = config(args)?;
     let data = io_csv::read(&args.data)?;
+    // Before any fit: data no solver could converge on is an error, not a hang.
+    check_data(&data).map_err(|e| format!("{}: {e}", args.data.display()))?;
     let bar = ProgressBar::new(config.restarts as u64).with_message(format!(
         "training {}-n{}-{}",
         args.kind, args.neurons, args.activation
@@ -170,6 +173,22 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         None => work(),
     };
     bar.finish_and_clear();
+    // JSON has no NaN: a non-finite loss would be written as null and never load again.
+    let best = training.best();
+    for (what, x) in [
+        ("training", best.train_mse),
+        ("validation", best.validation_mse),
+        ("test", best.test_mse),
+    ] {
+        if !x.is_finite() {
+            return Err(format!(
+                "the selected restart {} has a non-finite {what} MSE ({x}): no model written to {}",
+                best.restart,
+                args.out.display()
+            )
+            .into());
+        }
+    }
     model
         .write(&args.out)
         .map_err(|e| format!("cannot write {}: {e}", args.out.display()))?;
