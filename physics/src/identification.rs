@@ -183,6 +183,9 @@ impl Split {
     }
 }
 
+/// Iterations the least-squares SVD may take: a 3-column problem converges in tens.
+const MAX_SVD_ITERATIONS: usize = 1000;
+
 /// Least-squares fit of `u(t) + u(t-1) = theta' phi(t)` over `range`.
 fn least_squares(
     data: &IoData,
@@ -198,8 +201,12 @@ fn least_squares(
         .map(|j| a.column(j).norm().max(f64::MIN_POSITIVE))
         .collect();
     let a_scaled = DMatrix::from_fn(a.nrows(), p, |i, j| a[(i, j)] / scale[j]);
+    // nalgebra's `svd` iterates until convergence, which NaN or infinite regressors never
+    // reach: bounded here (callers check their data first, see `pgnn_training::dataset`);
+    // `svd`'s own tolerance (5 eps), so the result is the same bit for bit.
     let theta = a_scaled
-        .svd(true, true)
+        .try_svd(true, true, 5.0 * f64::EPSILON, MAX_SVD_ITERATIONS)
+        .expect("the SVD of finite regressors converges")
         .solve(&b, 1e-12)
         .expect("SVD with U and V computed");
     theta.iter().zip(&scale).map(|(x, s)| x / s).collect()
