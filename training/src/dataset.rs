@@ -7,6 +7,71 @@ use std::ops::Range;
 use pgnn_network::{FeatureMap, MinMax};
 use pgnn_physics::identification::IoData;
 
+/// Largest magnitude of a force or feature training accepts: sums of a hundred thousand
+/// squares stay finite (1e200 * 1e5), and no motor is measured in such numbers.
+pub const MAX_MAGNITUDE: f64 = 1e100;
+
+/// Identification data that training (and the least-squares baselines it starts from)
+/// cannot use: the solvers would meet infinities and NaNs and, in an SVD, never converge.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DataError {
+    /// The sample time is zero (a time column whose spacing rounds to 0) or not finite.
+    #[error(
+        "the sample time is {0} s: derivatives of y cannot be formed (does the time column increase by at least 1 ns per sample?)"
+    )]
+    SampleTime(f64),
+    /// Too few samples for the features and the three blocks of the split.
+    #[error("{0} samples are too few to train on (at least 10)")]
+    TooFew(usize),
+    /// A force or feature that is not finite or too large.
+    #[error(
+        "sample {sample}: {what} is {value:e}, beyond the {MAX_MAGNITUDE:e} training accepts (values alternating around 1e300, or a time step too small for the positions' differences)"
+    )]
+    Magnitude {
+        /// The sample index.
+        sample: usize,
+        /// What: `u`, or a feature of the NNARX or physics-guided inputs.
+        what: String,
+        /// Its value.
+        value: f64,
+    },
+}
+
+/// Checks that every target and every feature of every kind is finite and below
+/// [`MAX_MAGNITUDE`] on the usable samples: done before any fit, so that no solver sees
+/// a number it cannot converge on.
+pub fn check_data(data: &IoData) -> Result<(), DataError> {
+    if !(data.ts > 0.0 && data.ts.is_finite()) {
+        return Err(DataError::SampleTime(data.ts));
+    }
+    if data.u.len() < 10 || data.y.len() != data.u.len() {
+        return Err(DataError::TooFew(data.u.len().min(data.y.len())));
+    }
+    let bad = |x: f64| !(x.abs() <= MAX_MAGNITUDE);
+    for t in data.usable() {
+        for (k, &u) in [data.u[t], data.u[t - 1]].iter().enumerate() {
+            if bad(u) {
+                return Err(DataError::Magnitude {
+                    sample: t - k,
+                    what: "u".into(),
+                    value: u,
+                });
+            }
+        }
+        for map in [FeatureMap::Nnarx, FeatureMap::PhysicsGuided] {
+            let x = map.features(&data.window(t), data.u[t - 1], data.ts);
+            if let Some(i) = (0..map.dim()).find(|&i| bad(x[i])) {
+                return Err(DataError::Magnitude {
+                    sample: t,
+                    what: format!("feature {} ({map:?})", map.names()[i]),
+                    value: x[i],
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Raw features and targets of a range of samples.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Dataset {

@@ -61,12 +61,11 @@ pub fn lag(name: &str) -> Component {
     }
 }
 
+/// A connection `(component, connector) -> (component, connector)`.
+pub type Link<'a> = ((&'a str, &'a str), (&'a str, &'a str));
+
 /// `dir/<name>.ssp` of two lags `src` and `dst` with the given connections; stop 1 s.
-pub fn two_lag_ssp(
-    dir: &Path,
-    name: &str,
-    connections: &[((&str, &str), (&str, &str))],
-) -> PathBuf {
+pub fn two_lag_ssp(dir: &Path, name: &str, connections: &[Link<'_>]) -> PathBuf {
     let fmu = dir.join("FirstOrder.fmu");
     let fmu = if fmu.exists() { fmu } else { c_fmu(dir) };
     let mut ssd = SystemStructure::new(name);
