@@ -79,7 +79,8 @@ impl LearnedModel {
             .and_then(|n| n.checked_add(if layout.linear { layout.inputs } else { 0 } + 1));
         if expected != Some(self.network.params.len()) {
             return Err(format!(
-                "{hidden} hidden neurons need {} parameters, the file has {}",
+                "{} network with {hidden} hidden neurons needs {} parameters, got {}",
+                self.network.kind.name(),
                 expected.map_or("more than usize::MAX".into(), |n| n.to_string()),
                 self.network.params.len()
             ));

@@ -121,7 +121,7 @@ fn a_hidden_size_whose_parameter_count_wraps_is_refused() {
     std::fs::write(&p, v.to_string()).unwrap();
     let err = read_err(&p);
     assert!(
-        err.contains("3 hidden neurons need 31 parameters, the file has 1"),
+        err.contains("pgnn1 network with 3 hidden neurons needs 31 parameters, got 1"),
         "{err}"
     );
 }
