@@ -381,3 +381,57 @@ fn archive_limits_and_links_are_refused_with_the_flag_to_raise_them() {
         "is not an SSP system: it is an FMU",
     );
 }
+
+#[test]
+fn an_interrupted_batch_keeps_each_sets_rows_and_cleans_up() {
+    let dir = tempfile::tempdir().unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let ssp = chain_ssp(dir.path());
+    let sets = dir.path().join("sets.csv");
+    std::fs::write(&sets, "name,src.u\na,1\nb,2\nc,3\n").unwrap();
+    let out_dir = dir.path().join("results");
+    let child = Command::new(env!("CARGO_BIN_EXE_pgnn"))
+        .env("TMPDIR", tmp.path())
+        .args([
+            "batch",
+            s(&ssp),
+            "--sets",
+            s(&sets),
+            "--out-dir",
+            s(&out_dir),
+        ])
+        .args(["--step", "1e-5", "--stop-time", "1e4", "--record", "src.y"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let start = Instant::now();
+    while !out_dir.exists() || !names(&out_dir).iter().any(|n| n.ends_with(".tmp")) {
+        assert!(start.elapsed() < Duration::from_secs(30));
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    std::thread::sleep(Duration::from_millis(300));
+    kill(&child, "-INT");
+    let o = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(130), "{stderr}");
+    assert!(stderr.contains("interrupted by SIGINT"), "{stderr}");
+    let files = names(&out_dir);
+    assert!(
+        files.iter().all(|n| n.ends_with(".csv.partial")),
+        "{files:?}"
+    );
+    for f in &files {
+        let text = std::fs::read_to_string(out_dir.join(f)).unwrap();
+        assert!(
+            text.starts_with("time,src.y\n") && text.ends_with('\n'),
+            "{f}"
+        );
+    }
+    // The sets not started when the signal came are reported as not run.
+    assert!(
+        files.len() == 3 || stderr.contains("not run: the batch was interrupted"),
+        "{files:?}: {stderr}"
+    );
+    assert!(names(tmp.path()).is_empty(), "left {:?}", names(tmp.path()));
+}
