@@ -14,14 +14,11 @@ use pgnn_physics::feedforward::Window;
 use pgnn_physics::trajectory::{BackAndForth, MotionLimits, Preset};
 use serde::{Deserialize, Serialize};
 
+use crate::sample_grid::{self, MAX_SAMPLES_PER_STEP, TooManySamples};
 use crate::variables::{UNITS, VARIABLES, vr};
 
 /// Trajectory choices of the `trajectory` parameter besides the presets.
 const TRAJECTORIES: &[&str] = &["nominal", "fast", "slow", "custom", "external"];
-
-/// Relative tolerance on `h / ts` being a whole number: fmpy's steps
-/// `start + n*h - t` differ from `h` in the last bits.
-const STEP_TOLERANCE: f64 = 1e-6;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 struct Parameters {
@@ -120,8 +117,16 @@ enum ReferenceSource {
 struct Running {
     controller: Controller<FeedforwardModel>,
     reference: ReferenceSource,
-    /// Current sample index.
+    /// The first sample not yet run: the current sample at a communication point on its
+    /// instant.
     k: i64,
+    /// `t_0` of the sample grid `t_0 + k*ts`: the first communication point.
+    origin: Option<f64>,
+    /// The signals of the last sample run while the communication point lies between
+    /// instants (held until the next instant); `None` at an instant.
+    held: Option<(Window, ControllerOutput)>,
+    /// A step that is not a whole number of samples has been logged.
+    fraction_logged: bool,
 }
 
 impl Running {
@@ -171,6 +176,7 @@ impl PgnnController {
             return c;
         }
         let c = match &self.running {
+            Some(Running { held: Some(c), .. }) => return *c,
             Some(run) => {
                 let w = run.window(self.r_next);
                 (w, run.controller.output(&w, self.y))
@@ -339,41 +345,68 @@ impl Model for PgnnController {
             controller,
             reference,
             k: 0,
+            origin: None,
+            held: None,
+            fraction_logged: false,
         });
         self.current.set(None);
         Ok(())
     }
 
-    fn do_step(&mut self, _t: f64, h: f64, _log: &Logger) -> Result<(), StepError> {
+    /// Runs the sample instants in `[t, t + h)` (see the crate docs); refuses (instance
+    /// unchanged) a step of more than [`MAX_SAMPLES_PER_STEP`] samples, and in external
+    /// mode a step that is not exactly one sample.
+    fn do_step(&mut self, t: f64, h: f64, log: &Logger) -> Result<(), StepError> {
         let ts = self.params.ts;
-        let samples = (h / ts).round();
-        if samples < 1.0 || (h - samples * ts).abs() > STEP_TOLERANCE * ts {
-            return Err(StepError::Error(format!(
-                "communication step {h} s is not a whole number of samples of ts = {ts} s"
-            )));
-        }
         let (y, r_next) = (self.y, self.r_next);
         let first = self.current.take();
         let run = self
             .running
             .as_mut()
             .ok_or_else(|| StepError::Error("doStep before initialization".into()))?;
-        if samples > 1.0 && matches!(run.reference, ReferenceSource::External(_)) {
+        let origin = run.origin.unwrap_or(t);
+        let step =
+            sample_grid::step_samples(origin, ts, run.k, t + h).map_err(|TooManySamples(n)| {
+                StepError::Error(format!(
+                    "communication step {h} s would run {n:e} samples of ts = {ts} s; at most \
+                     {MAX_SAMPLES_PER_STEP:e} samples per step are allowed"
+                ))
+            })?;
+        if matches!(run.reference, ReferenceSource::External(_))
+            && !(step.count == 1 && step.ends_at_instant)
+        {
             return Err(StepError::Error(format!(
-                "with trajectory = \"external\" every step must be one sample (ts = {ts} s), since r_next is given one sample ahead; got h = {h} s"
+                "with trajectory = \"external\" every step must be one sample (ts = {ts} s), since \
+                 r_next is the reference one sample ahead of the sample the step runs: a longer \
+                 step would need it at every instant inside, a shorter or offset one has no \
+                 sample it belongs to; got h = {h} s from t = {t} s"
             )));
         }
-        // Within a longer step the measurement is held at its value at the communication point.
-        for i in 0..samples as u64 {
-            let (w, out) = match first {
-                Some(c) if i == 0 => c,
-                _ => {
-                    let w = run.window(r_next);
-                    (w, run.controller.output(&w, y))
-                }
-            };
-            run.advance(&w, &out);
+        if !run.fraction_logged && !sample_grid::is_whole(h, ts) {
+            run.fraction_logged = true;
+            log.info(
+                "logEvents",
+                &format!(
+                    "communication step {h} s is not a whole number of samples of ts = {ts} s: \
+                     each step runs the sample instants inside it with y held at its start, and \
+                     between instants the outputs hold the last sample's (logged once)"
+                ),
+            );
         }
+        run.origin = Some(origin);
+        // The first sample's signals were computed for the inputs at this point if it is an
+        // instant; between instants the next sample uses the same held inputs.
+        let mut first = if run.held.is_none() { first } else { None };
+        let mut last = run.held;
+        for _ in 0..step.count {
+            let (w, out) = first.take().unwrap_or_else(|| {
+                let w = run.window(r_next);
+                (w, run.controller.output(&w, y))
+            });
+            run.advance(&w, &out);
+            last = Some((w, out));
+        }
+        run.held = if step.ends_at_instant { None } else { last };
         Ok(())
     }
 }

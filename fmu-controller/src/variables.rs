@@ -61,7 +61,7 @@ pub const VARIABLES: &[Variable] = &[
     Variable::real("y", vr::Y, Causality::Input, Variability::Continuous)
         .start(0.0)
         .unit("m")
-        .describe("Measured position y(t_k), set at each communication point before reading u"),
+        .describe("Measured position y(t_k), set at each communication point before reading u; held over the step"),
     Variable::real("r_next", vr::R_NEXT, Causality::Input, Variability::Continuous)
         .start(0.0)
         .unit("m")
@@ -110,7 +110,7 @@ pub const VARIABLES: &[Variable] = &[
         .start(TS)
         .unit("s")
         .min(0.0)
-        .describe("Sample time; every communication step must be a whole number of samples"),
+        .describe("Sample time of the controller's grid t_0 + k*ts: a communication step of any length runs every sample instant in it with y held at its start (one at its end belongs to the next step) and between instants the outputs hold the last sample's; at most 1e8 samples per step; with trajectory = \"external\" every step must be one sample"),
     Variable::real("fb_gain", vr::FB_GAIN, PARAM, FIXED)
         .start(FeedbackSettings::PAPER.gain)
         .unit("N/m")

@@ -114,36 +114,6 @@ fn assert_init_fails(inst: &Instance<'_>, reason: &str) {
 }
 
 #[test]
-fn a_step_that_is_not_a_whole_number_of_samples_is_an_error_and_reset_recovers() {
-    let dir = resources();
-    let inst = initialized("fraction", dir.path());
-    let saved = inst.get_fmu_state();
-    assert_eq!(inst.step(0.0, 1.5 * TS), ERROR);
-    assert_eq!(
-        inst.last_error(),
-        format!(
-            "fmi2DoStep: communication step {} s is not a whole number of samples of ts = {TS} s",
-            1.5 * TS
-        )
-    );
-    assert_eq!(inst.step(0.0, TS), ERROR, "a model error: Error state");
-    // Restoring the state taken before leaves Error, and so does fmi2Reset.
-    assert_eq!(inst.set_fmu_state(&saved), OK);
-    assert_behaves_like_fresh(&inst, dir.path());
-    assert_eq!(inst.step(2000.0 * TS, 0.5 * TS), ERROR);
-    assert_eq!(inst.reset(), OK);
-    inst.initialize(0.0);
-    assert_behaves_like_fresh(&inst, dir.path());
-    // Several whole samples in one step are fine.
-    let long = initialized("long", dir.path());
-    assert_eq!(long.step(0.0, 10.0 * TS), OK);
-    assert_eq!(
-        long.real_status(fmi2_testkit::Fmi2StatusKind::LAST_SUCCESSFUL_TIME),
-        10.0 * TS
-    );
-}
-
-#[test]
 fn missing_malformed_and_wrong_kind_model_files_fail_initialization_naming_the_file() {
     let empty = tempfile::tempdir().unwrap();
     let path = empty.path().join("friction.json");

@@ -3,11 +3,12 @@
 //!
 //! Input `u` [N] is held over each step (ZOH); outputs `y` [m] and `v` [m/s] are the
 //! state at the communication point (no direct feedthrough). A step of any length is
-//! integrated in chunks of at most `ts`, each with the plant's stick/slip integrator.
+//! integrated in chunks of at most `ts`, each with the plant's stick/slip integrator; one
+//! of more than [`MAX_SAMPLES_PER_STEP`] chunks is refused.
 
 mod model;
 mod variables;
 
-pub use model::ClmPlant;
+pub use model::{ClmPlant, MAX_SAMPLES_PER_STEP};
 
 fmu_export::export_fmi2!(ClmPlant);

@@ -7,6 +7,12 @@ use serde::{Deserialize, Serialize};
 
 use crate::variables::{UNITS, VARIABLES, vr};
 
+/// The most samples of `ts` one communication step may integrate: 1e8 (10^4 s of
+/// simulated time at the default ts = 1e-4 s, seconds of computing). A longer step is
+/// refused instead of keeping the importer waiting for minutes or hours (a step of 1e6 s
+/// would be 1e10 samples).
+pub const MAX_SAMPLES_PER_STEP: u64 = 100_000_000;
+
 /// Every parameter of the table, as set before initialization.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 struct Parameters {
@@ -196,11 +202,22 @@ impl Model for ClmPlant {
         Ok(())
     }
 
+    /// Integrates a step of any positive length in chunks of at most `ts`; refuses
+    /// (instance unchanged) one of more than [`MAX_SAMPLES_PER_STEP`] chunks.
     fn do_step(&mut self, _t: f64, h: f64, _log: &Logger) -> Result<(), StepError> {
         let plant = self
             .plant
             .as_mut()
             .ok_or_else(|| StepError::Error("doStep before initialization".into()))?;
+        // The chunks `Plant::advance` integrates (NaN-safe: a non-finite count is refused).
+        let ts = plant.ts();
+        let samples = (h / ts - 1e-9).ceil();
+        if !(samples <= MAX_SAMPLES_PER_STEP as f64) {
+            return Err(StepError::Error(format!(
+                "communication step {h} s would integrate {samples:e} samples of ts = {ts} s; at \
+                 most {MAX_SAMPLES_PER_STEP:e} samples per step are allowed"
+            )));
+        }
         plant.advance(self.u, h);
         let s = plant.state();
         if !(s.y.is_finite() && s.v.is_finite()) {

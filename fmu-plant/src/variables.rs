@@ -84,7 +84,7 @@ pub const VARIABLES: &[Variable] = &[
     param("ripple_phi2", vr::RIPPLE_PHI2, 0.0, "rad", "Phase of the ripple's second harmonic"),
     param("y0", vr::Y0, 0.0, "m", "Initial position"),
     param("v0", vr::V0, 0.0, "m/s", "Initial velocity"),
-    param("ts", vr::TS, TS, "s", "Integration chunk: a step is split into chunks of at most ts, each integrated as one ZOH sample").min(0.0),
+    param("ts", vr::TS, TS, "s", "Integration chunk: a step of any length is split into chunks of at most ts, each integrated as one ZOH sample; at most 1e8 chunks per step").min(0.0),
     Variable::integer("substeps", vr::SUBSTEPS, PARAM, FIXED)
         .start_integer(IntegratorConfig::DEFAULT_SUBSTEPS as i32)
         .integer_range(1, 100_000)
