@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what the project needs on a fresh Debian machine that has the Rust
-# toolchain and Python 3: Debian packages (when missing) and a Python virtual
-# environment in .venv with the test tools of tests/requirements.txt.
+# toolchain and Python 3: Debian packages (when missing), the rustup targets of the
+# cross-built FMU binaries, and a Python virtual environment in .venv with the test and
+# build tools of tests/requirements.txt.
 # Idempotent: a second run installs nothing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,11 +15,29 @@ command -v cc >/dev/null || need+=(gcc)
 [ -e /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf ] || need+=(fonts-dejavu-core)
 # libcosimpy's native library links oneTBB.
 { ldconfig -p 2>/dev/null || /sbin/ldconfig -p 2>/dev/null; } | grep -q 'libtbb\.so\.12' || need+=(libtbb12)
-if [ ${#need[@]} -gt 0 ]; then
-    echo "setup: installing Debian packages: ${need[*]}"
+# The FMU binaries for other platforms (xtask's cross-build, tests/test_platforms.py):
+# MinGW-w64 builds win64 and Wine runs it; the aarch64 cross compiler and C library build
+# aarch64 and qemu-user runs it; objdump reads the glibc symbol versions. Installed without
+# recommends (Wine's pull in a desktop's worth of fonts and media libraries).
+cross=()
+command -v x86_64-w64-mingw32-gcc >/dev/null || cross+=(mingw-w64)
+[ -x /usr/lib/wine/wine64 ] || command -v wine64 >/dev/null || cross+=(wine64 wine)
+command -v qemu-aarch64 >/dev/null || cross+=(qemu-user)
+command -v aarch64-linux-gnu-gcc >/dev/null || cross+=(gcc-aarch64-linux-gnu)
+[ -e /usr/aarch64-linux-gnu/lib/libc.so.6 ] || cross+=(libc6-dev-arm64-cross)
+command -v objdump >/dev/null || cross+=(binutils)
+if [ ${#need[@]} -gt 0 ] || [ ${#cross[@]} -gt 0 ]; then
     SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
     $SUDO apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${need[@]}" >/dev/null
+    if [ ${#need[@]} -gt 0 ]; then
+        echo "setup: installing Debian packages: ${need[*]}"
+        DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${need[@]}" >/dev/null
+    fi
+    if [ ${#cross[@]} -gt 0 ]; then
+        echo "setup: installing Debian packages: ${cross[*]}"
+        DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends \
+            "${cross[@]}" >/dev/null
+    fi
 fi
 
 # rustfmt and clippy for the form checks of scripts/test.sh (rustup's default profile has
@@ -29,7 +48,15 @@ if command -v rustup >/dev/null; then
     done
 fi
 
-# Python virtual environment with fmpy and the other test tools.
+# The Rust standard libraries of the cross-built platforms (win64, aarch64).
+if command -v rustup >/dev/null; then
+    for t in x86_64-pc-windows-gnu aarch64-unknown-linux-gnu; do
+        rustup target list --installed 2>/dev/null | grep -qx "$t" || rustup target add "$t"
+    done
+fi
+
+# Python virtual environment with fmpy and the other test tools, and cargo-zigbuild with
+# ziglang (the linux64 binaries linked against glibc 2.28).
 if [ ! -x .venv/bin/python ]; then
     python3 -m venv .venv
 fi
