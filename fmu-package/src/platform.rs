@@ -7,18 +7,22 @@ use std::fmt;
 /// three properties below; the packaging and reading follow from them.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Platform {
-    /// 64-bit Linux (x86-64): `binaries/linux64/<id>.so`.
+    /// 64-bit Linux: `binaries/linux64/<id>.so` (x86-64; importers that name the folder
+    /// by system and word size, as fmpy 0.3.x does, load it on 64-bit ARM Linux too).
     Linux64,
+    /// 64-bit Windows (x86-64): `binaries/win64/<id>.dll`.
+    Win64,
 }
 
 impl Platform {
     /// Every platform this crate knows, in the order their binaries are written.
-    pub const ALL: [Platform; 1] = [Platform::Linux64];
+    pub const ALL: [Platform; 2] = [Platform::Linux64, Platform::Win64];
 
     /// The folder name under `binaries/` (FMI 2.0 section 2.3).
     pub fn folder(self) -> &'static str {
         match self {
             Platform::Linux64 => "linux64",
+            Platform::Win64 => "win64",
         }
     }
 
@@ -26,6 +30,7 @@ impl Platform {
     pub fn library_extension(self) -> &'static str {
         match self {
             Platform::Linux64 => "so",
+            Platform::Win64 => "dll",
         }
     }
 
@@ -34,6 +39,7 @@ impl Platform {
     pub fn cdylib_file_name(self, lib_name: &str) -> String {
         match self {
             Platform::Linux64 => format!("lib{lib_name}.so"),
+            Platform::Win64 => format!("{lib_name}.dll"),
         }
     }
 

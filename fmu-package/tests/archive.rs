@@ -234,5 +234,10 @@ fn platforms_name_their_folders_and_libraries() {
     for p in Platform::ALL {
         assert_eq!(Platform::from_folder(p.folder()), Some(p));
     }
-    assert_eq!(Platform::from_folder("win64"), None);
+    assert_eq!(Platform::Win64.binary_entry("X"), "binaries/win64/X.dll");
+    assert_eq!(
+        Platform::Win64.cdylib_file_name("fmu_plant"),
+        "fmu_plant.dll"
+    );
+    assert_eq!(Platform::from_folder("darwin64"), None);
 }

@@ -1,13 +1,33 @@
-//! `cargo xtask fmu`: builds the FMU cdylibs in release mode and packages
+//! `cargo xtask fmu [--platforms linux64,win64,aarch64]`: builds the FMU cdylibs in
+//! release mode for each platform (default: this machine's) and packages
 //! `target/fmu/ClmPlant.fmu` and `target/fmu/PgnnController.fmu` (with `fmu-package`),
 //! and the loop of both as `target/fmu/ClmLoop.ssp` (with the study's loop topology).
+//! linux64 and win64 binaries go side by side into those FMUs; aarch64 ones into the same
+//! three files in `target/fmu/aarch64/` (see [`cross`] for why).
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, ExitCode};
+use std::process::ExitCode;
 
 use pgnn_physics::trajectory::NOMINAL_CYCLE_DURATION;
 
+mod cross;
 mod package;
+
+use cross::{Cdylib, Target};
+
+/// The FMU cdylibs, plant first.
+const CDYLIBS: [Cdylib; 2] = [
+    Cdylib {
+        package: "fmu-plant",
+        lib_name: "fmu_plant",
+    },
+    Cdylib {
+        package: "fmu-controller",
+        lib_name: "fmu_controller",
+    },
+];
+
+const USAGE: &str = "usage: cargo xtask fmu [--platforms linux64,win64,aarch64]   (build and package target/fmu/*.fmu; default: this machine's platform)";
 
 fn workspace_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -20,50 +40,67 @@ fn target_dir(root: &Path) -> PathBuf {
     std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from)
 }
 
-fn build_cdylibs(root: &Path) -> Result<(), String> {
-    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    let status = Command::new(cargo)
-        .current_dir(root)
-        .args([
-            "build",
-            "--release",
-            "-p",
-            "fmu-plant",
-            "-p",
-            "fmu-controller",
-        ])
-        .status()
-        .map_err(|e| format!("cannot run cargo: {e}"))?;
-    if status.success() {
-        Ok(())
-    } else {
-        Err(format!("cargo build failed: {status}"))
-    }
+/// The FMUs of one folder: the plant's and the controller's binaries, by platform.
+#[derive(Debug, Default)]
+struct FmuSet {
+    plant: Vec<(fmu_package::Platform, PathBuf)>,
+    controller: Vec<(fmu_package::Platform, PathBuf)>,
 }
 
-fn fmu(root: &Path) -> Result<(), String> {
-    build_cdylibs(root)?;
+fn fmu(root: &Path, targets: &[Target]) -> Result<(), String> {
     let target = target_dir(root);
     let out = target.join("fmu");
-    std::fs::create_dir_all(&out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
-    let release = target.join("release");
-    let plant = package::plant(&release, &out)?;
-    let controller = package::controller(&release, &out)?;
-    // The motor loop as a standard SSP system: one nominal back-and-forth motion.
-    let ssp = out.join("ClmLoop.ssp");
-    pgnn_study::ssp::write_clm_loop_ssp(&ssp, &plant, &controller, NOMINAL_CYCLE_DURATION)
-        .map_err(|e| format!("cannot write {}: {e}", ssp.display()))?;
-    for path in [plant, controller, ssp] {
-        println!("wrote {}", path.display());
+    let mut sets: Vec<(PathBuf, FmuSet)> = Vec::new();
+    for &t in targets {
+        let libs = cross::build(root, &target, t, &CDYLIBS).map_err(|e| e.to_string())?;
+        let dir = t
+            .fmu_subfolder()
+            .map_or_else(|| out.clone(), |s| out.join(s));
+        let i = match sets.iter().position(|(d, _)| *d == dir) {
+            Some(i) => i,
+            None => {
+                sets.push((dir, FmuSet::default()));
+                sets.len() - 1
+            }
+        };
+        let set = &mut sets[i].1;
+        set.plant.push((t.platform(), libs[0].clone()));
+        set.controller.push((t.platform(), libs[1].clone()));
+    }
+    for (dir, set) in sets {
+        std::fs::create_dir_all(&dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        let plant = package::plant(&set.plant, &dir)?;
+        let controller = package::controller(&set.controller, &dir)?;
+        // The motor loop as a standard SSP system: one nominal back-and-forth motion.
+        let ssp = dir.join("ClmLoop.ssp");
+        pgnn_study::ssp::write_clm_loop_ssp(&ssp, &plant, &controller, NOMINAL_CYCLE_DURATION)
+            .map_err(|e| format!("cannot write {}: {e}", ssp.display()))?;
+        for path in [plant, controller, ssp] {
+            println!("wrote {}", path.display());
+        }
     }
     Ok(())
 }
 
+/// The platforms of `cargo xtask fmu [--platforms LIST]`.
+fn platforms(args: &[String]) -> Result<Vec<Target>, String> {
+    let list = match args {
+        [] => return Target::host().map(|t| vec![t]).map_err(|e| e.to_string()),
+        [flag, list] if flag == "--platforms" => list.as_str(),
+        [flag] if flag.starts_with("--platforms=") => &flag["--platforms=".len()..],
+        _ => return Err(USAGE.into()),
+    };
+    Target::parse_list(list).map_err(|e| e.to_string())
+}
+
 fn main() -> ExitCode {
-    let task = std::env::args().nth(1);
-    let result = match task.as_deref() {
-        Some("fmu") => fmu(&workspace_root()),
-        _ => Err("usage: cargo xtask fmu   (build and package target/fmu/*.fmu)".into()),
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.split_first() {
+        Some((task, rest)) if task == "fmu" => {
+            platforms(rest).and_then(|targets| fmu(&workspace_root(), &targets))
+        }
+        _ => Err(USAGE.into()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,34 +1,40 @@
 //! The project's two FMUs as parts for `fmu-package`: the modelDescription generated from
-//! each model's variable table, the release cdylib, the resources and the documentation.
+//! each model's variable table, the release cdylib of each platform, the resources and
+//! the documentation.
 
 use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
 
 use fmu_controller::PgnnController;
 use fmu_export::Model;
 use fmu_package::{FmuContents, Platform, documentation, write_fmu};
 use fmu_plant::ClmPlant;
 
-/// The platform `cargo build --release` builds for here.
-pub const PLATFORM: Platform = Platform::Linux64;
+/// The cdylib of each platform an FMU carries: `(platform, path of the library)`.
+pub type Binaries = [(Platform, PathBuf)];
 
 /// What the documentation page says about stepping both FMUs.
-const STEPPING: &str = "FMI 2.0 co-simulation, communication step 1e-4 s (a whole number of samples for the controller).";
+const STEPPING: &str = "FMI 2.0 co-simulation, communication step 1e-4 s (the sample time); both FMUs accept any positive step (the controller runs the sample instants inside each, at most 1e8 per step).";
 
-/// The parts of the FMU of model `M`: its generated description, the cdylib `lib_name`
-/// from `release`, and `resources`.
+/// The parts of the FMU of model `M`: its generated description, the cdylib of each
+/// platform, and `resources`.
 fn contents<M: Model>(
-    release: &Path,
-    lib_name: &str,
+    binaries: &Binaries,
     resources: Vec<(String, Vec<u8>)>,
 ) -> Result<FmuContents, String> {
-    let binary = release.join(PLATFORM.cdylib_file_name(lib_name));
-    let bytes =
-        std::fs::read(&binary).map_err(|e| format!("cannot read {}: {e}", binary.display()))?;
+    let binaries = binaries
+        .iter()
+        .map(|(platform, path)| {
+            std::fs::read(path)
+                .map(|bytes| (*platform, bytes))
+                .map_err(|e| format!("cannot read {}: {e}", path.display()))
+        })
+        .collect::<Result<_, _>>()?;
     let md = fmu_export::model_description::<M>();
     Ok(FmuContents {
         documentation: Some(documentation(&md, STEPPING)),
         model_description: md,
-        binaries: vec![(PLATFORM, bytes)],
+        binaries,
         resources,
     })
 }
@@ -41,47 +47,53 @@ fn write(out: &Path, identifier: &str, contents: &FmuContents) -> Result<PathBuf
 }
 
 /// The parts of `ClmPlant.fmu`.
-pub fn plant_contents(release: &Path) -> Result<FmuContents, String> {
-    contents::<ClmPlant>(release, "fmu_plant", Vec::new())
+pub fn plant_contents(binaries: &Binaries) -> Result<FmuContents, String> {
+    contents::<ClmPlant>(binaries, Vec::new())
 }
 
 /// The default feedforward files: the baselines identified on the default plant, and the
-/// friction compensator as the model the FMU ships (`feedforward = "default"`).
+/// friction compensator as the model the FMU ships (`feedforward = "default"`). Identified
+/// once per run, however many controller FMUs are written.
 fn default_feedforwards() -> Vec<(String, Vec<u8>)> {
-    let models = pgnn_models::default_baselines();
-    let mut files: Vec<(String, Vec<u8>)> = models
-        .iter()
-        .map(|m| (format!("{}.json", m.kind()), m.to_json().into_bytes()))
-        .collect();
-    if let Some(friction) = models.iter().find(|m| m.kind() == "friction") {
-        files.push((
-            pgnn_models::DEFAULT_FILE.into(),
-            friction.to_json().into_bytes(),
-        ));
-    }
-    files
+    static FILES: OnceLock<Vec<(String, Vec<u8>)>> = OnceLock::new();
+    FILES
+        .get_or_init(|| {
+            let models = pgnn_models::default_baselines();
+            let mut files: Vec<(String, Vec<u8>)> = models
+                .iter()
+                .map(|m| (format!("{}.json", m.kind()), m.to_json().into_bytes()))
+                .collect();
+            if let Some(friction) = models.iter().find(|m| m.kind() == "friction") {
+                files.push((
+                    pgnn_models::DEFAULT_FILE.into(),
+                    friction.to_json().into_bytes(),
+                ));
+            }
+            files
+        })
+        .clone()
 }
 
 /// The parts of `PgnnController.fmu`, with the default feedforward files in `resources/`.
-pub fn controller_contents(release: &Path) -> Result<FmuContents, String> {
-    contents::<PgnnController>(release, "fmu_controller", default_feedforwards())
+pub fn controller_contents(binaries: &Binaries) -> Result<FmuContents, String> {
+    contents::<PgnnController>(binaries, default_feedforwards())
 }
 
 /// `ClmPlant.fmu`.
-pub fn plant(release: &Path, out: &Path) -> Result<PathBuf, String> {
+pub fn plant(binaries: &Binaries, out: &Path) -> Result<PathBuf, String> {
     write(
         out,
         ClmPlant::INFO.model_identifier,
-        &plant_contents(release)?,
+        &plant_contents(binaries)?,
     )
 }
 
 /// `PgnnController.fmu`.
-pub fn controller(release: &Path, out: &Path) -> Result<PathBuf, String> {
+pub fn controller(binaries: &Binaries, out: &Path) -> Result<PathBuf, String> {
     write(
         out,
         PgnnController::INFO.model_identifier,
-        &controller_contents(release)?,
+        &controller_contents(binaries)?,
     )
 }
 
@@ -91,14 +103,24 @@ mod tests {
 
     use super::*;
 
-    /// A release folder with stand-ins for the two cdylibs.
+    /// A release folder with stand-ins for the two cdylibs of each platform.
     fn release() -> tempfile::TempDir {
         let dir = tempfile::tempdir().unwrap();
-        for lib in ["fmu_plant", "fmu_controller"] {
-            let name = PLATFORM.cdylib_file_name(lib);
-            std::fs::write(dir.path().join(name), format!("{lib} library")).unwrap();
+        for p in Platform::ALL {
+            for lib in ["fmu_plant", "fmu_controller"] {
+                let name = p.cdylib_file_name(lib);
+                std::fs::write(dir.path().join(name), format!("{lib} library for {p}")).unwrap();
+            }
         }
         dir
+    }
+
+    /// The stand-in binaries of library `lib` in `dir` for `platforms`.
+    fn binaries(dir: &Path, lib: &str, platforms: &[Platform]) -> Vec<(Platform, PathBuf)> {
+        platforms
+            .iter()
+            .map(|&p| (p, dir.join(p.cdylib_file_name(lib))))
+            .collect()
     }
 
     fn entry(fmu: &Path, name: &str) -> Vec<u8> {
@@ -112,7 +134,8 @@ mod tests {
     fn the_controller_fmu_carries_its_generated_description_binary_and_feedforwards() {
         let release = release();
         let out = tempfile::tempdir().unwrap();
-        let fmu = controller(release.path(), out.path()).unwrap();
+        let bins = binaries(release.path(), "fmu_controller", &Platform::ALL);
+        let fmu = controller(&bins, out.path()).unwrap();
         assert!(fmu.ends_with("PgnnController.fmu"));
         // The description the FMU checks its GUID against at fmi2Instantiate.
         assert_eq!(
@@ -121,7 +144,11 @@ mod tests {
         );
         assert_eq!(
             entry(&fmu, "binaries/linux64/PgnnController.so"),
-            b"fmu_controller library"
+            b"fmu_controller library for linux64"
+        );
+        assert_eq!(
+            entry(&fmu, "binaries/win64/PgnnController.dll"),
+            b"fmu_controller library for win64"
         );
         let page = String::from_utf8(entry(&fmu, "documentation/index.html")).unwrap();
         assert!(
@@ -144,14 +171,15 @@ mod tests {
             contents.resource("feedforward.json"),
             contents.resource("friction.json")
         );
-        assert_eq!(contents, controller_contents(release.path()).unwrap());
+        assert_eq!(contents, controller_contents(&bins).unwrap());
     }
 
     #[test]
     fn the_plant_fmu_has_an_empty_resources_folder() {
         let release = release();
         let out = tempfile::tempdir().unwrap();
-        let fmu = plant(release.path(), out.path()).unwrap();
+        let bins = binaries(release.path(), "fmu_plant", &[Platform::Linux64]);
+        let fmu = plant(&bins, out.path()).unwrap();
         let zip = zip::ZipArchive::new(std::fs::File::open(&fmu).unwrap()).unwrap();
         let names: Vec<&str> = (0..zip.len())
             .map(|i| zip.name_for_index(i).unwrap())
@@ -170,7 +198,8 @@ mod tests {
     #[test]
     fn a_missing_cdylib_is_named() {
         let empty = tempfile::tempdir().unwrap();
-        let err = plant(empty.path(), empty.path()).unwrap_err();
+        let bins = binaries(empty.path(), "fmu_plant", &Platform::ALL);
+        let err = plant(&bins, empty.path()).unwrap_err();
         assert!(err.contains("libfmu_plant.so"), "{err}");
     }
 }
