@@ -10,7 +10,9 @@ cargo fmt --all --check
 cargo clippy --workspace --all-targets --release -- -D warnings
 cargo test --workspace --release
 if compgen -G "tests/test_*.py" >/dev/null; then
-    cargo xtask fmu
+    # Every platform, so that tests/test_platforms.py runs the win64 DLLs under Wine and
+    # the aarch64 libraries under qemu-user.
+    cargo xtask fmu --platforms linux64,win64,aarch64
     cargo build --release -p pgnn-master
     .venv/bin/python -m pytest -q tests
 fi
