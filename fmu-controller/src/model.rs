@@ -120,8 +120,9 @@ struct Running {
     /// The first sample not yet run: the current sample at a communication point on its
     /// instant.
     k: i64,
-    /// `t_0` of the sample grid `t_0 + k*ts`: the first communication point.
-    origin: Option<f64>,
+    /// Where the communication point is relative to instant `k`, in samples, in `(-1, 0]`
+    /// (see [`sample_grid`]).
+    offset: f64,
     /// The signals of the last sample run while the communication point lies between
     /// instants (held until the next instant); `None` at an instant.
     held: Option<(Window, ControllerOutput)>,
@@ -345,7 +346,7 @@ impl Model for PgnnController {
             controller,
             reference,
             k: 0,
-            origin: None,
+            offset: 0.0,
             held: None,
             fraction_logged: false,
         });
@@ -364,16 +365,14 @@ impl Model for PgnnController {
             .running
             .as_mut()
             .ok_or_else(|| StepError::Error("doStep before initialization".into()))?;
-        let origin = run.origin.unwrap_or(t);
-        let step =
-            sample_grid::step_samples(origin, ts, run.k, t + h).map_err(|TooManySamples(n)| {
-                StepError::Error(format!(
-                    "communication step {h} s would run {n:e} samples of ts = {ts} s; at most \
-                     {MAX_SAMPLES_PER_STEP:e} samples per step are allowed"
-                ))
-            })?;
+        let step = sample_grid::step_samples(run.offset, h, ts).map_err(|TooManySamples(n)| {
+            StepError::Error(format!(
+                "communication step {h} s would run {n:e} samples of ts = {ts} s; at most \
+                 {MAX_SAMPLES_PER_STEP:e} samples per step are allowed"
+            ))
+        })?;
         if matches!(run.reference, ReferenceSource::External(_))
-            && !(step.count == 1 && step.ends_at_instant)
+            && !(step.count == 1 && step.ends_at_instant())
         {
             return Err(StepError::Error(format!(
                 "with trajectory = \"external\" every step must be one sample (ts = {ts} s), since \
@@ -393,7 +392,6 @@ impl Model for PgnnController {
                 ),
             );
         }
-        run.origin = Some(origin);
         // The first sample's signals were computed for the inputs at this point if it is an
         // instant; between instants the next sample uses the same held inputs.
         let mut first = if run.held.is_none() { first } else { None };
@@ -406,7 +404,8 @@ impl Model for PgnnController {
             run.advance(&w, &out);
             last = Some((w, out));
         }
-        run.held = if step.ends_at_instant { None } else { last };
+        run.offset = step.offset;
+        run.held = if step.ends_at_instant() { None } else { last };
         Ok(())
     }
 }

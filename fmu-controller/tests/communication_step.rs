@@ -24,8 +24,8 @@ use pgnn_physics::plant::Plant;
 use pgnn_physics::trajectory::{BackAndForth, Preset};
 use tempfile::TempDir;
 
-const OK: Fmi2Status = Fmi2Status::Ok;
-const ERROR: Fmi2Status = Fmi2Status::Error;
+const OK: Fmi2Status = Fmi2Status::OK;
+const ERROR: Fmi2Status = Fmi2Status::ERROR;
 
 /// The dither of the tests: the paper's 80 N held 100 samples, so steps of 2, 10 and 3.7
 /// samples cross hold boundaries at every phase.
@@ -206,6 +206,34 @@ fn whole_steps_from_a_start_time_other_than_zero_give_the_same_outputs() {
     let from_zero = fmu_loop(&controller("zero", dir.path(), 0.0, false), 0.0, h);
     let from_later = fmu_loop(&controller("later", dir.path(), 12.345, false), 12.345, h);
     assert_eq!(from_zero, from_later);
+}
+
+#[test]
+fn a_master_adding_up_its_time_gets_the_per_sample_outputs_for_a_million_steps() {
+    // After 10^6 steps of t += 1e-4 s the points are 2e-5 samples off n*ts (beyond the grid
+    // tolerance of 1e-6 samples); every step still runs one sample and ends at an instant.
+    let dir = resources();
+    let exact = controller("exact", dir.path(), 0.0, false);
+    let summed = controller("summed", dir.path(), 0.0, false);
+    let mut t = 0.0_f64;
+    for n in 0..1_000_000_usize {
+        let y = 1e-3 * ((n % 7919) as f64 / 7919.0);
+        let (a, b) = (read_point(&exact, y), read_point(&summed, y));
+        assert_eq!(a, b, "step {n}, t = {t}");
+        assert_eq!(exact.step(n as f64 * TS, TS), OK);
+        let next = t + TS;
+        assert_eq!(
+            summed.step(t, next - t),
+            OK,
+            "step {n}: {:?}",
+            summed.messages()
+        );
+        t = next;
+    }
+    assert!(
+        (t / TS - 1e6).abs() > 1e-5,
+        "the sum drifted off the grid: {t}"
+    );
 }
 
 /// The documented result of steps of 3.7 samples, computed in process: communication
@@ -436,7 +464,7 @@ fn a_step_of_1e6_seconds_is_refused_at_once_naming_the_bound() {
     over.initialize(0.0);
     assert_eq!(over.step(0.0, 10.0 * TS), OK);
     assert_eq!(
-        over.real_status(fmi2_testkit::FMI2_LAST_SUCCESSFUL_TIME),
+        over.real_status(fmi2_testkit::Fmi2StatusKind::LAST_SUCCESSFUL_TIME),
         10.0 * TS
     );
 }

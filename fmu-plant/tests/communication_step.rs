@@ -12,8 +12,8 @@ use fmu_plant::{ClmPlant, MAX_SAMPLES_PER_STEP};
 use pgnn_physics::params::{PlantParams, TS};
 use pgnn_physics::plant::Plant;
 
-const OK: Fmi2Status = Fmi2Status::Ok;
-const ERROR: Fmi2Status = Fmi2Status::Error;
+const OK: Fmi2Status = Fmi2Status::OK;
+const ERROR: Fmi2Status = Fmi2Status::ERROR;
 
 fn fmi() -> &'static Fmi {
     static FMI: OnceLock<Fmi> = OnceLock::new();
