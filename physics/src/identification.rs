@@ -219,6 +219,14 @@ pub enum FitError {
         /// Samples in the data.
         samples: usize,
     },
+    /// The SVD did not converge within its iterations (regressors that are not finite).
+    #[error(
+        "the least-squares fit of the {model} did not converge: the identification data hold values that are not finite numbers"
+    )]
+    NotConverged {
+        /// The model being fitted.
+        model: &'static str,
+    },
     /// A regressor is zero on every sample of the range: the data carry no information
     /// on its parameter.
     #[error(
@@ -258,6 +266,9 @@ pub enum FitError {
         hint: &'static str,
     },
 }
+
+/// Iterations the least-squares SVD may take: a 3-column problem converges in tens.
+const MAX_SVD_ITERATIONS: usize = 1000;
 
 /// Smallest reciprocal condition number of the column-scaled regressor matrix a fit
 /// accepts. Scaled to unit columns, the paper's data have 0.34; a constant-velocity motion
@@ -316,7 +327,15 @@ fn least_squares(
         .map(|j| a.column(j).norm().max(f64::MIN_POSITIVE))
         .collect();
     let a_scaled = DMatrix::from_fn(a.nrows(), p, |i, j| a[(i, j)] / scale[j]);
-    let svd = a_scaled.svd(true, true);
+    // nalgebra's `svd` iterates until convergence, which NaN or infinite regressors never
+    // reach: bounded here (callers check their data first, see `pgnn_training::dataset`);
+    // `svd`'s own tolerance (5 eps), so the result is the same bit for bit.
+    let svd = a_scaled.try_svd(true, true, 5.0 * f64::EPSILON, MAX_SVD_ITERATIONS);
+    let svd = match svd {
+        Some(svd) => svd,
+        None if check => return Err(FitError::NotConverged { model }),
+        None => panic!("the SVD of finite regressors converges"),
+    };
     if check {
         check_rank(&a, &svd, model, columns)?;
     }

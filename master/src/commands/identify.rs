@@ -25,8 +25,9 @@ pub struct Args {
     /// Dither seed.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// Back-and-forth cycles of the reference.
-    #[arg(long, default_value_t = ExperimentConfig::paper(0).cycles)]
+    /// Back-and-forth cycles of the reference (1 to 100: 39,340 samples each on the
+    /// nominal one).
+    #[arg(long, default_value_t = ExperimentConfig::paper(0).cycles, value_parser = clap::value_parser!(u64).range(1..=100))]
     pub cycles: u64,
     /// Amplitude of the built-in plant's force ripple [N] (without --plant).
     #[arg(long, default_value_t = Ripple::DEFAULT_AMPLITUDE, conflicts_with = "plant")]
