@@ -3,7 +3,7 @@
 
 use pgnn_models::FeedforwardModel;
 use pgnn_physics::closed_loop::{ClosedLoop, Reference, Trace};
-use pgnn_physics::feedback::FeedbackController;
+use pgnn_physics::feedback::{FeedbackController, FeedbackSettings};
 use pgnn_physics::identification::{ExperimentConfig, IoData, run_experiment};
 use pgnn_physics::params::{PlantParams, TS};
 use pgnn_physics::plant::Plant;
@@ -41,6 +41,9 @@ pub trait Evaluator: Sync {
 pub struct InProcess {
     /// The plant.
     pub plant: PlantParams,
+    /// The feedback of the tracking runs (the identification takes its own from its
+    /// [`ExperimentConfig`]).
+    pub feedback: FeedbackSettings,
 }
 
 impl Evaluator for InProcess {
@@ -61,6 +64,7 @@ impl Evaluator for InProcess {
         let reference = Reference::new(BackAndForth::preset(preset, TS).positions(1));
         let n = reference.len();
         let plant = Plant::nominal(self.plant.clone())?;
-        Ok(ClosedLoop::new(plant, FeedbackController::pid(TS), model.clone(), reference).run(n))
+        let feedback = FeedbackController::new(&self.feedback, TS)?;
+        Ok(ClosedLoop::new(plant, feedback, model.clone(), reference).run(n))
     }
 }

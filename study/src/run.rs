@@ -65,6 +65,7 @@ pub fn run(config: &StudyConfig, progress: &dyn Progress) -> Result<StudyOutcome
     let evaluator: Box<dyn Evaluator> = match &config.simulation {
         Simulation::InProcess(plant) => Box::new(InProcess {
             plant: plant.clone(),
+            feedback: config.experiment.feedback,
         }),
         Simulation::CoSimulation {
             plant,
