@@ -137,6 +137,8 @@ pub enum Error {
     Csv(#[from] csv::Error),
     #[error("invalid experiment: {0}")]
     Experiment(String),
+    #[error("{path}: input CSV: {problem}")]
+    InputCsv { path: PathBuf, problem: String },
     #[error("at t = {time} (step {step}): {source}")]
     Run {
         time: f64,

@@ -11,13 +11,17 @@
 //! - [`observer`]: CSV recording with decimation.
 //! - [`execution`]: the run loop, start values, progress and summary.
 //! - [`simulate`]: SSP file in, result CSV out, in one call (the CLI's back end).
+//! - [`single_fmu`]: the same for one `.fmu` without an SSP, its inputs from an fmpy-style
+//!   CSV ([`input`]).
 
 pub mod algorithm;
 pub mod error;
 pub mod execution;
 pub mod import;
+pub mod input;
 pub mod observer;
 pub mod simulate;
+pub mod single_fmu;
 pub mod slave;
 pub mod ssp;
 pub mod system;

@@ -8,7 +8,7 @@ use crate::execution::{Execution, Experiment, ProgressHook, Summary};
 use crate::observer::CsvObserver;
 use crate::ssp::{LoadOptions, load};
 use crate::system::{System, VarRef};
-use crate::value::{Value, ValueType};
+use crate::value::Value;
 use model_description::Causality;
 
 /// Options of a simulation run.
@@ -60,12 +60,12 @@ pub fn parse_assignment(text: &str) -> Result<(String, String)> {
     }
 }
 
-/// Every output (of a recordable type) of every slave, in system order.
+/// Every output of every slave (Real, Integer, Boolean and String), in system order.
 pub fn all_outputs(system: &System) -> Vec<VarRef> {
     let mut out = Vec::new();
     for (i, slave) in system.slaves().iter().enumerate() {
         for v in slave.variables() {
-            if v.causality == Causality::Output && v.value_type != ValueType::String {
+            if v.causality == Causality::Output {
                 out.push(VarRef {
                     slave: i,
                     value_reference: v.value_reference,

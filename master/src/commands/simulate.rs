@@ -9,6 +9,7 @@ use pgnn_cosim::algorithm::AlgorithmKind;
 use pgnn_cosim::execution::{Progress, ProgressHook};
 use pgnn_cosim::import::InstantiateOptions;
 use pgnn_cosim::simulate::{SimulateOptions, parse_assignment, simulate_ssp};
+use pgnn_cosim::single_fmu::simulate_fmu;
 use pgnn_cosim::ssp::LoadOptions;
 
 /// Options shared by `simulate` and `batch`.
@@ -82,9 +83,14 @@ impl RunArgs {
 /// Arguments of `pgnn simulate`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The system: an `.ssp` archive, an `.ssd` file with its FMUs beside it, or an
-    /// unpacked SSP directory.
+    /// The system: an `.ssp` archive, an `.ssd` file with its FMUs beside it, an
+    /// unpacked SSP directory, or a single `.fmu` (then `--set` and `--record` take bare
+    /// variable names, as fmpy's `simulate_fmu` does).
     pub system: PathBuf,
+    /// With a single `.fmu`: its inputs from a CSV in fmpy's format (`time`, then input
+    /// names); Real inputs interpolated, the others held, as fmpy applies them.
+    #[arg(long, value_name = "CSV")]
+    pub input: Option<PathBuf>,
     #[command(flatten)]
     pub run: RunArgs,
     /// Result CSV.
@@ -133,9 +139,34 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         every: 1000,
         callback: &mut update,
     });
-    let summary = simulate_ssp(&args.system, &args.out, &options, hook);
+    let single_fmu = is_fmu(&args.system);
+    if args.input.is_some() && !single_fmu {
+        return Err("--input applies to a single .fmu; an SSP connects its inputs".into());
+    }
+    let summary = if single_fmu {
+        simulate_fmu(
+            &args.system,
+            args.input.as_deref(),
+            &args.out,
+            &options,
+            hook,
+        )
+    } else {
+        simulate_ssp(&args.system, &args.out, &options, hook)
+    };
     bar.bar.finish_and_clear();
     let summary = summary?;
+    if let Some(ended) = &summary.ended_by {
+        // Not an error (exit 0), but the run is shorter than asked for: say so even with
+        // --quiet.
+        eprintln!(
+            "notice: FMU '{}' terminated the simulation at t = {} ({}); results up to there in {}",
+            ended.slave,
+            ended.time,
+            ended.reason,
+            args.out.display()
+        );
+    }
     if !args.quiet {
         println!(
             "{}: {summary} ({}), results in {}",
@@ -145,6 +176,12 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         );
     }
     Ok(())
+}
+
+/// Whether `path` is a single FMU (by its extension, as fmpy decides).
+fn is_fmu(path: &std::path::Path) -> bool {
+    path.extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("fmu"))
 }
 
 /// The algorithm as the summary line names it.

@@ -1,0 +1,128 @@
+//! One `.fmu` run on its own, as fmpy's `simulate_fmu` runs it: start values and recorded
+//! variables by bare variable name, inputs from an fmpy-style CSV ([`crate::input`]), the
+//! result CSV with fmpy's header (`time`, then variable names).
+
+use std::path::Path;
+
+use model_description::Causality;
+
+use crate::algorithm::GaussSeidel;
+use crate::error::{Error, Result};
+use crate::execution::{Execution, Experiment, Progress, ProgressHook, Summary};
+use crate::import::Fmu;
+use crate::input::{InputTable, SignalSource};
+use crate::observer::CsvObserver;
+use crate::simulate::SimulateOptions;
+use crate::system::{System, VarRef};
+use crate::value::Value;
+
+/// The component name of the input table (not a valid FMU instance name in the CLI's
+/// `component.variable` syntax, so it cannot clash with the FMU's).
+const INPUT_SOURCE: &str = "input-csv";
+
+/// The instance name of the FMU: its file name without `.fmu`, dots replaced (they would
+/// split `component.variable`).
+fn instance_name(path: &Path) -> String {
+    let stem = path
+        .file_stem()
+        .map_or_else(|| "fmu".into(), |s| s.to_string_lossy().into_owned());
+    let name = stem.replace('.', "_");
+    if name.is_empty() || name == INPUT_SOURCE {
+        "fmu".into()
+    } else {
+        name
+    }
+}
+
+/// Runs the FMU at `fmu_path` (inputs from `input_csv` if given) and writes the CSV `out`.
+/// `options.sets` and `options.record` name the FMU's variables without a component; the
+/// default recording is every output. The algorithm is Gauss-Seidel (the input table first).
+pub fn simulate_fmu(
+    fmu_path: &Path,
+    input_csv: Option<&Path>,
+    out: &Path,
+    options: &SimulateOptions,
+    progress: Option<ProgressHook<'_>>,
+) -> Result<Summary> {
+    let fmu = if options.load.lenient {
+        Fmu::open_lenient(fmu_path)?
+    } else {
+        Fmu::open(fmu_path)?
+    };
+    let defaults = fmu.model_description().default_experiment.clone();
+    let name = instance_name(fmu_path);
+    let instance = fmu.instantiate_with(&name, options.load.instantiate)?;
+    let mut system = System::new();
+    system.add_slave(Box::new(instance))?;
+    let experiment = Experiment {
+        start: options
+            .start_time
+            .or(defaults.as_ref().and_then(|d| d.start_time))
+            .unwrap_or(0.0),
+        stop: options
+            .stop_time
+            .or(defaults.as_ref().and_then(|d| d.stop_time))
+            .ok_or_else(|| {
+                Error::Experiment(format!(
+                    "{} has no DefaultExperiment stopTime: give a stop time",
+                    fmu_path.display()
+                ))
+            })?,
+        step: options.step,
+    };
+    let mut start_values = Vec::new();
+    if let Some(csv) = input_csv {
+        let table = InputTable::read(csv, system.slaves()[0].variables())?;
+        let source = SignalSource::new(INPUT_SOURCE, table);
+        let initial = source.values_at(experiment.start);
+        system.add_slave(Box::new(source))?;
+        for (input, value) in initial {
+            let target = format!("{name}.{input}");
+            system.connect(&format!("{INPUT_SOURCE}.{input}"), &target)?;
+            start_values.push((system.resolve(&target)?, value));
+        }
+    }
+    for (var, text) in &options.sets {
+        let full = format!("{name}.{var}");
+        let var_ref = system.resolve(&full)?;
+        let value = Value::parse(var_ref.value_type, text, var)?;
+        start_values.push((var_ref, value));
+    }
+    let bare = |mut v: VarRef| {
+        v.name = v.name[name.len() + 1..].to_owned();
+        v
+    };
+    let columns = if options.record.is_empty() {
+        system.slaves()[0]
+            .variables()
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .map(|v| system.resolve(&format!("{name}.{}", v.name)).map(bare))
+            .collect::<Result<Vec<_>>>()?
+    } else {
+        options
+            .record
+            .iter()
+            .map(|v| system.resolve(&format!("{name}.{v}")).map(bare))
+            .collect::<Result<Vec<_>>>()?
+    };
+    let mut csv = CsvObserver::create(out, columns, options.decimation)?;
+    let mut algorithm = GaussSeidel::new();
+    let every = progress.as_ref().map_or(0, |p| p.every);
+    let mut outer = progress;
+    let mut forward = |p: &Progress| {
+        if let Some(hook) = outer.as_mut() {
+            (hook.callback)(p);
+        }
+    };
+    let mut exec = Execution::new(&mut system, &mut algorithm, experiment);
+    exec.start_values = start_values;
+    exec.observers.push(&mut csv);
+    if every > 0 {
+        exec.progress = Some(ProgressHook {
+            every,
+            callback: &mut forward,
+        });
+    }
+    exec.run()
+}
