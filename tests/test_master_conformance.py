@@ -69,8 +69,9 @@ def test_a_discard_without_terminated_is_an_error_naming_the_fmu_and_time(pgnn, 
     run = run_pgnn(pgnn, counter_fmu, tmp_path / "ours.csv", "--set", f"stop_at={STOP_AT}", "--set", "terminate_at_stop=false")
     assert run.returncode != 0
     assert "t = 0.37" in run.stderr and "CounterC" in run.stderr, run.stderr
-    # The rows before the failure are kept.
-    assert len(our_rows(tmp_path / "ours.csv")) == 38
+    # The rows before the failure are kept, beside the untouched --out.
+    assert not (tmp_path / "ours.csv").exists()
+    assert len(our_rows(tmp_path / "ours.csv.partial")) == 38
 
 
 INPUT_CSV = """time,u,increment,enable

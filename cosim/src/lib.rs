@@ -8,7 +8,8 @@
 //! - [`ssp`]: reads and writes SSP 1.0 system structure files (`.ssd`, `.ssp`).
 //! - [`algorithm`]: Gauss-Seidel (ordered by declared direct feedthrough) and Jacobi, fixed
 //!   communication step.
-//! - [`observer`]: CSV recording with decimation.
+//! - [`observer`]: CSV recording with decimation, whole rows only.
+//! - [`result_file`]: the result CSV written beside its target, renamed into place at the end.
 //! - [`execution`]: the run loop, start values, progress and summary.
 //! - [`simulate`]: SSP file in, result CSV out, in one call (the CLI's back end).
 //! - [`single_fmu`]: the same for one `.fmu` without an SSP, its inputs from an fmpy-style
@@ -20,6 +21,7 @@ pub mod execution;
 pub mod import;
 pub mod input;
 pub mod observer;
+pub mod result_file;
 pub mod simulate;
 pub mod single_fmu;
 pub mod slave;
@@ -31,4 +33,6 @@ pub mod value;
 pub use error::{Error, FmuLog, Result};
 pub use model_description::{Causality, Variability};
 pub use slave::{Slave, StepOutcome, VariableInfo};
+/// The archive and input policy the master applies (its limits are the CLI's flags).
+pub use untrusted_input;
 pub use value::{Value, ValueType};

@@ -1,6 +1,7 @@
 //! One `.fmu` run on its own, as fmpy's `simulate_fmu` runs it: start values and recorded
 //! variables by bare variable name, inputs from an fmpy-style CSV ([`crate::input`]), the
-//! result CSV with fmpy's header (`time`, then variable names).
+//! result CSV with fmpy's header (`time`, then variable names), written as
+//! [`crate::simulate::simulate_ssp`] writes it (whole, or the rows so far in `<out>.partial`).
 
 use std::path::Path;
 
@@ -8,11 +9,10 @@ use model_description::Causality;
 
 use crate::algorithm::GaussSeidel;
 use crate::error::{Error, Result};
-use crate::execution::{Execution, Experiment, Progress, ProgressHook, Summary};
-use crate::import::Fmu;
+use crate::execution::{Experiment, ProgressHook, Summary};
+use crate::import::{Fmu, OpenOptions};
 use crate::input::{InputTable, SignalSource};
-use crate::observer::CsvObserver;
-use crate::simulate::SimulateOptions;
+use crate::simulate::{Run, SimulateOptions, check_experiment, check_options, run_to_csv};
 use crate::system::{System, VarRef};
 use crate::value::Value;
 
@@ -44,11 +44,12 @@ pub fn simulate_fmu(
     options: &SimulateOptions,
     progress: Option<ProgressHook<'_>>,
 ) -> Result<Summary> {
-    let fmu = if options.load.lenient {
-        Fmu::open_lenient(fmu_path)?
-    } else {
-        Fmu::open(fmu_path)?
+    check_options(options)?;
+    let open = OpenOptions {
+        lenient: options.load.lenient,
+        limits: options.load.source.limits,
     };
+    let fmu = Fmu::open_with(fmu_path, &open)?;
     let defaults = fmu.model_description().default_experiment.clone();
     let name = instance_name(fmu_path);
     let instance = fmu.instantiate_with(&name, options.load.instantiate)?;
@@ -70,8 +71,11 @@ pub fn simulate_fmu(
             })?,
         step: options.step,
     };
+    check_experiment(&experiment)?;
+    let mut inputs = vec![fmu_path.to_owned()];
     let mut start_values = Vec::new();
     if let Some(csv) = input_csv {
+        inputs.push(csv.to_owned());
         let table = InputTable::read(csv, system.slaves()[0].variables())?;
         let source = SignalSource::new(INPUT_SOURCE, table);
         let initial = source.values_at(experiment.start);
@@ -106,23 +110,12 @@ pub fn simulate_fmu(
             .map(|v| system.resolve(&format!("{name}.{v}")).map(bare))
             .collect::<Result<Vec<_>>>()?
     };
-    let mut csv = CsvObserver::create(out, columns, options.decimation)?;
     let mut algorithm = GaussSeidel::new();
-    let every = progress.as_ref().map_or(0, |p| p.every);
-    let mut outer = progress;
-    let mut forward = |p: &Progress| {
-        if let Some(hook) = outer.as_mut() {
-            (hook.callback)(p);
-        }
+    let run = Run {
+        experiment,
+        start_values,
+        columns,
+        inputs,
     };
-    let mut exec = Execution::new(&mut system, &mut algorithm, experiment);
-    exec.start_values = start_values;
-    exec.observers.push(&mut csv);
-    if every > 0 {
-        exec.progress = Some(ProgressHook {
-            every,
-            callback: &mut forward,
-        });
-    }
-    exec.run()
+    run_to_csv(&mut system, &mut algorithm, run, out, options, progress)
 }
