@@ -9,6 +9,7 @@ use crate::error::Error;
 use crate::limits::Limit;
 
 /// What a file that is not a regular one is, for the message.
+#[cfg(unix)]
 fn kind(file_type: std::fs::FileType) -> &'static str {
     use std::os::unix::fs::FileTypeExt;
     if file_type.is_dir() {
@@ -19,6 +20,19 @@ fn kind(file_type: std::fs::FileType) -> &'static str {
         "a device"
     } else if file_type.is_socket() {
         "a socket"
+    } else {
+        "not a file"
+    }
+}
+
+/// What a file that is not a regular one is, for the message (Windows and others: only
+/// folders and links are told apart; the controller FMU's model-file check runs there too).
+#[cfg(not(unix))]
+fn kind(file_type: std::fs::FileType) -> &'static str {
+    if file_type.is_dir() {
+        "a folder"
+    } else if file_type.is_symlink() {
+        "a link"
     } else {
         "not a file"
     }
