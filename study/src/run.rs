@@ -7,7 +7,7 @@ use std::time::{Duration, Instant};
 use pgnn_models::FeedforwardModel;
 use pgnn_physics::closed_loop::Trace;
 use pgnn_physics::feedforward::{IdealFeedforward, NoFeedforward};
-use pgnn_physics::identification::{IoData, Split, fit_friction, fit_mass};
+use pgnn_physics::identification::{IoData, Split, try_fit_friction, try_fit_mass};
 use pgnn_physics::params::TS;
 
 use crate::claims::{self, Claim};
@@ -65,6 +65,7 @@ pub fn run(config: &StudyConfig, progress: &dyn Progress) -> Result<StudyOutcome
     let evaluator: Box<dyn Evaluator> = match &config.simulation {
         Simulation::InProcess(plant) => Box::new(InProcess {
             plant: plant.clone(),
+            feedback: config.experiment.feedback,
         }),
         Simulation::CoSimulation {
             plant,
@@ -73,12 +74,10 @@ pub fn run(config: &StudyConfig, progress: &dyn Progress) -> Result<StudyOutcome
         } => {
             let fmu_dir = config.out.join("fmus");
             create_dir(&fmu_dir)?;
-            Box::new(CoSimulation::new(
-                plant,
-                controller,
-                topology.clone(),
-                &fmu_dir,
-            )?)
+            Box::new(
+                CoSimulation::new(plant, controller, topology.clone(), &fmu_dir)?
+                    .with_feedback(config.experiment.feedback),
+            )
         }
     };
     run_with(config, evaluator.as_ref(), progress)
@@ -100,8 +99,8 @@ pub fn run_with(
     })?;
     io_csv::write(&out.join("identification.csv"), &data)?;
     let split = Split::paper(data.usable());
-    let mass = fit_mass(&data, split.train.clone());
-    let friction = fit_friction(&data, split.train.clone());
+    let mass = try_fit_mass(&data, split.train.clone())?;
+    let friction = try_fit_friction(&data, split.train.clone())?;
 
     let part = format!("training ({} configurations)", config.configs.len());
     let (learned, training) = time(&mut timings, &part, || {
@@ -135,15 +134,20 @@ pub fn run_with(
         m.model.write(&path).map_err(StudyError::file(&path))?;
     }
 
-    let (mae, traces) = time(&mut timings, "evaluation (closed-loop runs)", || {
+    let evaluation = time(&mut timings, "evaluation (closed-loop runs)", || {
         evaluate(evaluator, &models, progress)
     })?;
-    let results = results(&data, &split, &models, &mae);
+    let results = results(&data, &split, &models, &evaluation.mae);
+    let traces = evaluation.nominal;
     let path = out.join("results.json");
     let json = serde_json::to_string_pretty(&results).expect("numbers and names serialize");
     std::fs::write(&path, json).map_err(StudyError::file(&path))?;
 
-    let mut warnings = Vec::new();
+    let mut warnings: Vec<String> = evaluation
+        .diverged
+        .iter()
+        .map(|d| format!("diverged: {d}"))
+        .collect();
     let figures = time(&mut timings, "figures", || {
         figures_or_warning(out, &models, &traces, &results, &mut warnings)
     });
@@ -158,6 +162,8 @@ pub fn run_with(
         experiment: &config.experiment,
         train_seed: config.train_seed,
         quick: config.quick,
+        paper_plant: config.paper_plant,
+        diverged: &evaluation.diverged,
         results: &results,
         order: &order,
         claims: &claims,
