@@ -143,6 +143,8 @@ pub enum Error {
     Csv(#[from] csv::Error),
     #[error("invalid experiment: {0}")]
     Experiment(String),
+    #[error("{path}: input CSV: {problem}")]
+    InputCsv { path: PathBuf, problem: String },
     #[error("--out {out} is an input of the run ({input}): refusing to overwrite it")]
     OutputIsInput { out: PathBuf, input: PathBuf },
     /// SIGINT or SIGTERM: the run stopped after a whole row.

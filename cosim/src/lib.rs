@@ -12,14 +12,18 @@
 //! - [`result_file`]: the result CSV written beside its target, renamed into place at the end.
 //! - [`execution`]: the run loop, start values, progress and summary.
 //! - [`simulate`]: SSP file in, result CSV out, in one call (the CLI's back end).
+//! - [`single_fmu`]: the same for one `.fmu` without an SSP, its inputs from an fmpy-style
+//!   CSV ([`input`]).
 
 pub mod algorithm;
 pub mod error;
 pub mod execution;
 pub mod import;
+pub mod input;
 pub mod observer;
 pub mod result_file;
 pub mod simulate;
+pub mod single_fmu;
 pub mod slave;
 pub mod ssp;
 pub mod system;

@@ -16,7 +16,7 @@ use crate::observer::{CsvObserver, Observer, SystemView};
 use crate::result_file::ResultFile;
 use crate::ssp::{LoadOptions, load};
 use crate::system::{System, VarRef};
-use crate::value::{Value, ValueType};
+use crate::value::Value;
 use model_description::Causality;
 
 /// Options of a simulation run.
@@ -71,12 +71,12 @@ pub fn parse_assignment(text: &str) -> Result<(String, String)> {
     }
 }
 
-/// Every output (of a recordable type) of every slave, in system order.
+/// Every output of every slave (Real, Integer, Boolean and String), in system order.
 pub fn all_outputs(system: &System) -> Vec<VarRef> {
     let mut out = Vec::new();
     for (i, slave) in system.slaves().iter().enumerate() {
         for v in slave.variables() {
-            if v.causality == Causality::Output && v.value_type != ValueType::String {
+            if v.causality == Causality::Output {
                 out.push(VarRef {
                     slave: i,
                     value_reference: v.value_reference,
@@ -142,7 +142,7 @@ pub fn check_experiment(experiment: &Experiment) -> Result<u64> {
 }
 
 /// The options a user gives, checked before anything is loaded.
-fn check_options(options: &SimulateOptions) -> Result<()> {
+pub(crate) fn check_options(options: &SimulateOptions) -> Result<()> {
     if !(options.step > 0.0 && options.step.is_finite()) {
         return Err(Error::Experiment(format!(
             "the step must be positive and finite, got {}",
@@ -242,14 +242,50 @@ pub fn simulate_ssp(
         AlgorithmKind::GaussSeidel => &mut gs,
         AlgorithmKind::Jacobi => &mut jacobi,
     };
-    // An algebraic loop is found here, before the output is touched (the execution plans
-    // again, to the same result).
-    algorithm.prepare(&loaded.system)?;
     let mut inputs = vec![
         system_path.to_owned(),
         system_path.join("SystemStructure.ssd"),
     ];
     inputs.extend(loaded.fmus.iter().map(|(p, _)| p.clone()));
+    let run = Run {
+        experiment,
+        start_values,
+        columns,
+        inputs,
+    };
+    run_to_csv(&mut loaded.system, algorithm, run, out, options, progress)
+}
+
+/// A loaded run, ready to go: what [`run_to_csv`] needs besides the system.
+pub(crate) struct Run {
+    pub experiment: Experiment,
+    pub start_values: Vec<(VarRef, Value)>,
+    pub columns: Vec<VarRef>,
+    /// The files the run reads (`--out` must be none of them).
+    pub inputs: Vec<PathBuf>,
+}
+
+/// Plans, checks the output path, runs and writes the CSV `out` through a
+/// [`ResultFile`]: on success `out` is replaced whole, on a failure the rows so far are in
+/// `<out>.partial` ([`Error::Partial`]). Shared by [`simulate_ssp`] and
+/// [`crate::single_fmu::simulate_fmu`].
+pub(crate) fn run_to_csv(
+    system: &mut System,
+    algorithm: &mut dyn Algorithm,
+    run: Run,
+    out: &Path,
+    options: &SimulateOptions,
+    progress: Option<ProgressHook<'_>>,
+) -> Result<Summary> {
+    let Run {
+        experiment,
+        start_values,
+        columns,
+        inputs,
+    } = run;
+    // An algebraic loop is found here, before the output is touched (the execution plans
+    // again, to the same result).
+    algorithm.prepare(system)?;
     check_output(out, &inputs)?;
 
     let result = ResultFile::create(out)?;
@@ -264,7 +300,7 @@ pub fn simulate_ssp(
     };
     let never = AtomicUsize::new(0);
     let mut interrupt = Interrupt(options.interrupt.as_deref().unwrap_or(&never));
-    let mut exec = Execution::new(&mut loaded.system, algorithm, experiment);
+    let mut exec = Execution::new(system, algorithm, experiment);
     exec.start_values = start_values;
     exec.observers.push(&mut csv);
     exec.observers.push(&mut interrupt);

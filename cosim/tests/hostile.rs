@@ -330,7 +330,7 @@ fn an_fmu_where_an_ssp_is_expected_is_named_as_an_fmu() {
     let err = load(&fmu, &LoadOptions::default()).unwrap_err().to_string();
     assert!(
         err.contains(
-            "FirstOrder.fmu is not an SSP system: it is an FMU; pgnn simulate runs an SSP system"
+            "FirstOrder.fmu is not an SSP system: it is an FMU; an SSP system (an .ssp archive"
         ),
         "{err}"
     );

@@ -371,14 +371,15 @@ fn archive_limits_and_links_are_refused_with_the_flag_to_raise_them() {
         1,
         "entry \"binaries/linux64/first_order.so\" refused: it is a symbolic link",
     );
-    // An FMU given where the SSP goes.
-    let fmu = dir.path().join("FirstOrder.fmu");
+    // An FMU given where the SSP goes (named .ssp: a `.fmu` is run on its own).
+    let fmu = dir.path().join("FirstOrder.ssp");
+    std::fs::copy(dir.path().join("FirstOrder.fmu"), &fmu).unwrap();
     refused_before_output(
         dir.path(),
         &fmu,
         &[],
         1,
-        "is not an SSP system: it is an FMU",
+        "is not an SSP system: it holds a modelDescription.xml and no SystemStructure.ssd, so it is an FMU",
     );
 }
 

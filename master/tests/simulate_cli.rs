@@ -69,9 +69,14 @@ fn simulate_records_every_output_by_default_and_runs_jacobi() {
     let text = std::fs::read_to_string(&out).unwrap();
     assert_eq!(
         text.lines().next().unwrap(),
-        "time,src.y,src.z,src.steps,dst.y,dst.z,dst.steps"
+        "time,src.y,src.z,src.steps,src.resources,dst.y,dst.z,dst.steps,dst.resources"
     );
     assert_eq!(text.lines().count(), 1 + 101);
+    // The Integer output counts the steps; the String output echoes the FMU's resources
+    // location (a file: URI of the unpacked archive).
+    let last: Vec<&str> = text.lines().last().unwrap().split(',').collect();
+    assert_eq!(last[3], "100");
+    assert!(last[4].starts_with("file:/"), "{}", last[4]);
 }
 
 #[test]

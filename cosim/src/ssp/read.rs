@@ -53,7 +53,7 @@ pub struct SspSource {
     _unpacked: Option<TempDir>,
 }
 
-const NOT_AN_FMU: &str = "pgnn simulate runs an SSP system (an .ssp archive, an .ssd file or a folder holding SystemStructure.ssd) whose components name FMUs; put the FMU in one";
+const NOT_AN_FMU: &str = "an SSP system (an .ssp archive, an .ssd file or a folder holding SystemStructure.ssd) whose components name FMUs is expected here; put the FMU in one (pgnn simulate also runs a single FMU named *.fmu)";
 
 impl SspSource {
     /// Opens `path` with the default limits, resources inside the SSP only.
