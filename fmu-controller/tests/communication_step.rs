@@ -7,12 +7,10 @@
 //! and the bound on the samples of one step.
 
 use std::path::Path;
-use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
-use fmi2_testkit::{Fmi, Fmi2Status, Instance, file_uri};
+use fmi2_testkit::{Fmi2Status, Instance, file_uri};
 use fmu_controller::{MAX_SAMPLES_PER_STEP, PgnnController};
-use fmu_export::Model;
 use pgnn_models::FeedforwardModel;
 use pgnn_physics::closed_loop::Reference;
 use pgnn_physics::controller::{Controller, ControllerOutput};
@@ -23,6 +21,9 @@ use pgnn_physics::params::{PlantParams, TS};
 use pgnn_physics::plant::Plant;
 use pgnn_physics::trajectory::{BackAndForth, Preset};
 use tempfile::TempDir;
+
+mod common;
+use common::{fmi, vr};
 
 const OK: Fmi2Status = Fmi2Status::OK;
 const ERROR: Fmi2Status = Fmi2Status::ERROR;
@@ -35,26 +36,6 @@ const DITHER_SEED: i32 = 11;
 
 /// One nominal back-and-forth motion and some rest after it.
 const SAMPLES: usize = 39_340 + 660;
-
-fn fmi() -> &'static Fmi {
-    static FMI: OnceLock<Fmi> = OnceLock::new();
-    FMI.get_or_init(|| {
-        Fmi::load(
-            &fmi2_testkit::cdylib("fmu_controller", "fmu-controller"),
-            fmu_export::guid::<PgnnController>(),
-        )
-        .unwrap()
-    })
-}
-
-fn vr(name: &str) -> u32 {
-    PgnnController::INFO
-        .variables
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .value_reference
-}
 
 fn mass_model() -> FeedforwardModel {
     FeedforwardModel::Mass(MassFeedforward {

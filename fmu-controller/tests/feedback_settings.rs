@@ -4,11 +4,9 @@
 //! values are refused by name.
 
 use std::path::Path;
-use std::sync::OnceLock;
 
-use fmi2_testkit::{Fmi, Fmi2Status, Instance, file_uri};
+use fmi2_testkit::{Fmi2Status, Instance, file_uri};
 use fmu_controller::PgnnController;
-use fmu_export::Model;
 use pgnn_models::FeedforwardModel;
 use pgnn_physics::closed_loop::{ClosedLoop, Reference};
 use pgnn_physics::feedback::{FeedbackController, FeedbackSettings};
@@ -19,31 +17,14 @@ use pgnn_physics::plant::Plant;
 use pgnn_physics::trajectory::{BackAndForth, Preset};
 use tempfile::TempDir;
 
+mod common;
+use common::{fmi, vr};
+
 const OK: Fmi2Status = Fmi2Status::OK;
 const ERROR: Fmi2Status = Fmi2Status::ERROR;
 
 /// The 8 kg mover the settings are tuned for (the rest of the plant as the default).
 const LIGHT: f64 = 8.0;
-
-fn fmi() -> &'static Fmi {
-    static FMI: OnceLock<Fmi> = OnceLock::new();
-    FMI.get_or_init(|| {
-        Fmi::load(
-            &fmi2_testkit::cdylib("fmu_controller", "fmu-controller"),
-            fmu_export::guid::<PgnnController>(),
-        )
-        .unwrap()
-    })
-}
-
-fn vr(name: &str) -> u32 {
-    PgnnController::INFO
-        .variables
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .value_reference
-}
 
 fn light_plant() -> Plant {
     Plant::nominal(PlantParams {

@@ -3,37 +3,18 @@
 //! in-process plant's `advance` over the same steps bit for bit; a step of more than
 //! `MAX_SAMPLES_PER_STEP` samples is refused at once, naming the bound.
 
-use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
-use fmi2_testkit::{Fmi, Fmi2Status, Instance};
-use fmu_export::Model;
-use fmu_plant::{ClmPlant, MAX_SAMPLES_PER_STEP};
+use fmi2_testkit::{Fmi2Status, Instance};
+use fmu_plant::MAX_SAMPLES_PER_STEP;
 use pgnn_physics::params::{PlantParams, TS};
 use pgnn_physics::plant::Plant;
 
+mod common;
+use common::{fmi, vr};
+
 const OK: Fmi2Status = Fmi2Status::OK;
 const ERROR: Fmi2Status = Fmi2Status::ERROR;
-
-fn fmi() -> &'static Fmi {
-    static FMI: OnceLock<Fmi> = OnceLock::new();
-    FMI.get_or_init(|| {
-        Fmi::load(
-            &fmi2_testkit::cdylib("fmu_plant", "fmu-plant"),
-            fmu_export::guid::<ClmPlant>(),
-        )
-        .unwrap()
-    })
-}
-
-fn vr(name: &str) -> u32 {
-    ClmPlant::INFO
-        .variables
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .value_reference
-}
 
 fn initialized(name: &str) -> Instance<'static> {
     let inst = fmi().instantiate(name);
