@@ -204,6 +204,19 @@ pub fn simulate_ssp(
     options: &SimulateOptions,
     progress: Option<ProgressHook<'_>>,
 ) -> Result<Summary> {
+    simulate_ssp_observed(system_path, Some(out), options, progress, &mut [])
+}
+
+/// [`simulate_ssp`] with observers of the caller's beside the CSV (a batch's summaries,
+/// reduced while the run goes); `out` `None` writes no CSV at all (`pgnn batch
+/// --no-traces`), and a failure is then returned as it is.
+pub fn simulate_ssp_observed(
+    system_path: &Path,
+    out: Option<&Path>,
+    options: &SimulateOptions,
+    progress: Option<ProgressHook<'_>>,
+    extra: &mut [&mut dyn Observer],
+) -> Result<Summary> {
     check_options(options)?;
     let mut loaded = load(system_path, &options.load)?;
     let experiment = Experiment {
@@ -253,7 +266,15 @@ pub fn simulate_ssp(
         columns,
         inputs,
     };
-    run_to_csv(&mut loaded.system, algorithm, run, out, options, progress)
+    run_to_csv(
+        &mut loaded.system,
+        algorithm,
+        run,
+        out,
+        options,
+        progress,
+        extra,
+    )
 }
 
 /// A loaded run, ready to go: what [`run_to_csv`] needs besides the system.
@@ -267,15 +288,17 @@ pub(crate) struct Run {
 
 /// Plans, checks the output path, runs and writes the CSV `out` through a
 /// [`ResultFile`]: on success `out` is replaced whole, on a failure the rows so far are in
-/// `<out>.partial` ([`Error::Partial`]). Shared by [`simulate_ssp`] and
-/// [`crate::single_fmu::simulate_fmu`].
+/// `<out>.partial` ([`Error::Partial`]). `extra` observers see every point after the CSV;
+/// without `out` only they do. Shared by [`simulate_ssp_observed`] and
+/// [`crate::single_fmu::simulate_fmu_observed`].
 pub(crate) fn run_to_csv(
     system: &mut System,
     algorithm: &mut dyn Algorithm,
     run: Run,
-    out: &Path,
+    out: Option<&Path>,
     options: &SimulateOptions,
     progress: Option<ProgressHook<'_>>,
+    extra: &mut [&mut dyn Observer],
 ) -> Result<Summary> {
     let Run {
         experiment,
@@ -286,10 +309,14 @@ pub(crate) fn run_to_csv(
     // An algebraic loop is found here, before the output is touched (the execution plans
     // again, to the same result).
     algorithm.prepare(system)?;
-    check_output(out, &inputs)?;
-
-    let result = ResultFile::create(out)?;
-    let mut csv = CsvObserver::new(result.file()?, columns, options.decimation)?;
+    if let Some(out) = out {
+        check_output(out, &inputs)?;
+    }
+    let result = out.map(ResultFile::create).transpose()?;
+    let mut csv = match &result {
+        Some(r) => Some(CsvObserver::new(r.file()?, columns, options.decimation)?),
+        None => None,
+    };
     let every = progress.as_ref().map_or(0, |p| p.every);
     let mut outer = progress;
     // A local closure, so the hook's lifetime is that of the execution's borrows.
@@ -302,7 +329,12 @@ pub(crate) fn run_to_csv(
     let mut interrupt = Interrupt(options.interrupt.as_deref().unwrap_or(&never));
     let mut exec = Execution::new(system, algorithm, experiment);
     exec.start_values = start_values;
-    exec.observers.push(&mut csv);
+    if let Some(csv) = csv.as_mut() {
+        exec.observers.push(csv);
+    }
+    for observer in extra.iter_mut() {
+        exec.observers.push(&mut **observer);
+    }
     exec.observers.push(&mut interrupt);
     if every > 0 {
         exec.progress = Some(ProgressHook {
@@ -311,6 +343,9 @@ pub(crate) fn run_to_csv(
         });
     }
     let run = exec.run();
+    let (Some(result), Some(csv), Some(out)) = (result, csv, out) else {
+        return run;
+    };
     let written = csv.into_inner();
     match (run, written) {
         (Ok(summary), Ok(_)) => {

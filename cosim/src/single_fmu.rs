@@ -12,6 +12,7 @@ use crate::error::{Error, Result};
 use crate::execution::{Experiment, ProgressHook, Summary};
 use crate::import::{Fmu, OpenOptions};
 use crate::input::{InputTable, SignalSource};
+use crate::observer::Observer;
 use crate::simulate::{Run, SimulateOptions, check_experiment, check_options, run_to_csv};
 use crate::system::{System, VarRef};
 use crate::value::Value;
@@ -22,7 +23,7 @@ const INPUT_SOURCE: &str = "input-csv";
 
 /// The instance name of the FMU: its file name without `.fmu`, dots replaced (they would
 /// split `component.variable`).
-fn instance_name(path: &Path) -> String {
+pub fn instance_name(path: &Path) -> String {
     let stem = path
         .file_stem()
         .map_or_else(|| "fmu".into(), |s| s.to_string_lossy().into_owned());
@@ -43,6 +44,20 @@ pub fn simulate_fmu(
     out: &Path,
     options: &SimulateOptions,
     progress: Option<ProgressHook<'_>>,
+) -> Result<Summary> {
+    simulate_fmu_observed(fmu_path, input_csv, Some(out), options, progress, &mut [])
+}
+
+/// [`simulate_fmu`] with observers of the caller's beside the CSV, and no CSV when `out` is
+/// `None` (as [`crate::simulate::simulate_ssp_observed`]). The observers see the system,
+/// whose one FMU component is [`instance_name`] of the path.
+pub fn simulate_fmu_observed(
+    fmu_path: &Path,
+    input_csv: Option<&Path>,
+    out: Option<&Path>,
+    options: &SimulateOptions,
+    progress: Option<ProgressHook<'_>>,
+    extra: &mut [&mut dyn Observer],
 ) -> Result<Summary> {
     check_options(options)?;
     let open = OpenOptions {
@@ -117,5 +132,13 @@ pub fn simulate_fmu(
         columns,
         inputs,
     };
-    run_to_csv(&mut system, &mut algorithm, run, out, options, progress)
+    run_to_csv(
+        &mut system,
+        &mut algorithm,
+        run,
+        out,
+        options,
+        progress,
+        extra,
+    )
 }

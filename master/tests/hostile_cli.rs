@@ -417,7 +417,18 @@ fn an_interrupted_batch_keeps_each_sets_rows_and_cleans_up() {
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(130), "{stderr}");
     assert!(stderr.contains("interrupted by SIGINT"), "{stderr}");
-    let files = names(&out_dir);
+    // Every set is in summary.csv as interrupted (each ran in a child process, which the
+    // batch passed the signal to).
+    let summary = std::fs::read_to_string(out_dir.join("summary.csv")).unwrap();
+    assert_eq!(summary.lines().count(), 1 + 3, "{summary}");
+    assert!(
+        summary.lines().skip(1).all(|l| l.contains(",interrupted,")),
+        "{summary}"
+    );
+    let files: Vec<String> = names(&out_dir)
+        .into_iter()
+        .filter(|n| n != "summaries" && n != "summary.csv")
+        .collect();
     assert!(
         files.iter().all(|n| n.ends_with(".csv.partial")),
         "{files:?}"

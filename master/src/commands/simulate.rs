@@ -255,7 +255,7 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
 }
 
 /// Whether `path` is a single FMU (by its extension, as fmpy decides).
-fn is_fmu(path: &std::path::Path) -> bool {
+pub fn is_fmu(path: &std::path::Path) -> bool {
     path.extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("fmu"))
 }

@@ -17,32 +17,50 @@ pub fn c_dir() -> PathBuf {
 
 /// `first_order.so`, compiled into `dir`.
 pub fn c_binary(dir: &Path) -> PathBuf {
-    let so = dir.join("first_order.so");
+    compile_so(&c_dir().join("first_order.c"), &dir.join("first_order.so"))
+}
+
+/// Compiles the C FMU `source` into the shared library `so`.
+fn compile_so(source: &Path, so: &Path) -> PathBuf {
     let status = Command::new("cc")
         .args(["-shared", "-fPIC", "-O2", "-fvisibility=hidden", "-o"])
-        .arg(&so)
-        .arg(c_dir().join("first_order.c"))
+        .arg(so)
+        .arg(source)
         .arg("-lm")
         .status()
         .expect("a C compiler `cc` on PATH");
     assert!(status.success());
-    so
+    so.to_owned()
 }
 
 /// `dir/FirstOrder.fmu`.
 pub fn c_fmu(dir: &Path) -> PathBuf {
     let so = c_binary(dir);
-    let fmu = dir.join("FirstOrder.fmu");
+    pack_fmu(dir, "FirstOrder", &c_dir(), "first_order", &so)
+}
+
+/// `dir/<name>.fmu` of the modelDescription.xml in `source_dir` and the binary `so` as
+/// `binaries/linux64/<identifier>.so`.
+fn pack_fmu(dir: &Path, name: &str, source_dir: &Path, identifier: &str, so: &Path) -> PathBuf {
+    let fmu = dir.join(format!("{name}.fmu"));
     let mut zip = zip::ZipWriter::new(std::fs::File::create(&fmu).unwrap());
     let options = zip::write::SimpleFileOptions::default();
     zip.start_file("modelDescription.xml", options).unwrap();
-    zip.write_all(&std::fs::read(c_dir().join("modelDescription.xml")).unwrap())
+    zip.write_all(&std::fs::read(source_dir.join("modelDescription.xml")).unwrap())
         .unwrap();
-    zip.start_file("binaries/linux64/first_order.so", options)
+    zip.start_file(format!("binaries/linux64/{identifier}.so"), options)
         .unwrap();
-    zip.write_all(&std::fs::read(&so).unwrap()).unwrap();
+    zip.write_all(&std::fs::read(so).unwrap()).unwrap();
     zip.finish().unwrap();
     fmu
+}
+
+/// `dir/Crasher.fmu`: tests/plants/crasher (y = k t; segfaults, aborts, hangs or fails
+/// in fmi2DoStep past `crash_at`, `abort_at`, `hang_at`, `fail_at`).
+pub fn crasher_fmu(dir: &Path) -> PathBuf {
+    let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/plants/crasher");
+    let so = compile_so(&source.join("crasher.c"), &dir.join("crasher.so"));
+    pack_fmu(dir, "Crasher", &source, "crasher", &so)
 }
 
 /// A lag component with connectors u (in), y and z (out).
