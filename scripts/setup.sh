@@ -26,7 +26,12 @@ command -v qemu-aarch64 >/dev/null || cross+=(qemu-user)
 command -v aarch64-linux-gnu-gcc >/dev/null || cross+=(gcc-aarch64-linux-gnu)
 [ -e /usr/aarch64-linux-gnu/lib/libc.so.6 ] || cross+=(libc6-dev-arm64-cross)
 command -v objdump >/dev/null || cross+=(binutils)
-if [ ${#need[@]} -gt 0 ] || [ ${#cross[@]} -gt 0 ]; then
+# A single-node Slurm cluster for tests/test_slurm.py (the test starts munged, slurmctld and
+# slurmd itself, as its own processes; the packages' services are not started, see below).
+slurm=()
+command -v slurmctld >/dev/null && command -v slurmd >/dev/null && command -v sbatch >/dev/null || slurm+=(slurm-wlm)
+command -v munged >/dev/null || slurm+=(munge)
+if [ ${#need[@]} -gt 0 ] || [ ${#cross[@]} -gt 0 ] || [ ${#slurm[@]} -gt 0 ]; then
     SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
     $SUDO apt-get update -qq
     if [ ${#need[@]} -gt 0 ]; then
@@ -37,6 +42,20 @@ if [ ${#need[@]} -gt 0 ] || [ ${#cross[@]} -gt 0 ]; then
         echo "setup: installing Debian packages: ${cross[*]}"
         DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends \
             "${cross[@]}" >/dev/null
+    fi
+    if [ ${#slurm[@]} -gt 0 ]; then
+        echo "setup: installing Debian packages: ${slurm[*]} (their services not started)"
+        # policy-rc.d 101 keeps the packages' scripts from starting munge and Slurm daemons
+        # of the system's: the test runs its own.
+        policy=""
+        if [ ! -e /usr/sbin/policy-rc.d ]; then
+            policy=/usr/sbin/policy-rc.d
+            printf '#!/bin/sh\nexit 101\n' | $SUDO tee "$policy" >/dev/null
+            $SUDO chmod +x "$policy"
+        fi
+        DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends \
+            "${slurm[@]}" >/dev/null
+        [ -z "$policy" ] || $SUDO rm -f "$policy"
     fi
 fi
 

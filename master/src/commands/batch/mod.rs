@@ -7,12 +7,14 @@
 //! - [`run`]: every set in a child process, so a crash or hang fails that set only.
 //! - [`child`]: the child side (`--one-set`, hidden).
 //! - [`gather`]: `--gather DIR`, the per-set results merged.
+//! - [`slurm`]: `--slurm`, the shards as a Slurm job array.
 
 mod child;
 mod gather;
 mod run;
 mod sets;
 mod shard;
+mod slurm;
 mod summary;
 
 use std::path::{Path, PathBuf};
@@ -68,6 +70,8 @@ pub struct Args {
     #[arg(long, hide = true)]
     pub one_set: Option<String>,
     #[command(flatten)]
+    pub slurm: slurm::SlurmArgs,
+    #[command(flatten)]
     pub run: RunArgs,
 }
 
@@ -98,6 +102,12 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     // The arguments are checked before anything runs or is written.
     args.run.options()?;
     let sets = read_sets(sets_file)?;
+    if args.slurm.slurm {
+        if args.shard.is_some() {
+            return Err("--slurm makes the shards itself; leave out --shard".into());
+        }
+        return slurm::run(args, out_dir, &sets);
+    }
     run_local(args, out_dir, &sets)
 }
 

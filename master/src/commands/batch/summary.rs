@@ -1,6 +1,6 @@
 //! `--summary VARIABLE:REDUCTION,...`: each run reduced to numbers while it goes (an
 //! observer beside the CSV, so `--no-traces` needs no trace), kept per set in
-//! `<name>.summary.json` and merged into `summary.csv`.
+//! `summaries/<name>.json` and merged into `summary.csv`.
 
 use pgnn_cosim::observer::{Observer, SystemView};
 use pgnn_cosim::system::VarRef;
@@ -260,7 +260,7 @@ impl Status {
     }
 }
 
-/// One set's row of `summary.csv`, as `<name>.summary.json` keeps it.
+/// One set's row of `summary.csv`, as `summaries/<name>.json` keeps it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SetResult {
     pub row: usize,
@@ -279,11 +279,11 @@ pub struct SetResult {
 
 /// The per-set file of `name` in `dir`.
 pub fn result_path(dir: &std::path::Path, name: &str) -> std::path::PathBuf {
-    dir.join(format!("{name}.summary.json"))
+    dir.join(format!("{name}.json"))
 }
 
 impl SetResult {
-    /// Writes `<dir>/<name>.summary.json` whole (temporary file, then rename), so a
+    /// Writes `<dir>/<name>.json` whole (temporary file, then rename), so a
     /// reader (gather, a rerun) never sees half of one.
     pub fn write(&self, dir: &std::path::Path) -> Result<(), Box<dyn std::error::Error>> {
         let path = result_path(dir, &self.name);
