@@ -36,7 +36,7 @@ enum Command {
     /// Co-simulate an SSP system of FMI 2.0 co-simulation FMUs and write the results to CSV.
     Simulate(commands::simulate::Args),
     /// Run one SSP system for every parameter set (row) of a CSV, on all cores.
-    Batch(commands::batch::Args),
+    Batch(Box<commands::batch::Args>),
 }
 
 fn main() -> ExitCode {

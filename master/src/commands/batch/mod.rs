@@ -8,9 +8,11 @@
 //! - [`child`]: the child side (`--one-set`, hidden).
 //! - [`gather`]: `--gather DIR`, the per-set results merged.
 //! - [`slurm`]: `--slurm`, the shards as a Slurm job array.
+//! - [`plot`]: `--plot summary.csv`, a heat map of one column over two others.
 
 mod child;
 mod gather;
+mod plot;
 mod run;
 mod sets;
 mod shard;
@@ -32,15 +34,15 @@ use summary::{SetResult, Status, SummarySpec, result_path};
 pub struct Args {
     /// The system (`.ssp`, `.ssd`, unpacked directory, or a single `.fmu`, whose variables
     /// the sets file and `--summary` then name bare, as `pgnn simulate X.fmu` does).
-    #[arg(required_unless_present_any = ["gather"])]
+    #[arg(required_unless_present_any = ["gather", "plot"])]
     pub system: Option<PathBuf>,
     /// Parameter sets: a CSV whose header names `component.variable` columns (and
     /// optionally a `name` column, used for the result file); one run per row.
-    #[arg(long = "sets", value_name = "SETS.CSV", required_unless_present_any = ["gather"])]
+    #[arg(long = "sets", value_name = "SETS.CSV", required_unless_present_any = ["gather", "plot"])]
     pub sets_file: Option<PathBuf>,
     /// Directory for the result CSVs (`<name>.csv`, or `set-<row>.csv`), the per-set
     /// results (`summaries/<name>.json`) and `summary.csv`.
-    #[arg(long, required_unless_present_any = ["gather"])]
+    #[arg(long, required_unless_present_any = ["gather", "plot"])]
     pub out_dir: Option<PathBuf>,
     /// Run only shard I of N (1 <= I <= N): the sets whose name hashes there. Shards
     /// together give what one run gives; merge them with `--gather DIR`.
@@ -64,13 +66,15 @@ pub struct Args {
     #[arg(long)]
     pub resume: bool,
     /// Merge the per-set results in DIR (shards, a Slurm array) into DIR/summary.csv.
-    #[arg(long, value_name = "DIR", conflicts_with_all = ["system", "sets_file", "out_dir", "shard"])]
+    #[arg(long, value_name = "DIR", conflicts_with_all = ["system", "sets_file", "out_dir", "shard", "plot"])]
     pub gather: Option<PathBuf>,
     /// Run this one set in this process (how the batch runs each set).
     #[arg(long, hide = true)]
     pub one_set: Option<String>,
     #[command(flatten)]
     pub slurm: slurm::SlurmArgs,
+    #[command(flatten)]
+    pub plot: plot::PlotArgs,
     #[command(flatten)]
     pub run: RunArgs,
 }
@@ -94,6 +98,9 @@ fn required(args: &Args) -> Result<(&Path, &Path, &Path), String> {
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     if let Some(dir) = &args.gather {
         return gather::run(dir);
+    }
+    if args.plot.plot.is_some() {
+        return plot::run(&args.plot);
     }
     let (system, sets_file, out_dir) = required(args)?;
     if let Some(name) = &args.one_set {

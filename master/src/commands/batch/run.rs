@@ -6,7 +6,7 @@
 use std::collections::VecDeque;
 use std::ffi::OsString;
 use std::io::Read;
-use std::os::unix::process::ExitStatusExt;
+use std::os::unix::process::{CommandExt, ExitStatusExt};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, ExitStatus, Stdio};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -95,7 +95,21 @@ impl Runner<'_> {
         let tmp = tempfile::Builder::new().prefix("pgnn-set-").tempdir()?;
         let report = report_path(self.out_dir, &set.name);
         let _ = std::fs::remove_file(&report);
-        let mut child = Command::new(std::env::current_exe()?)
+        let mut command = Command::new(std::env::current_exe()?);
+        // Its own process group: a terminal's Ctrl-C reaches the batch only, which passes
+        // it on once (a second SIGINT would end the child at once, without its last
+        // rows); and SIGTERM when the batch dies, so no child outlives it.
+        command.process_group(0);
+        // SAFETY: prctl is async-signal-safe and touches no memory of the parent.
+        unsafe {
+            command.pre_exec(|| {
+                if libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGTERM) != 0 {
+                    return Err(std::io::Error::last_os_error());
+                }
+                Ok(())
+            });
+        }
+        let mut child = command
             .arg("batch")
             .args(&self.argv)
             .arg("--one-set")
