@@ -167,7 +167,13 @@ impl Runner<'_> {
                 }
                 _ => {}
             }
-            std::thread::sleep(Duration::from_millis(10));
+            // Short runs are common in sweeps: poll fast at first, then at 10 ms.
+            let pause = if start.elapsed() < Duration::from_millis(100) {
+                1
+            } else {
+                10
+            };
+            std::thread::sleep(Duration::from_millis(pause));
         }
     }
 
