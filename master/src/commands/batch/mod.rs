@@ -58,7 +58,8 @@ pub struct Args {
     /// Kill a set that has not finished after this many seconds (SIGTERM, then SIGKILL).
     #[arg(long, value_name = "SECONDS", value_parser = positive_seconds)]
     pub timeout: Option<Duration>,
-    /// Sets run at once (default: the number of cores).
+    /// Sets run at once (default: the number of cores, or in a Slurm job the CPUs it
+    /// has on its node).
     #[arg(long, value_parser = clap::value_parser!(u16).range(1..))]
     pub jobs: Option<u16>,
     /// Skip the sets that already have an ok result in the output folder with the same
@@ -124,6 +125,16 @@ fn done_before(out_dir: &Path, set: &Set) -> Option<SetResult> {
     (previous.status == Status::Ok && previous.parameters == set.values).then_some(previous)
 }
 
+/// The sets run at once without `--jobs`: the CPUs Slurm gave this job on its node
+/// (`SLURM_CPUS_ON_NODE`, in an array task), else the cores of the machine.
+fn default_jobs() -> usize {
+    std::env::var("SLURM_CPUS_ON_NODE")
+        .ok()
+        .and_then(|n| n.trim().parse::<usize>().ok())
+        .filter(|&n| n > 0)
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+}
+
 /// Runs the sets of this shard (all without `--shard`) on this machine.
 fn run_local(args: &Args, out_dir: &Path, sets: &[Set]) -> Result<(), Box<dyn std::error::Error>> {
     let flag = interrupt_flag()?;
@@ -139,10 +150,7 @@ fn run_local(args: &Args, out_dir: &Path, sets: &[Set]) -> Result<(), Box<dyn st
             None => todo.push(set),
         }
     }
-    let jobs = args.jobs.map_or_else(
-        || std::thread::available_parallelism().map_or(1, |n| n.get()),
-        usize::from,
-    );
+    let jobs = args.jobs.map_or_else(default_jobs, usize::from);
     let runner = run::Runner {
         out_dir,
         argv: std::env::args_os().skip(2).collect(),

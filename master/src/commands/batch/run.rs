@@ -48,12 +48,18 @@ impl Runner<'_> {
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(self.jobs.max(1))
             .build()?;
-        let results: Vec<SetResult> =
-            pool.install(|| sets.par_iter().map(|set| self.run_set(set)).collect());
-        for r in &results {
-            r.write(&dir)?;
-        }
-        Ok(results)
+        // Each result is written as soon as its set ends, so a batch killed midway (a
+        // Slurm time limit) keeps the results of the sets it finished.
+        let results: Result<Vec<SetResult>, String> = pool.install(|| {
+            sets.par_iter()
+                .map(|set| {
+                    let result = self.run_set(set);
+                    result.write(&dir).map_err(|e| e.to_string())?;
+                    Ok(result)
+                })
+                .collect()
+        });
+        Ok(results?)
     }
 
     fn run_set(&self, set: &Set) -> SetResult {

@@ -256,7 +256,13 @@ pub fn run(args: &Args, out_dir: &Path, sets: &[Set]) -> Result<(), Box<dyn std:
         return Ok(());
     }
     std::fs::create_dir_all(&log_dir).map_err(|e| format!("{}: {e}", log_dir.display()))?;
-    std::fs::create_dir_all(summaries_dir(out_dir))?;
+    let results = summaries_dir(out_dir);
+    std::fs::create_dir_all(&results)?;
+    // The old failures of the sets submitted again go: a task that dies before a set's
+    // new result then leaves no stale reason behind, but a row that says it died.
+    for set in &todo {
+        let _ = std::fs::remove_file(super::summary::result_path(&results, &set.name));
+    }
     let path = log_dir.join("batch.sbatch");
     std::fs::write(&path, &text).map_err(|e| format!("{}: {e}", path.display()))?;
     let submitted = command_output(Command::new("sbatch").arg("--parsable").arg(&path))?;
