@@ -27,7 +27,7 @@ import pytest
 from cosim_tools import ROOT, compile_c_fmu
 
 CRASHER = ROOT / "tests" / "plants" / "crasher"
-DAEMONS = ["munged", "slurmctld", "slurmd", "sbatch", "scontrol", "sinfo"]
+DAEMONS = ["munged", "slurmctld", "slurmd", "sbatch", "scontrol", "sinfo", "squeue"]
 
 
 def free_port():
@@ -192,8 +192,17 @@ def test_a_sweep_as_a_job_array_equals_the_local_run_and_reruns_only_the_failed_
     assert {p.name: p.stat().st_mtime_ns for p in results.glob("*.json") if p.name != "p07.json"} == before
     assert summary_without_wall_time(out / "summary.csv") == summary_without_wall_time(tmp_path / "local" / "summary.csv")
 
-    # --gather gives the same table from what the arrays left.
+    # --no-wait returns once submitted; --gather then gives the same table from what the
+    # arrays left.
     (out / "summary.csv").unlink()
+    third = subprocess.run(common + ["--out-dir", str(out)] + slurm + ["--no-wait"], env=cluster, capture_output=True, text=True, timeout=60)
+    assert third.returncode == 0, third.stdout + third.stderr
+    assert f"when it is done: pgnn batch --gather {out}" in third.stdout
+    job3 = third.stdout.split("submitted job ")[1].split(":")[0]
+    deadline = time.monotonic() + 120
+    while subprocess.run(["squeue", "-h", "-j", job3], env=cluster, capture_output=True, text=True).stdout.strip():
+        assert time.monotonic() < deadline, "the --no-wait job did not end"
+        time.sleep(0.5)
     gathered = subprocess.run([str(pgnn), "batch", "--gather", str(out)], capture_output=True, text=True)
     assert gathered.returncode == 1 and "16 sets (1 not ok)" in gathered.stdout, gathered.stdout + gathered.stderr
     assert summary_without_wall_time(out / "summary.csv") == summary_without_wall_time(tmp_path / "local" / "summary.csv")

@@ -228,6 +228,27 @@ fn shards_together_equal_one_run_byte_for_byte() {
         a[0],
         "name,src.u,src.k,dst.T,status,reason,dst.y:final,dst.y:mae,dst.y:rms,src.z:max"
     );
+    // The heat map of the gathered table draws (one cell per set).
+    let png = dir.path().join("map.png");
+    let o = pgnn_in(
+        tmp.path(),
+        &[
+            "batch",
+            "--plot",
+            s(&sharded.join("summary.csv")),
+            "--x",
+            "src.u",
+            "--y",
+            "src.k",
+            "--value",
+            "dst.y:final",
+            "--plot-out",
+            s(&png),
+        ],
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("3 x 12 cells in 1 panels"));
+    assert!(std::fs::read(&png).unwrap().starts_with(b"\x89PNG"));
     // Row s04: src.u = 2, k = 1.5: src.z = k u = 3 throughout.
     assert!(
         a[5].starts_with("s04,2,1.5,0.09,ok,,") && a[5].ends_with(",3.0"),
