@@ -35,7 +35,8 @@ enum Command {
     Reproduce(commands::reproduce::Args),
     /// Co-simulate an SSP system of FMI 2.0 co-simulation FMUs and write the results to CSV.
     Simulate(commands::simulate::Args),
-    /// Run one SSP system for every parameter set (row) of a CSV, on all cores.
+    /// Run one system for every parameter set (row) of a CSV, each set in its own process,
+    /// on all cores or as a Slurm job array; summary.csv and heat maps.
     Batch(Box<commands::batch::Args>),
 }
 

@@ -47,9 +47,11 @@ pub struct SlurmArgs {
     /// Submit and return at once (gather later with `--gather DIR`).
     #[arg(long, requires = "slurm")]
     pub no_wait: bool,
-    /// Sets per array task (the task count is the sets to run over this, rounded up).
-    #[arg(long, requires = "slurm", default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
-    pub sets_per_task: u64,
+    /// Sets per array task (the task count is the sets to run over this, rounded up);
+    /// default 1, or as many as keep the array within 1000 tasks (Slurm's default
+    /// MaxArraySize is 1001).
+    #[arg(long, requires = "slurm", value_parser = clap::value_parser!(u64).range(1..))]
+    pub sets_per_task: Option<u64>,
 }
 
 /// Flags of the submitting run that the tasks do not take (with a value or not).
@@ -89,6 +91,15 @@ pub fn task_arguments(argv: &[OsString]) -> Vec<OsString> {
         }
     }
     out
+}
+
+/// Most array tasks without `--sets-per-task`.
+const MAX_TASKS: u64 = 1000;
+
+/// The array's task count for `sets` sets.
+fn task_count(sets: u64, sets_per_task: Option<u64>) -> u64 {
+    let per_task = sets_per_task.unwrap_or_else(|| sets.div_ceil(MAX_TASKS).max(1));
+    sets.div_ceil(per_task)
 }
 
 /// One shell word, quoted (single quotes; a quote inside as '\'').
@@ -240,7 +251,7 @@ pub fn run(args: &Args, out_dir: &Path, sets: &[Set]) -> Result<(), Box<dyn std:
         println!("every set has a result; nothing to submit");
         return finish(out_dir, &names, &[], 0);
     }
-    let tasks = (todo.len() as u64).div_ceil(slurm.sets_per_task);
+    let tasks = task_count(todo.len() as u64, slurm.sets_per_task);
     let log_dir = std::path::absolute(out_dir.join("slurm"))?;
     let script = Script {
         tasks,
@@ -442,7 +453,7 @@ mod tests {
             sbatch_arg: vec!["--mem=1G".into()],
             dry_run: true,
             no_wait: false,
-            sets_per_task: 4,
+            sets_per_task: Some(4),
         };
         let script = Script {
             tasks: 4,
@@ -466,6 +477,17 @@ mod tests {
              set -eu\n\
              exec '/opt/pgnn/bin/pgnn' batch 'sys.ssp' '--set' 'a.label=it'\\''s' --shard \"${SLURM_ARRAY_TASK_ID}/4\" --resume\n"
         );
+    }
+
+    #[test]
+    fn the_task_count_follows_the_sets() {
+        assert_eq!(task_count(16, Some(4)), 4);
+        assert_eq!(task_count(17, Some(4)), 5);
+        assert_eq!(task_count(1, Some(4)), 1);
+        assert_eq!(task_count(16, None), 16);
+        assert_eq!(task_count(1000, None), 1000);
+        // 2500 sets: 3 per task, 834 tasks.
+        assert_eq!(task_count(2500, None), 834);
     }
 
     #[test]
