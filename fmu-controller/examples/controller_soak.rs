@@ -22,6 +22,12 @@ fn vr(name: &str) -> u32 {
         .value_reference
 }
 
+fn trajectory_item(name: &str) -> i32 {
+    fmu_controller::TRAJECTORY_TYPE
+        .value_of(name)
+        .expect("a trajectory")
+}
+
 fn main() {
     let steps: usize = std::env::args()
         .nth(1)
@@ -44,8 +50,8 @@ fn main() {
     let inst = fmi.instantiate("soak-controller");
     check(
         &inst,
-        inst.set_string(&[(vr("trajectory"), "fast")]),
-        "fmi2SetString",
+        inst.set_integer(&[(vr("trajectory"), trajectory_item("fast"))]),
+        "fmi2SetInteger",
     );
     check(
         &inst,

@@ -4,9 +4,11 @@
 use std::cell::Cell;
 use std::path::{Path, PathBuf};
 
-use fmu_export::{DefaultExperimentDef, InstantiateContext, Logger, Model, ModelInfo, StepError};
+use fmu_export::{
+    DefaultExperimentDef, EnumType, InstantiateContext, Logger, Model, ModelInfo, StepError,
+};
+use pgnn_models::FeedforwardModel;
 use pgnn_models::shipped::{ControllerDefaults, derived_guid, resource_files};
-use pgnn_models::{FeedforwardModel, KINDS};
 use pgnn_physics::closed_loop::Reference;
 use pgnn_physics::controller::{Controller, ControllerOutput};
 use pgnn_physics::dither::{Dither, DitherConfig};
@@ -16,10 +18,7 @@ use pgnn_physics::trajectory::{BackAndForth, MotionLimits, Preset};
 use serde::{Deserialize, Serialize};
 
 use crate::sample_grid::{self, MAX_SAMPLES_PER_STEP, TooManySamples};
-use crate::variables::{UNITS, VARIABLES, vr};
-
-/// Trajectory choices of the `trajectory` parameter besides the presets.
-const TRAJECTORIES: &[&str] = &["nominal", "fast", "slow", "custom", "external"];
+use crate::variables::{FEEDFORWARD_TYPE, TRAJECTORY_TYPE, UNITS, VARIABLES, vr};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 struct Parameters {
@@ -76,7 +75,10 @@ impl Parameters {
             .map_err(|e| e.to_string())?,
             name => BackAndForth::preset(
                 Preset::from_name(name).ok_or_else(|| {
-                    format!("unknown trajectory `{name}`; expected one of {TRAJECTORIES:?}")
+                    format!(
+                        "unknown trajectory `{name}`; expected one of {}",
+                        TRAJECTORY_TYPE.listing()
+                    )
                 })?,
                 self.ts,
             ),
@@ -201,6 +203,8 @@ impl Model for PgnnController {
                       PGNN-I, PGNN-II) and optional dither, after Bolderman et al. 2021",
         author: "pgnn-fmu",
         version: env!("CARGO_PKG_VERSION"),
+        copyright: fmu_export::COPYRIGHT,
+        license: env!("CARGO_PKG_LICENSE"),
         units: UNITS,
         log_categories: &[],
         default_experiment: DefaultExperimentDef {
@@ -281,17 +285,32 @@ impl Model for PgnnController {
     }
 
     fn get_integer(&self, vr: u32) -> Result<i32, String> {
+        let item = |ty: &EnumType, name: &str| {
+            ty.value_of(name)
+                .ok_or_else(|| format!("{} `{name}` is no item of {}", ty.name, ty.name))
+        };
         match vr {
             vr::CYCLES => Ok(self.params.cycles),
             vr::DITHER_SEED => Ok(self.params.dither_seed),
+            vr::FEEDFORWARD => item(&FEEDFORWARD_TYPE, &self.params.feedforward),
+            vr::TRAJECTORY => item(&TRAJECTORY_TYPE, &self.params.trajectory),
             _ => Err(format!("no Integer variable {vr}")),
         }
     }
 
+    /// The Enumerations arrive as their item's value, already checked to be one by the
+    /// layer (the table's type); they are kept by item name.
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
+        let item = |ty: &EnumType| {
+            ty.name_of(value)
+                .map(str::to_owned)
+                .ok_or_else(|| format!("{value} is no item of {}: {}", ty.name, ty.listing()))
+        };
         match vr {
             vr::CYCLES => self.params.cycles = value,
             vr::DITHER_SEED => self.params.dither_seed = value,
+            vr::FEEDFORWARD => self.params.feedforward = item(&FEEDFORWARD_TYPE)?,
+            vr::TRAJECTORY => self.params.trajectory = item(&TRAJECTORY_TYPE)?,
             _ => return Err(format!("no Integer variable {vr}")),
         }
         Ok(())
@@ -299,29 +318,13 @@ impl Model for PgnnController {
 
     fn get_string(&self, vr: u32) -> Result<String, String> {
         match vr {
-            vr::FEEDFORWARD => Ok(self.params.feedforward.clone()),
             vr::MODEL_FILE => Ok(self.params.model_file.clone()),
-            vr::TRAJECTORY => Ok(self.params.trajectory.clone()),
             _ => Err(format!("no String variable {vr}")),
         }
     }
 
     fn set_string(&mut self, vr: u32, value: &str) -> Result<(), String> {
         match vr {
-            vr::FEEDFORWARD if !KINDS.contains(&value) => Err(format!(
-                "unknown feedforward `{value}`; expected one of {KINDS:?}"
-            )),
-            vr::TRAJECTORY if !TRAJECTORIES.contains(&value) => Err(format!(
-                "unknown trajectory `{value}`; expected one of {TRAJECTORIES:?}"
-            )),
-            vr::FEEDFORWARD => {
-                self.params.feedforward = value.to_owned();
-                Ok(())
-            }
-            vr::TRAJECTORY => {
-                self.params.trajectory = value.to_owned();
-                Ok(())
-            }
             vr::MODEL_FILE => {
                 self.params.model_file = value.to_owned();
                 Ok(())

@@ -9,8 +9,10 @@ mod common;
 use std::path::Path;
 use std::sync::OnceLock;
 
-use common::{fmi, guid, vr};
+use common::{fmi, guid, item, items, vr};
 use fmi2_testkit::{Fmi2Status, Instance, file_uri};
+use fmu_controller::PgnnController;
+use fmu_export::Model;
 use pgnn_models::FeedforwardModel;
 use pgnn_physics::closed_loop::{ClosedLoop, Reference};
 use pgnn_physics::feedback::FeedbackController;
@@ -118,21 +120,25 @@ fn missing_malformed_and_wrong_kind_model_files_fail_initialization_naming_the_f
     let empty = tempfile::tempdir().unwrap();
     let path = empty.path().join("friction.json");
     let inst = instance_in("missing", empty.path());
-    assert_eq!(inst.set_string(&[(vr("feedforward"), "friction")]), OK);
+    assert_eq!(inst.set_integer(&items(&[("feedforward", "friction")])), OK);
     assert_init_fails(
         &inst,
-        &format!("cannot read the feedforward model file {}", path.display()),
+        &format!(
+            "feedforward `friction` needs a model file: this FMU does not ship one ({} does not exist); \
+             set `model_file` to a model made by `pgnn train --kind friction`",
+            path.display()
+        ),
     );
 
     std::fs::write(&path, "{\"kind\": \"friction\", \"m\": ").unwrap();
-    assert_eq!(inst.set_string(&[(vr("feedforward"), "friction")]), OK);
+    assert_eq!(inst.set_integer(&items(&[("feedforward", "friction")])), OK);
     assert_init_fails(
         &inst,
         &format!("malformed feedforward model file {}", path.display()),
     );
 
     std::fs::write(&path, baseline("mass").to_json()).unwrap();
-    assert_eq!(inst.set_string(&[(vr("feedforward"), "friction")]), OK);
+    assert_eq!(inst.set_integer(&items(&[("feedforward", "friction")])), OK);
     assert_init_fails(
         &inst,
         &format!(
@@ -166,27 +172,66 @@ fn missing_malformed_and_wrong_kind_model_files_fail_initialization_naming_the_f
 }
 
 #[test]
-fn unknown_feedforward_or_trajectory_is_refused_at_set() {
+fn feedforward_and_trajectory_are_enumerations_refusing_other_values_at_set() {
     let dir = resources();
     let inst = instance_in("names", dir.path());
-    assert_eq!(inst.set_string(&[(vr("feedforward"), "pgnn9")]), ERROR);
-    let e = inst.last_error();
-    assert!(
-        e.starts_with("fmi2SetString: unknown feedforward `pgnn9`; expected one of"),
-        "{e}"
-    );
-    assert_eq!(inst.set_string(&[(vr("trajectory"), "zigzag")]), ERROR);
-    let e = inst.last_error();
-    assert!(
-        e.starts_with("fmi2SetString: unknown trajectory `zigzag`; expected one of"),
-        "{e}"
-    );
+    for (name, ty, n) in [
+        ("feedforward", "Feedforward", 8),
+        ("trajectory", "Trajectory", 5),
+    ] {
+        for value in [0, n + 1, -1] {
+            assert_eq!(inst.set_integer(&[(vr(name), value)]), ERROR);
+            let e = inst.last_error();
+            assert!(
+                e.starts_with(&format!(
+                    "fmi2SetInteger: variable \"{name}\": value {value} is not an item of {ty}: 1 = "
+                )),
+                "{e}"
+            );
+        }
+    }
+    // The names are no longer Strings.
+    assert_eq!(inst.set_string(&[(vr("model_file"), "")]), OK);
     assert_eq!(inst.setup(0.0), OK);
     assert_eq!(inst.enter_initialization_mode(), OK);
-    assert_eq!(inst.get_string(vr("feedforward")), "default");
-    assert_eq!(inst.get_string(vr("trajectory")), "nominal");
+    assert_eq!(
+        inst.get_integer(vr("feedforward")),
+        item("feedforward", "default")
+    );
+    assert_eq!(
+        inst.get_integer(vr("trajectory")),
+        item("trajectory", "nominal")
+    );
     assert_eq!(inst.exit_initialization_mode(), OK);
     assert_behaves_like_fresh(&inst, dir.path());
+}
+
+/// The item names are the strings the controller accepted as Strings before, in the order
+/// of `pgnn_models::KINDS` and of the trajectory presets.
+#[test]
+fn enumeration_items_are_the_kinds_and_trajectories() {
+    for (i, kind) in pgnn_models::KINDS.iter().enumerate() {
+        assert_eq!(item("feedforward", kind), i as i32 + 1);
+    }
+    for (i, name) in ["nominal", "fast", "slow", "custom", "external"]
+        .iter()
+        .enumerate()
+    {
+        assert_eq!(item("trajectory", name), i as i32 + 1);
+    }
+    let ty = |name: &str| {
+        let v = PgnnController::INFO
+            .variables
+            .iter()
+            .find(|v| v.name == name)
+            .unwrap();
+        match v.kind {
+            fmu_export::VarKind::Enumeration { declared_type, .. } => declared_type.items.len(),
+            _ => panic!("{name}"),
+        }
+    };
+    assert_eq!(ty("feedforward"), pgnn_models::KINDS.len());
+    assert_eq!(ty("trajectory"), 5);
 }
 
 fn dithered(inst: &Instance<'_>) {

@@ -23,7 +23,7 @@ use pgnn_physics::trajectory::{BackAndForth, Preset};
 use tempfile::TempDir;
 
 mod common;
-use common::{fmi, vr};
+use common::{fmi, items, vr};
 
 const OK: Fmi2Status = Fmi2Status::OK;
 const ERROR: Fmi2Status = Fmi2Status::ERROR;
@@ -68,7 +68,7 @@ fn controller(name: &str, dir: &Path, start: f64, logging: bool) -> Instance<'st
 
 /// Sets the parameters of [`controller`] (again after fmi2Reset).
 fn configure(inst: &Instance<'_>) {
-    assert_eq!(inst.set_string(&[(vr("feedforward"), "mass")]), OK);
+    assert_eq!(inst.set_integer(&items(&[("feedforward", "mass")])), OK);
     assert_eq!(
         inst.set_real(&[
             (vr("dither_std"), DITHER_STD),
@@ -375,7 +375,10 @@ fn with_the_external_reference_every_step_must_be_one_sample() {
     let dir = resources();
     let inst = fmi().instantiate_in("external", &file_uri(dir.path()));
     assert_eq!(
-        inst.set_string(&[(vr("feedforward"), "mass"), (vr("trajectory"), "external")]),
+        inst.set_integer(&items(&[
+            ("feedforward", "mass"),
+            ("trajectory", "external")
+        ])),
         OK
     );
     inst.initialize(0.0);

@@ -39,8 +39,14 @@ fn subject() -> Subject {
         // A measured position of a few mm that the PID and the reference both act on.
         inputs: |k| vec![(common::vr("y"), 2e-3 * (k as f64 * 1e-3).sin())],
         other: vec![
-            ("feedforward", Value::String("mass".into())),
-            ("trajectory", Value::String("fast".into())),
+            (
+                "feedforward",
+                Value::Integer(common::item("feedforward", "mass")),
+            ),
+            (
+                "trajectory",
+                Value::Integer(common::item("trajectory", "fast")),
+            ),
             ("dither_std", Value::Real(80.0)),
             ("dither_hold", Value::Real(0.01)),
             ("dither_seed", Value::Integer(7)),

@@ -18,7 +18,7 @@ use pgnn_physics::trajectory::{BackAndForth, Preset};
 use tempfile::TempDir;
 
 mod common;
-use common::{fmi, vr};
+use common::{fmi, items, vr};
 
 const OK: Fmi2Status = Fmi2Status::OK;
 const ERROR: Fmi2Status = Fmi2Status::ERROR;
@@ -57,13 +57,15 @@ fn bits(v: [f64; 7]) -> Sample {
 fn configured(
     name: &str,
     dir: &Path,
-    strings: &[(&str, &str)],
+    enumerations: &[(&str, &str)],
     reals: &[(&str, f64)],
 ) -> Instance<'static> {
     let inst = fmi().instantiate_in(name, &file_uri(dir));
-    for (k, v) in strings {
-        assert_eq!(inst.set_string(&[(vr(k), v)]), OK, "{k}");
-    }
+    assert_eq!(
+        inst.set_integer(&items(enumerations)),
+        OK,
+        "{enumerations:?}"
+    );
     for (k, v) in reals {
         assert_eq!(
             inst.set_real(&[(vr(k), *v)]),
@@ -233,8 +235,8 @@ fn assert_init_fails(inst: &Instance<'_>, reason: &str) {
 fn invalid_feedback_settings_are_refused_by_name() {
     let dir = resources();
     let inst = configured("bad", dir.path(), &[("feedforward", "none")], &[]);
-    // Below the declared min or not finite: refused at the set, nothing written.
-    for bad in [-1.0, f64::NAN] {
+    // Not finite: refused at the set, nothing written.
+    for bad in [f64::NAN, f64::INFINITY] {
         for name in ["fb_gain", "fb_bandwidth"] {
             assert_eq!(inst.set_real(&[(vr(name), bad)]), ERROR);
             let e = inst.last_error();
@@ -244,7 +246,13 @@ fn invalid_feedback_settings_are_refused_by_name() {
             );
         }
     }
-    // Zero passes the min but not the controller: refused at initialization.
+    // Zero or negative: no min is declared (the bound is strict), so refused at
+    // initialization, by name.
+    assert_eq!(inst.set_real(&[(vr("fb_gain"), -1.0)]), OK);
+    assert_init_fails(
+        &inst,
+        "invalid parameter `fb_gain` = -1: must be finite and > 0",
+    );
     assert_eq!(inst.set_real(&[(vr("fb_gain"), 0.0)]), OK);
     assert_init_fails(
         &inst,
@@ -268,7 +276,7 @@ fn invalid_feedback_settings_are_refused_by_name() {
     assert_init_fails(&inst, "must be at most 8.333 Hz for ts = 0.001 s");
     // fmi2Reset restored the start values (feedforward "default" too, whose file this
     // resources folder lacks: the feedback is checked first); the instance initializes.
-    assert_eq!(inst.set_string(&[(vr("feedforward"), "none")]), OK);
+    assert_eq!(inst.set_integer(&items(&[("feedforward", "none")])), OK);
     inst.initialize(0.0);
     assert_eq!(inst.get_real(vr("fb_gain")), 6600.0);
     assert_eq!(inst.get_real(vr("fb_bandwidth")), 5.0);
@@ -292,7 +300,8 @@ fn the_model_description_declares_the_feedback_parameters_after_the_old_ones() {
         assert!(var.contains("variability=\"fixed\""), "{var}");
         assert!(var.contains(&format!("start=\"{start}\"")), "{var}");
         assert!(var.contains(&format!("unit=\"{unit}\"")), "{var}");
-        assert!(var.contains("min=\"0\""), "{var}");
+        // Strictly positive: a min of 0 would be a value the controller refuses.
+        assert!(!var.contains("min="), "{var}");
         assert!(var.contains("description=\""), "{var}");
     }
     // Appended: the old value references are unchanged.

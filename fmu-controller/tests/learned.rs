@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{fmi, vr};
+use common::{fmi, items, vr};
 use fmi2_testkit::{Fmi2Status, file_uri};
 use pgnn_models::FeedforwardModel;
 use pgnn_network::{Activation, Kind};
@@ -53,7 +53,7 @@ fn the_fmu_runs_learned_models_bit_for_bit_like_the_rust_inference() {
 
         let inst = fmi().instantiate_in("learned", &file_uri(dir.path()));
         assert_eq!(
-            inst.set_string(&[(vr("feedforward"), kind.name())]),
+            inst.set_integer(&items(&[("feedforward", kind.name())])),
             Fmi2Status::OK
         );
         inst.initialize(0.0);
@@ -91,7 +91,7 @@ fn a_model_file_of_another_kind_or_a_broken_network_is_refused() {
     ] {
         let inst = fmi().instantiate_in("refuse", &file_uri(dir.path()));
         assert_eq!(
-            inst.set_string(&[(vr("feedforward"), kind)]),
+            inst.set_integer(&items(&[("feedforward", kind)])),
             Fmi2Status::OK
         );
         assert_eq!(inst.setup(0.0), Fmi2Status::OK);

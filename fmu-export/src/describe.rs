@@ -1,14 +1,16 @@
 //! Generates the modelDescription of a [`Model`] from its static table, so the XML is never
 //! kept by hand, and derives the GUID from it.
 //!
-//! The GUID is the SHA-256 of the description written with an empty guid, shaped like a
+//! The GUID is the SHA-256 of the description written with an empty guid and without its
+//! `generationDateAndTime` (so a new commit of unchanged sources keeps it), shaped like a
 //! UUID. The same code computes it when the FMU is packaged (from the XML function) and in
 //! `fmi2Instantiate`, so a modelDescription from another build of the model is rejected.
 
 use model_description::{
-    BaseUnit, BooleanVariable, Category, Causality, CoSimulation, DefaultExperiment, Initial,
-    IntegerVariable, LogCategories, ModelDescription, ModelStructure, ModelVariables, RealVariable,
-    ScalarVariable, StringVariable, Unit, UnitDefinitions, Unknown, UnknownList, VariableType,
+    BaseUnit, BooleanVariable, Category, Causality, CoSimulation, DefaultExperiment, DisplayUnit,
+    EnumerationItem, EnumerationType, EnumerationVariable, Initial, IntegerVariable, LogCategories,
+    ModelDescription, ModelStructure, ModelVariables, RealVariable, ScalarVariable, SimpleType,
+    StringVariable, TypeDefinitions, Unit, UnitDefinitions, Unknown, UnknownList, VariableType,
 };
 use sha2::{Digest, Sha256};
 
@@ -16,12 +18,21 @@ use crate::logger::STANDARD_CATEGORIES;
 use crate::model::Model;
 use crate::variables::{VarKind, Variable};
 
-/// The model's full description, GUID included.
+/// The model's full description, GUID and generation date included.
 pub fn model_description<M: Model>() -> ModelDescription {
     let mut md = without_guid::<M>();
     md.guid = guid_of(&md);
+    md.generation_date_and_time = Some(GENERATION_DATE.into());
     md
 }
+
+/// `generationDateAndTime`: the source's date, fixed when this crate is built (build.rs:
+/// `SOURCE_DATE_EPOCH`, else the last commit's date, else a fixed date), never the clock,
+/// so two builds of the same sources write the same description.
+pub const GENERATION_DATE: &str = env!("FMU_EXPORT_GENERATION_DATE");
+
+/// The `copyright` of the project's FMUs.
+pub const COPYRIGHT: &str = "Copyright (c) the pgnn-fmu contributors";
 
 /// The `modelDescription.xml` text to put into the FMU.
 pub fn model_description_xml<M: Model>() -> String {
@@ -61,6 +72,8 @@ fn without_guid<M: Model>() -> ModelDescription {
         description: non_empty(info.description),
         author: non_empty(info.author),
         version: non_empty(info.version),
+        copyright: non_empty(info.copyright),
+        license: non_empty(info.license),
         generation_tool: Some(concat!("fmu-export ", env!("CARGO_PKG_VERSION")).into()),
         number_of_event_indicators: Some(0),
         co_simulation: Some(CoSimulation {
@@ -76,6 +89,7 @@ fn without_guid<M: Model>() -> ModelDescription {
         unit_definitions: UnitDefinitions {
             units: info.units.iter().map(unit).collect(),
         },
+        type_definitions: type_definitions(info.variables),
         log_categories: LogCategories {
             categories: STANDARD_CATEGORIES
                 .iter()
@@ -104,9 +118,39 @@ fn non_empty(s: &str) -> Option<String> {
     (!s.is_empty()).then(|| s.to_owned())
 }
 
+/// One `<SimpleType>` per Enumeration type the table uses, in order of first use.
+fn type_definitions(table: &[Variable]) -> TypeDefinitions {
+    let mut types: Vec<SimpleType> = Vec::new();
+    for v in table {
+        let VarKind::Enumeration { declared_type, .. } = v.kind else {
+            continue;
+        };
+        if types.iter().any(|t| t.name == declared_type.name) {
+            continue;
+        }
+        types.push(SimpleType {
+            name: declared_type.name.into(),
+            description: non_empty(declared_type.description),
+            enumeration: Some(EnumerationType {
+                quantity: None,
+                items: (1..)
+                    .zip(declared_type.items)
+                    .map(|(value, (name, description))| EnumerationItem {
+                        name: (*name).into(),
+                        value,
+                        description: non_empty(description),
+                    })
+                    .collect(),
+            }),
+            ..Default::default()
+        });
+    }
+    TypeDefinitions { types }
+}
+
 fn unit(u: &crate::variables::UnitDef) -> Unit {
     let e = |i: usize| (u.exponents[i] != 0).then_some(u.exponents[i]);
-    Unit::new(
+    let mut unit = Unit::new(
         u.name,
         BaseUnit {
             kg: e(0),
@@ -119,7 +163,17 @@ fn unit(u: &crate::variables::UnitDef) -> Unit {
             rad: e(7),
             ..Default::default()
         },
-    )
+    );
+    unit.display_units = u
+        .display_units
+        .iter()
+        .map(|(name, factor)| DisplayUnit {
+            name: (*name).into(),
+            factor: Some(*factor),
+            offset: None,
+        })
+        .collect();
+    unit
 }
 
 fn scalar_variable(v: &Variable) -> ScalarVariable {
@@ -130,9 +184,13 @@ fn scalar_variable(v: &Variable) -> ScalarVariable {
             min,
             max,
             nominal,
+            quantity,
+            display_unit,
         } => VariableType::Real(RealVariable {
             start,
+            quantity: quantity.map(Into::into),
             unit: unit.map(Into::into),
+            display_unit: display_unit.map(Into::into),
             min,
             max,
             nominal,
@@ -150,6 +208,14 @@ fn scalar_variable(v: &Variable) -> ScalarVariable {
         }),
         VarKind::String { start } => VariableType::String(StringVariable {
             start: start.map(Into::into),
+            ..Default::default()
+        }),
+        VarKind::Enumeration {
+            declared_type,
+            start,
+        } => VariableType::Enumeration(EnumerationVariable {
+            declared_type: declared_type.name.into(),
+            start,
             ..Default::default()
         }),
     };

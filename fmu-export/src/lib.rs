@@ -32,10 +32,10 @@ mod variables;
 /// for tests that call the exported functions.
 pub use fmi2_abi as abi;
 
-pub use describe::{guid, model_description, model_description_xml};
+pub use describe::{COPYRIGHT, GENERATION_DATE, guid, model_description, model_description_xml};
 pub use instance::Instance;
 pub use logger::{Logger, STANDARD_CATEGORIES};
 pub use model::{DefaultExperimentDef, InstantiateContext, Model, ModelInfo, StepError};
 pub use model_description::{Causality, Initial, Variability};
 pub use resource_uri::resources_path;
-pub use variables::{UnitDef, VarKind, Variable};
+pub use variables::{EnumType, UnitDef, VarKind, Variable};

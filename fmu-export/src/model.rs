@@ -17,6 +17,9 @@ pub struct ModelInfo {
     pub description: &'static str,
     pub author: &'static str,
     pub version: &'static str,
+    /// `copyright` and `license` attributes; empty leaves one out.
+    pub copyright: &'static str,
+    pub license: &'static str,
     pub units: &'static [UnitDef],
     /// Categories in addition to the standard ones of [`crate::logger::STANDARD_CATEGORIES`]:
     /// `(name, description)`.

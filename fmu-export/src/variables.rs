@@ -32,6 +32,11 @@ pub enum VarKind {
         min: Option<f64>,
         max: Option<f64>,
         nominal: Option<f64>,
+        /// Physical quantity (`Length`, `Force`, ...), which GUI tools show and group by.
+        quantity: Option<&'static str>,
+        /// The unit GUI tools show values in by default (e.g. `um` for errors); one of the
+        /// unit's [`UnitDef::display`] units.
+        display_unit: Option<&'static str>,
     },
     Integer {
         start: Option<i32>,
@@ -44,6 +49,73 @@ pub enum VarKind {
     String {
         start: Option<&'static str>,
     },
+    /// Set and read through `fmi2SetInteger`/`fmi2GetInteger` as the item's value; only
+    /// the values of the type's items are legal.
+    Enumeration {
+        declared_type: &'static EnumType,
+        start: Option<i32>,
+    },
+}
+
+/// An Enumeration type (a `<SimpleType>` of `<TypeDefinitions>`, a drop-down list in GUI
+/// tools). Item `i` (0-based) has the value `i + 1`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EnumType {
+    pub name: &'static str,
+    pub description: &'static str,
+    /// `(name, description)` of each item.
+    pub items: &'static [(&'static str, &'static str)],
+}
+
+impl EnumType {
+    /// The value of the item called `name`; panics (at compile time in a `const`) when
+    /// there is none.
+    pub const fn value(&self, name: &str) -> i32 {
+        let mut i = 0;
+        while i < self.items.len() {
+            if str_eq(self.items[i].0, name) {
+                return i as i32 + 1;
+            }
+            i += 1;
+        }
+        panic!("no such item of the Enumeration type")
+    }
+
+    /// The value of the item called `name`, if any.
+    pub fn value_of(&self, name: &str) -> Option<i32> {
+        let i = self.items.iter().position(|(n, _)| *n == name)?;
+        i32::try_from(i + 1).ok()
+    }
+
+    /// The name of the item with that value, if any.
+    pub fn name_of(&self, value: i32) -> Option<&'static str> {
+        let i = usize::try_from(value).ok()?.checked_sub(1)?;
+        self.items.get(i).map(|(n, _)| *n)
+    }
+
+    /// `1 = a, 2 = b, ...`: the items with their values, for messages.
+    pub fn listing(&self) -> String {
+        (1..)
+            .zip(self.items)
+            .map(|(value, (name, _))| format!("{value} = {name}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}
+
+const fn str_eq(a: &str, b: &str) -> bool {
+    let (a, b) = (a.as_bytes(), b.as_bytes());
+    if a.len() != b.len() {
+        return false;
+    }
+    let mut i = 0;
+    while i < a.len() {
+        if a[i] != b[i] {
+            return false;
+        }
+        i += 1;
+    }
+    true
 }
 
 impl Variable {
@@ -79,6 +151,23 @@ impl Variable {
             min: None,
             max: None,
             nominal: None,
+            quantity: None,
+            display_unit: None,
+        };
+        Self::new(name, vr, causality, variability, kind)
+    }
+
+    /// An Enumeration variable of type `ty`, without start.
+    pub const fn enumeration(
+        name: &'static str,
+        vr: u32,
+        causality: Causality,
+        variability: Variability,
+        ty: &'static EnumType,
+    ) -> Self {
+        let kind = VarKind::Enumeration {
+            declared_type: ty,
+            start: None,
         };
         Self::new(name, vr, causality, variability, kind)
     }
@@ -164,6 +253,18 @@ impl Variable {
         self
     }
 
+    /// Start of an Enumeration: the item of that name (a missing one fails to compile).
+    pub const fn start_item(mut self, item: &str) -> Self {
+        match &mut self.kind {
+            VarKind::Enumeration {
+                declared_type,
+                start,
+            } => *start = Some(declared_type.value(item)),
+            _ => panic!("start_item is for Enumeration variables"),
+        }
+        self
+    }
+
     pub const fn start_boolean(mut self, value: bool) -> Self {
         match &mut self.kind {
             VarKind::Boolean { start } => *start = Some(value),
@@ -210,6 +311,24 @@ impl Variable {
         self
     }
 
+    /// Physical quantity of a Real.
+    pub const fn quantity(mut self, name: &'static str) -> Self {
+        match &mut self.kind {
+            VarKind::Real { quantity, .. } => *quantity = Some(name),
+            _ => panic!("quantity is for Real variables"),
+        }
+        self
+    }
+
+    /// Display unit of a Real; it must be a display unit of its unit.
+    pub const fn display_unit(mut self, name: &'static str) -> Self {
+        match &mut self.kind {
+            VarKind::Real { display_unit, .. } => *display_unit = Some(name),
+            _ => panic!("display_unit is for Real variables"),
+        }
+        self
+    }
+
     pub const fn nominal(mut self, value: f64) -> Self {
         match &mut self.kind {
             VarKind::Real { nominal, .. } => *nominal = Some(value),
@@ -236,26 +355,49 @@ impl Variable {
             VarKind::Integer { .. } => BaseType::Integer,
             VarKind::Boolean { .. } => BaseType::Boolean,
             VarKind::String { .. } => BaseType::String,
+            VarKind::Enumeration { .. } => BaseType::Enumeration,
+        }
+    }
+
+    /// The `fmi2Get*`/`fmi2Set*` family: Enumerations go through the Integer functions.
+    pub fn access_type(&self) -> BaseType {
+        match self.base_type() {
+            BaseType::Enumeration => BaseType::Integer,
+            b => b,
         }
     }
 }
 
-/// A unit: name and SI base-unit exponents `[kg, m, s, A, K, mol, cd, rad]`.
+/// A unit: name, SI base-unit exponents `[kg, m, s, A, K, mol, cd, rad]` and the display
+/// units GUI tools may show its values in.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct UnitDef {
     pub name: &'static str,
     pub exponents: [i32; 8],
+    /// `(name, factor)`: value in the display unit = factor * value in this unit.
+    pub display_units: &'static [(&'static str, f64)],
 }
 
 impl UnitDef {
     pub const fn new(name: &'static str, exponents: [i32; 8]) -> Self {
-        UnitDef { name, exponents }
+        UnitDef {
+            name,
+            exponents,
+            display_units: &[],
+        }
+    }
+
+    /// The same unit with these display units.
+    pub const fn display(mut self, units: &'static [(&'static str, f64)]) -> Self {
+        self.display_units = units;
+        self
     }
 }
 
-/// Finds the variable of a base type by value reference.
+/// Finds the variable that `fmi2Get*`/`fmi2Set*` of family `base` reach with value
+/// reference `vr` (Enumerations through the Integer family).
 pub fn find(table: &'static [Variable], base: BaseType, vr: u32) -> Option<&'static Variable> {
     table
         .iter()
-        .find(|v| v.value_reference == vr && v.base_type() == base)
+        .find(|v| v.value_reference == vr && v.access_type() == base)
 }

@@ -114,11 +114,14 @@ impl Model for ClmPlant {
                       Stribeck and position-sinusoid friction (Bolderman et al. 2021, Table I) and a force ripple",
         author: "pgnn-fmu",
         version: env!("CARGO_PKG_VERSION"),
+        copyright: fmu_export::COPYRIGHT,
+        license: env!("CARGO_PKG_LICENSE"),
         units: UNITS,
         log_categories: &[],
         default_experiment: DefaultExperimentDef {
             start_time: Some(0.0),
-            stop_time: Some(1.0),
+            // The same as the controller's: one nominal cycle at the paper's ts.
+            stop_time: Some(pgnn_physics::trajectory::NOMINAL_CYCLE_DURATION),
             tolerance: None,
             step_size: Some(1e-4),
         },

@@ -34,8 +34,8 @@ pub struct ModelDescription {
     pub license: Option<String>,
     #[serde(rename = "@generationTool", skip_serializing_if = "Option::is_none")]
     pub generation_tool: Option<String>,
-    /// xs:dateTime, kept as text; generated descriptions leave it out so they are
-    /// reproducible (the GUID is a hash of them).
+    /// xs:dateTime, kept as text; generated descriptions take it from the sources' date,
+    /// not the clock, and leave it out of the GUID's hash.
     #[serde(
         rename = "@generationDateAndTime",
         skip_serializing_if = "Option::is_none"

@@ -34,6 +34,20 @@ pub enum ModelFileError {
         "no resources folder is known (fmuResourceLocation), so the default model file cannot be found; set `model_file`"
     )]
     NoResources,
+    /// No `model_file` was given and the FMU's resources hold no model of that kind: the
+    /// default controller FMU ships mass, friction and ideal (and the default), not the
+    /// learned kinds, which need a file made by `pgnn train`.
+    #[error(
+        "feedforward `{kind}` needs a model file: this FMU does not ship one ({path} does not exist); \
+         set `model_file` to a model made by `pgnn train --kind {kind}`, or use a controller FMU made \
+         by `pgnn export` that ships it"
+    )]
+    NotShipped {
+        /// The kind asked for.
+        kind: String,
+        /// Where the shipped model would be.
+        path: PathBuf,
+    },
     /// Reading failed, or the file is no regular file, or is too large (FIFOs, devices
     /// and files over [`MAX_MODEL_FILE_BYTES`] are refused before they are read).
     #[error("cannot read the feedforward model file {path}: {source}")]
@@ -328,6 +342,12 @@ pub fn load(
         return Ok(FeedforwardModel::None);
     }
     let path = model_path(kind, model_file, resources)?;
+    if model_file.is_empty() && !path.exists() {
+        return Err(ModelFileError::NotShipped {
+            kind: kind.into(),
+            path,
+        });
+    }
     let model = FeedforwardModel::read(&path)?;
     if kind != DEFAULT_KIND && model.kind() != kind {
         return Err(ModelFileError::KindMismatch {

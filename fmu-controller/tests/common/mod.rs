@@ -31,3 +31,23 @@ pub fn vr(name: &str) -> u32 {
         .unwrap_or_else(|| panic!("no variable {name}"))
         .value_reference
 }
+
+/// The value of item `item` of the Enumeration variable `name` (`feedforward`, `trajectory`).
+pub fn item(name: &str, item: &str) -> i32 {
+    let v = PgnnController::INFO
+        .variables
+        .iter()
+        .find(|v| v.name == name)
+        .unwrap_or_else(|| panic!("no variable {name}"));
+    let fmu_export::VarKind::Enumeration { declared_type, .. } = v.kind else {
+        panic!("{name} is no Enumeration")
+    };
+    declared_type
+        .value_of(item)
+        .unwrap_or_else(|| panic!("{item} is no item of {name}"))
+}
+
+/// `(value reference, item value)` pairs for `fmi2SetInteger` of Enumeration variables.
+pub fn items(pairs: &[(&str, &str)]) -> Vec<(u32, i32)> {
+    pairs.iter().map(|(n, i)| (vr(n), item(n, i))).collect()
+}

@@ -67,6 +67,8 @@ impl Model for FirstOrder {
         description: "First-order lag dx/dt = (k*u - x)/T with exact steps",
         author: "pgnn-fmu",
         version: env!("CARGO_PKG_VERSION"),
+        copyright: fmu_export::COPYRIGHT,
+        license: env!("CARGO_PKG_LICENSE"),
         units: &[UnitDef::new("s", [0, 0, 1, 0, 0, 0, 0, 0])],
         log_categories: &[],
         default_experiment: DefaultExperimentDef {

@@ -158,7 +158,8 @@ fn apply_start_values<M: Model>(model: &mut M) -> Result<(), String> {
         let vr = v.value_reference;
         let result = match v.kind {
             VarKind::Real { start: Some(x), .. } => model.set_real(vr, x),
-            VarKind::Integer { start: Some(x), .. } => model.set_integer(vr, x),
+            VarKind::Integer { start: Some(x), .. }
+            | VarKind::Enumeration { start: Some(x), .. } => model.set_integer(vr, x),
             VarKind::Boolean { start: Some(x) } => model.set_boolean(vr, x),
             VarKind::String { start: Some(x) } => model.set_string(vr, x),
             _ => Ok(()),

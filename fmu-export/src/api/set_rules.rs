@@ -44,11 +44,21 @@ pub(super) fn check_real(v: &Variable, value: &f64) -> Result<(), String> {
     Ok(())
 }
 
+/// An Integer must be in range; an Enumeration must be the value of one of its items.
 pub(super) fn check_integer(v: &Variable, value: &i32) -> Result<(), String> {
-    if let VarKind::Integer { min, max, .. } = v.kind {
-        in_range(v.name, *value, min, max)?;
+    match v.kind {
+        VarKind::Integer { min, max, .. } => in_range(v.name, *value, min, max),
+        VarKind::Enumeration { declared_type, .. } => match declared_type.name_of(*value) {
+            Some(_) => Ok(()),
+            None => Err(format!(
+                "variable \"{}\": value {value} is not an item of {}: {}",
+                v.name,
+                declared_type.name,
+                declared_type.listing()
+            )),
+        },
+        _ => Ok(()),
     }
-    Ok(())
 }
 
 pub(super) fn no_check<T>(_: &Variable, _: &T) -> Result<(), String> {

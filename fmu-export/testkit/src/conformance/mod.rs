@@ -92,11 +92,12 @@ pub struct Refusal {
 /// Outputs after each step, as bits.
 pub type Run = Vec<Vec<u64>>;
 
-/// The name of a base type as fmu-export's messages and function names spell it.
+/// The name of a base type as fmu-export's messages and function names spell it
+/// (Enumerations are set and read with the Integer functions).
 pub fn type_name(v: &Variable) -> &'static str {
     match v.kind {
         VarKind::Real { .. } => "Real",
-        VarKind::Integer { .. } => "Integer",
+        VarKind::Integer { .. } | VarKind::Enumeration { .. } => "Integer",
         VarKind::Boolean { .. } => "Boolean",
         VarKind::String { .. } => "String",
     }
@@ -106,7 +107,9 @@ pub fn type_name(v: &Variable) -> &'static str {
 pub fn start(v: &Variable) -> Option<Value> {
     match v.kind {
         VarKind::Real { start, .. } => start.map(Value::Real),
-        VarKind::Integer { start, .. } => start.map(Value::Integer),
+        VarKind::Integer { start, .. } | VarKind::Enumeration { start, .. } => {
+            start.map(Value::Integer)
+        }
         VarKind::Boolean { start } => start.map(Value::Boolean),
         VarKind::String { start } => start.map(|s| Value::String(s.to_owned())),
     }
@@ -117,6 +120,7 @@ fn some_value(v: &Variable) -> Value {
     start(v).unwrap_or(match v.kind {
         VarKind::Real { .. } => Value::Real(0.0),
         VarKind::Integer { .. } => Value::Integer(0),
+        VarKind::Enumeration { .. } => Value::Integer(1),
         VarKind::Boolean { .. } => Value::Boolean(false),
         VarKind::String { .. } => Value::String(String::new()),
     })
@@ -241,7 +245,9 @@ impl Subject {
         let vr = v.value_reference;
         Ok(match v.kind {
             VarKind::Real { .. } => Value::Real(inst.try_get_real(vr)?),
-            VarKind::Integer { .. } => Value::Integer(inst.try_get_integer(vr)?),
+            VarKind::Integer { .. } | VarKind::Enumeration { .. } => {
+                Value::Integer(inst.try_get_integer(vr)?)
+            }
             VarKind::Boolean { .. } => Value::Boolean(inst.try_get_boolean(vr)?),
             VarKind::String { .. } => Value::String(inst.try_get_string(vr)?),
         })

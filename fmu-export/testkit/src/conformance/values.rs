@@ -313,6 +313,19 @@ fn outside(kind: &VarKind) -> Vec<(Value, String)> {
                 ));
             }
         }
+        VarKind::Enumeration { declared_type, .. } => {
+            let n = declared_type.items.len() as i32;
+            for value in [0, n + 1] {
+                out.push((
+                    Value::Integer(value),
+                    format!(
+                        "value {value} is not an item of {}: {}",
+                        declared_type.name,
+                        declared_type.listing()
+                    ),
+                ));
+            }
+        }
         _ => {}
     }
     out
@@ -325,6 +338,9 @@ fn bounds(kind: &VarKind) -> Vec<Value> {
         VarKind::Integer { min, max, .. } => {
             min.into_iter().chain(max).map(Value::Integer).collect()
         }
+        VarKind::Enumeration { declared_type, .. } => (1..=declared_type.items.len() as i32)
+            .map(Value::Integer)
+            .collect(),
         _ => Vec::new(),
     }
 }
