@@ -25,7 +25,11 @@ def open_slave(path, name, start):
     s = FMU2Slave(guid=md.guid, unzipDirectory=extract(path), modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
     s.instantiate()
     s.setupExperiment(startTime=0.0)
+    variables = {v.name: v for v in md.modelVariables}
     for key, value in start.items():
+        if types[key] == "Enumeration":
+            # Set with fmi2SetInteger as the item's value (feedforward, trajectory).
+            (value,) = [int(i.value) for i in variables[key].declaredType.items if i.name == value]
         (s.setString if types[key] == "String" else s.setReal if types[key] == "Real" else s.setInteger)([vr[key]], [value])
     s.enterInitializationMode()
     s.exitInitializationMode()

@@ -10,6 +10,29 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
 
+def enumeration_value(variable, value) -> int:
+    """The integer of an Enumeration value given as an item name or a number: FMI 2.0 sets
+    Enumerations with fmi2SetInteger, and fmpy's start_values take the integer (fmpy 0.3.32
+    calls int() on a name and fails)."""
+    if not isinstance(value, str) or value.strip().lstrip("-").isdigit():
+        return int(value)
+    for item in variable.declaredType.items:
+        if item.name == value:
+            return int(item.value)
+    names = [i.name for i in variable.declaredType.items]
+    raise ValueError(f"{value!r} is no item of {variable.name} ({variable.declaredType.name}: {names})")
+
+
+def start_values(fmu, values: dict) -> dict:
+    """`values` for fmpy's simulate_fmu(start_values=...): items of Enumeration variables
+    (the controller's feedforward and trajectory) given by name become their integers."""
+    variables = {v.name: v for v in read_model_description(str(fmu)).modelVariables}
+    return {
+        name: enumeration_value(variables[name], value) if variables[name].type == "Enumeration" else value
+        for name, value in values.items()
+    }
+
+
 class Slave:
     """One FMU instance with name-based access."""
 
@@ -18,6 +41,7 @@ class Slave:
         self.dir = extract(str(fmu))
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.types = {v.name: v.type for v in self.md.modelVariables}
+        self.variables = {v.name: v for v in self.md.modelVariables}
         self.s = FMU2Slave(
             guid=self.md.guid,
             unzipDirectory=self.dir,
@@ -37,6 +61,8 @@ class Slave:
             self.s.setReal(vr, [float(value)])
         elif t == "Integer":
             self.s.setInteger(vr, [int(value)])
+        elif t == "Enumeration":
+            self.s.setInteger(vr, [enumeration_value(self.variables[name], value)])
         elif t == "Boolean":
             self.s.setBoolean(vr, [bool(value)])
         else:

@@ -8,7 +8,7 @@ import pytest
 from fmpy import simulate_fmu
 
 from conftest import resource
-from fmi_loop import closed_loop
+from fmi_loop import closed_loop, start_values
 
 H = 1e-4
 NOMINAL_CYCLE = 39_340  # samples of one nominal back-and-forth motion
@@ -55,7 +55,7 @@ def test_controller_alone_with_a_y_input(fmus):
     signal = np.array(list(zip(t, y)), dtype=[("time", np.float64), ("y", np.float64)])
     res = simulate_fmu(
         str(ctrl),
-        start_values={"feedforward": "none"},
+        start_values=start_values(ctrl, {"feedforward": "none"}),
         input=signal,
         output=["u", "u_ff", "u_fb", "r", "e"],
         stop_time=1.5,

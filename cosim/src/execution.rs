@@ -204,7 +204,7 @@ impl<'a> Execution<'a> {
             slave.setup_experiment(start, Some(stop))?;
         }
         for (var, value) in &self.start_values {
-            let value = value.convert_to(var.value_type, &var.name)?;
+            let value = self.system.coerce(var, value)?;
             self.system.slaves_mut()[var.slave].set_value(var.value_reference, &value)?;
         }
         for slave in self.system.slaves_mut() {

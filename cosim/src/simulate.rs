@@ -220,7 +220,7 @@ pub fn simulate_ssp(
     let mut start_values = loaded.parameters.clone();
     for (name, text) in &options.sets {
         let var = loaded.system.resolve(name)?;
-        let value = Value::parse(var.value_type, text, name)?;
+        let value = loaded.system.parse_value(&var, text, name)?;
         start_values.push((var, value));
     }
     let columns = if options.record.is_empty() {

@@ -14,7 +14,6 @@ use crate::import::{Fmu, OpenOptions};
 use crate::input::{InputTable, SignalSource};
 use crate::simulate::{Run, SimulateOptions, check_experiment, check_options, run_to_csv};
 use crate::system::{System, VarRef};
-use crate::value::Value;
 
 /// The component name of the input table (not a valid FMU instance name in the CLI's
 /// `component.variable` syntax, so it cannot clash with the FMU's).
@@ -89,7 +88,7 @@ pub fn simulate_fmu(
     for (var, text) in &options.sets {
         let full = format!("{name}.{var}");
         let var_ref = system.resolve(&full)?;
-        let value = Value::parse(var_ref.value_type, text, var)?;
+        let value = system.parse_value(&var_ref, text, var)?;
         start_values.push((var_ref, value));
     }
     let bare = |mut v: VarRef| {

@@ -18,6 +18,9 @@ pub struct VariableInfo {
     /// communication point (direct feedthrough), from the ModelStructure `<Outputs>`.
     /// Empty for other causalities.
     pub feedthrough: Vec<String>,
+    /// For an Enumeration (which travels as [`ValueType::Integer`]): the `(name, value)`
+    /// items of its declared type, so that start values may name an item. Empty otherwise.
+    pub items: Vec<(String, i32)>,
 }
 
 impl VariableInfo {
@@ -38,6 +41,54 @@ impl VariableInfo {
                 _ => Variability::Continuous,
             },
             feedthrough: Vec::new(),
+            items: Vec::new(),
+        }
+    }
+
+    /// The same, as an Enumeration with these `(name, value)` items.
+    pub fn with_items(mut self, items: &[(&str, i32)]) -> Self {
+        self.items = items.iter().map(|(n, v)| ((*n).to_owned(), *v)).collect();
+        self
+    }
+
+    /// Parses command-line or SSV text as a value of this variable; for an Enumeration
+    /// the text may be an item's name or its value. `label` names it in errors.
+    pub fn parse(&self, text: &str, label: &str) -> Result<Value> {
+        match self.item(text.trim()) {
+            Some(value) => Ok(Value::Integer(value)),
+            None if !self.items.is_empty() && text.trim().parse::<i32>().is_err() => {
+                Err(self.not_an_item(text, label))
+            }
+            None => Value::parse(self.value_type, text, label),
+        }
+    }
+
+    /// `value` as this variable's type ([`Value::convert_to`]); a String given to an
+    /// Enumeration names an item (SSP parameters, the study's start values).
+    pub fn coerce(&self, value: &Value, label: &str) -> Result<Value> {
+        match value {
+            Value::String(name) if !self.items.is_empty() => self
+                .item(name)
+                .map(Value::Integer)
+                .ok_or_else(|| self.not_an_item(name, label)),
+            _ => value.convert_to(self.value_type, label),
+        }
+    }
+
+    fn item(&self, name: &str) -> Option<i32> {
+        self.items.iter().find(|(n, _)| n == name).map(|(_, v)| *v)
+    }
+
+    fn not_an_item(&self, text: &str, label: &str) -> crate::error::Error {
+        let items: Vec<String> = self
+            .items
+            .iter()
+            .map(|(n, v)| format!("{n} ({v})"))
+            .collect();
+        crate::error::Error::InvalidValue {
+            variable: label.to_owned(),
+            value: text.to_owned(),
+            expected: format!("an item of the Enumeration: {}", items.join(", ")),
         }
     }
 
@@ -132,5 +183,55 @@ pub trait Slave: Send {
             Value::Boolean(x) => self.set_boolean(&[vr], &[*x]),
             Value::String(x) => self.set_string(&[vr], &[x.as_str()]),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn feedforward() -> VariableInfo {
+        VariableInfo::new("feedforward", 2, ValueType::Integer, Causality::Parameter).with_items(&[
+            ("default", 1),
+            ("none", 2),
+            ("mass", 3),
+        ])
+    }
+
+    #[test]
+    fn an_enumeration_takes_item_names_or_values() {
+        let v = feedforward();
+        assert_eq!(v.parse("mass", "c.feedforward").unwrap(), Value::Integer(3));
+        assert_eq!(
+            v.parse(" none ", "c.feedforward").unwrap(),
+            Value::Integer(2)
+        );
+        assert_eq!(v.parse("3", "c.feedforward").unwrap(), Value::Integer(3));
+        let s = Value::String("default".into());
+        assert_eq!(v.coerce(&s, "c.feedforward").unwrap(), Value::Integer(1));
+        assert_eq!(
+            v.coerce(&Value::Real(2.0), "c.feedforward").unwrap(),
+            Value::Integer(2)
+        );
+        let e = v.parse("pgnn9", "c.feedforward").unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "invalid value \"pgnn9\" for c.feedforward: expected an item of the Enumeration: \
+             default (1), none (2), mass (3)"
+        );
+        let e = v.coerce(&Value::String("Mass".into()), "x").unwrap_err();
+        assert!(e.to_string().contains("\"Mass\""), "{e}");
+    }
+
+    #[test]
+    fn other_types_ignore_item_names() {
+        let v = VariableInfo::new("model_file", 1, ValueType::String, Causality::Parameter);
+        assert_eq!(
+            v.parse("mass", "c.model_file").unwrap(),
+            Value::String("mass".into())
+        );
+        let n = VariableInfo::new("cycles", 0, ValueType::Integer, Causality::Parameter);
+        assert!(n.parse("mass", "c.cycles").is_err());
+        assert!(n.coerce(&Value::String("1".into()), "c.cycles").is_err());
     }
 }

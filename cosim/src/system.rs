@@ -10,8 +10,8 @@ use std::fmt;
 use model_description::Causality;
 
 use crate::error::{Error, Result};
-use crate::slave::Slave;
-use crate::value::ValueType;
+use crate::slave::{Slave, VariableInfo};
+use crate::value::{Value, ValueType};
 
 /// A resolved variable: which slave, which value reference, and its `component.variable`
 /// name for headers and messages.
@@ -118,6 +118,32 @@ impl System {
             value_type: info.value_type,
             name: name.to_owned(),
         })
+    }
+
+    /// What the slave says about a resolved variable.
+    pub fn info(&self, var: &VarRef) -> Option<&VariableInfo> {
+        self.slaves
+            .get(var.slave)?
+            .variables()
+            .iter()
+            .find(|v| v.value_reference == var.value_reference && v.value_type == var.value_type)
+    }
+
+    /// `value` as `var`'s type; for an Enumeration a String names an item
+    /// ([`VariableInfo::coerce`]).
+    pub fn coerce(&self, var: &VarRef, value: &Value) -> Result<Value> {
+        match self.info(var) {
+            Some(info) => info.coerce(value, &var.name),
+            None => value.convert_to(var.value_type, &var.name),
+        }
+    }
+
+    /// Parses `text` as a value of `var` (an Enumeration's item names included).
+    pub fn parse_value(&self, var: &VarRef, text: &str, label: &str) -> Result<Value> {
+        match self.info(var) {
+            Some(info) => info.parse(text, label),
+            None => Value::parse(var.value_type, text, label),
+        }
     }
 
     fn causality(&self, var: &VarRef) -> Causality {

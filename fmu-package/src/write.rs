@@ -11,10 +11,11 @@ use crate::{DOCUMENTATION, MODEL_DESCRIPTION, RESOURCES};
 
 /// Writes `contents` as the FMU `out`: `modelDescription.xml`, then
 /// `binaries/<platform>/<modelIdentifier>.<ext>` per platform, `documentation/index.html`,
-/// and `resources/<name>` per resource, every entry deflated. Without resources the
-/// archive still gets an (empty) `resources/` folder, first: importers pass its URI to
-/// `fmi2Instantiate`. The archive has no time stamps of its own, so the same contents give
-/// the same bytes.
+/// and `resources/<name>` per resource, every entry deflated. The archive has file entries
+/// only, no folder entries: a folder exists where a file is in it, and an FMU without
+/// resources has no `resources/` (importers pass its URI to `fmi2Instantiate` all the same;
+/// an empty folder is what checkers and GUI tools flag). The archive has no time stamps of
+/// its own, so the same contents give the same bytes.
 pub fn write_fmu(out: &Path, contents: &FmuContents) -> Result<(), Error> {
     let layout = |problem: String| Error::Layout {
         path: out.to_owned(),
@@ -75,9 +76,6 @@ pub fn write_fmu(out: &Path, contents: &FmuContents) -> Result<(), Error> {
     let file = std::fs::File::create(out).map_err(file_error)?;
     let mut zip = zip::ZipWriter::new(file);
     let options = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-    if contents.resources.is_empty() {
-        zip.add_directory(RESOURCES, options).map_err(zip_error)?;
-    }
     for (name, bytes) in entries {
         zip.start_file(name.as_str(), options).map_err(zip_error)?;
         zip.write_all(bytes).map_err(file_error)?;

@@ -119,7 +119,7 @@ fn reading_gives_back_the_parts_and_the_same_bytes() {
 }
 
 #[test]
-fn without_resources_an_empty_resources_folder_comes_first() {
+fn without_resources_the_archive_has_no_empty_resources_folder() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("Lag.fmu");
     let c = FmuContents {
@@ -129,8 +129,9 @@ fn without_resources_an_empty_resources_folder_comes_first() {
     };
     write_fmu(&out, &c).unwrap();
     let zip = zip::ZipArchive::new(std::fs::File::open(&out).unwrap()).unwrap();
-    assert_eq!(zip.name_for_index(0), Some("resources/"));
-    assert_eq!(zip.len(), 3, "resources/, description, binary");
+    let names: Vec<&str> = zip.file_names().collect();
+    assert_eq!(names.len(), 2, "description, binary: {names:?}");
+    assert!(names.iter().all(|n| !n.ends_with('/')), "{names:?}");
     assert_eq!(read_fmu(&out).unwrap(), c);
 }
 

@@ -67,6 +67,18 @@ fn fmu(root: &Path, targets: &[Target]) -> Result<(), String> {
         set.plant.push((t.platform(), libs[0].clone()));
         set.controller.push((t.platform(), libs[1].clone()));
     }
+    // A subfolder of a platform not built this time would keep FMUs of an older build.
+    for stale in Target::ALL
+        .iter()
+        .filter(|t| !targets.contains(t))
+        .filter_map(|t| t.fmu_subfolder())
+        .map(|s| out.join(s))
+        .filter(|d| d.exists())
+    {
+        std::fs::remove_dir_all(&stale)
+            .map_err(|e| format!("cannot remove the stale {}: {e}", stale.display()))?;
+        println!("removed {} (not built this time)", stale.display());
+    }
     for (dir, set) in sets {
         std::fs::create_dir_all(&dir)
             .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;

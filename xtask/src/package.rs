@@ -175,7 +175,7 @@ mod tests {
     }
 
     #[test]
-    fn the_plant_fmu_has_an_empty_resources_folder() {
+    fn the_plant_fmu_has_no_empty_resources_folder() {
         let release = release();
         let out = tempfile::tempdir().unwrap();
         let bins = binaries(release.path(), "fmu_plant", &[Platform::Linux64]);
@@ -187,7 +187,6 @@ mod tests {
         assert_eq!(
             names,
             [
-                "resources/",
                 "modelDescription.xml",
                 "binaries/linux64/ClmPlant.so",
                 "documentation/index.html"

@@ -1,6 +1,6 @@
 //! [`Slave`] for [`Fmu2Instance`], and the variable list derived from the modelDescription.
 
-use model_description::{Causality, ModelDescription};
+use model_description::{Causality, ModelDescription, VariableType};
 
 use super::instance::Fmu2Instance;
 use crate::error::{Error, Result};
@@ -49,9 +49,23 @@ pub(crate) fn variables_of(md: &ModelDescription) -> Vec<VariableInfo> {
                 causality: v.causality,
                 variability: v.variability(),
                 feedthrough,
+                items: enumeration_items(md, &v.kind),
             }
         })
         .collect()
+}
+
+/// The `(name, value)` items of an Enumeration's declared type (none for other types, or
+/// when the type is missing, which validation reports).
+fn enumeration_items(md: &ModelDescription, kind: &VariableType) -> Vec<(String, i32)> {
+    let VariableType::Enumeration(e) = kind else {
+        return Vec::new();
+    };
+    md.type_definitions
+        .get(&e.declared_type)
+        .and_then(|t| t.enumeration.as_ref())
+        .map(|t| t.items.iter().map(|i| (i.name.clone(), i.value)).collect())
+        .unwrap_or_default()
 }
 
 impl Slave for Fmu2Instance {

@@ -161,12 +161,12 @@ fn bind(
         };
         let value = p.value().ok_or_else(|| {
             problem(format!(
-                "parameter \"{}\" has no Real, Integer, Boolean or String value",
+                "parameter \"{}\" has no Real, Integer, Boolean, String or Enumeration value",
                 p.name
             ))
         })?;
         let var = system.resolve(&full).map_err(|e| problem(e.to_string()))?;
-        let value = value.convert_to(var.value_type, &full)?;
+        let value = system.coerce(&var, &value)?;
         out.push((var, value));
     }
     Ok(())

@@ -430,6 +430,13 @@ pub struct SspParameter {
         default
     )]
     pub string: Option<SspValue<String>>,
+    /// `<ssv:Enumeration value="item"/>`: an item of the target's Enumeration, by name.
+    #[serde(
+        rename(serialize = "ssv:Enumeration", deserialize = "Enumeration"),
+        skip_serializing_if = "Option::is_none",
+        default
+    )]
+    pub enumeration: Option<SspValue<String>>,
 }
 
 /// `<ssv:Real value=".."/>` and its siblings.
@@ -447,6 +454,7 @@ impl SspParameter {
             integer: None,
             boolean: None,
             string: None,
+            enumeration: None,
         };
         match value {
             Value::Real(x) => p.real = Some(SspValue { value: *x }),
@@ -466,7 +474,11 @@ impl SspParameter {
         } else if let Some(v) = &self.boolean {
             Some(Value::Boolean(v.value))
         } else {
-            self.string.as_ref().map(|v| Value::String(v.value.clone()))
+            // An item name, looked up in the target's Enumeration type when bound.
+            self.string
+                .as_ref()
+                .or(self.enumeration.as_ref())
+                .map(|v| Value::String(v.value.clone()))
         }
     }
 }
