@@ -177,9 +177,10 @@ pub fn build(
             let linker = "x86_64-w64-mingw32-gcc";
             require_command(linker, "install Debian's mingw-w64 (scripts/setup.sh does)")?;
             cmd.env("CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER", linker);
-            // Without symbols: the DLL shrinks from 4.5 MB to about a third (the Linux
-            // libraries are stripped by the zig link). Only the Windows target's crates
-            // get the flag, not the build scripts run on this machine.
+            // Without the symbol table and debug sections: the controller's DLL shrinks
+            // from 4.5 MB to 3.3 MB, the plant's from 3.5 MB to 2.6 MB (the Linux
+            // libraries come stripped from the zig link). Only the Windows target's
+            // crates get the flag, not the build scripts run on this machine.
             cmd.env(
                 "CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUSTFLAGS",
                 "-C strip=symbols",

@@ -73,3 +73,35 @@ fn guid_is_deterministic_and_uuid_shaped() {
     assert_eq!(groups, [8, 4, 4, 4, 12]);
     assert!(g.chars().all(|c| c == '-' || c.is_ascii_hexdigit()));
 }
+
+/// `generationDateAndTime` is the sources' date (`SOURCE_DATE_EPOCH`, else the last
+/// commit's), converted here by `date`, not the build's clock.
+#[test]
+fn generation_date_is_the_sources_date_and_outside_the_guid() {
+    let run = |cmd: &str, args: &[&str]| -> Option<String> {
+        let out = std::process::Command::new(cmd).args(args).output().ok()?;
+        out.status
+            .success()
+            .then(|| String::from_utf8_lossy(&out.stdout).trim().to_owned())
+    };
+    let epoch = std::env::var("SOURCE_DATE_EPOCH")
+        .ok()
+        .or_else(|| run("git", &["log", "-1", "--format=%ct"]));
+    let md = fmu_export::model_description::<FirstOrder>();
+    assert_eq!(
+        md.generation_date_and_time.as_deref(),
+        Some(fmu_export::GENERATION_DATE)
+    );
+    match epoch {
+        Some(epoch) => {
+            let expected = run(
+                "date",
+                &["-u", "-d", &format!("@{epoch}"), "+%Y-%m-%dT%H:%M:%SZ"],
+            )
+            .expect("GNU date");
+            assert_eq!(fmu_export::GENERATION_DATE, expected);
+        }
+        None => assert_eq!(fmu_export::GENERATION_DATE, "2021-01-01T00:00:00Z"),
+    }
+    assert_eq!(md.guid, fmu_export::guid::<FirstOrder>());
+}
