@@ -67,16 +67,7 @@ fn fmu(root: &Path, targets: &[Target]) -> Result<(), String> {
         set.plant.push((t.platform(), libs[0].clone()));
         set.controller.push((t.platform(), libs[1].clone()));
     }
-    // A subfolder of a platform not built this time would keep FMUs of an older build.
-    for stale in Target::ALL
-        .iter()
-        .filter(|t| !targets.contains(t))
-        .filter_map(|t| t.fmu_subfolder())
-        .map(|s| out.join(s))
-        .filter(|d| d.exists())
-    {
-        std::fs::remove_dir_all(&stale)
-            .map_err(|e| format!("cannot remove the stale {}: {e}", stale.display()))?;
+    for stale in remove_stale_subfolders(&out, targets)? {
         println!("removed {} (not built this time)", stale.display());
     }
     for (dir, set) in sets {
@@ -93,6 +84,23 @@ fn fmu(root: &Path, targets: &[Target]) -> Result<(), String> {
         }
     }
     Ok(())
+}
+
+/// Removes the FMU subfolders (`target/fmu/aarch64`) of the platforms not in `targets`:
+/// left in place they would hold FMUs of an older build beside the new ones. Returns them.
+fn remove_stale_subfolders(out: &Path, targets: &[Target]) -> Result<Vec<PathBuf>, String> {
+    let stale: Vec<PathBuf> = Target::ALL
+        .iter()
+        .filter(|t| !targets.contains(t))
+        .filter_map(|t| t.fmu_subfolder())
+        .map(|s| out.join(s))
+        .filter(|d| d.exists())
+        .collect();
+    for dir in &stale {
+        std::fs::remove_dir_all(dir)
+            .map_err(|e| format!("cannot remove the stale {}: {e}", dir.display()))?;
+    }
+    Ok(stale)
 }
 
 /// The platforms of `cargo xtask fmu [--platforms LIST]`.
@@ -120,5 +128,35 @@ fn main() -> ExitCode {
             eprintln!("xtask: {e}");
             ExitCode::FAILURE
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_build_without_aarch64_removes_the_old_aarch64_fmus_and_keeps_the_rest() {
+        let out = tempfile::tempdir().unwrap();
+        let arm = out.path().join("aarch64");
+        std::fs::create_dir(&arm).unwrap();
+        std::fs::write(arm.join("ClmPlant.fmu"), b"old").unwrap();
+        std::fs::write(out.path().join("ClmPlant.fmu"), b"new").unwrap();
+        let with_arm = [Target::Linux64, Target::Aarch64];
+        assert!(
+            remove_stale_subfolders(out.path(), &with_arm)
+                .unwrap()
+                .is_empty()
+        );
+        assert!(arm.join("ClmPlant.fmu").exists());
+        let removed = remove_stale_subfolders(out.path(), &[Target::Linux64, Target::Win64]);
+        assert_eq!(removed.unwrap(), vec![arm.clone()]);
+        assert!(!arm.exists());
+        assert!(out.path().join("ClmPlant.fmu").exists());
+        assert!(
+            remove_stale_subfolders(out.path(), &[Target::Linux64])
+                .unwrap()
+                .is_empty()
+        );
     }
 }
