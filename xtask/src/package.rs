@@ -156,6 +156,13 @@ mod tests {
                 && page.contains("<tr><td>u_ff</td><td>Output</td><td>Real</td><td>N</td>"),
             "{page}"
         );
+        assert!(
+            page.contains(
+                "<tr><td>trajectory</td><td>Parameter</td><td>Enumeration Trajectory (1 = nominal, \
+                 2 = fast, 3 = slow, 4 = custom, 5 = external)</td><td></td><td>nominal (1)</td>"
+            ),
+            "{page}"
+        );
         let contents = fmu_package::read_fmu(&fmu).unwrap();
         let names: Vec<&str> = contents.resources.iter().map(|(n, _)| n.as_str()).collect();
         assert_eq!(
