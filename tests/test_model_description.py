@@ -231,13 +231,16 @@ def test_every_declared_bound_is_accepted_and_just_outside_refused(fmus, name):
         # description says so, and 0 is refused at initialization naming the parameter.
         if v.description and "must be > 0" in v.description:
             assert lo is None, f"{name}.{v.name}: min {lo} for a strictly positive parameter"
-            ok, log = accepted(fmu, unzipped, {**base, v.name: 0.0})
+            # The custom trajectory's limits count only with trajectory = custom (4).
+            where = {**base, "trajectory": 4} if "trajectory = custom" in v.description else base
+            ok, log = accepted(fmu, unzipped, {**where, v.name: 0.0})
             assert not ok, f"{name}.{v.name} = 0 accepted"
-            assert any(f"`{v.name}` = 0" in m and "> 0" in m for _, m in log), log
-            ok, log = accepted(fmu, unzipped, {**base, v.name: float(v.start)})
+            named = (v.name, v.name.removeprefix("max_"))  # max_velocity's limit is `velocity`
+            assert any(any(f"`{n}` = 0" in m for n in named) and "> 0" in m for _, m in log), log
+            ok, log = accepted(fmu, unzipped, {**where, v.name: float(v.start)})
             assert ok, log
             checked += 1
-    assert checked >= (8 if name == "ClmPlant" else 7), checked
+    assert checked >= (8 if name == "ClmPlant" else 11), checked
 
 
 def test_every_enumeration_item_is_accepted_and_other_values_refused(fmus):

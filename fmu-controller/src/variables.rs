@@ -164,10 +164,10 @@ pub const VARIABLES: &[Variable] = &[
     Variable::enumeration("trajectory", vr::TRAJECTORY, PARAM, FIXED, &TRAJECTORY_TYPE)
         .start_item("nominal")
         .describe("Reference: nominal, fast, slow (the paper's presets), custom (the max_* parameters) or external (input r_next)"),
-    Variable::real("distance", vr::DISTANCE, PARAM, FIXED).start(NOMINAL.distance).unit("m").describe("Stroke of the custom trajectory"),
-    Variable::real("max_velocity", vr::MAX_VELOCITY, PARAM, FIXED).start(NOMINAL.velocity).unit("m/s").describe("Velocity limit of the custom trajectory"),
-    Variable::real("max_acceleration", vr::MAX_ACCELERATION, PARAM, FIXED).start(NOMINAL.acceleration).unit("m/s2").describe("Acceleration limit of the custom trajectory"),
-    Variable::real("max_jerk", vr::MAX_JERK, PARAM, FIXED).start(NOMINAL.jerk).unit("m/s3").describe("Jerk limit of the custom trajectory"),
+    Variable::real("distance", vr::DISTANCE, PARAM, FIXED).start(NOMINAL.distance).unit("m").describe("Stroke of the custom trajectory (must be > 0 with trajectory = custom, so no min is declared)"),
+    Variable::real("max_velocity", vr::MAX_VELOCITY, PARAM, FIXED).start(NOMINAL.velocity).unit("m/s").describe("Velocity limit of the custom trajectory (must be > 0 with trajectory = custom, so no min is declared)"),
+    Variable::real("max_acceleration", vr::MAX_ACCELERATION, PARAM, FIXED).start(NOMINAL.acceleration).unit("m/s2").describe("Acceleration limit of the custom trajectory (must be > 0 with trajectory = custom, so no min is declared)"),
+    Variable::real("max_jerk", vr::MAX_JERK, PARAM, FIXED).start(NOMINAL.jerk).unit("m/s3").describe("Jerk limit of the custom trajectory (must be > 0 with trajectory = custom, so no min is declared)"),
     Variable::integer("cycles", vr::CYCLES, PARAM, FIXED)
         .start_integer(1)
         .integer_range(1, 1_000_000)
