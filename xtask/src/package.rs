@@ -156,6 +156,13 @@ mod tests {
                 && page.contains("<tr><td>u_ff</td><td>Output</td><td>Real</td><td>N</td>"),
             "{page}"
         );
+        assert!(
+            page.contains(
+                "<tr><td>trajectory</td><td>Parameter</td><td>Enumeration Trajectory (1 = nominal, \
+                 2 = fast, 3 = slow, 4 = custom, 5 = external)</td><td></td><td>nominal (1)</td>"
+            ),
+            "{page}"
+        );
         let contents = fmu_package::read_fmu(&fmu).unwrap();
         let names: Vec<&str> = contents.resources.iter().map(|(n, _)| n.as_str()).collect();
         assert_eq!(
@@ -175,7 +182,7 @@ mod tests {
     }
 
     #[test]
-    fn the_plant_fmu_has_an_empty_resources_folder() {
+    fn the_plant_fmu_has_no_empty_resources_folder() {
         let release = release();
         let out = tempfile::tempdir().unwrap();
         let bins = binaries(release.path(), "fmu_plant", &[Platform::Linux64]);
@@ -187,7 +194,6 @@ mod tests {
         assert_eq!(
             names,
             [
-                "resources/",
                 "modelDescription.xml",
                 "binaries/linux64/ClmPlant.so",
                 "documentation/index.html"
