@@ -159,6 +159,22 @@ pub enum Error {
         partial: PathBuf,
         out: PathBuf,
     },
+    /// What the host process of an isolated FMU reported by message only (loading failed,
+    /// a request before the instance existed).
+    #[error("FMU instance '{instance}' (in its host process): {message}")]
+    Host { instance: String, message: String },
+    /// The host process of an isolated FMU died (or broke the protocol) during a call:
+    /// "FMU `plant` (Motor8.fmu) crashed at t = 0.123 s in fmi2DoStep: killed by signal 11
+    /// (SIGSEGV)". `log` is what the FMU logged during that call.
+    #[error("FMU `{instance}` ({fmu}) crashed{} in {function}: {exit}{log}", at_time(*.time))]
+    Crashed {
+        instance: String,
+        fmu: String,
+        time: Option<f64>,
+        function: String,
+        exit: String,
+        log: FmuLog,
+    },
     #[error("at t = {time} (step {step}): {source}")]
     Run {
         time: f64,
@@ -168,7 +184,21 @@ pub enum Error {
     },
 }
 
+/// " at t = 0.123 s", or nothing before the experiment was set up.
+fn at_time(time: Option<f64>) -> String {
+    time.map_or_else(String::new, |t| format!(" at t = {t} s"))
+}
+
 impl Error {
+    /// Whether an isolated FMU's host process crashed, looking through the context.
+    pub fn crashed(&self) -> bool {
+        match self {
+            Error::Crashed { .. } => true,
+            Error::Run { source, .. } | Error::Partial { source, .. } => source.crashed(),
+            _ => false,
+        }
+    }
+
     pub(crate) fn file(path: impl Into<PathBuf>) -> impl FnOnce(std::io::Error) -> Error {
         let path = path.into();
         move |source| Error::File { path, source }

@@ -1,5 +1,7 @@
 //! A co-simulation master for FMI 2.0 co-simulation FMUs, after libcosim's architecture.
 //!
+//! - [`isolate`]: each FMU instance in a child process (`--isolate`), behind a proxy
+//!   [`Slave`], so a crashing FMU fails the run with a message instead of killing it.
 //! - [`import`]: opens a `.fmu`, loads its linux64 binary and wraps one instance in a typed,
 //!   safe [`import::Fmu2Instance`] (all FFI of the crate lives there).
 //! - [`slave`]: the [`Slave`] trait the algorithms drive; FMU instances and test mocks
@@ -20,6 +22,7 @@ pub mod error;
 pub mod execution;
 pub mod import;
 pub mod input;
+pub mod isolate;
 pub mod observer;
 pub mod result_file;
 pub mod simulate;

@@ -247,6 +247,7 @@ pub fn simulate_ssp(
         system_path.join("SystemStructure.ssd"),
     ];
     inputs.extend(loaded.fmus.iter().map(|(p, _)| p.clone()));
+    inputs.extend(loaded.isolated.iter().map(|(p, _)| p.clone()));
     let run = Run {
         experiment,
         start_values,

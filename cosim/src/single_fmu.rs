@@ -4,6 +4,7 @@
 //! [`crate::simulate::simulate_ssp`] writes it (whole, or the rows so far in `<out>.partial`).
 
 use std::path::Path;
+use std::sync::Arc;
 
 use model_description::Causality;
 
@@ -12,7 +13,9 @@ use crate::error::{Error, Result};
 use crate::execution::{Experiment, ProgressHook, Summary};
 use crate::import::{Fmu, OpenOptions};
 use crate::input::{InputTable, SignalSource};
+use crate::isolate::{IsolatedSlave, UnpackedFmu};
 use crate::simulate::{Run, SimulateOptions, check_experiment, check_options, run_to_csv};
+use crate::slave::Slave;
 use crate::system::{System, VarRef};
 use crate::value::Value;
 
@@ -49,12 +52,25 @@ pub fn simulate_fmu(
         lenient: options.load.lenient,
         limits: options.load.source.limits,
     };
-    let fmu = Fmu::open_with(fmu_path, &open)?;
-    let defaults = fmu.model_description().default_experiment.clone();
     let name = instance_name(fmu_path);
-    let instance = fmu.instantiate_with(&name, options.load.instantiate)?;
+    let (defaults, slave): (_, Box<dyn Slave>) = match &options.load.isolate {
+        None => {
+            let fmu = Fmu::open_with(fmu_path, &open)?;
+            let instance = fmu.instantiate_with(&name, options.load.instantiate)?;
+            (
+                fmu.model_description().default_experiment.clone(),
+                Box::new(instance),
+            )
+        }
+        Some(host) => {
+            let fmu = Arc::new(UnpackedFmu::open_with(fmu_path, &open)?);
+            let defaults = fmu.model_description().default_experiment.clone();
+            let slave = IsolatedSlave::start(fmu, &name, options.load.instantiate, host)?;
+            (defaults, Box::new(slave))
+        }
+    };
     let mut system = System::new();
-    system.add_slave(Box::new(instance))?;
+    system.add_slave(slave)?;
     let experiment = Experiment {
         start: options
             .start_time

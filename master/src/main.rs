@@ -37,6 +37,10 @@ enum Command {
     Simulate(commands::simulate::Args),
     /// Run one SSP system for every parameter set (row) of a CSV, on all cores.
     Batch(commands::batch::Args),
+    /// The host process of one isolated FMU (`simulate --isolate` starts it): speaks the
+    /// master's protocol on stdin and stdout.
+    #[command(hide = true)]
+    FmuHost,
 }
 
 fn main() -> ExitCode {
@@ -52,6 +56,7 @@ fn main() -> ExitCode {
         Command::Reproduce(args) => commands::reproduce::run(&args),
         Command::Simulate(args) => commands::simulate::run(&args),
         Command::Batch(args) => commands::batch::run(&args),
+        Command::FmuHost => pgnn_cosim::isolate::serve_stdio().map_err(Into::into),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -12,6 +12,7 @@ use untrusted_input::{EXCERPT_CHARS, Limits, check_file_name, excerpt, read_text
 use super::binary::{check_shared_object, expected};
 use super::c_text::string_from;
 use super::instance::Fmu2Instance;
+use super::logger::LogSink;
 use crate::error::{Error, Result};
 
 /// The loaded binary and the directory it lives in. Shared by the [`Fmu`] and every
@@ -22,7 +23,8 @@ use crate::error::{Error, Result};
 pub(crate) struct Loaded {
     pub functions: Fmi2Functions,
     _library: Library,
-    _unpacked: TempDir,
+    /// `None` when another process owns the folder (an isolated FMU's host).
+    _unpacked: Option<TempDir>,
     /// `file:///.../resources/`, percent-encoded, for fmi2Instantiate.
     pub resources_uri: String,
     pub description: ModelDescription,
@@ -83,21 +85,164 @@ impl Fmu {
     pub fn open_with(path: impl AsRef<Path>, options: &OpenOptions) -> Result<Fmu> {
         let path = path.as_ref().to_owned();
         let unpacked = crate::unzip::extract_to_temp(&path, "pgnn-fmu-", &options.limits)?;
-        let fmu = Self::load(path, unpacked, &options.limits)?;
-        if options.lenient || fmu.problems.is_empty() {
-            Ok(fmu)
-        } else {
-            Err(Error::InvalidModelDescription {
-                fmu: fmu.path.clone(),
-                // Each problem may quote the file: the list is cut like any excerpt.
-                problems: excerpt(&fmu.problems.join("; "), 4 * EXCERPT_CHARS).into_owned(),
-            })
-        }
+        let checked = Checked::new(&path, unpacked.path(), &options.limits)?;
+        let fmu = Self::load(path, checked, Some(unpacked))?;
+        fmu.strict(options.lenient)
     }
 
-    /// Parses, checks and loads the FMU unpacked in `unpacked`.
-    fn load(path: PathBuf, unpacked: TempDir, limits: &Limits) -> Result<Fmu> {
-        let root = unpacked.path();
+    /// Loads an FMU another process unpacked (and checked) into `root`, which it keeps
+    /// and removes: the host process of an isolated FMU ([`crate::isolate`]). `path` is
+    /// the archive, for messages. The modelDescription is checked again here.
+    pub fn open_unpacked(path: &Path, root: &Path, options: &OpenOptions) -> Result<Fmu> {
+        let checked = Checked::new(path, root, &options.limits)?;
+        Self::load(path.to_owned(), checked, None)?.strict(options.lenient)
+    }
+
+    /// FMI rule violations fail the open unless `lenient`.
+    fn strict(self, lenient: bool) -> Result<Fmu> {
+        check_problems(&self.path, &self.problems, lenient)?;
+        Ok(self)
+    }
+
+    /// Loads the binary `checked` found; `unpacked` is the folder to remove with the FMU
+    /// (`None` when another process owns it).
+    fn load(path: PathBuf, checked: Checked, unpacked: Option<TempDir>) -> Result<Fmu> {
+        let Checked {
+            description,
+            problems,
+            binary,
+            resources_uri,
+        } = checked;
+        // SAFETY: loading runs the library's initializers; an FMU binary is trusted as much
+        // as the functions the master is about to call. libloading loads with RTLD_LOCAL,
+        // so two FMUs exporting the same fmi2 names do not interfere.
+        let library = unsafe { Library::new(&binary) }.map_err(|source| Error::LoadLibrary {
+            path: binary.clone(),
+            source,
+        })?;
+        // SAFETY: an FMI 2.0 binary (the modelDescription says so) exports the fmi2 symbols
+        // with the standard's signatures; the table lives in `Loaded`, beside the library.
+        let functions =
+            unsafe { Fmi2Functions::load(&library) }.map_err(|missing| Error::MissingFunction {
+                path: binary.clone(),
+                function: missing.name.to_string_lossy().into_owned(),
+                source: missing.source,
+            })?;
+        // SAFETY: fmi2GetVersion takes no arguments and returns a static C string.
+        let version = unsafe { string_from((functions.get_version)()) };
+        if version.as_deref() != FMI2_VERSION.to_str().ok() {
+            return Err(Error::NotCoSimulation {
+                fmu: path,
+                why: format!("fmi2GetVersion returned {version:?}"),
+            });
+        }
+        // SAFETY: as above; "default" means the standard header's C types, the only ones
+        // the function table assumes.
+        let platform = unsafe { string_from((functions.get_types_platform)()) };
+        if platform.as_deref() != FMI2_TYPES_PLATFORM.to_str().ok() {
+            return Err(Error::NotCoSimulation {
+                fmu: path,
+                why: format!("fmi2GetTypesPlatform returned {platform:?}, not \"default\""),
+            });
+        }
+        // The symbol names are ASCII identifiers.
+        let absent_functions = functions
+            .absent()
+            .into_iter()
+            .filter_map(|name| name.to_str().ok())
+            .collect();
+        Ok(Fmu {
+            path,
+            loaded: Arc::new(Loaded {
+                functions,
+                _library: library,
+                _unpacked: unpacked,
+                resources_uri,
+                description,
+            }),
+            absent_functions,
+            problems,
+        })
+    }
+
+    /// Where the FMU was opened from.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    pub fn model_description(&self) -> &ModelDescription {
+        &self.loaded.description
+    }
+
+    /// The `fmuResourceLocation` passed to fmi2Instantiate.
+    pub fn resources_uri(&self) -> &str {
+        &self.loaded.resources_uri
+    }
+
+    /// FMI 2.0 functions the binary lacks that this master never calls.
+    pub fn absent_functions(&self) -> &[&'static str] {
+        &self.absent_functions
+    }
+
+    /// FMI rule violations of the modelDescription (only with [`Fmu::open_lenient`]).
+    pub fn problems(&self) -> &[String] {
+        &self.problems
+    }
+
+    /// A new instance named `name`, with the modelDescription's GUID.
+    pub fn instantiate(&self, name: &str) -> Result<Fmu2Instance> {
+        self.instantiate_with(name, InstantiateOptions::default())
+    }
+
+    pub fn instantiate_with(
+        &self,
+        name: &str,
+        options: InstantiateOptions,
+    ) -> Result<Fmu2Instance> {
+        let sink = Arc::new(LogSink::new(options.echo_log));
+        self.instantiate_logging_to(name, options, sink)
+    }
+
+    /// A new instance whose log goes to `sink` (`options.echo_log` is the sink's).
+    pub(crate) fn instantiate_logging_to(
+        &self,
+        name: &str,
+        options: InstantiateOptions,
+        sink: Arc<LogSink>,
+    ) -> Result<Fmu2Instance> {
+        Fmu2Instance::new(Arc::clone(&self.loaded), name, options, sink)
+    }
+}
+
+/// FMI rule violations fail unless `lenient`.
+pub(crate) fn check_problems(path: &Path, problems: &[String], lenient: bool) -> Result<()> {
+    if lenient || problems.is_empty() {
+        Ok(())
+    } else {
+        Err(Error::InvalidModelDescription {
+            fmu: path.to_owned(),
+            // Each problem may quote the file: the list is cut like any excerpt.
+            problems: excerpt(&problems.join("; "), 4 * EXCERPT_CHARS).into_owned(),
+        })
+    }
+}
+
+/// An unpacked FMU checked as far as it can be without loading its binary: the
+/// modelDescription parsed and validated (its FMI rule violations in `problems`), a
+/// co-simulation FMU of FMI 2.0, the binary present and built for this machine.
+#[derive(Debug)]
+pub(crate) struct Checked {
+    pub description: ModelDescription,
+    pub problems: Vec<String>,
+    pub binary: PathBuf,
+    /// `file:///.../resources/`, percent-encoded, for fmi2Instantiate.
+    pub resources_uri: String,
+}
+
+impl Checked {
+    /// Checks the FMU `path` unpacked in `root`.
+    pub fn new(path: &Path, root: &Path, limits: &Limits) -> Result<Checked> {
+        let path = path.to_owned();
         let md_path = root.join("modelDescription.xml");
         if !md_path.is_file() {
             return Err(Error::MissingEntry {
@@ -149,44 +294,6 @@ impl Fmu {
             expected: expected(),
             found,
         })?;
-        // SAFETY: loading runs the library's initializers; an FMU binary is trusted as much
-        // as the functions the master is about to call. libloading loads with RTLD_LOCAL,
-        // so two FMUs exporting the same fmi2 names do not interfere.
-        let library = unsafe { Library::new(&binary) }.map_err(|source| Error::LoadLibrary {
-            path: binary.clone(),
-            source,
-        })?;
-        // SAFETY: an FMI 2.0 binary (the modelDescription says so) exports the fmi2 symbols
-        // with the standard's signatures; the table lives in `Loaded`, beside the library.
-        let functions =
-            unsafe { Fmi2Functions::load(&library) }.map_err(|missing| Error::MissingFunction {
-                path: binary.clone(),
-                function: missing.name.to_string_lossy().into_owned(),
-                source: missing.source,
-            })?;
-        // SAFETY: fmi2GetVersion takes no arguments and returns a static C string.
-        let version = unsafe { string_from((functions.get_version)()) };
-        if version.as_deref() != FMI2_VERSION.to_str().ok() {
-            return Err(Error::NotCoSimulation {
-                fmu: path,
-                why: format!("fmi2GetVersion returned {version:?}"),
-            });
-        }
-        // SAFETY: as above; "default" means the standard header's C types, the only ones
-        // the function table assumes.
-        let platform = unsafe { string_from((functions.get_types_platform)()) };
-        if platform.as_deref() != FMI2_TYPES_PLATFORM.to_str().ok() {
-            return Err(Error::NotCoSimulation {
-                fmu: path,
-                why: format!("fmi2GetTypesPlatform returned {platform:?}, not \"default\""),
-            });
-        }
-        // The symbol names are ASCII identifiers.
-        let absent_functions = functions
-            .absent()
-            .into_iter()
-            .filter_map(|name| name.to_str().ok())
-            .collect();
         let resources = root.join("resources");
         let resources_uri = url::Url::from_directory_path(&resources)
             .map_err(|()| Error::NotCoSimulation {
@@ -194,55 +301,12 @@ impl Fmu {
                 why: format!("{} is not an absolute path", resources.display()),
             })?
             .to_string();
-        Ok(Fmu {
-            path,
-            loaded: Arc::new(Loaded {
-                functions,
-                _library: library,
-                _unpacked: unpacked,
-                resources_uri,
-                description,
-            }),
-            absent_functions,
+        Ok(Checked {
+            description,
             problems,
+            binary,
+            resources_uri,
         })
-    }
-
-    /// Where the FMU was opened from.
-    pub fn path(&self) -> &Path {
-        &self.path
-    }
-
-    pub fn model_description(&self) -> &ModelDescription {
-        &self.loaded.description
-    }
-
-    /// The `fmuResourceLocation` passed to fmi2Instantiate.
-    pub fn resources_uri(&self) -> &str {
-        &self.loaded.resources_uri
-    }
-
-    /// FMI 2.0 functions the binary lacks that this master never calls.
-    pub fn absent_functions(&self) -> &[&'static str] {
-        &self.absent_functions
-    }
-
-    /// FMI rule violations of the modelDescription (only with [`Fmu::open_lenient`]).
-    pub fn problems(&self) -> &[String] {
-        &self.problems
-    }
-
-    /// A new instance named `name`, with the modelDescription's GUID.
-    pub fn instantiate(&self, name: &str) -> Result<Fmu2Instance> {
-        self.instantiate_with(name, InstantiateOptions::default())
-    }
-
-    pub fn instantiate_with(
-        &self,
-        name: &str,
-        options: InstantiateOptions,
-    ) -> Result<Fmu2Instance> {
-        Fmu2Instance::new(Arc::clone(&self.loaded), name, options)
     }
 }
 

@@ -81,8 +81,8 @@ impl Fmu2Instance {
         loaded: Arc<Loaded>,
         name: &str,
         options: InstantiateOptions,
+        sink: Arc<LogSink>,
     ) -> Result<Self> {
-        let sink = Arc::new(LogSink::new(options.echo_log));
         let callbacks = callbacks(&sink);
         let c_name = c_string(name, "instance name", name)?;
         let c_guid = c_string(name, "GUID", &loaded.description.guid)?;

@@ -25,14 +25,29 @@ pub struct LogMessage {
 /// logging every step cannot grow the master's memory.
 const CAPACITY: usize = 256;
 
+/// Where each message also goes as it arrives: the host process of an isolated FMU sends
+/// it to the master at once, so that what an FMU logs just before it crashes is not lost.
+pub type Tee = Box<dyn Fn(&LogMessage) + Send + Sync>;
+
 /// The messages of one instance, newest last, at most [`CAPACITY`].
-#[derive(Debug, Default)]
+#[derive(Default)]
 pub struct LogSink {
     messages: Mutex<VecDeque<LogMessage>>,
     /// Messages ever received; a call notes it before and collects what came after.
     received: AtomicU64,
     /// Also print each message below fmi2Discard to stderr as it arrives.
     echo: bool,
+    tee: Option<Tee>,
+}
+
+impl std::fmt::Debug for LogSink {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("LogSink")
+            .field("received", &self.received)
+            .field("echo", &self.echo)
+            .field("tee", &self.tee.is_some())
+            .finish_non_exhaustive()
+    }
 }
 
 impl LogSink {
@@ -43,7 +58,19 @@ impl LogSink {
         }
     }
 
+    /// A sink that also hands every message to `tee` as it arrives.
+    pub fn with_tee(echo: bool, tee: Tee) -> Self {
+        LogSink {
+            echo,
+            tee: Some(tee),
+            ..Default::default()
+        }
+    }
+
     pub fn push(&self, message: LogMessage) {
+        if let Some(tee) = &self.tee {
+            tee(&message);
+        }
         // Errors are not echoed: they come back in the failing call's error, with context.
         let below_discard = Status::try_from(message.status).is_ok_and(|s| s < Status::Discard);
         if self.echo && below_discard {

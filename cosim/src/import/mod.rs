@@ -11,6 +11,7 @@ pub mod fmu;
 pub mod instance;
 mod logger;
 mod slave_impl;
+pub(crate) use slave_impl::variables_of;
 
 /// `fmi2Status` as the importer reasons with it (what [`crate::Error::Fmi`] carries), as
 /// an FMU passes it (in a [`LogMessage`]), and the question of an `fmi2Get*Status` call.

@@ -4,23 +4,29 @@
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use super::model::{ParameterBinding, ParameterSet};
 use super::read::{SourceOptions, SspSource};
 use super::validate::validate;
 use crate::error::{Error, Result};
 use crate::import::{Fmu, InstantiateOptions, OpenOptions};
+use crate::isolate::{HostCommand, IsolatedSlave, UnpackedFmu};
+use crate::slave::Slave;
 use crate::system::{System, VarRef};
 use crate::value::Value;
 
 /// How to load.
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Default)]
 pub struct LoadOptions {
     pub instantiate: InstantiateOptions,
     /// Accept FMUs whose modelDescription breaks an FMI rule (see [`Fmu::open_lenient`]).
     pub lenient: bool,
     /// The limits of the SSP and its FMUs, and whether their resources may lie outside.
     pub source: SourceOptions,
+    /// Run every FMU instance in a host process started by this command
+    /// ([`crate::isolate`]); `None` loads the FMUs into the master.
+    pub isolate: Option<HostCommand>,
 }
 
 /// A loaded SSP system, ready for [`crate::execution::Execution`].
@@ -34,6 +40,9 @@ pub struct LoadedSystem {
     pub stop_time: Option<f64>,
     /// The FMUs by resolved source path (kept so tools can inspect descriptions).
     pub fmus: Vec<(PathBuf, Fmu)>,
+    /// With [`LoadOptions::isolate`]: the FMUs the master unpacked for the host processes
+    /// (`fmus` is then empty).
+    pub isolated: Vec<(PathBuf, Arc<UnpackedFmu>)>,
 }
 
 /// Loads the `.ssp`, `.ssd` or unpacked directory at `path`.
@@ -46,22 +55,46 @@ pub fn load(path: impl AsRef<Path>, options: &LoadOptions) -> Result<LoadedSyste
     validate(&source.ssd, &source.path)?;
     let mut system = System::new();
     let mut fmus: Vec<(PathBuf, Fmu)> = Vec::new();
+    let mut isolated: Vec<(PathBuf, Arc<UnpackedFmu>)> = Vec::new();
     let mut by_path: HashMap<PathBuf, usize> = HashMap::new();
     for component in &source.ssd.system.elements.components {
         let fmu_path = source.resolve(&component.source)?;
-        let index = match by_path.get(&fmu_path) {
-            Some(i) => *i,
+        let known = by_path.get(&fmu_path).copied();
+        let slave: Box<dyn Slave> = match &options.isolate {
             None => {
-                let fmu = Fmu::open_with(&fmu_path, &open)?;
-                fmus.push((fmu_path.clone(), fmu));
-                by_path.insert(fmu_path, fmus.len() - 1);
-                fmus.len() - 1
+                let index = match known {
+                    Some(i) => i,
+                    None => {
+                        fmus.push((fmu_path.clone(), Fmu::open_with(&fmu_path, &open)?));
+                        by_path.insert(fmu_path, fmus.len() - 1);
+                        fmus.len() - 1
+                    }
+                };
+                Box::new(
+                    fmus[index]
+                        .1
+                        .instantiate_with(&component.name, options.instantiate)?,
+                )
+            }
+            Some(host) => {
+                let index = match known {
+                    Some(i) => i,
+                    None => {
+                        let fmu = UnpackedFmu::open_with(&fmu_path, &open)?;
+                        isolated.push((fmu_path.clone(), Arc::new(fmu)));
+                        by_path.insert(fmu_path, isolated.len() - 1);
+                        isolated.len() - 1
+                    }
+                };
+                Box::new(IsolatedSlave::start(
+                    Arc::clone(&isolated[index].1),
+                    &component.name,
+                    options.instantiate,
+                    host,
+                )?)
             }
         };
-        let instance = fmus[index]
-            .1
-            .instantiate_with(&component.name, options.instantiate)?;
-        system.add_slave(Box::new(instance))?;
+        system.add_slave(slave)?;
         check_connector_types(&source, &system, component)?;
     }
     for c in &source.ssd.system.connections.connections {
@@ -101,6 +134,7 @@ pub fn load(path: impl AsRef<Path>, options: &LoadOptions) -> Result<LoadedSyste
         start_time: experiment.start_time,
         stop_time: experiment.stop_time,
         fmus,
+        isolated,
     })
 }
 

@@ -10,6 +10,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use pgnn_cosim::algorithm::AlgorithmKind;
 use pgnn_cosim::execution::{Progress, ProgressHook};
 use pgnn_cosim::import::InstantiateOptions;
+use pgnn_cosim::isolate::HostCommand;
 use pgnn_cosim::simulate::{SimulateOptions, parse_assignment, simulate_ssp};
 use pgnn_cosim::single_fmu::simulate_fmu;
 use pgnn_cosim::ssp::{LoadOptions, SourceOptions};
@@ -140,6 +141,7 @@ impl RunArgs {
                     },
                     allow_outside_paths: self.allow_outside_paths,
                 },
+                isolate: None,
             },
             interrupt: None,
         })
@@ -165,7 +167,15 @@ pub struct Args {
     /// No progress bar and no summary.
     #[arg(long)]
     pub quiet: bool,
+    /// Run every FMU instance in a child process of its own (`pgnn fmu-host`): an FMU
+    /// that crashes (segfault, abort, exit) fails the run with a message naming the FMU,
+    /// the time and the signal, exit code 4, and the rows so far kept in `<out>.partial`.
+    #[arg(long)]
+    pub isolate: bool,
 }
+
+/// The exit code of a run whose isolated FMU crashed (its host process died).
+pub const CRASH_EXIT: i32 = 4;
 
 /// A progress bar that appears only once a run has taken a second.
 struct LateBar {
@@ -199,6 +209,9 @@ impl LateBar {
 
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let mut options = args.run.options()?;
+    if args.isolate {
+        options.load.isolate = Some(HostCommand::current_exe(&["fmu-host"])?);
+    }
     let flag = interrupt_flag()?;
     options.interrupt = Some(Arc::clone(&flag));
     let mut bar = LateBar::new();
@@ -229,6 +242,11 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         if let Some(code) = interrupted_exit(e, &flag) {
             eprintln!("pgnn: {e}");
             std::process::exit(code);
+        }
+        if e.crashed() {
+            // The system (and every host process and unpacked folder) is gone by now.
+            eprintln!("pgnn: error: {e}");
+            std::process::exit(CRASH_EXIT);
         }
     }
     let summary = summary?;

@@ -1,0 +1,426 @@
+//! [`IsolatedSlave`]: the master's side of an FMU instance that runs in a host process.
+
+use std::io::{BufReader, BufWriter};
+use std::os::unix::ffi::OsStrExt;
+use std::os::unix::process::CommandExt;
+use std::process::{Child, ChildStdin, ChildStdout, Command, Stdio};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use super::HostCommand;
+use super::exit::describe_exit;
+use super::protocol::{FrameError, MAGIC, Reply, Request, VERSION};
+use super::unpacked::UnpackedFmu;
+use crate::error::{Error, FmuLog, Result};
+use crate::import::{InstantiateOptions, LogSink};
+use crate::slave::{Slave, StepOutcome, VariableInfo};
+
+/// How long a host that broke the pipe may take to exit before it is killed: it is
+/// reaped, so the crash message can give its signal, never waited on without bound.
+const REAP_WITHIN: Duration = Duration::from_secs(2);
+/// How long a host may take to end after its stdin is closed (it terminates and frees the
+/// instance) before it is killed.
+const END_WITHIN: Duration = Duration::from_secs(5);
+
+/// The pipes to the host; `None` once it is gone.
+struct Pipes {
+    to_host: BufWriter<ChildStdin>,
+    from_host: BufReader<ChildStdout>,
+}
+
+/// What a crash was, kept so that every later call fails with the same message.
+#[derive(Debug, Clone)]
+struct Crash {
+    time: Option<f64>,
+    function: String,
+    exit: String,
+    log: FmuLog,
+}
+
+/// An FMU instance in a host process, driven through the [`super::protocol`]. The master's
+/// logger gets the FMU's messages as they are logged (echoed as the in-process importer
+/// echoes them); the results are those of the in-process instance bit for bit. The
+/// unpacked folder is held until the host has been reaped.
+pub struct IsolatedSlave {
+    name: String,
+    /// The FMU's file name, for messages.
+    fmu: String,
+    variables: Vec<VariableInfo>,
+    child: Child,
+    pipes: Option<Pipes>,
+    sink: LogSink,
+    /// The last communication point reached (after fmi2SetupExperiment), for messages.
+    time: Option<f64>,
+    crash: Option<Crash>,
+    // Last: removed only after Drop has reaped the host.
+    unpacked: Arc<UnpackedFmu>,
+}
+
+impl std::fmt::Debug for IsolatedSlave {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("IsolatedSlave")
+            .field("name", &self.name)
+            .field("fmu", &self.fmu)
+            .field("host", &self.child.id())
+            .field("time", &self.time)
+            .finish_non_exhaustive()
+    }
+}
+
+impl IsolatedSlave {
+    /// Starts `host`, has it load `unpacked` and instantiate it as `name`.
+    pub fn start(
+        unpacked: Arc<UnpackedFmu>,
+        name: &str,
+        options: InstantiateOptions,
+        host: &HostCommand,
+    ) -> Result<IsolatedSlave> {
+        let host_error = |message: String| Error::Host {
+            instance: name.to_owned(),
+            message,
+        };
+        let mut child = Command::new(&host.program)
+            .args(&host.args)
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::inherit())
+            // Its own process group: a Ctrl-C at the terminal reaches the master only,
+            // which finishes the row and then ends the hosts by closing their pipes.
+            .process_group(0)
+            .spawn()
+            .map_err(|e| {
+                host_error(format!(
+                    "cannot start the host process {}: {e}",
+                    host.program.display()
+                ))
+            })?;
+        let (Some(stdin), Some(stdout)) = (child.stdin.take(), child.stdout.take()) else {
+            let _ = child.kill();
+            let _ = child.wait();
+            return Err(host_error("the host process has no pipes".into()));
+        };
+        let mut slave = IsolatedSlave {
+            name: name.to_owned(),
+            fmu: unpacked.file_name(),
+            variables: unpacked.variables().to_vec(),
+            child,
+            pipes: Some(Pipes {
+                to_host: BufWriter::new(stdin),
+                from_host: BufReader::new(stdout),
+            }),
+            sink: LogSink::new(options.echo_log),
+            time: None,
+            crash: None,
+            unpacked,
+        };
+        slave.hello()?;
+        let open = slave.unpacked.options();
+        let request = Request::Open {
+            fmu: slave.unpacked.path().as_os_str().as_bytes().to_vec(),
+            dir: slave.unpacked.dir().as_os_str().as_bytes().to_vec(),
+            lenient: open.lenient,
+            max_text_size: open.limits.max_text_size,
+        };
+        slave.call_done(&request)?;
+        slave.call_done(&Request::Instantiate {
+            name: name.to_owned(),
+            visible: options.visible,
+            logging_on: options.logging_on,
+        })?;
+        Ok(slave)
+    }
+
+    /// The process id of the host.
+    pub fn host_id(&self) -> u32 {
+        self.child.id()
+    }
+
+    /// What the FMU logged (the most recent messages), as received from the host.
+    pub fn log(&self) -> Vec<crate::import::LogMessage> {
+        self.sink.messages()
+    }
+
+    /// The host's first frame: the protocol's magic and version.
+    fn hello(&mut self) -> Result<()> {
+        let mark = self.sink.mark();
+        let Some(pipes) = self.pipes.as_mut() else {
+            return Err(self.crashed());
+        };
+        match Reply::read(&mut pipes.from_host) {
+            Ok(Reply::Hello { magic, version }) if magic == MAGIC && version == VERSION => Ok(()),
+            Ok(Reply::Hello { magic, version }) if magic == MAGIC => Err(self.broken(
+                "starting",
+                format!("the host speaks protocol version {version}, this master {VERSION}"),
+                mark,
+            )),
+            Ok(other) => Err(self.broken(
+                "starting",
+                format!("the host did not open with the protocol's greeting (got {other:?})"),
+                mark,
+            )),
+            Err(e) => Err(self.lost("starting", e, mark)),
+        }
+    }
+
+    /// Sends `request` and returns its answer, the FMU's log messages passed to the sink
+    /// on the way. A failure of the FMU is its error as in-process; a dead or confused
+    /// host is [`Error::Crashed`].
+    fn call(&mut self, request: &Request) -> Result<Reply> {
+        if self.crash.is_some() {
+            return Err(self.crashed());
+        }
+        let mark = self.sink.mark();
+        let Some(pipes) = self.pipes.as_mut() else {
+            return Err(self.crashed());
+        };
+        let answer = request.write(&mut pipes.to_host).and_then(|()| {
+            loop {
+                match Reply::read(&mut pipes.from_host)? {
+                    Reply::Log(message) => self.sink.push(message),
+                    reply => break Ok(reply),
+                }
+            }
+        });
+        let time = match request {
+            Request::DoStep { t, .. } => Some(*t),
+            _ => self.time,
+        };
+        match answer {
+            Ok(Reply::Failed(error)) => Err(error.into_error(&self.name)),
+            Ok(reply) => Ok(reply),
+            Err(e) => {
+                // The time of the crash is the step's start, where the FMU was.
+                self.time = time;
+                Err(self.lost(request.function(), e, mark))
+            }
+        }
+    }
+
+    /// A call answered by `Done`.
+    fn call_done(&mut self, request: &Request) -> Result<()> {
+        match self.call(request)? {
+            Reply::Done => Ok(()),
+            other => Err(self.unexpected(request, &other)),
+        }
+    }
+
+    fn unexpected(&mut self, request: &Request, reply: &Reply) -> Error {
+        let mark = self.sink.mark();
+        self.broken(
+            request.function(),
+            format!("the host answered {} with {reply:?}", request.function()),
+            mark,
+        )
+    }
+
+    /// The pipe broke or a frame could not be read: a host that is gone is reaped (within
+    /// [`REAP_WITHIN`], else killed), one that sent nonsense is killed.
+    fn lost(&mut self, function: &str, error: FrameError, mark: u64) -> Error {
+        match error {
+            FrameError::Io(_) => {
+                self.pipes = None;
+                let exit = self.reap(REAP_WITHIN);
+                self.record(function, exit, mark)
+            }
+            FrameError::Malformed(why) => self.broken(function, why, mark),
+        }
+    }
+
+    /// The host broke the protocol: killed, and reported with why.
+    fn broken(&mut self, function: &str, why: String, mark: u64) -> Error {
+        self.pipes = None;
+        let _ = self.child.kill();
+        let exit = match self.child.wait() {
+            Ok(status) => describe_exit(status),
+            Err(e) => format!("could not be reaped: {e}"),
+        };
+        self.record(
+            function,
+            format!("its host process broke the protocol ({why}) and was then {exit}"),
+            mark,
+        )
+    }
+
+    fn record(&mut self, function: &str, exit: String, mark: u64) -> Error {
+        self.crash = Some(Crash {
+            time: self.time,
+            function: function.to_owned(),
+            exit,
+            log: FmuLog(self.sink.since(mark)),
+        });
+        self.crashed()
+    }
+
+    /// The error of the recorded crash (the last words of the FMU included).
+    fn crashed(&self) -> Error {
+        let crash = self.crash.clone().unwrap_or_else(|| Crash {
+            time: self.time,
+            function: "a call".into(),
+            exit: "its host process is gone".into(),
+            log: FmuLog::default(),
+        });
+        Error::Crashed {
+            instance: self.name.clone(),
+            fmu: self.fmu.clone(),
+            time: crash.time,
+            function: crash.function,
+            exit: crash.exit,
+            log: crash.log,
+        }
+    }
+
+    /// Waits for the host to end, killing it after `within`; how it ended.
+    fn reap(&mut self, within: Duration) -> String {
+        let deadline = Instant::now() + within;
+        loop {
+            match self.child.try_wait() {
+                Ok(Some(status)) => return describe_exit(status),
+                Ok(None) if Instant::now() < deadline => {
+                    std::thread::sleep(Duration::from_millis(5));
+                }
+                Ok(None) => {
+                    let _ = self.child.kill();
+                    return match self.child.wait() {
+                        Ok(status) => format!(
+                            "closed its pipe but did not exit, so it was {}",
+                            describe_exit(status)
+                        ),
+                        Err(e) => format!("could not be reaped: {e}"),
+                    };
+                }
+                Err(e) => return format!("could not be reaped: {e}"),
+            }
+        }
+    }
+
+    fn check_len(&self, function: &str, expected: usize, got: usize) -> Result<()> {
+        if expected == got {
+            Ok(())
+        } else {
+            Err(Error::Usage {
+                instance: self.name.clone(),
+                why: format!("{function}: {expected} value references but {got} values"),
+            })
+        }
+    }
+
+    /// The values of a get, as many as asked for.
+    fn values<T>(
+        &mut self,
+        request: &Request,
+        n: usize,
+        pick: impl FnOnce(Reply) -> std::result::Result<Vec<T>, Reply>,
+    ) -> Result<Vec<T>> {
+        let reply = self.call(request)?;
+        match pick(reply) {
+            Ok(values) if values.len() == n => Ok(values),
+            Ok(values) => {
+                let mark = self.sink.mark();
+                Err(self.broken(
+                    request.function(),
+                    format!("{} values for {n} value references", values.len()),
+                    mark,
+                ))
+            }
+            Err(other) => Err(self.unexpected(request, &other)),
+        }
+    }
+}
+
+impl Drop for IsolatedSlave {
+    /// Closes the host's stdin: it terminates and frees the instance and exits; it is
+    /// killed if it takes longer than [`END_WITHIN`]. Then the unpacked folder goes.
+    fn drop(&mut self) {
+        self.pipes = None;
+        let _ = self.reap(END_WITHIN);
+    }
+}
+
+impl Slave for IsolatedSlave {
+    fn name(&self) -> &str {
+        &self.name
+    }
+    fn variables(&self) -> &[VariableInfo] {
+        &self.variables
+    }
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<()> {
+        self.call_done(&Request::SetupExperiment { start, stop })?;
+        self.time = Some(start);
+        Ok(())
+    }
+    fn enter_initialization_mode(&mut self) -> Result<()> {
+        self.call_done(&Request::EnterInitializationMode)
+    }
+    fn exit_initialization_mode(&mut self) -> Result<()> {
+        self.call_done(&Request::ExitInitializationMode)
+    }
+    fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome> {
+        let request = Request::DoStep { t, h };
+        match self.call(&request)? {
+            Reply::Step(outcome) => {
+                if outcome == StepOutcome::Completed {
+                    self.time = Some(t + h);
+                }
+                Ok(outcome)
+            }
+            other => Err(self.unexpected(&request, &other)),
+        }
+    }
+    fn terminate(&mut self) -> Result<()> {
+        self.call_done(&Request::Terminate)
+    }
+    fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
+        self.check_len("fmi2GetReal", vrs.len(), out.len())?;
+        let request = Request::GetReal(vrs.to_vec());
+        let values = self.values(&request, vrs.len(), |r| match r {
+            Reply::Reals(v) => Ok(v),
+            other => Err(other),
+        })?;
+        out.copy_from_slice(&values);
+        Ok(())
+    }
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
+        self.check_len("fmi2SetReal", vrs.len(), values.len())?;
+        self.call_done(&Request::SetReal(vrs.to_vec(), values.to_vec()))
+    }
+    fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
+        self.check_len("fmi2GetInteger", vrs.len(), out.len())?;
+        let request = Request::GetInteger(vrs.to_vec());
+        let values = self.values(&request, vrs.len(), |r| match r {
+            Reply::Integers(v) => Ok(v),
+            other => Err(other),
+        })?;
+        out.copy_from_slice(&values);
+        Ok(())
+    }
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
+        self.check_len("fmi2SetInteger", vrs.len(), values.len())?;
+        self.call_done(&Request::SetInteger(vrs.to_vec(), values.to_vec()))
+    }
+    fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<()> {
+        self.check_len("fmi2GetBoolean", vrs.len(), out.len())?;
+        let request = Request::GetBoolean(vrs.to_vec());
+        let values = self.values(&request, vrs.len(), |r| match r {
+            Reply::Booleans(v) => Ok(v),
+            other => Err(other),
+        })?;
+        out.copy_from_slice(&values);
+        Ok(())
+    }
+    fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<()> {
+        self.check_len("fmi2SetBoolean", vrs.len(), values.len())?;
+        self.call_done(&Request::SetBoolean(vrs.to_vec(), values.to_vec()))
+    }
+    fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>> {
+        let request = Request::GetString(vrs.to_vec());
+        self.values(&request, vrs.len(), |r| match r {
+            Reply::Strings(v) => Ok(v),
+            other => Err(other),
+        })
+    }
+    fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<()> {
+        self.check_len("fmi2SetString", vrs.len(), values.len())?;
+        let values = values.iter().map(|s| (*s).to_owned()).collect();
+        self.call_done(&Request::SetString(vrs.to_vec(), values))
+    }
+}

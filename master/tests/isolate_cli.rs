@@ -1,0 +1,312 @@
+//! `pgnn simulate --isolate`: every FMU instance in a child process. A C test FMU that
+//! segfaults, aborts or calls `_exit(3)` mid-run (tests/plants/crasher, its parameter
+//! crash_mode selecting how) fails the run with a message naming the FMU, the time and
+//! the signal or status, exit code 4, and the partial CSV holds every completed step;
+//! without `--isolate` the same FMU kills the master. A normal system gives the same
+//! results isolated as in process, byte for byte.
+
+mod common;
+
+use std::io::Write;
+use std::os::unix::process::ExitStatusExt;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use common::{c_fmu, chain_ssp, lag, names, pgnn, pgnn_in, s};
+use pgnn_cosim::ValueType;
+use pgnn_cosim::ssp::model::{Component, Connectors, DefaultExperiment};
+use pgnn_cosim::ssp::{ConnectorKind, SspConnection, SspConnector, SystemStructure, write_ssp};
+
+fn crasher_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/plants/crasher")
+}
+
+/// `dir/Crasher.fmu`, compiled from tests/plants/crasher.
+fn crasher_fmu(dir: &Path) -> PathBuf {
+    let so = dir.join("crasher.so");
+    let status = Command::new("cc")
+        .args(["-shared", "-fPIC", "-O2", "-fvisibility=hidden", "-o"])
+        .arg(&so)
+        .arg(crasher_dir().join("crasher.c"))
+        .status()
+        .expect("a C compiler `cc` on PATH");
+    assert!(status.success());
+    let fmu = dir.join("Crasher.fmu");
+    let mut zip = zip::ZipWriter::new(std::fs::File::create(&fmu).unwrap());
+    let options = zip::write::SimpleFileOptions::default();
+    zip.start_file("modelDescription.xml", options).unwrap();
+    zip.write_all(&std::fs::read(crasher_dir().join("modelDescription.xml")).unwrap())
+        .unwrap();
+    zip.start_file("binaries/linux64/crasher.so", options)
+        .unwrap();
+    zip.write_all(&std::fs::read(&so).unwrap()).unwrap();
+    zip.finish().unwrap();
+    fmu
+}
+
+/// `dir/Crash.ssp`: the lag `src` driving the crasher `plant` (src.y -> plant.u).
+fn crash_ssp(dir: &Path) -> PathBuf {
+    let lag_fmu = c_fmu(dir);
+    let crasher = crasher_fmu(dir);
+    let plant = Component {
+        name: "plant".into(),
+        source: "resources/Crasher.fmu".into(),
+        connectors: Connectors {
+            connectors: vec![
+                SspConnector::new("u", ConnectorKind::Input, ValueType::Real),
+                SspConnector::new("y", ConnectorKind::Output, ValueType::Real),
+            ],
+        },
+        ..Default::default()
+    };
+    let mut ssd = SystemStructure::new("Crash");
+    ssd.system.elements.components = vec![lag("src"), plant];
+    ssd.system.connections.connections = vec![SspConnection::new(("src", "y"), ("plant", "u"))];
+    ssd.default_experiment = Some(DefaultExperiment {
+        start_time: Some(0.0),
+        stop_time: Some(0.3),
+    });
+    let ssp = dir.join("Crash.ssp");
+    write_ssp(
+        &ssp,
+        &ssd,
+        &[
+            ("resources/FirstOrder.fmu", &lag_fmu),
+            ("resources/Crasher.fmu", &crasher),
+        ],
+    )
+    .unwrap();
+    ssp
+}
+
+/// The arguments of a run of `ssp` that crashes (mode 1..=3) in the step from 0.123 s.
+fn crash_run(ssp: &Path, out: &Path, mode: u8, isolate: bool) -> Vec<String> {
+    let mut args: Vec<String> = [
+        "simulate",
+        s(ssp),
+        "--step",
+        "1e-3",
+        "--set",
+        "src.u=2",
+        "--set",
+        &format!("plant.crash_mode={mode}"),
+        "--set",
+        "plant.crash_at=0.1235",
+        "--record",
+        "src.y",
+        "--record",
+        "plant.y",
+        "--record",
+        "plant.steps",
+        "--quiet",
+        "--out",
+        s(out),
+    ]
+    .iter()
+    .map(|a| (*a).to_owned())
+    .collect();
+    if isolate {
+        args.push("--isolate".into());
+    }
+    args
+}
+
+fn run_in(tmp: &Path, args: &[String]) -> std::process::Output {
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    pgnn_in(tmp, &args)
+}
+
+#[test]
+fn a_crashing_fmu_is_named_with_time_and_signal_and_the_csv_keeps_every_step() {
+    let dir = tempfile::tempdir().unwrap();
+    let ssp = crash_ssp(dir.path());
+    let cases = [
+        (1, "killed by signal 11 (SIGSEGV)", "segfaulting"),
+        (2, "killed by signal 6 (SIGABRT", "aborting"),
+        (3, "exited with status 3", "calling _exit(3)"),
+    ];
+    for (mode, exit, what) in cases {
+        let tmp = tempfile::tempdir().unwrap();
+        let out = dir.path().join(format!("run{mode}.csv"));
+        std::fs::write(&out, "the previous results\n").unwrap();
+        let o = run_in(tmp.path(), &crash_run(&ssp, &out, mode, true));
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(4), "mode {mode}: {stderr}");
+        let message =
+            format!("FMU `plant` (Crasher.fmu) crashed at t = 0.123 s in fmi2DoStep: {exit}");
+        assert!(stderr.contains(&message), "{message:?} missing in {stderr}");
+        // The FMU's last words reach the master's logger (echoed as they arrive) and the
+        // message.
+        let said = format!("{what} at t = 0.123 as crash_mode {mode} asks");
+        assert!(
+            stderr.contains(&format!("[plant] fmi2Warning logStatusWarning: {said}")),
+            "{stderr}"
+        );
+        assert!(
+            stderr.contains(&format!(
+                "the FMU logged: [fmi2Warning logStatusWarning] {said}"
+            )),
+            "{stderr}"
+        );
+        // Every completed step is in the partial CSV, whole; the previous results stay.
+        let partial = dir.path().join(format!("run{mode}.csv.partial"));
+        assert!(
+            stderr.contains(&format!(
+                "the rows recorded before that are in {}",
+                partial.display()
+            )),
+            "{stderr}"
+        );
+        let text = std::fs::read_to_string(&partial).unwrap();
+        assert!(text.ends_with('\n'));
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines[0], "time,src.y,plant.y,plant.steps");
+        assert_eq!(lines.len(), 1 + 124, "rows of t = 0 ..= 0.123");
+        for (n, line) in lines[1..].iter().enumerate() {
+            let f: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+            assert_eq!(f.len(), 4, "{line}");
+            assert!((f[0] - n as f64 * 1e-3).abs() < 1e-12, "{line}");
+            assert_eq!(f[3], n as f64, "{line}");
+            let exact = 2.0 * (1.0 - (-f[0] / 0.1).exp());
+            assert!((f[1] - exact).abs() < 1e-12, "{line}");
+        }
+        assert_eq!(
+            std::fs::read_to_string(&out).unwrap(),
+            "the previous results\n"
+        );
+        // The master removed every unpacked folder (the SSP's and the FMUs').
+        assert_eq!(names(tmp.path()), Vec::<String>::new(), "mode {mode}");
+    }
+}
+
+#[test]
+fn without_isolate_a_crashing_fmu_kills_the_master() {
+    let dir = tempfile::tempdir().unwrap();
+    let ssp = crash_ssp(dir.path());
+    let tmp = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run.csv");
+    let o = run_in(tmp.path(), &crash_run(&ssp, &out, 1, false));
+    // The documented limit of in-process FMUs: the master dies of the FMU's signal with no
+    // message of its own, and leaves its unpacked folders.
+    assert_eq!(o.status.signal(), Some(11), "{o:?}");
+    assert!(!String::from_utf8_lossy(&o.stderr).contains("pgnn: error"));
+    assert!(!names(tmp.path()).is_empty());
+}
+
+/// `pgnn simulate` once in process and once isolated with the same arguments; the two
+/// CSVs.
+fn both_ways(dir: &Path, args: &[&str]) -> (Vec<u8>, Vec<u8>) {
+    let mut csvs = Vec::new();
+    for (i, isolate) in [false, true].into_iter().enumerate() {
+        let out = dir.join(format!("out{i}.csv"));
+        let mut all: Vec<&str> = args.to_vec();
+        all.extend(["--quiet", "--out", s(&out)]);
+        if isolate {
+            all.push("--isolate");
+        }
+        let o = pgnn(&all);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        csvs.push(std::fs::read(&out).unwrap());
+    }
+    let isolated = csvs.pop().unwrap();
+    (csvs.pop().unwrap(), isolated)
+}
+
+#[test]
+fn isolated_results_equal_in_process_results_byte_for_byte() {
+    let dir = tempfile::tempdir().unwrap();
+    let ssp = chain_ssp(dir.path());
+    for algorithm in ["gauss-seidel", "jacobi"] {
+        let (in_process, isolated) = both_ways(
+            dir.path(),
+            &[
+                "simulate",
+                s(&ssp),
+                "--step",
+                "1e-3",
+                "--algorithm",
+                algorithm,
+                "--set",
+                "src.u=2",
+                "--set",
+                "src.T=0.05",
+                "--set",
+                "dst.k=0.7",
+                "--record",
+                "src.y",
+                "--record",
+                "src.z",
+                "--record",
+                "dst.y",
+                "--record",
+                "dst.z",
+                "--record",
+                "dst.steps",
+            ],
+        );
+        assert_eq!(
+            String::from_utf8_lossy(&in_process).lines().count(),
+            1 + 1001
+        );
+        assert!(in_process == isolated, "{algorithm}: the CSVs differ");
+    }
+    // A single FMU (fmpy's way), every output, with a String one whose value is not a
+    // path: the label parameter is not recorded, so record steps and y.
+    let fmu = dir.path().join("FirstOrder.fmu");
+    let (in_process, isolated) = both_ways(
+        dir.path(),
+        &[
+            "simulate",
+            s(&fmu),
+            "--step",
+            "0.01",
+            "--set",
+            "u=-3.5",
+            "--record",
+            "y",
+            "--record",
+            "steps",
+        ],
+    );
+    assert_eq!(
+        String::from_utf8_lossy(&in_process).lines().count(),
+        1 + 101
+    );
+    assert!(in_process == isolated, "single FMU: the CSVs differ");
+}
+
+#[test]
+fn an_fmu_error_reads_the_same_isolated_as_in_process() {
+    let dir = tempfile::tempdir().unwrap();
+    let ssp = chain_ssp(dir.path());
+    let out = dir.path().join("run.csv");
+    let mut messages = Vec::new();
+    for isolate in [false, true] {
+        let mut args = vec![
+            "simulate",
+            s(&ssp),
+            "--step",
+            "0.01",
+            "--set",
+            "dst.fail_at=0.5",
+            "--quiet",
+            "--out",
+            s(&out),
+        ];
+        if isolate {
+            args.push("--isolate");
+        }
+        let o = pgnn(&args);
+        // An fmi2Error is a failure of the FMU, not a crash: exit 1, as in process.
+        assert_eq!(o.status.code(), Some(1));
+        messages.push(String::from_utf8_lossy(&o.stderr).into_owned());
+        let partial = dir.path().join("run.csv.partial");
+        assert_eq!(
+            std::fs::read_to_string(&partial).unwrap().lines().count(),
+            1 + 51
+        );
+        std::fs::remove_file(partial).unwrap();
+    }
+    assert!(messages[0].contains("fmi2Error"), "{}", messages[0]);
+    assert_eq!(messages[0], messages[1]);
+}

@@ -1,0 +1,202 @@
+/*
+ * An FMU that crashes on purpose, for the crash containment of `pgnn simulate --isolate`:
+ * the step that would pass the parameter crash_at segfaults (crash_mode 1), aborts (2) or
+ * calls _exit(3) (3), after logging a warning that says so; crash_mode 0 never crashes.
+ * Otherwise it integrates its input: y is the sum of u*h over the completed steps, steps
+ * their count.
+ *
+ * Value references: Real 0 u (input), 1 y (output), 2 crash_at (parameter);
+ * Integer 0 crash_mode (parameter), 1 steps (output).
+ */
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+typedef void *fmi2Component;
+typedef void *fmi2ComponentEnvironment;
+typedef void *fmi2FMUstate;
+typedef unsigned int fmi2ValueReference;
+typedef double fmi2Real;
+typedef int fmi2Integer;
+typedef int fmi2Boolean;
+typedef char fmi2Char;
+typedef const fmi2Char *fmi2String;
+typedef char fmi2Byte;
+typedef enum { fmi2OK, fmi2Warning, fmi2Discard, fmi2Error, fmi2Fatal, fmi2Pending } fmi2Status;
+typedef enum { fmi2ModelExchange, fmi2CoSimulation } fmi2Type;
+typedef enum { fmi2DoStepStatus, fmi2PendingStatus, fmi2LastSuccessfulTime, fmi2Terminated } fmi2StatusKind;
+typedef void (*fmi2CallbackLogger)(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
+typedef void *(*fmi2CallbackAllocateMemory)(size_t, size_t);
+typedef void (*fmi2CallbackFreeMemory)(void *);
+typedef void (*fmi2StepFinished)(fmi2ComponentEnvironment, fmi2Status);
+typedef struct {
+    fmi2CallbackLogger logger;
+    fmi2CallbackAllocateMemory allocateMemory;
+    fmi2CallbackFreeMemory freeMemory;
+    fmi2StepFinished stepFinished;
+    fmi2ComponentEnvironment componentEnvironment;
+} fmi2CallbackFunctions;
+
+#define EXPORT __attribute__((visibility("default")))
+#define GUID "{8d2f4c6a-crasher-c-fmu-0001}"
+
+typedef struct {
+    fmi2CallbackFunctions cb;
+    char name[128];
+    double u, y, crash_at;
+    int crash_mode, steps, initialized;
+} Instance;
+
+#define LOG(c, status, cat, ...) (c)->cb.logger((c)->cb.componentEnvironment, (c)->name, status, cat, __VA_ARGS__)
+
+/* A pointer the optimizer cannot prove null, so the store is a real invalid access. */
+static int *volatile nowhere = NULL;
+
+EXPORT const char *fmi2GetTypesPlatform(void) { return "default"; }
+EXPORT const char *fmi2GetVersion(void) { return "2.0"; }
+
+EXPORT fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, fmi2String res,
+                                     const fmi2CallbackFunctions *f, fmi2Boolean visible, fmi2Boolean loggingOn) {
+    (void)visible; (void)loggingOn; (void)res;
+    if (f == NULL || f->logger == NULL || f->allocateMemory == NULL) return NULL;
+    if (type != fmi2CoSimulation || guid == NULL || strcmp(guid, GUID) != 0) {
+        f->logger(f->componentEnvironment, name, fmi2Error, "logStatusError", "co-simulation with GUID %s only", GUID);
+        return NULL;
+    }
+    Instance *c = f->allocateMemory(1, sizeof(Instance));
+    if (c == NULL) return NULL;
+    c->cb = *f;
+    snprintf(c->name, sizeof c->name, "%s", name ? name : "");
+    c->crash_at = 0.5;
+    c->u = 1.0;
+    return c;
+}
+
+EXPORT void fmi2FreeInstance(fmi2Component comp) {
+    Instance *c = comp;
+    if (c) c->cb.freeMemory(c);
+}
+
+EXPORT fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean on, size_t n, const fmi2String cats[]) {
+    (void)c; (void)on; (void)n; (void)cats;
+    return fmi2OK;
+}
+EXPORT fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean tolDef, fmi2Real tol, fmi2Real start,
+                                      fmi2Boolean stopDef, fmi2Real stop) {
+    (void)c; (void)tolDef; (void)tol; (void)start; (void)stopDef; (void)stop;
+    return fmi2OK;
+}
+EXPORT fmi2Status fmi2EnterInitializationMode(fmi2Component c) { (void)c; return fmi2OK; }
+EXPORT fmi2Status fmi2ExitInitializationMode(fmi2Component comp) {
+    Instance *c = comp;
+    c->initialized = 1;
+    return fmi2OK;
+}
+EXPORT fmi2Status fmi2Terminate(fmi2Component c) { (void)c; return fmi2OK; }
+EXPORT fmi2Status fmi2Reset(fmi2Component comp) {
+    Instance *c = comp;
+    c->y = 0.0;
+    c->steps = 0;
+    c->initialized = 0;
+    return fmi2OK;
+}
+
+EXPORT fmi2Status fmi2GetReal(fmi2Component comp, const fmi2ValueReference vr[], size_t n, fmi2Real v[]) {
+    Instance *c = comp;
+    for (size_t i = 0; i < n; i++) {
+        switch (vr[i]) {
+        case 0: v[i] = c->u; break;
+        case 1: v[i] = c->y; break;
+        case 2: v[i] = c->crash_at; break;
+        default: LOG(c, fmi2Error, "logStatusError", "fmi2GetReal: unknown value reference %u", vr[i]); return fmi2Error;
+        }
+    }
+    return fmi2OK;
+}
+EXPORT fmi2Status fmi2SetReal(fmi2Component comp, const fmi2ValueReference vr[], size_t n, const fmi2Real v[]) {
+    Instance *c = comp;
+    for (size_t i = 0; i < n; i++) {
+        if (vr[i] == 0) c->u = v[i];
+        else if (vr[i] == 2 && !c->initialized) c->crash_at = v[i];
+        else { LOG(c, fmi2Error, "logStatusError", "fmi2SetReal: value reference %u cannot be set now", vr[i]); return fmi2Error; }
+    }
+    return fmi2OK;
+}
+EXPORT fmi2Status fmi2GetInteger(fmi2Component comp, const fmi2ValueReference vr[], size_t n, fmi2Integer v[]) {
+    Instance *c = comp;
+    for (size_t i = 0; i < n; i++) {
+        if (vr[i] == 0) v[i] = c->crash_mode;
+        else if (vr[i] == 1) v[i] = c->steps;
+        else return fmi2Error;
+    }
+    return fmi2OK;
+}
+EXPORT fmi2Status fmi2SetInteger(fmi2Component comp, const fmi2ValueReference vr[], size_t n, const fmi2Integer v[]) {
+    Instance *c = comp;
+    for (size_t i = 0; i < n; i++) {
+        if (vr[i] == 0 && !c->initialized) c->crash_mode = v[i];
+        else { LOG(c, fmi2Error, "logStatusError", "fmi2SetInteger: value reference %u cannot be set now", vr[i]); return fmi2Error; }
+    }
+    return fmi2OK;
+}
+EXPORT fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Boolean v[]) {
+    (void)c; (void)vr; (void)v;
+    return n == 0 ? fmi2OK : fmi2Error;
+}
+EXPORT fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Boolean v[]) {
+    (void)c; (void)vr; (void)v;
+    return n == 0 ? fmi2OK : fmi2Error;
+}
+EXPORT fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2String v[]) {
+    (void)c; (void)vr; (void)v;
+    return n == 0 ? fmi2OK : fmi2Error;
+}
+EXPORT fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2String v[]) {
+    (void)c; (void)vr; (void)v;
+    return n == 0 ? fmi2OK : fmi2Error;
+}
+
+EXPORT fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real t, fmi2Real h, fmi2Boolean noSetPrior) {
+    Instance *c = comp;
+    (void)noSetPrior;
+    if (c->crash_mode != 0 && t + h > c->crash_at) {
+        static const char *how[] = {"", "segfaulting", "aborting", "calling _exit(3)"};
+        int mode = c->crash_mode >= 1 && c->crash_mode <= 3 ? c->crash_mode : 1;
+        LOG(c, fmi2Warning, "logStatusWarning", "%s at t = %g as crash_mode %d asks", how[mode], t, c->crash_mode);
+        switch (mode) {
+        case 2: abort();
+        case 3: _exit(3);
+        default: *nowhere = 1; abort();
+        }
+    }
+    c->y += c->u * h;
+    c->steps += 1;
+    return fmi2OK;
+}
+
+EXPORT fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind k, fmi2Boolean *v) {
+    (void)c; (void)k; (void)v;
+    return fmi2Discard;
+}
+EXPORT fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind k, fmi2Real *v) {
+    (void)c; (void)k; (void)v;
+    return fmi2Discard;
+}
+
+/* The rest of the FMI 2.0 API, unsupported (canGetAndSetFMUstate is false). */
+EXPORT fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *s) { (void)c; (void)s; return fmi2Error; }
+EXPORT fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate s) { (void)c; (void)s; return fmi2Error; }
+EXPORT fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *s) { (void)c; (void)s; return fmi2Error; }
+EXPORT fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate s, size_t *n) { (void)c; (void)s; (void)n; return fmi2Error; }
+EXPORT fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate s, fmi2Byte b[], size_t n) { (void)c; (void)s; (void)b; (void)n; return fmi2Error; }
+EXPORT fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte b[], size_t n, fmi2FMUstate *s) { (void)c; (void)b; (void)n; (void)s; return fmi2Error; }
+EXPORT fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference u[], size_t nu, const fmi2ValueReference z[], size_t nz, const fmi2Real dv[], fmi2Real dz[]) { (void)c; (void)u; (void)nu; (void)z; (void)nz; (void)dv; (void)dz; return fmi2Error; }
+EXPORT fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Integer o[], const fmi2Real v[]) { (void)c; (void)vr; (void)n; (void)o; (void)v; return fmi2Error; }
+EXPORT fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Integer o[], fmi2Real v[]) { (void)c; (void)vr; (void)n; (void)o; (void)v; return fmi2Error; }
+EXPORT fmi2Status fmi2CancelStep(fmi2Component c) { (void)c; return fmi2Error; }
+EXPORT fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind k, fmi2Status *v) { (void)c; (void)k; (void)v; return fmi2Discard; }
+EXPORT fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind k, fmi2Integer *v) { (void)c; (void)k; (void)v; return fmi2Discard; }
+EXPORT fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind k, fmi2String *v) { (void)c; (void)k; (void)v; return fmi2Discard; }
