@@ -163,18 +163,9 @@ pub enum Error {
     /// a request before the instance existed).
     #[error("FMU instance '{instance}' (in its host process): {message}")]
     Host { instance: String, message: String },
-    /// The host process of an isolated FMU died (or broke the protocol) during a call:
-    /// "FMU `plant` (Motor8.fmu) crashed at t = 0.123 s in fmi2DoStep: killed by signal 11
-    /// (SIGSEGV)". `log` is what the FMU logged during that call.
-    #[error("FMU `{instance}` ({fmu}) crashed{} in {function}: {exit}{log}", at_time(*.time))]
-    Crashed {
-        instance: String,
-        fmu: String,
-        time: Option<f64>,
-        function: String,
-        exit: String,
-        log: FmuLog,
-    },
+    /// The host process of an isolated FMU died (or broke the protocol) during a call.
+    #[error("{0}")]
+    Crashed(Box<Crash>),
     #[error("at t = {time} (step {step}): {source}")]
     Run {
         time: f64,
@@ -184,16 +175,38 @@ pub enum Error {
     },
 }
 
-/// " at t = 0.123 s", or nothing before the experiment was set up.
-fn at_time(time: Option<f64>) -> String {
-    time.map_or_else(String::new, |t| format!(" at t = {t} s"))
+/// The host process of an isolated FMU died (or broke the protocol) during a call:
+/// "FMU `plant` (Motor8.fmu) crashed at t = 0.123 s in fmi2DoStep: killed by signal 11
+/// (SIGSEGV)", then what the FMU logged during that call.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Crash {
+    pub instance: String,
+    /// The FMU's file name.
+    pub fmu: String,
+    /// The communication point the FMU was at (`None` before fmi2SetupExperiment).
+    pub time: Option<f64>,
+    /// The FMI function it was in.
+    pub function: String,
+    /// How the host ended: "killed by signal 11 (SIGSEGV)", "exited with status 3".
+    pub exit: String,
+    pub log: FmuLog,
+}
+
+impl fmt::Display for Crash {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "FMU `{}` ({}) crashed", self.instance, self.fmu)?;
+        if let Some(t) = self.time {
+            write!(f, " at t = {t} s")?;
+        }
+        write!(f, " in {}: {}{}", self.function, self.exit, self.log)
+    }
 }
 
 impl Error {
     /// Whether an isolated FMU's host process crashed, looking through the context.
     pub fn crashed(&self) -> bool {
         match self {
-            Error::Crashed { .. } => true,
+            Error::Crashed(_) => true,
             Error::Run { source, .. } | Error::Partial { source, .. } => source.crashed(),
             _ => false,
         }

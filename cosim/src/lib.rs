@@ -33,7 +33,7 @@ pub mod system;
 mod unzip;
 pub mod value;
 
-pub use error::{Error, FmuLog, Result};
+pub use error::{Crash, Error, FmuLog, Result};
 pub use model_description::{Causality, Variability};
 pub use slave::{Slave, StepOutcome, VariableInfo};
 /// The archive and input policy the master applies (its limits are the CLI's flags).

@@ -11,7 +11,7 @@ use super::HostCommand;
 use super::exit::describe_exit;
 use super::protocol::{FrameError, MAGIC, Reply, Request, VERSION};
 use super::unpacked::UnpackedFmu;
-use crate::error::{Error, FmuLog, Result};
+use crate::error::{Crash, Error, FmuLog, Result};
 use crate::import::{InstantiateOptions, LogSink};
 use crate::slave::{Slave, StepOutcome, VariableInfo};
 
@@ -28,15 +28,6 @@ struct Pipes {
     from_host: BufReader<ChildStdout>,
 }
 
-/// What a crash was, kept so that every later call fails with the same message.
-#[derive(Debug, Clone)]
-struct Crash {
-    time: Option<f64>,
-    function: String,
-    exit: String,
-    log: FmuLog,
-}
-
 /// An FMU instance in a host process, driven through the [`super::protocol`]. The master's
 /// logger gets the FMU's messages as they are logged (echoed as the in-process importer
 /// echoes them); the results are those of the in-process instance bit for bit. The
@@ -51,6 +42,7 @@ pub struct IsolatedSlave {
     sink: LogSink,
     /// The last communication point reached (after fmi2SetupExperiment), for messages.
     time: Option<f64>,
+    /// What the crash was, kept so that every later call fails with the same message.
     crash: Option<Crash>,
     // Last: removed only after Drop has reaped the host.
     unpacked: Arc<UnpackedFmu>,
@@ -149,16 +141,16 @@ impl IsolatedSlave {
         match Reply::read(&mut pipes.from_host) {
             Ok(Reply::Hello { magic, version }) if magic == MAGIC && version == VERSION => Ok(()),
             Ok(Reply::Hello { magic, version }) if magic == MAGIC => Err(self.broken(
-                "starting",
+                "its startup",
                 format!("the host speaks protocol version {version}, this master {VERSION}"),
                 mark,
             )),
             Ok(other) => Err(self.broken(
-                "starting",
+                "its startup",
                 format!("the host did not open with the protocol's greeting (got {other:?})"),
                 mark,
             )),
-            Err(e) => Err(self.lost("starting", e, mark)),
+            Err(e) => Err(self.lost("its startup", e, mark)),
         }
     }
 
@@ -243,6 +235,8 @@ impl IsolatedSlave {
 
     fn record(&mut self, function: &str, exit: String, mark: u64) -> Error {
         self.crash = Some(Crash {
+            instance: self.name.clone(),
+            fmu: self.fmu.clone(),
             time: self.time,
             function: function.to_owned(),
             exit,
@@ -254,19 +248,14 @@ impl IsolatedSlave {
     /// The error of the recorded crash (the last words of the FMU included).
     fn crashed(&self) -> Error {
         let crash = self.crash.clone().unwrap_or_else(|| Crash {
+            instance: self.name.clone(),
+            fmu: self.fmu.clone(),
             time: self.time,
             function: "a call".into(),
             exit: "its host process is gone".into(),
             log: FmuLog::default(),
         });
-        Error::Crashed {
-            instance: self.name.clone(),
-            fmu: self.fmu.clone(),
-            time: crash.time,
-            function: crash.function,
-            exit: crash.exit,
-            log: crash.log,
-        }
+        Error::Crashed(Box::new(crash))
     }
 
     /// Waits for the host to end, killing it after `within`; how it ended.

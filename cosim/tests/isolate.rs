@@ -1,0 +1,80 @@
+//! The proxy of an isolated FMU never hangs on a host process that is not one: a host
+//! that exits at once, one that prints instead of greeting, one that closes its pipe and
+//! stays. Each gives [`Error::Crashed`] naming the instance, the FMU and how the host
+//! ended, within seconds. (The real host, `pgnn fmu-host`, and FMUs that crash in it are
+//! tested through the CLI in master/tests/isolate_cli.rs.)
+
+mod common;
+
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use pgnn_cosim::Error;
+use pgnn_cosim::import::{InstantiateOptions, OpenOptions};
+use pgnn_cosim::isolate::{HostCommand, IsolatedSlave, UnpackedFmu};
+
+fn sh(script: &str) -> HostCommand {
+    HostCommand {
+        program: "/bin/sh".into(),
+        args: vec!["-c".into(), script.into()],
+    }
+}
+
+#[test]
+fn a_host_that_is_not_one_is_reported_without_hanging() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = common::first_order_fmu(dir.path());
+    let unpacked = Arc::new(UnpackedFmu::open_with(&fmu, &OpenOptions::default()).unwrap());
+    let folder = unpacked.dir().to_owned();
+    let cases = [
+        ("exit 7", "exited with status 7"),
+        (
+            "echo hello; exec sleep 100",
+            "its host process broke the protocol (a frame of 1819043176 bytes announced, past the 67108864-byte limit) and was then killed by signal 9 (SIGKILL)",
+        ),
+        (
+            "exec >&-; exec sleep 100",
+            "closed its pipe but did not exit, so it was killed by signal 9 (SIGKILL)",
+        ),
+    ];
+    let file = fmu.file_name().unwrap().to_string_lossy().into_owned();
+    for (script, how) in cases {
+        let start = Instant::now();
+        let err = IsolatedSlave::start(
+            Arc::clone(&unpacked),
+            "lag",
+            InstantiateOptions::default(),
+            &sh(script),
+        )
+        .unwrap_err();
+        assert!(start.elapsed() < Duration::from_secs(10), "{script}");
+        assert!(err.crashed(), "{err}");
+        let message = err.to_string();
+        assert_eq!(
+            message,
+            format!("FMU `lag` ({file}) crashed in its startup: {how}"),
+            "{script}"
+        );
+        if let Error::Crashed(crash) = err {
+            assert_eq!(crash.time, None);
+        }
+    }
+    // A program that cannot be started.
+    let missing = HostCommand {
+        program: dir.path().join("no-such-host"),
+        args: vec![],
+    };
+    let err = IsolatedSlave::start(
+        Arc::clone(&unpacked),
+        "lag",
+        InstantiateOptions::default(),
+        &missing,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(err.contains("cannot start the host process"), "{err}");
+    // The master's unpacked folder lives as long as the FMU does, then goes.
+    assert!(folder.join("modelDescription.xml").is_file());
+    drop(unpacked);
+    assert!(!folder.exists());
+}
