@@ -11,10 +11,10 @@ use std::sync::{Arc, Mutex};
 
 use untrusted_input::Limits;
 
-use super::protocol::{FrameError, MAGIC, RemoteError, Reply, Request, VERSION};
+use super::protocol::{FrameError, MAGIC, OutputRefs, RemoteError, Reply, Request, VERSION};
 use crate::error::{Error, Result};
 use crate::import::{Fmu, Fmu2Instance, InstantiateOptions, LogSink, OpenOptions};
-use crate::slave::Slave;
+use crate::slave::{Slave, StepOutcome};
 
 /// Serves on the process's stdin and stdout. The protocol keeps private copies of both;
 /// file descriptor 1 is pointed at stderr and 0 at `/dev/null`, so an FMU that prints or
@@ -83,6 +83,34 @@ fn instance(hosted: &mut Hosted) -> Result<&mut Fmu2Instance> {
     })
 }
 
+/// The values of `refs`, as a [`Reply::Outputs`].
+fn get_outputs(instance: &mut Fmu2Instance, refs: &OutputRefs) -> Result<Reply> {
+    let mut reals = vec![0.0; refs.reals.len()];
+    let mut integers = vec![0; refs.integers.len()];
+    let mut booleans = vec![false; refs.booleans.len()];
+    if !reals.is_empty() {
+        instance.get_real(&refs.reals, &mut reals)?;
+    }
+    if !integers.is_empty() {
+        instance.get_integer(&refs.integers, &mut integers)?;
+    }
+    if !booleans.is_empty() {
+        instance.get_boolean(&refs.booleans, &mut booleans)?;
+    }
+    Ok(Reply::Outputs {
+        reals,
+        integers,
+        booleans,
+    })
+}
+
+fn frame_error(e: FrameError) -> Error {
+    Error::Host {
+        instance: String::new(),
+        message: e.to_string(),
+    }
+}
+
 fn handle<W: Write + Send + 'static>(
     hosted: &mut Hosted,
     request: Request,
@@ -146,7 +174,17 @@ fn handle<W: Write + Send + 'static>(
             instance(hosted)?.exit_initialization_mode()?;
             Reply::Done
         }
-        Request::DoStep { t, h } => Reply::Step(Slave::do_step(instance(hosted)?, t, h)?),
+        Request::DoStep { t, h, then_get } => {
+            let instance = instance(hosted)?;
+            let outcome = Slave::do_step(instance, t, h)?;
+            if outcome == StepOutcome::Completed && !then_get.is_empty() {
+                // A failing get is left for the master's own call to meet again.
+                if let Ok(outputs) = get_outputs(instance, &then_get) {
+                    outputs.write(&mut *lock(output)).map_err(frame_error)?;
+                }
+            }
+            Reply::Step(outcome)
+        }
         Request::Terminate => {
             instance(hosted)?.terminate()?;
             Reply::Done

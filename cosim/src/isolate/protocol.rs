@@ -46,9 +46,13 @@ pub enum Request {
     },
     EnterInitializationMode,
     ExitInitializationMode,
+    /// fmi2DoStep, then (if the step completed) the gets of `then_get`, answered in a
+    /// [`Reply::Outputs`] before the step's answer: the outputs the master read after the
+    /// previous step, so that it need not ask for each again.
     DoStep {
         t: f64,
         h: f64,
+        then_get: OutputRefs,
     },
     Terminate,
     GetReal(Vec<u32>),
@@ -81,6 +85,20 @@ impl Request {
             Request::GetString(_) => "fmi2GetString",
             Request::SetString(..) => "fmi2SetString",
         }
+    }
+}
+
+/// Value references of outputs, by type.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct OutputRefs {
+    pub reals: Vec<u32>,
+    pub integers: Vec<u32>,
+    pub booleans: Vec<u32>,
+}
+
+impl OutputRefs {
+    pub fn is_empty(&self) -> bool {
+        self.reals.is_empty() && self.integers.is_empty() && self.booleans.is_empty()
     }
 }
 
@@ -222,6 +240,13 @@ pub enum Reply {
     },
     /// A message the FMU logged during the current request (any number, before the answer).
     Log(LogMessage),
+    /// The values of a [`Request::DoStep`]'s `then_get`, in its order (before the answer;
+    /// absent when the step did not complete or a get failed).
+    Outputs {
+        reals: Vec<f64>,
+        integers: Vec<i32>,
+        booleans: Vec<bool>,
+    },
     Done,
     Reals(Vec<f64>),
     Integers(Vec<i32>),
@@ -267,6 +292,7 @@ mod tag {
     pub const STRINGS: u8 = 106;
     pub const STEP: u8 = 107;
     pub const FAILED: u8 = 108;
+    pub const OUTPUTS: u8 = 109;
 
     pub const COMPLETED: u8 = 0;
     pub const DISCARDED: u8 = 1;
@@ -533,7 +559,13 @@ impl Request {
             }
             Request::EnterInitializationMode => e.u8(tag::ENTER),
             Request::ExitInitializationMode => e.u8(tag::EXIT),
-            Request::DoStep { t, h } => e.u8(tag::DO_STEP).f64(*t).f64(*h),
+            Request::DoStep { t, h, then_get } => e
+                .u8(tag::DO_STEP)
+                .f64(*t)
+                .f64(*h)
+                .u32s(&then_get.reals)
+                .u32s(&then_get.integers)
+                .u32s(&then_get.booleans),
             Request::Terminate => e.u8(tag::TERMINATE),
             Request::GetReal(vrs) => e.u8(tag::GET_REAL).u32s(vrs),
             Request::SetReal(vrs, v) => e.u8(tag::SET_REAL).u32s(vrs).f64s(v),
@@ -576,6 +608,11 @@ impl Request {
             tag::DO_STEP => Request::DoStep {
                 t: d.f64()?,
                 h: d.f64()?,
+                then_get: OutputRefs {
+                    reals: d.u32s()?,
+                    integers: d.u32s()?,
+                    booleans: d.u32s()?,
+                },
             },
             tag::TERMINATE => Request::Terminate,
             tag::GET_REAL => Request::GetReal(d.u32s()?),
@@ -603,6 +640,15 @@ impl Reply {
                 e.u16(*version)
             }
             Reply::Log(m) => e.u8(tag::LOG).log(m),
+            Reply::Outputs {
+                reals,
+                integers,
+                booleans,
+            } => e
+                .u8(tag::OUTPUTS)
+                .f64s(reals)
+                .i32s(integers)
+                .bools(booleans),
             Reply::Done => e.u8(tag::DONE),
             Reply::Reals(v) => e.u8(tag::REALS).f64s(v),
             Reply::Integers(v) => e.u8(tag::INTEGERS).i32s(v),
@@ -668,6 +714,11 @@ impl Reply {
                 version: d.u16()?,
             },
             tag::LOG => Reply::Log(d.log()?),
+            tag::OUTPUTS => Reply::Outputs {
+                reals: d.list(8, Dec::f64)?,
+                integers: d.list(4, Dec::i32)?,
+                booleans: d.list(1, Dec::bool)?,
+            },
             tag::DONE => Reply::Done,
             tag::REALS => Reply::Reals(d.list(8, Dec::f64)?),
             tag::INTEGERS => Reply::Integers(d.list(4, Dec::i32)?),
@@ -752,7 +803,20 @@ mod tests {
             },
             Request::EnterInitializationMode,
             Request::ExitInitializationMode,
-            Request::DoStep { t: 0.1, h: 1e-300 },
+            Request::DoStep {
+                t: 0.1,
+                h: 1e-300,
+                then_get: OutputRefs::default(),
+            },
+            Request::DoStep {
+                t: 0.2,
+                h: 1e-3,
+                then_get: OutputRefs {
+                    reals: vec![1, 6],
+                    integers: vec![0],
+                    booleans: vec![9],
+                },
+            },
             Request::Terminate,
             Request::GetReal(vec![0, u32::MAX]),
             Request::SetReal(vec![1, 2], vec![f64::NAN, f64::NEG_INFINITY]),
@@ -779,6 +843,11 @@ mod tests {
                 version: VERSION,
             },
             Reply::Log(log()),
+            Reply::Outputs {
+                reals: vec![1.5, f64::MIN_POSITIVE],
+                integers: vec![3],
+                booleans: vec![false, true],
+            },
             Reply::Done,
             Reply::Reals(vec![0.1, -0.0]),
             Reply::Integers(vec![-1, 7]),

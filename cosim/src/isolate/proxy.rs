@@ -1,5 +1,6 @@
 //! [`IsolatedSlave`]: the master's side of an FMU instance that runs in a host process.
 
+use std::collections::HashMap;
 use std::io::{BufReader, BufWriter};
 use std::os::unix::ffi::OsStrExt;
 use std::os::unix::process::CommandExt;
@@ -9,11 +10,13 @@ use std::time::{Duration, Instant};
 
 use super::HostCommand;
 use super::exit::describe_exit;
-use super::protocol::{FrameError, MAGIC, Reply, Request, VERSION};
+use super::protocol::{FrameError, MAGIC, OutputRefs, Reply, Request, VERSION};
 use super::unpacked::UnpackedFmu;
 use crate::error::{Crash, Error, FmuLog, Result};
 use crate::import::{InstantiateOptions, LogSink};
 use crate::slave::{Slave, StepOutcome, VariableInfo};
+use crate::value::ValueType;
+use model_description::Causality;
 
 /// How long a host that broke the pipe may take to exit before it is killed: it is
 /// reaped, so the crash message can give its signal, never waited on without bound.
@@ -28,9 +31,42 @@ struct Pipes {
     from_host: BufReader<ChildStdout>,
 }
 
+/// Output values fetched with a step, by value reference.
+#[derive(Debug, Default)]
+struct Cache {
+    reals: HashMap<u32, f64>,
+    integers: HashMap<u32, i32>,
+    booleans: HashMap<u32, bool>,
+}
+
+/// Each of `vrs` from `values`, if all are there.
+fn cached<T: Copy>(values: &HashMap<u32, T>, vrs: &[u32], out: &mut [T]) -> bool {
+    if !vrs.iter().all(|vr| values.contains_key(vr)) {
+        return false;
+    }
+    for (o, vr) in out.iter_mut().zip(vrs) {
+        *o = values[vr];
+    }
+    true
+}
+
+/// Adds to `wanted` those of `vrs` that are in `outputs` and not yet in `wanted`.
+fn want(wanted: &mut Vec<u32>, outputs: &[u32], vrs: &[u32]) {
+    for vr in vrs {
+        if outputs.contains(vr) && !wanted.contains(vr) {
+            wanted.push(*vr);
+        }
+    }
+}
+
 /// An FMU instance in a host process, driven through the [`super::protocol`]. The master's
 /// logger gets the FMU's messages as they are logged (echoed as the in-process importer
-/// echoes them); the results are those of the in-process instance bit for bit. The
+/// echoes them); the results are those of the in-process instance bit for bit.
+///
+/// A round trip per FMI call is the cost of isolation, so each step also brings back the
+/// outputs the master read after the previous one (a master reads the same ones every
+/// step); a get of those is answered from them until the next call that is not a get
+/// (a set may change an output through direct feedthrough). The
 /// unpacked folder is held until the host has been reaped.
 pub struct IsolatedSlave {
     name: String,
@@ -44,6 +80,14 @@ pub struct IsolatedSlave {
     time: Option<f64>,
     /// What the crash was, kept so that every later call fails with the same message.
     crash: Option<Crash>,
+    /// The output value references by type, the ones worth fetching with a step.
+    outputs: OutputRefs,
+    /// The outputs read since the last step: fetched with the next one.
+    wanted: OutputRefs,
+    /// The values fetched with the last step, valid until the next call other than a get.
+    cache: Option<Cache>,
+    /// A [`Reply::Outputs`] received during the current call.
+    fetched: Option<Reply>,
     // Last: removed only after Drop has reaped the host.
     unpacked: Arc<UnpackedFmu>,
 }
@@ -91,6 +135,19 @@ impl IsolatedSlave {
             let _ = child.wait();
             return Err(host_error("the host process has no pipes".into()));
         };
+        let variables = unpacked.variables();
+        let of = |ty: ValueType| -> Vec<u32> {
+            variables
+                .iter()
+                .filter(|v| v.causality == Causality::Output && v.value_type == ty)
+                .map(|v| v.value_reference)
+                .collect()
+        };
+        let outputs = OutputRefs {
+            reals: of(ValueType::Real),
+            integers: of(ValueType::Integer),
+            booleans: of(ValueType::Boolean),
+        };
         let mut slave = IsolatedSlave {
             name: name.to_owned(),
             fmu: unpacked.file_name(),
@@ -103,6 +160,10 @@ impl IsolatedSlave {
             sink: LogSink::new(options.echo_log),
             time: None,
             crash: None,
+            outputs,
+            wanted: OutputRefs::default(),
+            cache: None,
+            fetched: None,
             unpacked,
         };
         slave.hello()?;
@@ -161,6 +222,15 @@ impl IsolatedSlave {
         if self.crash.is_some() {
             return Err(self.crashed());
         }
+        if !matches!(
+            request,
+            Request::GetReal(_)
+                | Request::GetInteger(_)
+                | Request::GetBoolean(_)
+                | Request::GetString(_)
+        ) {
+            self.cache = None;
+        }
         let mark = self.sink.mark();
         let Some(pipes) = self.pipes.as_mut() else {
             return Err(self.crashed());
@@ -169,6 +239,7 @@ impl IsolatedSlave {
             loop {
                 match Reply::read(&mut pipes.from_host)? {
                     Reply::Log(message) => self.sink.push(message),
+                    outputs @ Reply::Outputs { .. } => self.fetched = Some(outputs),
                     reply => break Ok(reply),
                 }
             }
@@ -344,11 +415,36 @@ impl Slave for IsolatedSlave {
         self.call_done(&Request::ExitInitializationMode)
     }
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome> {
-        let request = Request::DoStep { t, h };
+        let request = Request::DoStep {
+            t,
+            h,
+            then_get: std::mem::take(&mut self.wanted),
+        };
+        self.fetched = None;
         match self.call(&request)? {
             Reply::Step(outcome) => {
                 if outcome == StepOutcome::Completed {
                     self.time = Some(t + h);
+                    if let (
+                        Request::DoStep { then_get, .. },
+                        Some(Reply::Outputs {
+                            reals,
+                            integers,
+                            booleans,
+                        }),
+                    ) = (&request, self.fetched.take())
+                    {
+                        if reals.len() == then_get.reals.len()
+                            && integers.len() == then_get.integers.len()
+                            && booleans.len() == then_get.booleans.len()
+                        {
+                            self.cache = Some(Cache {
+                                reals: then_get.reals.iter().copied().zip(reals).collect(),
+                                integers: then_get.integers.iter().copied().zip(integers).collect(),
+                                booleans: then_get.booleans.iter().copied().zip(booleans).collect(),
+                            });
+                        }
+                    }
                 }
                 Ok(outcome)
             }
@@ -360,6 +456,14 @@ impl Slave for IsolatedSlave {
     }
     fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
         self.check_len("fmi2GetReal", vrs.len(), out.len())?;
+        want(&mut self.wanted.reals, &self.outputs.reals, vrs);
+        if self
+            .cache
+            .as_ref()
+            .is_some_and(|c| cached(&c.reals, vrs, out))
+        {
+            return Ok(());
+        }
         let request = Request::GetReal(vrs.to_vec());
         let values = self.values(&request, vrs.len(), |r| match r {
             Reply::Reals(v) => Ok(v),
@@ -374,6 +478,14 @@ impl Slave for IsolatedSlave {
     }
     fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
         self.check_len("fmi2GetInteger", vrs.len(), out.len())?;
+        want(&mut self.wanted.integers, &self.outputs.integers, vrs);
+        if self
+            .cache
+            .as_ref()
+            .is_some_and(|c| cached(&c.integers, vrs, out))
+        {
+            return Ok(());
+        }
         let request = Request::GetInteger(vrs.to_vec());
         let values = self.values(&request, vrs.len(), |r| match r {
             Reply::Integers(v) => Ok(v),
@@ -388,6 +500,14 @@ impl Slave for IsolatedSlave {
     }
     fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<()> {
         self.check_len("fmi2GetBoolean", vrs.len(), out.len())?;
+        want(&mut self.wanted.booleans, &self.outputs.booleans, vrs);
+        if self
+            .cache
+            .as_ref()
+            .is_some_and(|c| cached(&c.booleans, vrs, out))
+        {
+            return Ok(());
+        }
         let request = Request::GetBoolean(vrs.to_vec());
         let values = self.values(&request, vrs.len(), |r| match r {
             Reply::Booleans(v) => Ok(v),
