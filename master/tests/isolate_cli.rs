@@ -310,3 +310,67 @@ fn an_fmu_error_reads_the_same_isolated_as_in_process() {
     assert!(messages[0].contains("fmi2Error"), "{}", messages[0]);
     assert_eq!(messages[0], messages[1]);
 }
+
+/// The proxy against the in-process instance, call by call, with the real host (`pgnn
+/// fmu-host`): values equal, and a set that fails in step mode (sent without waiting for
+/// its answer) is the error of the next call, with the in-process message.
+#[test]
+fn the_proxy_answers_call_by_call_as_the_in_process_instance() {
+    use pgnn_cosim::Slave;
+    use pgnn_cosim::import::{Fmu, InstantiateOptions, OpenOptions};
+    use pgnn_cosim::isolate::{HostCommand, IsolatedSlave, UnpackedFmu};
+    use std::sync::Arc;
+
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = crasher_fmu(dir.path());
+    let in_process = Fmu::open(&fmu).unwrap();
+    let host = HostCommand {
+        program: env!("CARGO_BIN_EXE_pgnn").into(),
+        args: vec!["fmu-host".into()],
+    };
+    let unpacked = Arc::new(UnpackedFmu::open_with(&fmu, &OpenOptions::default()).unwrap());
+    let mut slaves: Vec<Box<dyn Slave>> = vec![
+        Box::new(in_process.instantiate("plant").unwrap()),
+        Box::new(
+            IsolatedSlave::start(unpacked, "plant", InstantiateOptions::default(), &host).unwrap(),
+        ),
+    ];
+    let mut ys = Vec::new();
+    let mut errors = Vec::new();
+    for (i, slave) in slaves.iter_mut().enumerate() {
+        slave.setup_experiment(0.0, Some(1.0)).unwrap();
+        slave.enter_initialization_mode().unwrap();
+        slave.set_real(&[2], &[0.75]).unwrap();
+        slave.exit_initialization_mode().unwrap();
+        let mut y = [0.0; 2];
+        let mut steps = [0];
+        for k in 0..10 {
+            slave.set_real(&[0], &[0.1 * f64::from(k)]).unwrap();
+            slave.do_step(f64::from(k) * 0.01, 0.01).unwrap();
+            // Twice: the second answered from the values fetched with the step.
+            slave.get_real(&[1, 2], &mut y).unwrap();
+            slave.get_real(&[1, 2], &mut y).unwrap();
+            slave.get_integer(&[1], &mut steps).unwrap();
+            ys.push((y, steps));
+        }
+        // crash_at cannot be set after initialization: fmi2Error, with the FMU's reason.
+        let failed = slave.set_real(&[2], &[0.2]);
+        let error = match failed {
+            Err(e) if i == 0 => e,
+            // Isolated: the set's answer comes with the next call.
+            Ok(()) if i == 1 => slave.do_step(0.1, 0.01).unwrap_err(),
+            other => panic!("slave {i}: {other:?}"),
+        };
+        errors.push(error.to_string());
+    }
+    assert_eq!(ys.len(), 20);
+    assert_eq!(ys[..10], ys[10..]);
+    assert_eq!(ys[9].1, [10]);
+    assert!(
+        errors[0].contains("fmi2SetReal(crash_at) returned fmi2Error")
+            && errors[0].contains("cannot be set now"),
+        "{}",
+        errors[0]
+    );
+    assert_eq!(errors[0], errors[1]);
+}

@@ -66,7 +66,9 @@ fn want(wanted: &mut Vec<u32>, outputs: &[u32], vrs: &[u32]) {
 /// A round trip per FMI call is the cost of isolation, so each step also brings back the
 /// outputs the master read after the previous one (a master reads the same ones every
 /// step); a get of those is answered from them until the next call that is not a get
-/// (a set may change an output through direct feedthrough). The
+/// (a set may change an output through direct feedthrough). In step mode a set is sent
+/// without waiting for its answer, which is read with the next call's: a failed set is
+/// that call's error (the in-process error, at the same communication point). The
 /// unpacked folder is held until the host has been reaped.
 pub struct IsolatedSlave {
     name: String,
@@ -88,6 +90,10 @@ pub struct IsolatedSlave {
     cache: Option<Cache>,
     /// A [`Reply::Outputs`] received during the current call.
     fetched: Option<Reply>,
+    /// In step mode a set is sent without waiting for its answer ([`IsolatedSlave::set`]).
+    step_mode: bool,
+    /// Sets sent whose answers are still to be read (before the next call's).
+    pending: usize,
     // Last: removed only after Drop has reaped the host.
     unpacked: Arc<UnpackedFmu>,
 }
@@ -164,6 +170,8 @@ impl IsolatedSlave {
             wanted: OutputRefs::default(),
             cache: None,
             fetched: None,
+            step_mode: false,
+            pending: 0,
             unpacked,
         };
         slave.hello()?;
@@ -235,11 +243,20 @@ impl IsolatedSlave {
         let Some(pipes) = self.pipes.as_mut() else {
             return Err(self.crashed());
         };
+        let mut failed_set = None;
         let answer = request.write(&mut pipes.to_host).and_then(|()| {
             loop {
                 match Reply::read(&mut pipes.from_host)? {
                     Reply::Log(message) => self.sink.push(message),
                     outputs @ Reply::Outputs { .. } => self.fetched = Some(outputs),
+                    // The answers of the sets sent before, in order: the first failure is
+                    // the error of this call.
+                    reply if self.pending > 0 => {
+                        self.pending -= 1;
+                        if let Reply::Failed(error) = reply {
+                            failed_set.get_or_insert(error);
+                        }
+                    }
                     reply => break Ok(reply),
                 }
             }
@@ -249,6 +266,9 @@ impl IsolatedSlave {
             _ => self.time,
         };
         match answer {
+            Ok(_) if failed_set.is_some() => {
+                Err(failed_set.map_or_else(|| self.crashed(), |e| e.into_error(&self.name)))
+            }
             Ok(Reply::Failed(error)) => Err(error.into_error(&self.name)),
             Ok(reply) => Ok(reply),
             Err(e) => {
@@ -256,6 +276,29 @@ impl IsolatedSlave {
                 self.time = time;
                 Err(self.lost(request.function(), e, mark))
             }
+        }
+    }
+
+    /// A set: in step mode sent without waiting for its answer (read with the next
+    /// call's), else a call answered by `Done`.
+    fn set(&mut self, request: &Request) -> Result<()> {
+        if !self.step_mode {
+            return self.call_done(request);
+        }
+        if self.crash.is_some() {
+            return Err(self.crashed());
+        }
+        self.cache = None;
+        let mark = self.sink.mark();
+        let Some(pipes) = self.pipes.as_mut() else {
+            return Err(self.crashed());
+        };
+        match request.write(&mut pipes.to_host) {
+            Ok(()) => {
+                self.pending += 1;
+                Ok(())
+            }
+            Err(e) => Err(self.lost(request.function(), e, mark)),
         }
     }
 
@@ -412,7 +455,9 @@ impl Slave for IsolatedSlave {
         self.call_done(&Request::EnterInitializationMode)
     }
     fn exit_initialization_mode(&mut self) -> Result<()> {
-        self.call_done(&Request::ExitInitializationMode)
+        self.call_done(&Request::ExitInitializationMode)?;
+        self.step_mode = true;
+        Ok(())
     }
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome> {
         let request = Request::DoStep {
@@ -452,6 +497,7 @@ impl Slave for IsolatedSlave {
         }
     }
     fn terminate(&mut self) -> Result<()> {
+        self.step_mode = false;
         self.call_done(&Request::Terminate)
     }
     fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
@@ -474,7 +520,7 @@ impl Slave for IsolatedSlave {
     }
     fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
         self.check_len("fmi2SetReal", vrs.len(), values.len())?;
-        self.call_done(&Request::SetReal(vrs.to_vec(), values.to_vec()))
+        self.set(&Request::SetReal(vrs.to_vec(), values.to_vec()))
     }
     fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
         self.check_len("fmi2GetInteger", vrs.len(), out.len())?;
@@ -496,7 +542,7 @@ impl Slave for IsolatedSlave {
     }
     fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
         self.check_len("fmi2SetInteger", vrs.len(), values.len())?;
-        self.call_done(&Request::SetInteger(vrs.to_vec(), values.to_vec()))
+        self.set(&Request::SetInteger(vrs.to_vec(), values.to_vec()))
     }
     fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<()> {
         self.check_len("fmi2GetBoolean", vrs.len(), out.len())?;
@@ -518,7 +564,7 @@ impl Slave for IsolatedSlave {
     }
     fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<()> {
         self.check_len("fmi2SetBoolean", vrs.len(), values.len())?;
-        self.call_done(&Request::SetBoolean(vrs.to_vec(), values.to_vec()))
+        self.set(&Request::SetBoolean(vrs.to_vec(), values.to_vec()))
     }
     fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>> {
         let request = Request::GetString(vrs.to_vec());
@@ -530,6 +576,6 @@ impl Slave for IsolatedSlave {
     fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<()> {
         self.check_len("fmi2SetString", vrs.len(), values.len())?;
         let values = values.iter().map(|s| (*s).to_owned()).collect();
-        self.call_done(&Request::SetString(vrs.to_vec(), values))
+        self.set(&Request::SetString(vrs.to_vec(), values))
     }
 }
