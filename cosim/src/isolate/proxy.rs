@@ -65,8 +65,10 @@ fn want(wanted: &mut Vec<u32>, outputs: &[u32], vrs: &[u32]) {
 ///
 /// A round trip per FMI call is the cost of isolation, so each step also brings back the
 /// outputs the master read after the previous one (a master reads the same ones every
-/// step); a get of those is answered from them until the next call that is not a get
-/// (a set may change an output through direct feedthrough). In step mode a set is sent
+/// step); a get of those is answered from them until the next call other than a get, or
+/// a set of an input they depend on (by the FMU's declared direct feedthrough, which
+/// Gauss-Seidel relies on as well: an FMU whose output depends on an input it does not
+/// declare would read the value from before the set here). In step mode a set is sent
 /// without waiting for its answer, which is read with the next call's: a failed set is
 /// that call's error (the in-process error, at the same communication point). The
 /// unpacked folder is held until the host has been reaped.
@@ -86,8 +88,11 @@ pub struct IsolatedSlave {
     outputs: OutputRefs,
     /// The outputs read since the last step: fetched with the next one.
     wanted: OutputRefs,
-    /// The values fetched with the last step, valid until the next call other than a get.
+    /// The values fetched with the last step, valid until the next call other than a get
+    /// or a set of an input they do not depend on.
     cache: Option<Cache>,
+    /// For each input (type, value reference): the outputs that depend on it directly.
+    dependents: HashMap<(ValueType, u32), Vec<(ValueType, u32)>>,
     /// A [`Reply::Outputs`] received during the current call.
     fetched: Option<Reply>,
     /// In step mode a set is sent without waiting for its answer ([`IsolatedSlave::set`]).
@@ -154,6 +159,26 @@ impl IsolatedSlave {
             integers: of(ValueType::Integer),
             booleans: of(ValueType::Boolean),
         };
+        let mut dependents: HashMap<(ValueType, u32), Vec<(ValueType, u32)>> = variables
+            .iter()
+            .filter(|v| v.causality == Causality::Input)
+            .map(|v| ((v.value_type, v.value_reference), Vec::new()))
+            .collect();
+        for output in variables
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+        {
+            for input in &output.feedthrough {
+                if let Some(i) = variables
+                    .iter()
+                    .find(|v| v.causality == Causality::Input && &v.name == input)
+                {
+                    if let Some(list) = dependents.get_mut(&(i.value_type, i.value_reference)) {
+                        list.push((output.value_type, output.value_reference));
+                    }
+                }
+            }
+        }
         let mut slave = IsolatedSlave {
             name: name.to_owned(),
             fmu: unpacked.file_name(),
@@ -169,6 +194,7 @@ impl IsolatedSlave {
             outputs,
             wanted: OutputRefs::default(),
             cache: None,
+            dependents,
             fetched: None,
             step_mode: false,
             pending: 0,
@@ -230,14 +256,16 @@ impl IsolatedSlave {
         if self.crash.is_some() {
             return Err(self.crashed());
         }
-        if !matches!(
-            request,
+        match request {
             Request::GetReal(_)
-                | Request::GetInteger(_)
-                | Request::GetBoolean(_)
-                | Request::GetString(_)
-        ) {
-            self.cache = None;
+            | Request::GetInteger(_)
+            | Request::GetBoolean(_)
+            | Request::GetString(_) => {}
+            Request::SetReal(vrs, _) => self.invalidate(ValueType::Real, vrs),
+            Request::SetInteger(vrs, _) => self.invalidate(ValueType::Integer, vrs),
+            Request::SetBoolean(vrs, _) => self.invalidate(ValueType::Boolean, vrs),
+            Request::SetString(vrs, _) => self.invalidate(ValueType::String, vrs),
+            _ => self.cache = None,
         }
         let mark = self.sink.mark();
         let Some(pipes) = self.pipes.as_mut() else {
@@ -288,7 +316,13 @@ impl IsolatedSlave {
         if self.crash.is_some() {
             return Err(self.crashed());
         }
-        self.cache = None;
+        match request {
+            Request::SetReal(vrs, _) => self.invalidate(ValueType::Real, vrs),
+            Request::SetInteger(vrs, _) => self.invalidate(ValueType::Integer, vrs),
+            Request::SetBoolean(vrs, _) => self.invalidate(ValueType::Boolean, vrs),
+            Request::SetString(vrs, _) => self.invalidate(ValueType::String, vrs),
+            _ => self.cache = None,
+        }
         let mark = self.sink.mark();
         let Some(pipes) = self.pipes.as_mut() else {
             return Err(self.crashed());
@@ -299,6 +333,35 @@ impl IsolatedSlave {
                 Ok(())
             }
             Err(e) => Err(self.lost(request.function(), e, mark)),
+        }
+    }
+
+    /// After a set of `vrs` of type `ty`: the fetched outputs that depend on them go, as
+    /// the FMU declares direct feedthrough (`<ModelStructure><Outputs>`, all inputs when
+    /// it declares none); a set of anything but an input drops every fetched value.
+    fn invalidate(&mut self, ty: ValueType, vrs: &[u32]) {
+        let Some(cache) = self.cache.as_mut() else {
+            return;
+        };
+        for vr in vrs {
+            let Some(dependents) = self.dependents.get(&(ty, *vr)) else {
+                self.cache = None;
+                return;
+            };
+            for (out_ty, out_vr) in dependents {
+                match out_ty {
+                    ValueType::Real => {
+                        cache.reals.remove(out_vr);
+                    }
+                    ValueType::Integer => {
+                        cache.integers.remove(out_vr);
+                    }
+                    ValueType::Boolean => {
+                        cache.booleans.remove(out_vr);
+                    }
+                    ValueType::String => {}
+                }
+            }
         }
     }
 
