@@ -374,3 +374,85 @@ fn the_proxy_answers_call_by_call_as_the_in_process_instance() {
     );
     assert_eq!(errors[0], errors[1]);
 }
+
+/// The host processes of a running master (its children).
+fn children(pid: u32) -> Vec<u32> {
+    std::fs::read_to_string(format!("/proc/{pid}/task/{pid}/children"))
+        .unwrap_or_default()
+        .split_whitespace()
+        .map(|p| p.parse().unwrap())
+        .collect()
+}
+
+#[test]
+fn sigint_ends_an_isolated_run_after_a_whole_row_and_ends_its_hosts() {
+    use std::process::Stdio;
+    use std::time::{Duration, Instant};
+
+    let dir = tempfile::tempdir().unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let ssp = chain_ssp(dir.path());
+    let out = dir.path().join("run.csv");
+    let child = Command::new(env!("CARGO_BIN_EXE_pgnn"))
+        .env("TMPDIR", tmp.path())
+        .args(["simulate", s(&ssp), "--step", "1e-3", "--stop-time", "1e6"])
+        .args([
+            "--record",
+            "src.y",
+            "--record",
+            "dst.y",
+            "--quiet",
+            "--isolate",
+        ])
+        .args(["--out", s(&out)])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Rows on disk (whole rows are flushed at least every 250 ms): the run is stepping.
+    let start = Instant::now();
+    loop {
+        let rows = names(dir.path())
+            .into_iter()
+            .filter(|n| n.starts_with(".run.csv.") && n.ends_with(".tmp"))
+            .filter_map(|n| std::fs::read_to_string(dir.path().join(n)).ok())
+            .map(|t| t.lines().count())
+            .max()
+            .unwrap_or(0);
+        if rows > 100 {
+            break;
+        }
+        assert!(start.elapsed() < Duration::from_secs(30), "no rows");
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let hosts = children(child.id());
+    assert_eq!(hosts.len(), 2, "one host process per FMU instance");
+    let status = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let o = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    // The hosts are in their own process group: the signal reached the master only, which
+    // ended the run as without --isolate.
+    assert_eq!(o.status.code(), Some(130), "{stderr}");
+    assert!(stderr.contains("interrupted by SIGINT"), "{stderr}");
+    assert!(!stderr.contains("crashed"), "{stderr}");
+    let text = std::fs::read_to_string(dir.path().join("run.csv.partial")).unwrap();
+    assert!(text.ends_with('\n'));
+    assert!(text.lines().count() > 100);
+    for line in text.lines().skip(1) {
+        assert_eq!(
+            line.split(',').filter(|x| x.parse::<f64>().is_ok()).count(),
+            3
+        );
+    }
+    for host in hosts {
+        assert!(
+            !Path::new(&format!("/proc/{host}")).exists(),
+            "host {host} outlived the master"
+        );
+    }
+    assert_eq!(names(tmp.path()), Vec::<String>::new());
+}
