@@ -146,6 +146,16 @@ def build_c_fmu(dest_dir):
     )
 
 
+CRASHER_DIR = ROOT / "tests" / "plants" / "crasher"
+
+
+def build_crasher_fmu(dest_dir):
+    """Compiles tests/plants/crasher/crasher.c (an FMU that segfaults, aborts or calls
+    _exit(3) in fmi2DoStep at its parameter crash_at, as crash_mode 1, 2, 3 selects) into
+    dest_dir/Crasher.fmu."""
+    return compile_c_fmu(CRASHER_DIR / "crasher.c", CRASHER_DIR / "modelDescription.xml", dest_dir, "Crasher")
+
+
 MOTOR8_DIR = ROOT / "tests" / "plants" / "motor8"
 # Variant -> (compile define, modelDescription, FMU name).
 MOTOR8_VARIANTS = {
