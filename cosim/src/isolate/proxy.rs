@@ -1,6 +1,6 @@
 //! [`IsolatedSlave`]: the master's side of an FMU instance that runs in a host process.
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::io::{BufReader, BufWriter};
 use std::os::unix::ffi::OsStrExt;
 use std::os::unix::process::CommandExt;
@@ -50,12 +50,33 @@ fn cached<T: Copy>(values: &HashMap<u32, T>, vrs: &[u32], out: &mut [T]) -> bool
     true
 }
 
-/// Adds to `wanted` those of `vrs` that are in `outputs` and not yet in `wanted`.
-fn want(wanted: &mut Vec<u32>, outputs: &[u32], vrs: &[u32]) {
-    for vr in vrs {
-        if outputs.contains(vr) && !wanted.contains(vr) {
-            wanted.push(*vr);
+/// The outputs read since the last step, in the order first read.
+#[derive(Debug, Default)]
+struct Wanted {
+    refs: OutputRefs,
+    seen: HashSet<(ValueType, u32)>,
+}
+
+impl Wanted {
+    /// Adds those of `vrs` (of type `ty`) that are `outputs` and not yet wanted.
+    fn add(&mut self, outputs: &HashSet<(ValueType, u32)>, ty: ValueType, vrs: &[u32]) {
+        for vr in vrs {
+            let key = (ty, *vr);
+            if outputs.contains(&key) && self.seen.insert(key) {
+                match ty {
+                    ValueType::Real => self.refs.reals.push(*vr),
+                    ValueType::Integer => self.refs.integers.push(*vr),
+                    ValueType::Boolean => self.refs.booleans.push(*vr),
+                    ValueType::String => {}
+                }
+            }
         }
+    }
+
+    /// The wanted outputs, for the next step; starts again empty.
+    fn take(&mut self) -> OutputRefs {
+        self.seen.clear();
+        std::mem::take(&mut self.refs)
     }
 }
 
@@ -84,12 +105,12 @@ pub struct IsolatedSlave {
     time: Option<f64>,
     /// What the crash was, kept so that every later call fails with the same message.
     crash: Option<Crash>,
-    /// The output value references by type, the ones worth fetching with a step.
-    outputs: OutputRefs,
+    /// The outputs (Real, Integer, Boolean), the values worth fetching with a step.
+    outputs: HashSet<(ValueType, u32)>,
     /// The outputs read since the last step: fetched with the next one.
-    wanted: OutputRefs,
+    wanted: Wanted,
     /// The values fetched with the last step, valid until the next call other than a get
-    /// or a set of an input they do not depend on.
+    /// or a set of an input they depend on.
     cache: Option<Cache>,
     /// For each input (type, value reference): the outputs that depend on it directly.
     dependents: HashMap<(ValueType, u32), Vec<(ValueType, u32)>>,
@@ -147,18 +168,11 @@ impl IsolatedSlave {
             return Err(host_error("the host process has no pipes".into()));
         };
         let variables = unpacked.variables();
-        let of = |ty: ValueType| -> Vec<u32> {
-            variables
-                .iter()
-                .filter(|v| v.causality == Causality::Output && v.value_type == ty)
-                .map(|v| v.value_reference)
-                .collect()
-        };
-        let outputs = OutputRefs {
-            reals: of(ValueType::Real),
-            integers: of(ValueType::Integer),
-            booleans: of(ValueType::Boolean),
-        };
+        let outputs = variables
+            .iter()
+            .filter(|v| v.causality == Causality::Output && v.value_type != ValueType::String)
+            .map(|v| (v.value_type, v.value_reference))
+            .collect();
         let mut dependents: HashMap<(ValueType, u32), Vec<(ValueType, u32)>> = variables
             .iter()
             .filter(|v| v.causality == Causality::Input)
@@ -192,7 +206,7 @@ impl IsolatedSlave {
             time: None,
             crash: None,
             outputs,
-            wanted: OutputRefs::default(),
+            wanted: Wanted::default(),
             cache: None,
             dependents,
             fetched: None,
@@ -526,7 +540,7 @@ impl Slave for IsolatedSlave {
         let request = Request::DoStep {
             t,
             h,
-            then_get: std::mem::take(&mut self.wanted),
+            then_get: self.wanted.take(),
         };
         self.fetched = None;
         match self.call(&request)? {
@@ -565,7 +579,7 @@ impl Slave for IsolatedSlave {
     }
     fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
         self.check_len("fmi2GetReal", vrs.len(), out.len())?;
-        want(&mut self.wanted.reals, &self.outputs.reals, vrs);
+        self.wanted.add(&self.outputs, ValueType::Real, vrs);
         if self
             .cache
             .as_ref()
@@ -587,7 +601,7 @@ impl Slave for IsolatedSlave {
     }
     fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
         self.check_len("fmi2GetInteger", vrs.len(), out.len())?;
-        want(&mut self.wanted.integers, &self.outputs.integers, vrs);
+        self.wanted.add(&self.outputs, ValueType::Integer, vrs);
         if self
             .cache
             .as_ref()
@@ -609,7 +623,7 @@ impl Slave for IsolatedSlave {
     }
     fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<()> {
         self.check_len("fmi2GetBoolean", vrs.len(), out.len())?;
-        want(&mut self.wanted.booleans, &self.outputs.booleans, vrs);
+        self.wanted.add(&self.outputs, ValueType::Boolean, vrs);
         if self
             .cache
             .as_ref()
