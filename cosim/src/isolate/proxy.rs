@@ -270,17 +270,7 @@ impl IsolatedSlave {
         if self.crash.is_some() {
             return Err(self.crashed());
         }
-        match request {
-            Request::GetReal(_)
-            | Request::GetInteger(_)
-            | Request::GetBoolean(_)
-            | Request::GetString(_) => {}
-            Request::SetReal(vrs, _) => self.invalidate(ValueType::Real, vrs),
-            Request::SetInteger(vrs, _) => self.invalidate(ValueType::Integer, vrs),
-            Request::SetBoolean(vrs, _) => self.invalidate(ValueType::Boolean, vrs),
-            Request::SetString(vrs, _) => self.invalidate(ValueType::String, vrs),
-            _ => self.cache = None,
-        }
+        self.forget_for(request);
         let mark = self.sink.mark();
         let Some(pipes) = self.pipes.as_mut() else {
             return Err(self.crashed());
@@ -330,13 +320,7 @@ impl IsolatedSlave {
         if self.crash.is_some() {
             return Err(self.crashed());
         }
-        match request {
-            Request::SetReal(vrs, _) => self.invalidate(ValueType::Real, vrs),
-            Request::SetInteger(vrs, _) => self.invalidate(ValueType::Integer, vrs),
-            Request::SetBoolean(vrs, _) => self.invalidate(ValueType::Boolean, vrs),
-            Request::SetString(vrs, _) => self.invalidate(ValueType::String, vrs),
-            _ => self.cache = None,
-        }
+        self.forget_for(request);
         let mark = self.sink.mark();
         let Some(pipes) = self.pipes.as_mut() else {
             return Err(self.crashed());
@@ -347,6 +331,22 @@ impl IsolatedSlave {
                 Ok(())
             }
             Err(e) => Err(self.lost(request.function(), e, mark)),
+        }
+    }
+
+    /// Drops the fetched values `request` may change: none for a get, those that depend
+    /// on what a set sets, all for anything else.
+    fn forget_for(&mut self, request: &Request) {
+        match request {
+            Request::GetReal(_)
+            | Request::GetInteger(_)
+            | Request::GetBoolean(_)
+            | Request::GetString(_) => {}
+            Request::SetReal(vrs, _) => self.invalidate(ValueType::Real, vrs),
+            Request::SetInteger(vrs, _) => self.invalidate(ValueType::Integer, vrs),
+            Request::SetBoolean(vrs, _) => self.invalidate(ValueType::Boolean, vrs),
+            Request::SetString(vrs, _) => self.invalidate(ValueType::String, vrs),
+            _ => self.cache = None,
         }
     }
 
