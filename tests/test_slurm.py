@@ -144,7 +144,7 @@ def summary_without_wall_time(path):
 def test_a_sweep_as_a_job_array_equals_the_local_run_and_reruns_only_the_failed_set(cluster, pgnn, tmp_path):
     fmu = compile_c_fmu(CRASHER / "crasher.c", CRASHER / "modelDescription.xml", tmp_path, "Crasher")
     sets = tmp_path / "sets.csv"
-    rows = ["name,k,crash_at"] + [f"p{i:02},{0.5 + 0.25 * i},{0.5 if i == 7 else -1}" for i in range(16)]
+    rows = ["name,k,crash_mode,crash_at"] + [f"p{i:02},{0.5 + 0.25 * i},{1 if i == 7 else 0},0.5" for i in range(16)]
     sets.write_text("\n".join(rows) + "\n")
     common = [str(pgnn), "batch", str(fmu), "--sets", str(sets), "--step", "0.01",
               "--summary", "y:final,mean,rms", "--timeout", "60"]

@@ -38,6 +38,10 @@ enum Command {
     /// Run one system for every parameter set (row) of a CSV, each set in its own process,
     /// on all cores or as a Slurm job array; summary.csv and heat maps.
     Batch(Box<commands::batch::Args>),
+    /// The host process of one isolated FMU (`simulate --isolate` starts it): speaks the
+    /// master's protocol on stdin and stdout.
+    #[command(hide = true)]
+    FmuHost,
 }
 
 fn main() -> ExitCode {
@@ -53,6 +57,7 @@ fn main() -> ExitCode {
         Command::Reproduce(args) => commands::reproduce::run(&args),
         Command::Simulate(args) => commands::simulate::run(&args),
         Command::Batch(args) => commands::batch::run(&args),
+        Command::FmuHost => pgnn_cosim::isolate::serve_stdio().map_err(Into::into),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -31,13 +31,13 @@ fn a_crashing_aborting_failing_or_hanging_set_fails_alone() {
     let sets = dir.path().join("sets.csv");
     std::fs::write(
         &sets,
-        "name,k,crash_at,abort_at,hang_at,fail_at\n\
-         first,2,-1,-1,-1,-1\n\
-         segv,1,0.5,-1,-1,-1\n\
-         abort,1,-1,0.3,-1,-1\n\
-         hang,1,-1,-1,0.2,-1\n\
-         error,1,-1,-1,-1,0.4\n\
-         last,3,-1,-1,-1,-1\n",
+        "name,k,crash_mode,crash_at\n\
+         first,2,0,-1\n\
+         segv,1,1,0.55\n\
+         abort,1,2,0.35\n\
+         hang,1,4,0.25\n\
+         error,1,5,0.45\n\
+         last,3,0,-1\n",
     )
     .unwrap();
     let out = dir.path().join("out");
@@ -114,10 +114,10 @@ fn a_crashing_aborting_failing_or_hanging_set_fails_alone() {
         assert!(files.contains(&partial), "{files:?}");
         let text = std::fs::read_to_string(out.join(&partial)).unwrap();
         assert!(
-            text.starts_with("time,y\n") && text.ends_with('\n'),
+            text.starts_with("time,y,steps\n") && text.ends_with('\n'),
             "{name}: {text}"
         );
-        assert!(text.lines().skip(1).all(|l| l.split(',').count() == 2));
+        assert!(text.lines().skip(1).all(|l| l.split(',').count() == 3));
     }
     // The error run flushed every row before its failure at t = 0.4.
     let error_rows = std::fs::read_to_string(out.join("error.csv.partial")).unwrap();

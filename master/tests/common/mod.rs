@@ -55,8 +55,9 @@ fn pack_fmu(dir: &Path, name: &str, source_dir: &Path, identifier: &str, so: &Pa
     fmu
 }
 
-/// `dir/Crasher.fmu`: tests/plants/crasher (y = k t; segfaults, aborts, hangs or fails
-/// in fmi2DoStep past `crash_at`, `abort_at`, `hang_at`, `fail_at`).
+/// `dir/Crasher.fmu`: tests/plants/crasher (y integrates k u, y = k t by default; in the
+/// fmi2DoStep that would pass `crash_at` it segfaults, aborts, `_exit`s, hangs or fails
+/// as `crash_mode` 1..=5 selects).
 pub fn crasher_fmu(dir: &Path) -> PathBuf {
     let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/plants/crasher");
     let so = compile_so(&source.join("crasher.c"), &dir.join("crasher.so"));

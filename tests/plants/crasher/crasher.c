@@ -1,15 +1,16 @@
 /*
- * A C FMU that misbehaves on request, to test that `pgnn batch` contains what one set
- * does: y = k * t, and fmi2DoStep, once the step starts at or past the time a parameter
- * gives (a negative time: never),
- *   crash_at: writes through a null pointer (SIGSEGV),
- *   abort_at: calls abort() (SIGABRT),
- *   hang_at:  never returns (waits for signals forever; only SIGKILL ends it),
- *   fail_at:  returns fmi2Error (an ordinary failure, for comparison).
+ * An FMU that misbehaves on purpose, for the crash containment of `pgnn simulate --isolate`
+ * and `pgnn batch`: the step that would pass the parameter crash_at segfaults (crash_mode 1),
+ * aborts (2), calls _exit(3) (3), never returns (4: waits for signals; only a kill ends it)
+ * or returns fmi2Error (5: an ordinary failure, for comparison), after logging a warning
+ * that says so; crash_mode 0 never misbehaves. Otherwise it integrates k*u: y is the sum of
+ * k*u*h over the completed steps (y = k t for the default u = 1), steps their count.
  *
- * Value references (Real): 0 y (output), 1 k, 2 crash_at, 3 abort_at, 4 hang_at, 5 fail_at.
+ * Value references: Real 0 u (input), 1 y (output), 2 crash_at, 3 k (parameters);
+ * Integer 0 crash_mode (parameter), 1 steps (output).
  */
 #include <signal.h>
+#include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -42,31 +43,38 @@ typedef struct {
 } fmi2CallbackFunctions;
 
 #define EXPORT __attribute__((visibility("default")))
-#define GUID "{3c0d5a21-crasher-c-fmu-0001}"
+#define GUID "{8d2f4c6a-crasher-c-fmu-0001}"
 
-enum { NR = 6 };
 typedef struct {
     fmi2CallbackFunctions cb;
     char name[128];
-    double r[NR];
-    double t;
+    double u, y, crash_at, k;
+    int crash_mode, steps, initialized;
 } Instance;
+
+#define LOG(c, status, cat, ...) (c)->cb.logger((c)->cb.componentEnvironment, (c)->name, status, cat, __VA_ARGS__)
+
+/* A pointer the optimizer cannot prove null, so the store is a real invalid access. */
+static int *volatile nowhere = NULL;
 
 EXPORT const char *fmi2GetTypesPlatform(void) { return "default"; }
 EXPORT const char *fmi2GetVersion(void) { return "2.0"; }
 
 EXPORT fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, fmi2String res,
                                      const fmi2CallbackFunctions *f, fmi2Boolean visible, fmi2Boolean loggingOn) {
-    (void)res; (void)visible; (void)loggingOn;
-    if (f == NULL || f->allocateMemory == NULL || type != fmi2CoSimulation) return NULL;
-    if (guid == NULL || strcmp(guid, GUID) != 0) return NULL;
+    (void)visible; (void)loggingOn; (void)res;
+    if (f == NULL || f->logger == NULL || f->allocateMemory == NULL) return NULL;
+    if (type != fmi2CoSimulation || guid == NULL || strcmp(guid, GUID) != 0) {
+        f->logger(f->componentEnvironment, name, fmi2Error, "logStatusError", "co-simulation with GUID %s only", GUID);
+        return NULL;
+    }
     Instance *c = f->allocateMemory(1, sizeof(Instance));
     if (c == NULL) return NULL;
     c->cb = *f;
     snprintf(c->name, sizeof c->name, "%s", name ? name : "");
-    c->r[0] = 0.0;
-    c->r[1] = 1.0;
-    for (int i = 2; i < NR; i++) c->r[i] = -1.0;
+    c->crash_at = 0.5;
+    c->u = 1.0;
+    c->k = 1.0;
     return c;
 }
 
@@ -79,70 +87,113 @@ EXPORT fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean on, size_t n,
     (void)c; (void)on; (void)n; (void)cats;
     return fmi2OK;
 }
-
-EXPORT fmi2Status fmi2SetupExperiment(fmi2Component comp, fmi2Boolean tolDef, fmi2Real tol, fmi2Real start,
+EXPORT fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean tolDef, fmi2Real tol, fmi2Real start,
                                       fmi2Boolean stopDef, fmi2Real stop) {
-    Instance *c = comp;
-    (void)tolDef; (void)tol; (void)stopDef; (void)stop;
-    c->t = start;
+    (void)c; (void)tolDef; (void)tol; (void)start; (void)stopDef; (void)stop;
     return fmi2OK;
 }
-
 EXPORT fmi2Status fmi2EnterInitializationMode(fmi2Component c) { (void)c; return fmi2OK; }
 EXPORT fmi2Status fmi2ExitInitializationMode(fmi2Component comp) {
     Instance *c = comp;
-    c->r[0] = c->r[1] * c->t;
+    c->initialized = 1;
     return fmi2OK;
 }
 EXPORT fmi2Status fmi2Terminate(fmi2Component c) { (void)c; return fmi2OK; }
-EXPORT fmi2Status fmi2Reset(fmi2Component c) { (void)c; return fmi2Error; }
+EXPORT fmi2Status fmi2Reset(fmi2Component comp) {
+    Instance *c = comp;
+    c->y = 0.0;
+    c->steps = 0;
+    c->initialized = 0;
+    return fmi2OK;
+}
 
 EXPORT fmi2Status fmi2GetReal(fmi2Component comp, const fmi2ValueReference vr[], size_t n, fmi2Real v[]) {
     Instance *c = comp;
     for (size_t i = 0; i < n; i++) {
-        if (vr[i] >= NR) return fmi2Error;
-        v[i] = c->r[vr[i]];
+        switch (vr[i]) {
+        case 0: v[i] = c->u; break;
+        case 1: v[i] = c->y; break;
+        case 2: v[i] = c->crash_at; break;
+        case 3: v[i] = c->k; break;
+        default: LOG(c, fmi2Error, "logStatusError", "fmi2GetReal: unknown value reference %u", vr[i]); return fmi2Error;
+        }
     }
     return fmi2OK;
 }
-
 EXPORT fmi2Status fmi2SetReal(fmi2Component comp, const fmi2ValueReference vr[], size_t n, const fmi2Real v[]) {
     Instance *c = comp;
     for (size_t i = 0; i < n; i++) {
-        if (vr[i] == 0 || vr[i] >= NR) return fmi2Error;
-        c->r[vr[i]] = v[i];
+        if (vr[i] == 0) c->u = v[i];
+        else if (vr[i] == 2 && !c->initialized) c->crash_at = v[i];
+        else if (vr[i] == 3 && !c->initialized) c->k = v[i];
+        else { LOG(c, fmi2Error, "logStatusError", "fmi2SetReal: value reference %u cannot be set now", vr[i]); return fmi2Error; }
     }
     return fmi2OK;
 }
-
-static int past(double at, double t) { return at >= 0.0 && t >= at; }
+EXPORT fmi2Status fmi2GetInteger(fmi2Component comp, const fmi2ValueReference vr[], size_t n, fmi2Integer v[]) {
+    Instance *c = comp;
+    for (size_t i = 0; i < n; i++) {
+        if (vr[i] == 0) v[i] = c->crash_mode;
+        else if (vr[i] == 1) v[i] = c->steps;
+        else return fmi2Error;
+    }
+    return fmi2OK;
+}
+EXPORT fmi2Status fmi2SetInteger(fmi2Component comp, const fmi2ValueReference vr[], size_t n, const fmi2Integer v[]) {
+    Instance *c = comp;
+    for (size_t i = 0; i < n; i++) {
+        if (vr[i] == 0 && !c->initialized) c->crash_mode = v[i];
+        else { LOG(c, fmi2Error, "logStatusError", "fmi2SetInteger: value reference %u cannot be set now", vr[i]); return fmi2Error; }
+    }
+    return fmi2OK;
+}
+EXPORT fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Boolean v[]) {
+    (void)c; (void)vr; (void)v;
+    return n == 0 ? fmi2OK : fmi2Error;
+}
+EXPORT fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Boolean v[]) {
+    (void)c; (void)vr; (void)v;
+    return n == 0 ? fmi2OK : fmi2Error;
+}
+EXPORT fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2String v[]) {
+    (void)c; (void)vr; (void)v;
+    return n == 0 ? fmi2OK : fmi2Error;
+}
+EXPORT fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2String v[]) {
+    (void)c; (void)vr; (void)v;
+    return n == 0 ? fmi2OK : fmi2Error;
+}
 
 EXPORT fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real t, fmi2Real h, fmi2Boolean noSetPrior) {
     Instance *c = comp;
     (void)noSetPrior;
-    if (past(c->r[2], t)) {
-        volatile int *null = NULL;
-        *null = 1;
+    if (c->crash_mode != 0 && t + h > c->crash_at) {
+        static const char *how[] = {"", "segfaulting", "aborting", "calling _exit(3)", "hanging", "failing"};
+        int mode = c->crash_mode >= 1 && c->crash_mode <= 5 ? c->crash_mode : 1;
+        LOG(c, fmi2Warning, "logStatusWarning", "%s at t = %g as crash_mode %d asks", how[mode], t, c->crash_mode);
+        switch (mode) {
+        case 2: abort();
+        case 3: _exit(3);
+        case 4: for (;;) pause();
+        case 5: LOG(c, fmi2Error, "logStatusError", "failing at t = %g as crash_mode 5 asks", t); return fmi2Error;
+        default: *nowhere = 1; abort();
+        }
     }
-    if (past(c->r[3], t)) abort();
-    if (past(c->r[4], t)) {
-        for (;;) pause();
-    }
-    if (past(c->r[5], t)) {
-        if (c->cb.logger) c->cb.logger(c->cb.componentEnvironment, c->name, fmi2Error, "logStatusError", "failing at t = %g as asked", t);
-        return fmi2Error;
-    }
-    c->t = t + h;
-    c->r[0] = c->r[1] * c->t;
+    c->y += c->k * c->u * h;
+    c->steps += 1;
     return fmi2OK;
 }
 
-EXPORT fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Integer v[]) { (void)c; (void)vr; (void)v; return n == 0 ? fmi2OK : fmi2Error; }
-EXPORT fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Integer v[]) { (void)c; (void)vr; (void)v; return n == 0 ? fmi2OK : fmi2Error; }
-EXPORT fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Boolean v[]) { (void)c; (void)vr; (void)v; return n == 0 ? fmi2OK : fmi2Error; }
-EXPORT fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Boolean v[]) { (void)c; (void)vr; (void)v; return n == 0 ? fmi2OK : fmi2Error; }
-EXPORT fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2String v[]) { (void)c; (void)vr; (void)v; return n == 0 ? fmi2OK : fmi2Error; }
-EXPORT fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2String v[]) { (void)c; (void)vr; (void)v; return n == 0 ? fmi2OK : fmi2Error; }
+EXPORT fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind k, fmi2Boolean *v) {
+    (void)c; (void)k; (void)v;
+    return fmi2Discard;
+}
+EXPORT fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind k, fmi2Real *v) {
+    (void)c; (void)k; (void)v;
+    return fmi2Discard;
+}
+
+/* The rest of the FMI 2.0 API, unsupported (canGetAndSetFMUstate is false). */
 EXPORT fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *s) { (void)c; (void)s; return fmi2Error; }
 EXPORT fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate s) { (void)c; (void)s; return fmi2Error; }
 EXPORT fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *s) { (void)c; (void)s; return fmi2Error; }
@@ -154,7 +205,5 @@ EXPORT fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueRe
 EXPORT fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Integer o[], fmi2Real v[]) { (void)c; (void)vr; (void)n; (void)o; (void)v; return fmi2Error; }
 EXPORT fmi2Status fmi2CancelStep(fmi2Component c) { (void)c; return fmi2Error; }
 EXPORT fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind k, fmi2Status *v) { (void)c; (void)k; (void)v; return fmi2Discard; }
-EXPORT fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind k, fmi2Real *v) { (void)c; (void)k; (void)v; return fmi2Discard; }
 EXPORT fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind k, fmi2Integer *v) { (void)c; (void)k; (void)v; return fmi2Discard; }
-EXPORT fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind k, fmi2Boolean *v) { (void)c; (void)k; (void)v; return fmi2Discard; }
 EXPORT fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind k, fmi2String *v) { (void)c; (void)k; (void)v; return fmi2Discard; }

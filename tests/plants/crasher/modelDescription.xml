@@ -1,35 +1,42 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Crasher" guid="{3c0d5a21-crasher-c-fmu-0001}"
-  description="y = k t; fmi2DoStep segfaults, aborts, hangs or fails past the time a parameter gives"
+<fmiModelDescription fmiVersion="2.0" modelName="Crasher" guid="{8d2f4c6a-crasher-c-fmu-0001}"
+  description="Integrates k u; segfaults, aborts, exits, hangs or fails in fmi2DoStep at crash_at as crash_mode selects"
   generationTool="hand-written" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="crasher" canHandleVariableCommunicationStepSize="true"/>
-  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.1"/>
+  <LogCategories>
+    <Category name="logStatusWarning"/>
+    <Category name="logStatusError"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="y" valueReference="0" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="k" valueReference="1" causality="parameter" variability="fixed">
+    <ScalarVariable name="u" valueReference="0" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
+    <ScalarVariable name="y" valueReference="1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
     <ScalarVariable name="crash_at" valueReference="2" causality="parameter" variability="fixed">
-      <Real start="-1"/>
+      <Real start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="abort_at" valueReference="3" causality="parameter" variability="fixed">
-      <Real start="-1"/>
+    <ScalarVariable name="k" valueReference="3" causality="parameter" variability="fixed">
+      <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="hang_at" valueReference="4" causality="parameter" variability="fixed">
-      <Real start="-1"/>
+    <ScalarVariable name="crash_mode" valueReference="0" causality="parameter" variability="fixed"
+      description="0 none, 1 segfault, 2 abort, 3 _exit(3), 4 hang, 5 fmi2Error">
+      <Integer start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="fail_at" valueReference="5" causality="parameter" variability="fixed">
-      <Real start="-1"/>
+    <ScalarVariable name="steps" valueReference="1" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="1" dependencies=""/>
+      <Unknown index="2" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="1" dependencies="2"/>
+      <Unknown index="2" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
