@@ -4,28 +4,15 @@
 
 mod common;
 
-use common::{fmi, vr};
+use common::{fmi, trained, vr};
 use fmi2_testkit::{Fmi2Status, file_uri};
 use pgnn_models::FeedforwardModel;
 use pgnn_network::{Activation, Kind};
 use pgnn_physics::closed_loop::{ClosedLoop, Reference};
 use pgnn_physics::feedback::FeedbackController;
-use pgnn_physics::identification::{ExperimentConfig, Split, fit_friction, run_experiment};
 use pgnn_physics::params::{PlantParams, TS};
 use pgnn_physics::plant::Plant;
 use pgnn_physics::trajectory::{BackAndForth, Preset};
-use pgnn_training::train::{TrainConfig, train};
-
-fn trained(kind: Kind, activation: Activation) -> FeedforwardModel {
-    let data = run_experiment(&PlantParams::default(), &ExperimentConfig::paper(0)).unwrap();
-    let split = Split::paper(data.usable());
-    let friction = fit_friction(&data, split.train.clone());
-    let config = TrainConfig {
-        restarts: 2,
-        ..TrainConfig::paper(kind, activation, 2, 5)
-    };
-    train(&data, &split, &config, &friction, &|| {}).model_file(&config)
-}
 
 #[test]
 fn the_fmu_runs_learned_models_bit_for_bit_like_the_rust_inference() {

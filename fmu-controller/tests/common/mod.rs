@@ -6,6 +6,11 @@ use std::sync::OnceLock;
 use fmi2_testkit::{Fmi, cdylib};
 use fmu_controller::PgnnController;
 use fmu_export::Model;
+use pgnn_models::FeedforwardModel;
+use pgnn_network::{Activation, Kind};
+use pgnn_physics::identification::{ExperimentConfig, Split, fit_friction, run_experiment};
+use pgnn_physics::params::PlantParams;
+use pgnn_training::train::{TrainConfig, train};
 
 pub fn guid() -> String {
     fmu_export::guid::<PgnnController>()
@@ -30,4 +35,17 @@ pub fn vr(name: &str) -> u32 {
         .find(|v| v.name == name)
         .unwrap_or_else(|| panic!("no variable {name}"))
         .value_reference
+}
+
+/// A network of `kind` with 2 hidden neurons trained as the study trains it (the paper's
+/// identification experiment and trainlm), with 2 restarts instead of 50.
+pub fn trained(kind: Kind, activation: Activation) -> FeedforwardModel {
+    let data = run_experiment(&PlantParams::default(), &ExperimentConfig::paper(0)).unwrap();
+    let split = Split::paper(data.usable());
+    let friction = fit_friction(&data, split.train.clone());
+    let config = TrainConfig {
+        restarts: 2,
+        ..TrainConfig::paper(kind, activation, 2, 5)
+    };
+    train(&data, &split, &config, &friction, &|| {}).model_file(&config)
 }

@@ -83,7 +83,9 @@ unsafe fn set_values<M: Model, R: Copy, T>(
             }
             let vrs = std::slice::from_raw_parts(vr, nvr);
             let raw = std::slice::from_raw_parts(values, nvr);
-            let mut checked = Vec::with_capacity(nvr);
+            // Two passes over the caller's arrays (check all, then convert again and
+            // write) instead of collecting the checked values: a set call allocates
+            // nothing, which a real-time host stepping the FMU needs.
             for (&r, &raw) in vrs.iter().zip(raw) {
                 let Some(var) = find(M::INFO.variables, base, r) else {
                     return inst.reject(function, &format!("unknown {base} value reference {r}"));
@@ -97,9 +99,9 @@ unsafe fn set_values<M: Model, R: Copy, T>(
                 if let Err(why) = settable(var, inst.state).and_then(|()| check(var, &value)) {
                     return inst.reject(function, &why);
                 }
-                checked.push((r, value));
             }
-            for (r, value) in checked {
+            for (&r, &raw) in vrs.iter().zip(raw) {
+                let value = convert(raw).expect("converted in the first pass");
                 if let Err(why) = write(&mut inst.model, r, value) {
                     return inst.reject(function, &why);
                 }
