@@ -76,6 +76,33 @@ fn percentiles(ns: &mut [u64]) -> [u64; 4] {
     [at(500), at(990), at(999), ns[ns.len() - 1]]
 }
 
+/// The times this thread was switched out so far, voluntarily and not (Linux's
+/// `/proc/thread-self/status`; zero elsewhere): what puts a sample in the tail.
+fn context_switches() -> [u64; 2] {
+    let status = std::fs::read_to_string("/proc/thread-self/status").unwrap_or_default();
+    let field = |name: &str| {
+        status
+            .lines()
+            .find_map(|l| l.strip_prefix(name))
+            .and_then(|v| v.trim().parse().ok())
+            .unwrap_or(0)
+    };
+    [
+        field("voluntary_ctxt_switches:"),
+        field("nonvoluntary_ctxt_switches:"),
+    ]
+}
+
+/// One run's figures.
+struct Run {
+    /// p50, p99, p99.9, max [ns].
+    percentiles: [u64; 4],
+    /// Samples of more than [`TARGET_P999_NS`].
+    over_target: usize,
+    /// Context switches of the thread during the timed loop (voluntary, involuntary).
+    switches: [u64; 2],
+}
+
 /// A buffer of `n` latencies, every page written.
 fn buffer(n: usize) -> Vec<u64> {
     let mut v = Vec::with_capacity(n);
@@ -95,7 +122,7 @@ fn clock_pairs(n: usize) -> [u64; 4] {
 }
 
 /// One run of `n` samples of the controller with `model` through the C API.
-fn run(model: &FeedforwardModel, n: usize) -> [u64; 4] {
+fn run(model: &FeedforwardModel, n: usize) -> Run {
     let kind = model.kind();
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join(format!("{kind}.json")), model.to_json()).unwrap();
@@ -112,6 +139,7 @@ fn run(model: &FeedforwardModel, n: usize) -> [u64; 4] {
     let mut plant = Plant::nominal(PlantParams::default()).unwrap();
     let mut ns = buffer(n);
     let mut max_u: f64 = 0.0;
+    let before = context_switches();
     for (k, slot) in ns.iter_mut().enumerate() {
         let y = plant.y();
         let mut u = f64::NAN;
@@ -130,8 +158,14 @@ fn run(model: &FeedforwardModel, n: usize) -> [u64; 4] {
         plant.step(black_box(u));
         max_u = max_u.max(u.abs());
     }
+    let after = context_switches();
     assert!(max_u > 1.0, "{kind}: the controller acts ({max_u} N)");
-    percentiles(&mut ns)
+    let percentiles = percentiles(&mut ns);
+    Run {
+        percentiles,
+        over_target: ns.len() - ns.partition_point(|&t| t <= TARGET_P999_NS),
+        switches: [after[0] - before[0], after[1] - before[1]],
+    }
 }
 
 fn us(ns: u64) -> String {
@@ -176,7 +210,8 @@ fn main() {
     for (name, model) in &models {
         let mut p999 = Vec::new();
         for r in 1..=o.runs {
-            let [p50, p99, p999_, max] = run(model, o.samples);
+            let figures = run(model, o.samples);
+            let [p50, p99, p999_, max] = figures.percentiles;
             let [c50, _, c999, cmax] = clock_pairs(o.samples);
             let verdict = if p999_ < TARGET_P999_NS {
                 "met"
@@ -184,11 +219,16 @@ fn main() {
                 "missed"
             };
             println!(
-                "{name:<20} run {r}: p50 {} | p99 {} | p99.9 {} | max {} | clock pair p50 {} p99.9 {} max {} | p99.9 < 1 us: {verdict}",
+                "{name:<20} run {r}: p50 {} | p99 {} | p99.9 {} | max {} | {} samples > 1 us, \
+                 thread switched out {} + {} times (voluntary + preempted) | clock pair p50 {} \
+                 p99.9 {} max {} | p99.9 < 1 us: {verdict}",
                 us(p50),
                 us(p99),
                 us(p999_),
                 us(max),
+                figures.over_target,
+                figures.switches[0],
+                figures.switches[1],
                 us(c50),
                 us(c999),
                 us(cmax),
