@@ -86,8 +86,15 @@ struct InProcess {
 
 impl InProcess {
     /// Instantiated with `resources`, `feedforward` set, initialized at t = 0 with enough
-    /// nominal cycles for `samples`; every logging category on or logging off.
-    fn new(resources: &str, feedforward: &str, samples: usize, logging: bool) -> InProcess {
+    /// nominal cycles for `samples` (or `trajectory = "external"` starting at `r0` when
+    /// `external` is given); every logging category on or logging off.
+    fn new(
+        resources: &str,
+        feedforward: &str,
+        samples: usize,
+        external: Option<f64>,
+        logging: bool,
+    ) -> InProcess {
         let messages = Box::new(Mutex::new(Vec::new()));
         let callbacks = callbacks(&messages);
         let name = CString::new("rt").unwrap();
@@ -120,6 +127,11 @@ impl InProcess {
             inst.ok(api::set_debug_logging::<M>(c, on, 0, std::ptr::null()));
             inst.ok(api::set_string::<M>(c, &vr("feedforward"), 1, &ff.as_ptr()));
             inst.ok(api::set_integer::<M>(c, &vr("cycles"), 1, &cycles));
+            if let Some(r0) = external {
+                let ext = CString::new("external").unwrap();
+                inst.ok(api::set_string::<M>(c, &vr("trajectory"), 1, &ext.as_ptr()));
+                inst.ok(api::set_real::<M>(c, &vr("r0"), 1, &r0));
+            }
             inst.ok(api::setup_experiment::<M>(
                 c, FMI2_FALSE, 0.0, 0.0, FMI2_FALSE, 0.0,
             ));
@@ -137,13 +149,21 @@ impl InProcess {
         self.messages.lock().unwrap().clone()
     }
 
-    /// Sample `k` as a real-time host runs it: set `y`, get `u`, step one sample.
-    fn sample(&self, k: usize, y: f64) -> f64 {
-        let (vy, vu) = (vr("y"), vr("u"));
+    /// Sample `k` as a real-time host runs it: set `y` (and `r_next` in the same call when
+    /// given), get `u`, step one sample.
+    fn sample(&self, k: usize, y: f64, r_next: Option<f64>) -> f64 {
+        let (inputs, vu) = ([vr("y"), vr("r_next")], vr("u"));
+        let values = [y, r_next.unwrap_or(0.0)];
+        let n = if r_next.is_some() { 2 } else { 1 };
         let mut u = f64::NAN;
-        // SAFETY: a live component, one value each.
+        // SAFETY: a live component, `n` values set, one got.
         unsafe {
-            self.ok(api::set_real::<M>(self.c, &vy, 1, &y));
+            self.ok(api::set_real::<M>(
+                self.c,
+                inputs.as_ptr(),
+                n,
+                values.as_ptr(),
+            ));
             self.ok(api::get_real::<M>(self.c, &vu, 1, &mut u));
             self.ok(api::do_step::<M>(self.c, k as f64 * TS, TS, FMI2_TRUE));
         }
@@ -162,19 +182,22 @@ const SAMPLES: usize = 10_000;
 
 /// Runs [`SAMPLES`] samples on a plant in process and returns the allocations made inside
 /// the three FMI calls of each sample; asserts `u` against the in-process closed loop, bit
-/// for bit, and that nothing was logged while running.
-fn allocations_while_running(model: &FeedforwardModel, logging: bool) -> u64 {
+/// for bit, and that nothing was logged while running. `external`: the reference is given
+/// as `r_next`, set with `y` in one call.
+fn allocations_while_running(model: &FeedforwardModel, external: bool, logging: bool) -> u64 {
     let kind = model.kind();
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join(format!("{kind}.json")), model.to_json()).unwrap();
-    let inst = InProcess::new(&file_uri(dir.path()), kind, SAMPLES, logging);
-    let logged = inst.messages().len();
     let cycles = (SAMPLES as f64 * TS / pgnn_physics::trajectory::NOMINAL_CYCLE_DURATION).ceil();
+    let reference = Reference::cycles(BackAndForth::preset(Preset::Nominal, TS), cycles as u64);
+    let r0 = external.then(|| reference.at(0));
+    let inst = InProcess::new(&file_uri(dir.path()), kind, SAMPLES, r0, logging);
+    let logged = inst.messages().len();
     let mut expected = ClosedLoop::new(
         Plant::nominal(PlantParams::default()).unwrap(),
         FeedbackController::pid(TS),
         model.clone(),
-        Reference::cycles(BackAndForth::preset(Preset::Nominal, TS), cycles as u64),
+        reference.clone(),
     )
     .with_force_limit(1e6);
     let mut plant = Plant::nominal(PlantParams::default()).unwrap();
@@ -182,7 +205,8 @@ fn allocations_while_running(model: &FeedforwardModel, logging: bool) -> u64 {
     for k in 0..SAMPLES {
         let y = plant.y();
         let before = allocations();
-        let u = inst.sample(k, y);
+        let r_next = external.then(|| reference.at(k as i64 + 1));
+        let u = inst.sample(k, y, r_next);
         allocated += allocations() - before;
         assert_eq!(
             u.to_bits(),
@@ -219,7 +243,7 @@ fn the_counting_allocator_sees_the_allocations_of_this_thread() {
     let before = allocations();
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join("friction.json"), friction().to_json()).unwrap();
-    let inst = InProcess::new(&file_uri(dir.path()), "friction", SAMPLES, true);
+    let inst = InProcess::new(&file_uri(dir.path()), "friction", SAMPLES, None, true);
     assert!(allocations() - before > 10, "{}", allocations() - before);
     drop(inst);
 }
@@ -228,7 +252,7 @@ fn the_counting_allocator_sees_the_allocations_of_this_thread() {
 fn a_sample_of_the_friction_compensator_allocates_nothing() {
     for logging in [false, true] {
         assert_eq!(
-            allocations_while_running(&friction(), logging),
+            allocations_while_running(&friction(), false, logging),
             0,
             "logging {logging}"
         );
@@ -241,7 +265,18 @@ fn a_sample_of_a_trained_pgnn2_allocates_nothing() {
     assert_eq!(model.kind(), "pgnn2");
     for logging in [false, true] {
         assert_eq!(
-            allocations_while_running(&model, logging),
+            allocations_while_running(&model, false, logging),
+            0,
+            "logging {logging}"
+        );
+    }
+}
+
+#[test]
+fn a_sample_with_the_external_reference_set_with_y_allocates_nothing() {
+    for logging in [false, true] {
+        assert_eq!(
+            allocations_while_running(&friction(), true, logging),
             0,
             "logging {logging}"
         );
