@@ -56,6 +56,18 @@ impl Parameters {
         vr::FB_BANDWIDTH => fb_bandwidth,
     }
 
+    /// The feedback controller, after the checks of `ts` and the feedback settings.
+    fn feedback(&self) -> Result<FeedbackController, String> {
+        if !(self.ts > 0.0) {
+            return Err(format!("invalid parameter `ts` = {}: must be > 0", self.ts));
+        }
+        let settings = FeedbackSettings {
+            gain: self.fb_gain,
+            bandwidth: self.fb_bandwidth,
+        };
+        FeedbackController::new(&settings, self.ts).map_err(|e| e.to_string())
+    }
+
     /// The internal reference, or `None` in external mode.
     fn reference(&self) -> Result<Option<Reference>, String> {
         let cycles = u64::try_from(self.cycles)
@@ -332,14 +344,7 @@ impl Model for PgnnController {
 
     fn exit_initialization(&mut self, log: &Logger) -> Result<(), String> {
         let p = &self.params;
-        if !(p.ts > 0.0) {
-            return Err(format!("invalid parameter `ts` = {}: must be > 0", p.ts));
-        }
-        let feedback = FeedbackSettings {
-            gain: p.fb_gain,
-            bandwidth: p.fb_bandwidth,
-        };
-        let feedback = FeedbackController::new(&feedback, p.ts).map_err(|e| e.to_string())?;
+        let feedback = p.feedback()?;
         let model = pgnn_models::load(
             &p.feedforward,
             &p.model_file,
@@ -374,6 +379,86 @@ impl Model for PgnnController {
             fraction_logged: false,
         });
         self.current.set(None);
+        Ok(())
+    }
+
+    /// A restored controller must be the one its parameters build: the parameters pass
+    /// the checks of initialization (`ts > 0`, feedback settings, trajectory, dither),
+    /// the feedback, dither, force limit and reference are what they give, the
+    /// feedforward model is one the model loader accepts for `feedforward` and `ts`
+    /// ([`FeedforwardModel::check_fits`]), and the running state is one stepping can
+    /// reach (a sample index `k >= 0`, an offset in `(-1, 0]`, finite signals). Before
+    /// initialization only the choices are checked; the rest is checked when it ends.
+    fn check_restored(&self) -> Result<(), String> {
+        use fmu_export::restore::{finite, same_configuration};
+        let p = &self.params;
+        for (name, value, allowed) in [
+            ("feedforward", &p.feedforward, KINDS),
+            ("trajectory", &p.trajectory, TRAJECTORIES),
+        ] {
+            if !value.is_empty() && !allowed.contains(&value.as_str()) {
+                return Err(format!(
+                    "unknown {name} `{value}`; expected one of {allowed:?}"
+                ));
+            }
+        }
+        finite("y, r_next", &[self.y, self.r_next])?;
+        let Some(run) = &self.running else {
+            return Ok(());
+        };
+        let feedback = p.feedback()?;
+        let restored = &run.controller;
+        let model = restored.feedforward().model();
+        model
+            .check_fits(&p.feedforward, p.ts)
+            .map_err(|why| format!("the feedforward model: {why}"))?;
+        let mut rebuilt = Controller::new(feedback, model.clone()).with_force_limit(p.force_limit);
+        if let Some(d) = p.dither()? {
+            rebuilt = rebuilt.with_dither(d);
+        }
+        // The feedback state, the feedforward's u(t-1) and the dither's generator, hold
+        // counter and value evolve.
+        same_configuration(
+            "controller",
+            restored,
+            &rebuilt,
+            &["x", "u_prev", "rng", "left", "value"],
+        )?;
+        finite("the feedback state", &restored.feedback().state())?;
+        finite(
+            "the feedforward's u(t-1)",
+            &[restored.feedforward().previous()],
+        )?;
+        if restored.dither().is_some_and(|d| !d.is_consistent()) {
+            return Err("the dither's hold counter or value is out of range".into());
+        }
+        let window = match (&run.reference, p.reference()?) {
+            (ReferenceSource::Internal(r, w), Some(expected)) if **r == expected => *w,
+            (ReferenceSource::External(hist), None) => Window {
+                next: 0.0,
+                now: hist[0],
+                prev: hist[1],
+                prev2: hist[2],
+            },
+            _ => return Err("the reference is not the one the trajectory parameters give".into()),
+        };
+        finite("the reference window", &window_values(&window))?;
+        if run.k < 0 {
+            return Err(format!("the sample index k = {} is negative", run.k));
+        }
+        if !(run.offset > -1.0 && run.offset <= 0.0) {
+            return Err(format!(
+                "the offset {} is not in (-1, 0] samples",
+                run.offset
+            ));
+        }
+        if let Some((w, out)) = &run.held {
+            finite("the held signals", &window_values(w))?;
+            finite(
+                "the held signals",
+                &[out.e, out.u_fb, out.u_ff, out.dither, out.u],
+            )?;
+        }
         Ok(())
     }
 
@@ -431,4 +516,9 @@ impl Model for PgnnController {
         run.held = if step.ends_at_instant() { None } else { last };
         Ok(())
     }
+}
+
+/// The four samples of a reference window.
+fn window_values(w: &Window) -> [f64; 4] {
+    [w.next, w.now, w.prev, w.prev2]
 }

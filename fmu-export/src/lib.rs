@@ -26,6 +26,7 @@ mod instance;
 mod logger;
 mod model;
 mod resource_uri;
+pub mod restore;
 mod variables;
 
 /// The FMI 2.0 C ABI (types, status, function types), re-exported for [`export_fmi2!`] and

@@ -117,6 +117,18 @@ pub trait Model: Clone + Serialize + DeserializeOwned + 'static {
     /// Advances from `t` to `t + h` (`h > 0`, `t` checked against the instance time).
     fn do_step(&mut self, t: f64, h: f64, log: &Logger) -> Result<(), StepError>;
 
+    /// `fmi2SetFMUstate` and `fmi2DeSerializeFMUstate`: checks a restored model as
+    /// [`Model::exit_initialization`] checks parameters, since a serialized state is bytes
+    /// from anywhere (a state with `ts = 0` would loop forever in the next step, one with a
+    /// negative mass or sizes the model does not have would compute nonsense or panic).
+    /// `Err` refuses the state with `fmi2Error` and the reason logged, and the instance
+    /// stays as it was. Built parts are best checked by building them again from the
+    /// restored parameters and comparing ([`crate::restore::same_configuration`]). The
+    /// default accepts every state.
+    fn check_restored(&self) -> Result<(), String> {
+        Ok(())
+    }
+
     /// `fmi2Reset`: back to the freshly instantiated state; the layer re-applies the start
     /// values afterwards. The default re-instantiates.
     fn reset(&mut self, ctx: &InstantiateContext) -> Result<(), String> {

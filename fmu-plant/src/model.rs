@@ -65,6 +65,21 @@ impl Parameters {
         }
     }
 
+    /// The plant these parameters give, at `state`, after every parameter check.
+    fn plant(&self, state: PlantState) -> Result<Plant, String> {
+        let substeps = u32::try_from(self.substeps).map_err(|_| {
+            format!(
+                "invalid parameter `substeps` = {}: must be >= 1",
+                self.substeps
+            )
+        })?;
+        let config = IntegratorConfig {
+            substeps,
+            mode: IntegrationMode::Adaptive,
+        };
+        Plant::new(self.plant_params(), config, self.ts, state).map_err(|e| e.to_string())
+    }
+
     fmu_export::real_fields! {
         vr::M => m,
         vr::FC => fc,
@@ -177,29 +192,36 @@ impl Model for ClmPlant {
 
     fn exit_initialization(&mut self, log: &Logger) -> Result<(), String> {
         let p = &self.params;
-        let substeps = u32::try_from(p.substeps).map_err(|_| {
-            format!(
-                "invalid parameter `substeps` = {}: must be >= 1",
-                p.substeps
-            )
-        })?;
-        let config = IntegratorConfig {
-            substeps,
-            mode: IntegrationMode::Adaptive,
-        };
-        let plant = Plant::new(
-            p.plant_params(),
-            config,
-            p.ts,
-            PlantState { y: p.y0, v: p.v0 },
-        )
-        .map_err(|e| e.to_string())?;
+        let plant = p.plant(PlantState { y: p.y0, v: p.v0 })?;
         log.info(
             "logEvents",
             &format!("plant initialized at y = {} m, v = {} m/s", p.y0, p.v0),
         );
         self.plant = Some(plant);
         Ok(())
+    }
+
+    /// A restored plant must be the one its parameters build (checked as at
+    /// initialization: `ts > 0`, a positive mass, ...), at a finite state; the held input
+    /// finite. Before initialization only the input is checked, as parameters are checked
+    /// when initialization ends.
+    fn check_restored(&self) -> Result<(), String> {
+        fmu_export::restore::finite("u", &[self.u])?;
+        let Some(restored) = &self.plant else {
+            return Ok(());
+        };
+        let state = restored.state();
+        fmu_export::restore::finite("the plant state (y, v)", &[state.y, state.v])?;
+        let rebuilt = self.params.plant(state)?;
+        // Evolving with the state: the sliding direction (the sign of a nonzero velocity;
+        // at rest it is decided anew before it is used) and the position force's cache of
+        // its sinusoids at a base position (`base_y`, `base`).
+        let dynamic: &[&str] = if state.v == 0.0 {
+            &["state", "base_y", "base", "dir"]
+        } else {
+            &["state", "base_y", "base"]
+        };
+        fmu_export::restore::same_configuration("plant", restored, &rebuilt, dynamic)
     }
 
     /// Integrates a step of any positive length in chunks of at most `ts`; refuses

@@ -72,11 +72,7 @@ impl LearnedModel {
                 "{hidden} hidden neurons, more than the {MAX_HIDDEN} a model file may have"
             ));
         }
-        let layout = self.network.layout();
-        let expected = hidden
-            .checked_mul(layout.inputs)
-            .and_then(|n| n.checked_add(hidden.checked_mul(2)?))
-            .and_then(|n| n.checked_add(if layout.linear { layout.inputs } else { 0 } + 1));
+        let expected = self.network.layout().checked_len();
         if expected != Some(self.network.params.len()) {
             return Err(format!(
                 "{} network with {hidden} hidden neurons needs {} parameters, got {}",

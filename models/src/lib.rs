@@ -215,6 +215,27 @@ impl FeedforwardModel {
         Ok(model)
     }
 
+    /// Whether this model (e.g. one restored from an FMU state, not read from a file) is
+    /// one [`load`] could have given for `kind` at sample time `ts`: a learned model that
+    /// holds together, of the kind asked for, made for `ts`.
+    pub fn check_fits(&self, kind: &str, ts: f64) -> Result<(), String> {
+        if let Self::Nnarx(m) | Self::Pgnn1(m) | Self::Pgnn2(m) = self {
+            m.check(self.kind())?;
+        }
+        if kind != DEFAULT_KIND && self.kind() != kind {
+            return Err(format!(
+                "a `{}` feedforward, but `{kind}` was asked for",
+                self.kind()
+            ));
+        }
+        match self.ts() {
+            Some(file_ts) if !fits_sample_time(file_ts, ts) => Err(format!(
+                "a feedforward made for ts = {file_ts} s, the controller runs at ts = {ts} s"
+            )),
+            _ => Ok(()),
+        }
+    }
+
     /// Writes the model file; refused (`InvalidData`, naming the field) if the file would
     /// not read back: JSON has no NaN or infinity, so a non-finite number (a training
     /// whose losses overflowed) would be written as `null`, which [`Self::read`] refuses.
@@ -337,11 +358,16 @@ pub fn load(
         });
     }
     if let Some(file_ts) = model.ts() {
-        if (file_ts - ts).abs() > 1e-12 * ts {
+        if !fits_sample_time(file_ts, ts) {
             return Err(ModelFileError::SampleTime { path, file_ts, ts });
         }
     }
     Ok(model)
+}
+
+/// Whether a model made for `file_ts` runs at `ts` (equal up to rounding).
+fn fits_sample_time(file_ts: f64, ts: f64) -> bool {
+    (file_ts - ts).abs() <= 1e-12 * ts
 }
 
 #[cfg(test)]

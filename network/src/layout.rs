@@ -15,9 +15,35 @@ pub struct Layout {
 }
 
 impl Layout {
-    /// Total number of parameters.
+    /// Total number of parameters, `None` when it does not fit a `usize` (sizes read from
+    /// a file, e.g. `hidden` near 2^63, whose unchecked count would wrap to a small number).
+    pub const fn checked_len(&self) -> Option<usize> {
+        let Some(w1) = self.hidden.checked_mul(self.inputs) else {
+            return None;
+        };
+        let Some(b1_w2) = self.hidden.checked_mul(2) else {
+            return None;
+        };
+        let wp_b2 = if self.linear { self.inputs } else { 0 };
+        match w1.checked_add(b1_w2) {
+            Some(n) => match n.checked_add(wp_b2) {
+                Some(n) => n.checked_add(1),
+                None => None,
+            },
+            None => None,
+        }
+    }
+
+    /// Total number of parameters, saturated at `usize::MAX` when [`Self::checked_len`]
+    /// overflows. Saturating is safe for what callers do with it: no parameter vector can
+    /// be `usize::MAX` long (a `Vec<f64>` holds at most `isize::MAX / 8` elements), so a
+    /// layout that overflows never matches a vector ([`crate::Network::validate`] refuses
+    /// it), and allocating it fails instead of building a short vector.
     pub const fn len(&self) -> usize {
-        self.hidden * self.inputs + 2 * self.hidden + if self.linear { self.inputs } else { 0 } + 1
+        match self.checked_len() {
+            Some(n) => n,
+            None => usize::MAX,
+        }
     }
 
     /// Never empty (there is always the output bias).

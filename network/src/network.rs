@@ -78,6 +78,14 @@ pub enum NetworkError {
         /// Given length.
         got: usize,
     },
+    /// The parameter count of the layout does not fit a `usize`.
+    #[error("{kind} network with {hidden} hidden neurons: its parameter count overflows")]
+    TooLarge {
+        /// Kind name.
+        kind: &'static str,
+        /// Hidden neurons.
+        hidden: usize,
+    },
     /// A normalization does not match the inputs or is not finite.
     #[error("invalid {0} normalization (wrong number of channels or non-finite bounds)")]
     Normalization(&'static str),
@@ -118,11 +126,17 @@ impl Network {
             return Err(NetworkError::NoHidden);
         }
         let layout = self.layout();
-        if self.params.len() != layout.len() {
+        let Some(expected) = layout.checked_len() else {
+            return Err(NetworkError::TooLarge {
+                kind: self.kind.name(),
+                hidden: self.hidden,
+            });
+        };
+        if self.params.len() != expected {
             return Err(NetworkError::ParameterCount {
                 kind: self.kind.name(),
                 hidden: self.hidden,
-                expected: layout.len(),
+                expected,
                 got: self.params.len(),
             });
         }

@@ -67,6 +67,16 @@ impl<M: InverseModel> Controller<M> {
         &self.feedforward
     }
 
+    /// The feedback controller.
+    pub fn feedback(&self) -> &FeedbackController {
+        &self.feedback
+    }
+
+    /// The dither, if any.
+    pub fn dither(&self) -> Option<&Dither> {
+        self.dither.as_ref()
+    }
+
     /// The signals of this sample for reference window `w` and measurement `y`.
     #[inline]
     pub fn output(&self, w: &Window, y: f64) -> ControllerOutput {

@@ -65,6 +65,12 @@ impl Dither {
         })
     }
 
+    /// Whether the running state is one [`Self::advance`] can produce: samples left of
+    /// the hold in `1..=hold` and a finite value (for a state restored from bytes).
+    pub fn is_consistent(&self) -> bool {
+        (1..=self.hold).contains(&self.left) && self.value.is_finite()
+    }
+
     /// The dither of the current sample [N].
     #[inline]
     pub fn value(&self) -> f64 {

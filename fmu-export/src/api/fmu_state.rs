@@ -39,6 +39,17 @@ impl<M: Model> SavedState<M> {
         inst.model = self.model.clone();
     }
 
+    /// The checks of a restored state before anything of the instance changes: the
+    /// layer's own (a finite time) and the model's ([`Model::check_restored`]).
+    fn check(&self) -> Result<(), String> {
+        if !self.time.is_finite() {
+            return Err(format!("the state's time {} is not finite", self.time));
+        }
+        self.model
+            .check_restored()
+            .map_err(|why| format!("the state is refused, the instance is unchanged: {why}"))
+    }
+
     fn to_bytes(&self) -> Result<Vec<u8>, String> {
         serde_json::to_vec(self).map_err(|e| format!("cannot serialize the FMU state: {e}"))
     }
@@ -78,7 +89,8 @@ pub unsafe fn get_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FmuState
     }
 }
 
-/// `fmi2SetFMUstate`: also the way out of the Error state.
+/// `fmi2SetFMUstate`: also the way out of the Error state. The state is checked again
+/// ([`SavedState::check`]) and refused, instance unchanged, if it does not hold together.
 ///
 /// # Safety
 /// See the module contract of [`crate::api`]; `state` is one this model returned.
@@ -91,6 +103,9 @@ pub unsafe fn set_fmu_state<M: Model>(c: Fmi2Component, state: Fmi2FmuState) -> 
                 return inst.reject(F, "FMUstate is NULL");
             }
             let saved = &*state.cast::<SavedState<M>>();
+            if let Err(why) = saved.check() {
+                return inst.reject(F, &why);
+            }
             saved.restore_into(inst);
             Fmi2Status::OK
         })
@@ -181,7 +196,8 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     }
 }
 
-/// `fmi2DeSerializeFMUstate`: rejects bytes that do not parse or carry another GUID.
+/// `fmi2DeSerializeFMUstate`: rejects bytes that do not parse, carry another GUID or fail
+/// [`SavedState::check`].
 ///
 /// # Safety
 /// See the module contract of [`crate::api`]; `bytes` holds `size` bytes.
@@ -210,6 +226,9 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
                     F,
                     &format!("the state belongs to the FMU with GUID {}", saved.guid),
                 );
+            }
+            if let Err(why) = saved.check() {
+                return inst.reject(F, &why);
             }
             store(state, saved);
             Fmi2Status::OK

@@ -660,6 +660,35 @@ impl<'a> Instance<'a> {
         }
     }
 
+    /// Asserts that `fmi2DeSerializeFMUstate` refuses `bytes` (fmi2Error, within 5 s: a
+    /// bound against a hang, not a speed claim) with a logged error that contains
+    /// `reason`; that `outputs` read the same before and after; and that the
+    /// instance then steps by `h` from its own time.
+    pub fn assert_state_refused(
+        &self,
+        bytes: &[u8],
+        reason: &str,
+        h: f64,
+        outputs: impl Fn(&Self) -> Vec<f64>,
+    ) {
+        let before = outputs(self);
+        let started = std::time::Instant::now();
+        assert_eq!(
+            self.deserialize(bytes).err(),
+            Some(Fmi2Status::ERROR),
+            "{reason}"
+        );
+        assert!(started.elapsed() < std::time::Duration::from_secs(5));
+        let msg = self.last_error();
+        assert!(
+            msg.starts_with("fmi2DeSerializeFMUstate: ") && msg.contains(reason),
+            "expected `{reason}` in: {msg}"
+        );
+        assert_eq!(outputs(self), before, "the instance is unchanged");
+        let t = self.real_status(Fmi2StatusKind::LAST_SUCCESSFUL_TIME);
+        assert_eq!(self.step(t, h), Fmi2Status::OK, "the instance steps on");
+    }
+
     /// Every message logged so far.
     pub fn messages(&self) -> Vec<Message> {
         self.messages.lock().unwrap().clone()
