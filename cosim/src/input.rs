@@ -15,6 +15,7 @@
 use std::path::{Path, PathBuf};
 
 use model_description::{Causality, Variability};
+use untrusted_input::Limits;
 
 use crate::error::{Error, Result};
 use crate::slave::{Slave, StepOutcome, VariableInfo};
@@ -42,9 +43,11 @@ pub struct InputTable {
 }
 
 impl InputTable {
-    /// Reads `path`; every column after `time` must name an input of `variables`.
+    /// Reads `path`; every column after `time` must name an input of `variables`. Only a
+    /// regular file within the default text-size limit is read (a FIFO would block, a
+    /// device or a huge file would exhaust the memory).
     pub fn read(path: &Path, variables: &[VariableInfo]) -> Result<Self> {
-        let text = std::fs::read_to_string(path).map_err(Error::file(path))?;
+        let text = untrusted_input::read_text(path, Limits::default().max_text_size)?;
         Self::parse(&text, path, variables)
     }
 

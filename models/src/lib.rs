@@ -200,8 +200,14 @@ impl FeedforwardModel {
                 source,
             }
         })?;
+        Self::from_json(&text, path)
+    }
+
+    /// Parses a model file's text and checks that a learned model holds together
+    /// (`path` names the file in errors).
+    pub fn from_json(text: &str, path: &Path) -> Result<Self, ModelFileError> {
         let model: Self =
-            serde_json::from_str(&text).map_err(|source| ModelFileError::Malformed {
+            serde_json::from_str(text).map_err(|source| ModelFileError::Malformed {
                 path: path.into(),
                 source,
             })?;

@@ -24,6 +24,9 @@ pub enum StudyError {
         #[source]
         source: csv::Error,
     },
+    /// A file from someone else could not be read (not a regular file, unreadable).
+    #[error(transparent)]
+    Read(untrusted_input::Error),
     /// A CSV file was read but its content is unusable (a missing column, a value that is
     /// not a finite number, too few samples).
     #[error("{path}: {problem}")]

@@ -56,8 +56,30 @@ fn write_columns(path: &Path, data: &IoData, r: Option<&[f64]>) -> Result<(), St
 /// `k*ts` of up to 1e9 samples differ from `ts` by far less.
 const UNIFORM_TOLERANCE: f64 = 1e-6;
 
-/// Reads a `time,u,y` file; the sample time is taken from the time column.
+/// The largest data file read (bytes): 1e6 samples of `time,u,y,r` at full precision are
+/// below 100 MB.
+pub const MAX_DATA_FILE_BYTES: u64 = 256 << 20;
+
+/// Reads a `time,u,y` file; the sample time is taken from the time column. Only a regular
+/// file of at most [`MAX_DATA_FILE_BYTES`] is read (a FIFO or a device is refused before
+/// it could block or stream forever).
 pub fn read(path: &Path) -> Result<IoData, StudyError> {
+    let bytes = untrusted_input::read_regular(path, MAX_DATA_FILE_BYTES).map_err(|e| match e {
+        // No flag raises this cap (the text-size limit the error would name is another).
+        untrusted_input::Error::Limit { what, value, .. } => StudyError::Data {
+            path: path.to_owned(),
+            problem: format!(
+                "{what}, more than the {} a data file may hold",
+                untrusted_input::format_size(value)
+            ),
+        },
+        other => StudyError::Read(other),
+    })?;
+    parse(&bytes, path)
+}
+
+/// Parses the bytes of a `time,u,y` file (`path` names it in errors).
+pub fn parse(bytes: &[u8], path: &Path) -> Result<IoData, StudyError> {
     let csv_error = |source| StudyError::Csv {
         path: path.to_owned(),
         source,
@@ -66,7 +88,7 @@ pub fn read(path: &Path) -> Result<IoData, StudyError> {
         path: path.to_owned(),
         problem,
     };
-    let mut r = csv::Reader::from_path(path).map_err(csv_error)?;
+    let mut r = csv::Reader::from_reader(bytes);
     let headers = r.headers().map_err(csv_error)?.clone();
     let col = |name: &str| {
         headers

@@ -1,0 +1,43 @@
+//! The CSV readers: the fmpy-style input CSV of `pgnn simulate --input`
+//! (`pgnn_cosim::input::InputTable`, against the controller's inputs) and the
+//! identification data of `pgnn train --data` (`pgnn_study::io_csv`). (The sets CSV of
+//! `pgnn batch` is read by a private function of the master's batch command, not a
+//! library function, so it has no target here.)
+
+use std::path::Path;
+
+use pgnn_cosim::input::InputTable;
+use pgnn_cosim::{Causality, ValueType, VariableInfo};
+
+/// Inputs of every type the table handles, and an output it must refuse.
+fn variables() -> Vec<VariableInfo> {
+    vec![
+        VariableInfo::new("y", 0, ValueType::Real, Causality::Input),
+        VariableInfo::new("r_next", 1, ValueType::Real, Causality::Input),
+        VariableInfo::new("cycles", 2, ValueType::Integer, Causality::Input),
+        VariableInfo::new("enabled", 3, ValueType::Boolean, Causality::Input),
+        VariableInfo::new("u", 4, ValueType::Real, Causality::Output),
+    ]
+}
+
+/// Parses an input table; a table that parses is sampled before, between and after its
+/// rows.
+pub fn input_csv(data: &[u8]) {
+    let Some(text) = super::text(data) else {
+        return;
+    };
+    let Ok(table) = InputTable::parse(text, Path::new("input.csv"), &variables()) else {
+        return;
+    };
+    let columns = table.names().count();
+    for t in [-1.0, 0.0, 0.5, 1.0, 1e300] {
+        for j in 0..columns {
+            let _ = table.value(j, t);
+        }
+    }
+}
+
+/// Parses identification data (`time,u,y`).
+pub fn training_csv(data: &[u8]) {
+    let _ = pgnn_study::io_csv::parse(data, Path::new("identification.csv"));
+}

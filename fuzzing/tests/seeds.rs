@@ -1,0 +1,64 @@
+//! The kept corpus is worth fuzzing from: every seed is an input its parser accepts (a
+//! stale seed, e.g. a state of an older variable table, would only exercise the first
+//! refusal), and the generated seeds are still what the generator gives.
+
+use std::path::Path;
+
+use fmu_controller::PgnnController;
+use fmu_plant::ClmPlant;
+use pgnn_fuzzing::run::corpus;
+use pgnn_fuzzing::targets::fmu_state::accepts;
+
+fn texts(target: &str) -> Vec<(String, String)> {
+    corpus(target)
+        .into_iter()
+        .map(|(p, b)| (p.display().to_string(), String::from_utf8(b).unwrap()))
+        .collect()
+}
+
+#[test]
+fn every_seed_is_accepted_by_its_parser() {
+    for (name, xml) in texts("model_description") {
+        let md = model_description::ModelDescription::from_xml(&xml)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        md.validate().unwrap_or_else(|e| panic!("{name}: {e:?}"));
+    }
+    for (name, xml) in texts("ssd") {
+        let path = Path::new(&name);
+        if name.ends_with(".ssv") {
+            pgnn_cosim::ssp::parse_ssv(&xml, path).unwrap();
+        } else {
+            let ssd = pgnn_cosim::ssp::parse_ssd(&xml, path).unwrap();
+            pgnn_cosim::ssp::validate::validate(&ssd, path).unwrap();
+        }
+    }
+    for (name, text) in texts("model_file") {
+        let model = pgnn_models::FeedforwardModel::from_json(&text, Path::new(&name)).unwrap();
+        assert!(name.ends_with(&format!("{}.json", model.kind())), "{name}");
+    }
+    for (name, bytes) in corpus("plant_state") {
+        assert!(accepts::<ClmPlant>(&bytes), "{}", name.display());
+    }
+    for (name, bytes) in corpus("controller_state") {
+        assert!(accepts::<PgnnController>(&bytes), "{}", name.display());
+    }
+    for (name, text) in texts("training_csv") {
+        let data = pgnn_study::io_csv::parse(text.as_bytes(), Path::new(&name)).unwrap();
+        assert_eq!((data.u.len(), data.ts), (40, 1e-4), "{name}");
+    }
+    assert_eq!(texts("input_csv").len(), 2);
+}
+
+#[test]
+fn the_generated_seeds_are_up_to_date() {
+    let scratch = tempfile::tempdir().unwrap();
+    let dir = pgnn_fuzzing::run::corpus_dir();
+    for (target, name, bytes) in pgnn_fuzzing::seeds::all(scratch.path()) {
+        let kept = std::fs::read(dir.join(target).join(&name)).unwrap_or_default();
+        assert!(
+            kept == bytes,
+            "fuzz/corpus/{target}/{name} is stale: run `cargo run --release -p pgnn-fuzzing \
+             --example seed_corpus`"
+        );
+    }
+}
