@@ -18,6 +18,9 @@ use serde::{Deserialize, Serialize};
 use crate::sample_grid::{self, MAX_SAMPLES_PER_STEP, TooManySamples};
 use crate::variables::{UNITS, VARIABLES, vr};
 
+/// The largest sample index a restored state may hold (2^53).
+const MAX_SAMPLE_INDEX: i64 = 1 << 53;
+
 /// Trajectory choices of the `trajectory` parameter besides the presets.
 const TRAJECTORIES: &[&str] = &["nominal", "fast", "slow", "custom", "external"];
 
@@ -443,8 +446,10 @@ impl Model for PgnnController {
             _ => return Err("the reference is not the one the trajectory parameters give".into()),
         };
         finite("the reference window", &window_values(&window))?;
-        if run.k < 0 {
-            return Err(format!("the sample index k = {} is negative", run.k));
+        // Past 2^53 samples the time k * ts is no longer exact (and k + 1 would wrap
+        // near i64::MAX); 2^53 samples of 1e-4 s are 28,000 years.
+        if !(0..=MAX_SAMPLE_INDEX).contains(&run.k) {
+            return Err(format!("the sample index k = {} is not in 0..=2^53", run.k));
         }
         if !(run.offset > -1.0 && run.offset <= 0.0) {
             return Err(format!(

@@ -196,7 +196,13 @@ fn a_sound_state_is_accepted_and_its_edits_are_refused_naming_the_reason() {
 
     // A running state stepping cannot reach.
     let k = edited(&state, |s| run(s)["k"] = (-1).into());
-    assert_refused(&c, &k, "the sample index k = -1 is negative");
+    assert_refused(&c, &k, "the sample index k = -1 is not in 0..=2^53");
+    let k = edited(&state, |s| run(s)["k"] = i64::MAX.into());
+    assert_refused(
+        &c,
+        &k,
+        "the sample index k = 9223372036854775807 is not in 0..=2^53",
+    );
     let offset = edited(&state, |s| run(s)["offset"] = 0.5.into());
     assert_refused(&c, &offset, "the offset 0.5 is not in (-1, 0] samples");
 }

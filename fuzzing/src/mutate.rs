@@ -173,25 +173,56 @@ fn mutate_once(rng: &mut Rng, data: &mut Vec<u8>, seeds: &[Vec<u8>]) {
     }
 }
 
-/// Replaces the number (a run of digits, signs, dots and exponents) around a random
-/// position by one of [`NUMBERS`], or inserts one if there is none.
+/// Whether `b` continues a number (digits, signs, dots, exponents).
+fn numeric(b: u8) -> bool {
+    b.is_ascii_digit() || matches!(b, b'-' | b'+' | b'.' | b'e' | b'E')
+}
+
+/// The numbers of `data` as byte ranges: runs of [`numeric`] bytes that start with a
+/// digit or a sign.
+fn numbers(data: &[u8]) -> Vec<std::ops::Range<usize>> {
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < data.len() {
+        let starts = data[i].is_ascii_digit()
+            || (data[i] == b'-' && data.get(i + 1).is_some_and(u8::is_ascii_digit));
+        if starts && (i == 0 || !numeric(data[i - 1])) {
+            let mut end = i + 1;
+            while end < data.len() && numeric(data[end]) {
+                end += 1;
+            }
+            out.push(i..end);
+            i = end;
+        } else {
+            i += 1;
+        }
+    }
+    out
+}
+
+/// Replaces a random number of `data` by one of [`NUMBERS`], or inserts one if there is
+/// none.
 fn replace_number(rng: &mut Rng, data: &mut Vec<u8>) {
-    let numeric = |b: u8| b.is_ascii_digit() || matches!(b, b'-' | b'+' | b'.' | b'e' | b'E');
-    let starts: Vec<usize> = (0..data.len())
-        .filter(|&i| data[i].is_ascii_digit() && (i == 0 || !numeric(data[i - 1])))
-        .collect();
     let value = rng.pick(NUMBERS).as_bytes();
-    if starts.is_empty() {
+    let found = numbers(data);
+    if found.is_empty() {
         let j = rng.below(data.len() + 1);
         data.splice(j..j, value.iter().copied());
         return;
     }
-    let i = *rng.pick(&starts);
-    let mut end = i;
-    while end < data.len() && numeric(data[end]) {
-        end += 1;
-    }
-    data.splice(i..end, value.iter().copied());
+    data.splice(rng.pick(&found).clone(), value.iter().copied());
+}
+
+/// Every input that replaces one number of `seed` by one of [`NUMBERS`]: each field of a
+/// state, attribute of a description, cell of a CSV at each edge value, in order.
+pub fn edge_values(seed: &[u8]) -> impl Iterator<Item = Vec<u8>> + '_ {
+    numbers(seed).into_iter().flat_map(move |range| {
+        NUMBERS.iter().map(move |value| {
+            let mut data = seed.to_vec();
+            data.splice(range.clone(), value.bytes());
+            data
+        })
+    })
 }
 
 #[cfg(test)]
@@ -215,5 +246,20 @@ mod tests {
         assert!(mutants.iter().all(|m| m.len() <= MAX_LEN));
         // Numbers are replaced by edge values.
         assert!(mutants.iter().any(|m| m.windows(4).any(|w| w == b"1e99")));
+    }
+
+    #[test]
+    fn every_number_of_a_seed_takes_every_edge_value() {
+        let seed = b"{\"k\":250,\"x\":[-1.5e-3,2]}";
+        let all: Vec<Vec<u8>> = edge_values(seed).collect();
+        assert_eq!(all.len(), 3 * NUMBERS.len());
+        assert_eq!(all[0], b"{\"k\":0,\"x\":[-1.5e-3,2]}");
+        let last = format!(
+            "{{\"k\":250,\"x\":[-1.5e-3,{}]}}",
+            NUMBERS[NUMBERS.len() - 1]
+        );
+        assert_eq!(all[all.len() - 1], last.as_bytes());
+        assert!(all.contains(&b"{\"k\":9223372036854775807,\"x\":[-1.5e-3,2]}".to_vec()));
+        assert!(all.contains(&b"{\"k\":250,\"x\":[NaN,2]}".to_vec()));
     }
 }

@@ -1,4 +1,5 @@
-//! The stable-Rust driver: every seed of a target's corpus, then a number of deterministic
+//! The stable-Rust driver: every seed of a target's corpus, every seed with each of its
+//! numbers at each edge value ([`edge_values`]), then a number of deterministic random
 //! mutants, each input fed to the target; a panic or an input that takes longer than
 //! [`HANG`] fails the run, naming the input and saving it for a regression test.
 
@@ -9,7 +10,7 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use crate::Target;
-use crate::mutate::{Rng, mutant};
+use crate::mutate::{Rng, edge_values, mutant};
 
 /// An input that takes longer than this is reported as a hang (a bound for a loaded
 /// machine, against loops that never end; the slowest seed takes milliseconds).
@@ -20,8 +21,10 @@ pub const HANG: Duration = Duration::from_secs(20);
 pub struct Report {
     pub target: String,
     pub seeds: usize,
-    /// Inputs fed: the seeds and the mutants.
+    /// Inputs fed: the seeds, their edge-value variants and the random mutants.
     pub executions: u64,
+    /// Of which edge-value variants.
+    pub edge_values: u64,
     pub elapsed: Duration,
     /// The longest single input.
     pub slowest: Duration,
@@ -31,10 +34,12 @@ impl std::fmt::Display for Report {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "{}: {} executions ({} seeds) in {:.2} s, {:.0} per second, slowest input {:.1} ms",
+            "{}: {} executions ({} seeds, {} edge values) in {:.2} s, {:.0} per second, slowest \
+             input {:.1} ms",
             self.target,
             self.executions,
             self.seeds,
+            self.edge_values,
             self.elapsed.as_secs_f64(),
             self.executions as f64 / self.elapsed.as_secs_f64().max(1e-9),
             self.slowest.as_secs_f64() * 1e3
@@ -84,13 +89,11 @@ pub fn run(name: &str, target: Target, mutants: u64, failures: &Path) -> Result<
             let mut rng = Rng::new(seed);
             let mut slowest = Duration::ZERO;
             let mut executions = 0;
-            let total = seeds.len() as u64 + mutants;
+            let swept = seeds.iter().flat_map(|s| edge_values(s));
+            let random = (0..mutants).map(|_| mutant(&mut rng, &seeds));
+            let inputs = seeds.iter().cloned().chain(swept).chain(random);
             let result = (|| {
-                for i in 0..total {
-                    let input = match seeds.get(i as usize) {
-                        Some(seed) => seed.clone(),
-                        None => mutant(&mut rng, &seeds),
-                    };
+                for input in inputs {
                     let started = Instant::now();
                     *current.lock().unwrap() = (started, input.clone());
                     catch_unwind(AssertUnwindSafe(|| target(&input))).map_err(|payload| {
@@ -123,6 +126,7 @@ pub fn run(name: &str, target: Target, mutants: u64, failures: &Path) -> Result<
         Ok((executions, slowest)) => Ok(Report {
             target: name.to_owned(),
             seeds: seeds.len(),
+            edge_values: seeds.iter().map(|s| edge_values(s).count() as u64).sum(),
             executions,
             elapsed: started.elapsed(),
             slowest,

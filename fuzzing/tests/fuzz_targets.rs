@@ -1,5 +1,5 @@
-//! Every fuzz target over its kept corpus and `PGNN_FUZZ_RUNS` deterministic mutants
-//! (20000 by default): none may panic or hang. Failing inputs are saved under the target
+//! Every fuzz target over its kept corpus, each seed with every number at every edge value,
+//! and `PGNN_FUZZ_RUNS` deterministic random mutants (20000 by default): none may panic or hang. Failing inputs are saved under the target
 //! directory's `tmp/fuzz-failures/`. Each test prints its executions and rate (shown with
 //! `--nocapture`).
 
@@ -19,7 +19,10 @@ fn fuzz(name: &str) {
     let failures = Path::new(env!("CARGO_TARGET_TMPDIR")).join("fuzz-failures");
     match run(name, target(name).unwrap(), runs, &failures) {
         Ok(report) => {
-            assert_eq!(report.executions, report.seeds as u64 + runs);
+            assert_eq!(
+                report.executions,
+                report.seeds as u64 + report.edge_values + runs
+            );
             println!("{report}");
         }
         Err(failure) => panic!("{failure}"),

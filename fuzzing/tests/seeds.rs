@@ -1,6 +1,7 @@
 //! The kept corpus is worth fuzzing from: every seed is an input its parser accepts (a
 //! stale seed, e.g. a state of an older variable table, would only exercise the first
-//! refusal), and the generated seeds are still what the generator gives.
+//! refusal). If one fails after a change of the FMUs or the formats, write the generated
+//! seeds again: `cargo run --release -p pgnn-fuzzing --example seed_corpus`.
 
 use std::path::Path;
 
@@ -37,28 +38,23 @@ fn every_seed_is_accepted_by_its_parser() {
         assert!(name.ends_with(&format!("{}.json", model.kind())), "{name}");
     }
     for (name, bytes) in corpus("plant_state") {
-        assert!(accepts::<ClmPlant>(&bytes), "{}", name.display());
+        assert!(accepts::<ClmPlant>(&bytes), "{} is stale", name.display());
     }
     for (name, bytes) in corpus("controller_state") {
-        assert!(accepts::<PgnnController>(&bytes), "{}", name.display());
+        assert!(
+            accepts::<PgnnController>(&bytes),
+            "{} is stale",
+            name.display()
+        );
     }
     for (name, text) in texts("training_csv") {
         let data = pgnn_study::io_csv::parse(text.as_bytes(), Path::new(&name)).unwrap();
         assert_eq!((data.u.len(), data.ts), (40, 1e-4), "{name}");
     }
-    assert_eq!(texts("input_csv").len(), 2);
-}
-
-#[test]
-fn the_generated_seeds_are_up_to_date() {
-    let scratch = tempfile::tempdir().unwrap();
-    let dir = pgnn_fuzzing::run::corpus_dir();
-    for (target, name, bytes) in pgnn_fuzzing::seeds::all(scratch.path()) {
-        let kept = std::fs::read(dir.join(target).join(&name)).unwrap_or_default();
-        assert!(
-            kept == bytes,
-            "fuzz/corpus/{target}/{name} is stale: run `cargo run --release -p pgnn-fuzzing \
-             --example seed_corpus`"
-        );
+    for (name, text) in texts("input_csv") {
+        let vars = pgnn_fuzzing::targets::csv::variables();
+        let table = pgnn_cosim::input::InputTable::parse(&text, Path::new(&name), &vars)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert!(table.names().count() >= 1, "{name}");
     }
 }

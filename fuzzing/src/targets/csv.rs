@@ -10,7 +10,7 @@ use pgnn_cosim::input::InputTable;
 use pgnn_cosim::{Causality, ValueType, VariableInfo};
 
 /// Inputs of every type the table handles, and an output it must refuse.
-fn variables() -> Vec<VariableInfo> {
+pub fn variables() -> Vec<VariableInfo> {
     vec![
         VariableInfo::new("y", 0, ValueType::Real, Causality::Input),
         VariableInfo::new("r_next", 1, ValueType::Real, Causality::Input),

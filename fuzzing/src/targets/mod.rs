@@ -1,6 +1,6 @@
 //! The fuzz targets, one per parser of input from others.
 
-mod csv;
+pub mod csv;
 pub mod fmu_state;
 mod model_description;
 mod model_file;
