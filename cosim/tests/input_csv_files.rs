@@ -1,0 +1,46 @@
+//! The input CSV of `pgnn simulate --input` is a file from someone else (issue 12): a FIFO
+//! is refused without blocking, a file past the text-size limit before it is read, and a
+//! sound one still reads.
+
+use std::time::{Duration, Instant};
+
+use pgnn_cosim::input::InputTable;
+use pgnn_cosim::{Causality, ValueType, VariableInfo};
+
+fn vars() -> Vec<VariableInfo> {
+    vec![VariableInfo::new("u", 0, ValueType::Real, Causality::Input)]
+}
+
+#[test]
+fn a_fifo_or_a_huge_input_csv_is_refused_and_a_sound_one_reads() {
+    let dir = tempfile::tempdir().unwrap();
+    let sound = dir.path().join("in.csv");
+    std::fs::write(&sound, "time,u\n0,1\n1,3\n").unwrap();
+    let table = InputTable::read(&sound, &vars()).unwrap();
+    assert_eq!(table.names().collect::<Vec<_>>(), ["u"]);
+
+    let fifo = dir.path().join("fifo.csv");
+    assert!(
+        std::process::Command::new("mkfifo")
+            .arg(&fifo)
+            .status()
+            .unwrap()
+            .success()
+    );
+    let started = Instant::now();
+    let err = InputTable::read(&fifo, &vars()).unwrap_err().to_string();
+    assert!(err.contains("is a FIFO, not a regular file"), "{err}");
+    assert!(started.elapsed() < Duration::from_secs(5), "no blocking");
+
+    // A sparse file of 65 MiB: refused by its size, not read.
+    let huge = dir.path().join("huge.csv");
+    std::fs::File::create(&huge)
+        .unwrap()
+        .set_len(65 << 20)
+        .unwrap();
+    let err = InputTable::read(&huge, &vars()).unwrap_err().to_string();
+    assert!(
+        err.contains("past the max-text-size limit of 64 MiB"),
+        "{err}"
+    );
+}
