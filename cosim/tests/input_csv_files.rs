@@ -20,13 +20,7 @@ fn a_fifo_or_a_huge_input_csv_is_refused_and_a_sound_one_reads() {
     assert_eq!(table.names().collect::<Vec<_>>(), ["u"]);
 
     let fifo = dir.path().join("fifo.csv");
-    assert!(
-        std::process::Command::new("mkfifo")
-            .arg(&fifo)
-            .status()
-            .unwrap()
-            .success()
-    );
+    untrusted_input::craft::fifo(&fifo);
     let started = Instant::now();
     let err = InputTable::read(&fifo, &vars()).unwrap_err().to_string();
     assert!(err.contains("is a FIFO, not a regular file"), "{err}");

@@ -61,13 +61,7 @@ fn a_sound_learned_model_round_trips() {
 fn fifos_devices_and_huge_files_are_refused_before_reading() {
     let dir = tempfile::tempdir().unwrap();
     let fifo = dir.path().join("fifo.json");
-    assert!(
-        std::process::Command::new("mkfifo")
-            .arg(&fifo)
-            .status()
-            .unwrap()
-            .success()
-    );
+    untrusted_input::craft::fifo(&fifo);
     let start = Instant::now();
     let err = read_err(&fifo);
     assert!(err.contains("is a FIFO, not a regular file"), "{err}");

@@ -11,13 +11,7 @@ use pgnn_study::io_csv::{self, MAX_DATA_FILE_BYTES};
 fn a_fifo_or_a_huge_data_file_is_refused_before_it_is_read() {
     let dir = tempfile::tempdir().unwrap();
     let fifo = dir.path().join("data.csv");
-    assert!(
-        std::process::Command::new("mkfifo")
-            .arg(&fifo)
-            .status()
-            .unwrap()
-            .success()
-    );
+    untrusted_input::craft::fifo(&fifo);
     let started = Instant::now();
     let err = io_csv::read(&fifo).unwrap_err().to_string();
     assert!(err.contains("is a FIFO, not a regular file"), "{err}");
