@@ -14,7 +14,7 @@ use serde_json::Value;
 use std::path::Path;
 
 mod common;
-use common::{fmi, vr};
+use common::{fmi, items, vr};
 
 const OK: Fmi2Status = Fmi2Status::OK;
 const ERROR: Fmi2Status = Fmi2Status::ERROR;
@@ -62,7 +62,7 @@ fn running(name: &str, dir: &Path) -> Instance<'static> {
             true,
         )
         .unwrap();
-    assert_eq!(inst.set_string(&[(vr("feedforward"), "pgnn1")]), OK);
+    assert_eq!(inst.set_integer(&items(&[("feedforward", "pgnn1")])), OK);
     assert_eq!(
         inst.set_real(&[(vr("dither_std"), 80.0), (vr("dither_hold"), 0.01)]),
         OK

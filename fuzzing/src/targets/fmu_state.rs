@@ -233,10 +233,11 @@ pub fn take<M: Model>(setup: &Setup, scratch: &std::path::Path) -> Vec<u8> {
                 steps,
                 ..
             } => {
-                let s = CString::new(feedforward).unwrap();
-                let ptr = s.as_ptr();
+                let item = fmu_controller::FEEDFORWARD_TYPE
+                    .value_of(feedforward)
+                    .expect("a feedforward item");
                 ok(
-                    api::set_string::<M>(c, &vr("feedforward").unwrap(), 1, &ptr),
+                    api::set_integer::<M>(c, &vr("feedforward").unwrap(), 1, &item),
                     "feedforward",
                 );
                 if dither {
