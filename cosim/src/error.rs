@@ -145,6 +145,9 @@ pub enum Error {
     Experiment(String),
     #[error("{path}: input CSV: {problem}")]
     InputCsv { path: PathBuf, problem: String },
+    /// The sets file of `pgnn batch` ([`crate::sets`]).
+    #[error("{path}: {problem}")]
+    Sets { path: PathBuf, problem: String },
     #[error("--out {out} is an input of the run ({input}): refusing to overwrite it")]
     OutputIsInput { out: PathBuf, input: PathBuf },
     /// SIGINT or SIGTERM: the run stopped after a whole row.

@@ -15,7 +15,6 @@
 use std::path::{Path, PathBuf};
 
 use model_description::{Causality, Variability};
-use untrusted_input::Limits;
 
 use crate::error::{Error, Result};
 use crate::slave::{Slave, StepOutcome, VariableInfo};
@@ -44,10 +43,10 @@ pub struct InputTable {
 
 impl InputTable {
     /// Reads `path`; every column after `time` must name an input of `variables`. Only a
-    /// regular file within the default text-size limit is read (a FIFO would block, a
-    /// device or a huge file would exhaust the memory).
-    pub fn read(path: &Path, variables: &[VariableInfo]) -> Result<Self> {
-        let text = untrusted_input::read_text(path, Limits::default().max_text_size)?;
+    /// regular file of at most `max_text_size` bytes (the run's `--max-text-size`) is read
+    /// (a FIFO would block, a device or a huge file would exhaust the memory).
+    pub fn read(path: &Path, variables: &[VariableInfo], max_text_size: u64) -> Result<Self> {
+        let text = untrusted_input::read_text(path, max_text_size)?;
         Self::parse(&text, path, variables)
     }
 

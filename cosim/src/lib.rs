@@ -14,6 +14,7 @@
 //! - [`result_file`]: the result CSV written beside its target, renamed into place at the end.
 //! - [`execution`]: the run loop, start values, progress and summary.
 //! - [`simulate`]: SSP file in, result CSV out, in one call (the CLI's back end).
+//! - [`sets`]: the parameter sets file of a batch (one set per row, names unique).
 //! - [`single_fmu`]: the same for one `.fmu` without an SSP, its inputs from an fmpy-style
 //!   CSV ([`input`]).
 
@@ -25,6 +26,7 @@ pub mod input;
 pub mod isolate;
 pub mod observer;
 pub mod result_file;
+pub mod sets;
 pub mod simulate;
 pub mod single_fmu;
 pub mod slave;

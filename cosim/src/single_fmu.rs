@@ -106,7 +106,11 @@ pub fn simulate_fmu_observed(
     let mut start_values = Vec::new();
     if let Some(csv) = input_csv {
         inputs.push(csv.to_owned());
-        let table = InputTable::read(csv, system.slaves()[0].variables())?;
+        let table = InputTable::read(
+            csv,
+            system.slaves()[0].variables(),
+            options.load.source.limits.max_text_size,
+        )?;
         let source = SignalSource::new(INPUT_SOURCE, table);
         let initial = source.values_at(experiment.start);
         system.add_slave(Box::new(source))?;

@@ -27,6 +27,7 @@ pub const TARGETS: &[(&str, Target)] = &[
     ("controller_state", targets::controller_state),
     ("input_csv", targets::input_csv),
     ("training_csv", targets::training_csv),
+    ("batch_sets", targets::batch_sets),
 ];
 
 /// The target called `name`.

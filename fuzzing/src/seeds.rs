@@ -154,6 +154,18 @@ pub fn all(scratch: &Path) -> Vec<(&'static str, String, Vec<u8>)> {
         b"time,r_next\n0.0,0.0\n0.0001,1e-6\n0.0002,4e-6\n".to_vec(),
     );
 
+    // The sweep of the README's batch example, and a small file with the default names.
+    add(
+        "batch_sets",
+        "bandwidth_ripple_sets.csv",
+        include_bytes!("../../examples/bandwidth_ripple_sets.csv").to_vec(),
+    );
+    add(
+        "batch_sets",
+        "unnamed.csv",
+        b"controller.feedforward,plant.m\nmass,20\nfriction,20.5\n".to_vec(),
+    );
+
     let n = 40;
     let data = IoData {
         ts: TS,

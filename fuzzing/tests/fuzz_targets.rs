@@ -63,3 +63,8 @@ fn input_csv() {
 fn training_csv() {
     fuzz("training_csv");
 }
+
+#[test]
+fn batch_sets() {
+    fuzz("batch_sets");
+}

@@ -57,4 +57,9 @@ fn every_seed_is_accepted_by_its_parser() {
             .unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(table.names().count() >= 1, "{name}");
     }
+    for (name, text) in texts("batch_sets") {
+        let sets = pgnn_cosim::sets::parse_sets(&text, Path::new(&name))
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert!(sets.iter().all(|s| !s.values.is_empty()), "{name}");
+    }
 }

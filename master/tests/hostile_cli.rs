@@ -165,6 +165,8 @@ fn a_successful_run_replaces_the_previous_results_whole() {
         s(&ssp),
         "--step",
         "0.01",
+        "--stop-time",
+        "1",
         "--quiet",
         "--out",
         s(&out),
@@ -208,6 +210,116 @@ fn batch_set_names_must_be_unique_before_anything_runs() {
         "{stderr}"
     );
     assert!(!out_dir.exists());
+}
+
+/// `pgnn batch <ssp> --sets <sets> --out-dir <dir>/results <args>` refused with exit 1 and
+/// `message`, within 5 s (a sets file that blocked would hang it), nothing written.
+fn batch_refused(dir: &Path, sets: &Path, args: &[&str], message: &str) {
+    let ssp = chain_ssp(dir);
+    let out_dir = dir.join("results");
+    let mut all = vec![
+        "batch",
+        s(&ssp),
+        "--sets",
+        s(sets),
+        "--out-dir",
+        s(&out_dir),
+    ];
+    all.extend_from_slice(args);
+    let started = Instant::now();
+    let o = pgnn(&all);
+    assert!(
+        started.elapsed() < Duration::from_secs(5),
+        "{args:?}: blocked"
+    );
+    assert_eq!(o.status.code(), Some(1), "{args:?}");
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(stderr.contains(message), "{message:?} not in {stderr}");
+    assert!(!out_dir.exists(), "{args:?}");
+}
+
+#[test]
+fn a_fifo_or_an_oversize_sets_file_is_refused_before_anything_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let fifo = dir.path().join("sets.fifo");
+    untrusted_input::craft::fifo(&fifo);
+    batch_refused(dir.path(), &fifo, &[], "is a FIFO, not a regular file");
+
+    // 2 KiB of sound sets: refused under `--max-text-size 1K`, naming the limit and the
+    // flag, and read under the default (the run itself is not this test's concern).
+    let sets = dir.path().join("sets.csv");
+    let mut text = String::from("name,src.u\n");
+    for i in 0.. {
+        if text.len() >= 2048 {
+            break;
+        }
+        text.push_str(&format!("set{i},{i}\n"));
+    }
+    std::fs::write(&sets, &text).unwrap();
+    batch_refused(
+        dir.path(),
+        &sets,
+        &["--max-text-size", "1K"],
+        "past the max-text-size limit of 1 KiB (raise it with --max-text-size)",
+    );
+    // A sparse file of 65 MiB: past the default limit, refused by its size, not read.
+    let huge = dir.path().join("huge.csv");
+    std::fs::File::create(&huge)
+        .unwrap()
+        .set_len(65 << 20)
+        .unwrap();
+    batch_refused(
+        dir.path(),
+        &huge,
+        &[],
+        "past the max-text-size limit of 64 MiB (raise it with --max-text-size)",
+    );
+}
+
+#[test]
+fn the_input_csv_honours_max_text_size() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = common::c_fmu(dir.path());
+    let csv = dir.path().join("in.csv");
+    let mut text = String::from("time,u\n");
+    for i in 0..400 {
+        text.push_str(&format!("{},{}\n", f64::from(i) * 0.0025, i % 3));
+    }
+    assert!(text.len() >= 2048, "{}", text.len());
+    std::fs::write(&csv, &text).unwrap();
+    refused_before_output(
+        dir.path(),
+        &fmu,
+        &[
+            "--input",
+            s(&csv),
+            "--max-text-size",
+            "1K",
+            "--step",
+            "0.01",
+        ],
+        1,
+        "past the max-text-size limit of 1 KiB (raise it with --max-text-size)",
+    );
+    // Within the flag's limit the same file drives the run.
+    let out = dir.path().join("run.csv");
+    let o = pgnn(&[
+        "simulate",
+        s(&fmu),
+        "--input",
+        s(&csv),
+        "--max-text-size",
+        "1M",
+        "--step",
+        "0.01",
+        "--stop-time",
+        "1",
+        "--quiet",
+        "--out",
+        s(&out),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(std::fs::read_to_string(&out).unwrap().lines().count(), 102);
 }
 
 /// A long run of the chain in the background, with `TMPDIR` at `tmp`.

@@ -1,8 +1,7 @@
 //! The CSV readers: the fmpy-style input CSV of `pgnn simulate --input`
-//! (`pgnn_cosim::input::InputTable`, against the controller's inputs) and the
-//! identification data of `pgnn train --data` (`pgnn_study::io_csv`). (The sets CSV of
-//! `pgnn batch` is read by a private function of the master's batch command, not a
-//! library function, so it has no target here.)
+//! (`pgnn_cosim::input::InputTable`, against the controller's inputs), the
+//! identification data of `pgnn train --data` (`pgnn_study::io_csv`) and the parameter
+//! sets of `pgnn batch --sets` (`pgnn_cosim::sets`).
 
 use std::path::Path;
 
@@ -40,4 +39,28 @@ pub fn input_csv(data: &[u8]) {
 /// Parses identification data (`time,u,y`).
 pub fn training_csv(data: &[u8]) {
     let _ = pgnn_study::io_csv::parse(data, Path::new("identification.csv"));
+}
+
+/// Parses a sets file; the sets that parse must keep the promises the batch relies on:
+/// numbered rows in order, names that are one plain file name each, and unique.
+pub fn batch_sets(data: &[u8]) {
+    let Some(text) = super::text(data) else {
+        return;
+    };
+    let Ok(sets) = pgnn_cosim::sets::parse_sets(text, Path::new("sets.csv")) else {
+        return;
+    };
+    assert!(!sets.is_empty() && sets.len() <= pgnn_cosim::sets::MAX_SETS);
+    let mut names = std::collections::HashSet::new();
+    for (i, set) in sets.iter().enumerate() {
+        assert_eq!(set.row, i + 1);
+        assert!(
+            !set.name.is_empty()
+                && !set.name.starts_with('.')
+                && !set.name.contains(['/', '\\', '\0']),
+            "unusable name {:?} accepted",
+            set.name
+        );
+        assert!(names.insert(set.name.as_str()), "duplicate {:?}", set.name);
+    }
 }

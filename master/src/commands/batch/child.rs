@@ -6,12 +6,12 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+use pgnn_cosim::sets::read_sets;
 use pgnn_cosim::simulate::simulate_ssp_observed;
 use pgnn_cosim::single_fmu::{instance_name, simulate_fmu_observed};
 use serde::{Deserialize, Serialize};
 
 use super::Args;
-use super::sets::read_sets;
 use super::summary::SummaryObserver;
 use crate::commands::simulate::{interrupt_flag, interrupted_exit, is_fmu};
 
@@ -38,7 +38,7 @@ pub fn report_path(out_dir: &Path, name: &str) -> PathBuf {
 pub fn run_one(args: &Args, system: &Path, name: &str) -> Result<(), Box<dyn std::error::Error>> {
     let sets_file = args.sets_file.as_deref().ok_or("--one-set needs --sets")?;
     let out_dir = args.out_dir.as_deref().ok_or("--one-set needs --out-dir")?;
-    let set = read_sets(sets_file)?
+    let set = read_sets(sets_file, args.run.max_text_size)?
         .into_iter()
         .find(|s| s.name == name)
         .ok_or_else(|| format!("{}: no set named \"{name}\"", sets_file.display()))?;

@@ -1,7 +1,8 @@
 //! `pgnn batch`: one system (SSP, SSD, unpacked folder or single FMU), many parameter
 //! sets (rows of a CSV), one result CSV per set and one `summary.csv`.
 //!
-//! - [`sets`]: the sets file, names checked unique and usable.
+//! - the sets file: `pgnn_cosim::sets` (read within `--max-text-size`, names checked
+//!   unique and usable, at most a million sets).
 //! - [`shard`]: `--shard I/N`, a fixed hash of the set name.
 //! - [`summary`]: `--summary` reductions (an observer), per-set results, `summary.csv`.
 //! - [`run`]: every set in a child process, so a crash or hang fails that set only.
@@ -14,7 +15,6 @@ mod child;
 mod gather;
 mod plot;
 mod run;
-mod sets;
 mod shard;
 mod slurm;
 mod summary;
@@ -25,7 +25,7 @@ use std::time::{Duration, Instant};
 
 use super::simulate::{RunArgs, interrupt_flag};
 use child::summaries_dir;
-use sets::{Set, read_sets};
+use pgnn_cosim::sets::{Set, read_sets};
 use shard::Shard;
 use summary::{SetResult, Status, SummarySpec, result_path};
 
@@ -109,7 +109,7 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     }
     // The arguments are checked before anything runs or is written.
     args.run.options()?;
-    let sets = read_sets(sets_file)?;
+    let sets = read_sets(sets_file, args.run.max_text_size)?;
     if args.slurm.slurm {
         if args.shard.is_some() {
             return Err("--slurm makes the shards itself; leave out --shard".into());

@@ -16,8 +16,8 @@ use std::time::{Duration, Instant};
 use rayon::prelude::*;
 
 use super::child::{Report, report_path, summaries_dir};
-use super::sets::Set;
 use super::summary::{SetResult, Status};
+use pgnn_cosim::sets::Set;
 
 /// How a batch runs its sets.
 #[derive(Debug)]

@@ -13,10 +13,10 @@ use std::process::Command;
 use std::time::Duration;
 
 use super::child::summaries_dir;
-use super::sets::Set;
 use super::shard::shard_of;
 use super::summary::{SetResult, Status};
 use super::{Args, done_before, gather};
+use pgnn_cosim::sets::Set;
 
 /// The `--slurm` options.
 #[derive(Debug, Clone, clap::Args)]
