@@ -53,7 +53,7 @@ fn the_input_csv_is_read_within_the_runs_text_size_limit() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("in.csv");
     let mut text = String::from("time,u\n");
-    for i in 0..300 {
+    for i in 0..400 {
         text.push_str(&format!("{i},{}\n", i % 7));
     }
     std::fs::write(&csv, &text).unwrap();
