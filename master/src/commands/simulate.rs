@@ -63,7 +63,8 @@ pub struct RunArgs {
     /// Largest compression ratio of an archive entry past its first MiB.
     #[arg(long, value_name = "N", default_value_t = Limits::default().max_ratio)]
     pub max_ratio: u64,
-    /// Largest text file read whole (SSD, modelDescription.xml, .ssv), e.g. 64M.
+    /// Largest text file read whole (SSD, modelDescription.xml, .ssv, the `--input` CSV,
+    /// the batch's `--sets` CSV), e.g. 64M.
     #[arg(long, value_name = "SIZE", default_value = "64M", value_parser = parse_size)]
     pub max_text_size: u64,
 }
