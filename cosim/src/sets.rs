@@ -4,7 +4,9 @@
 //! The file comes from someone else (issue 12): [`read_sets`] reads it only if it is a
 //! regular file within the text-size limit (a FIFO would block, a device or a huge file
 //! would exhaust the memory), and [`parse_sets`] (the fuzz target's entry) bounds the
-//! number of sets to [`MAX_SETS`].
+//! number of sets, columns and values ([`MAX_SETS`], [`MAX_COLUMNS`], [`MAX_VALUES`]):
+//! each value costs about 80 bytes held against 1 byte of the file (a comma), so a 64 MiB
+//! file of empty fields would otherwise take some 5 GB.
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -14,6 +16,13 @@ use crate::error::{Error, Result};
 /// The most sets one file may hold: far above any sweep one machine or Slurm array runs
 /// (each set is a child process), far below what would exhaust the memory.
 pub const MAX_SETS: usize = 1_000_000;
+
+/// The most columns (parameters and `name`) a sets file may have.
+pub const MAX_COLUMNS: usize = 10_000;
+
+/// The most parameter values (sets times parameter columns) one file may hold: a million
+/// sets of ten parameters, about 0.8 GB held.
+pub const MAX_VALUES: usize = 10_000_000;
 
 /// One row of the sets file.
 #[derive(Debug, Clone, PartialEq)]
@@ -33,25 +42,57 @@ pub fn read_sets(path: &Path, max_text_size: u64) -> Result<Vec<Set>> {
 }
 
 /// Parses the text of a sets file (`path` only names it in errors): a header, at least
-/// one and at most [`MAX_SETS`] rows, names usable as file names and unique.
+/// one and at most [`MAX_SETS`] rows, at most [`MAX_COLUMNS`] columns and [`MAX_VALUES`]
+/// values, names usable as file names and unique.
 pub fn parse_sets(text: &str, path: &Path) -> Result<Vec<Set>> {
+    parse_within(text, path, &BOUNDS)
+}
+
+/// The bounds of [`parse_sets`], apart so the tests can check them small.
+struct Bounds {
+    sets: usize,
+    columns: usize,
+    values: usize,
+}
+
+const BOUNDS: Bounds = Bounds {
+    sets: MAX_SETS,
+    columns: MAX_COLUMNS,
+    values: MAX_VALUES,
+};
+
+fn parse_within(text: &str, path: &Path, bounds: &Bounds) -> Result<Vec<Set>> {
+    let Bounds {
+        sets: max_sets,
+        columns: max_columns,
+        values: max_values,
+    } = *bounds;
     let bad = |problem: String| Error::Sets {
         path: PathBuf::from(path),
         problem,
     };
     let mut reader = csv::Reader::from_reader(text.as_bytes());
-    let header: Vec<String> = reader
-        .headers()
-        .map_err(|e| bad(e.to_string()))?
-        .iter()
-        .map(|h| h.trim().to_owned())
-        .collect();
+    let header = reader.headers().map_err(|e| bad(e.to_string()))?;
+    if header.len() > max_columns {
+        return Err(bad(format!(
+            "{} columns, more than the {max_columns} a sets file may have",
+            header.len()
+        )));
+    }
+    let header: Vec<String> = header.iter().map(|h| h.trim().to_owned()).collect();
+    // Every row has as many fields as the header (the reader refuses others).
+    let per_row = header.iter().filter(|c| *c != "name").count();
     let mut sets = Vec::new();
     for (index, record) in reader.records().enumerate() {
         let row = index + 1;
-        if row > MAX_SETS {
+        if row > max_sets {
             return Err(bad(format!(
-                "more than {MAX_SETS} parameter sets (the most one batch runs)"
+                "more than {max_sets} parameter sets (the most one batch runs)"
+            )));
+        }
+        if row.saturating_mul(per_row) > max_values {
+            return Err(bad(format!(
+                "more than {max_values} parameter values ({row} sets of {per_row} parameters; the most one batch holds)"
             )));
         }
         let record = record.map_err(|e| bad(e.to_string()))?;
@@ -130,14 +171,37 @@ mod tests {
     }
 
     #[test]
-    fn the_number_of_sets_is_bounded() {
-        let mut text = String::from("a.k\n");
-        for _ in 0..MAX_SETS {
-            text.push_str("1\n");
-        }
-        assert_eq!(sets_of(&text).unwrap().len(), MAX_SETS);
-        text.push_str("1\n");
-        let e = sets_of(&text).unwrap_err();
-        assert!(e.contains("more than 1000000 parameter sets"), "{e}");
+    fn the_sets_columns_and_values_are_bounded() {
+        let small = Bounds {
+            sets: 3,
+            columns: 4,
+            values: 6,
+        };
+        let within = |text: &str| parse_within(text, Path::new("sets.csv"), &small);
+        assert_eq!(within("a.k\n1\n2\n3\n").unwrap().len(), 3);
+        let e = within("a.k\n1\n2\n3\n4\n").unwrap_err().to_string();
+        assert!(
+            e.ends_with("more than 3 parameter sets (the most one batch runs)"),
+            "{e}"
+        );
+        // The name column counts as a column, not as a value.
+        let sets = within("name,a,b,c\nx,1,2,3\ny,4,5,6\n").unwrap();
+        assert_eq!(sets[1].values.len(), 3);
+        let e = within("name,a,b,c\nx,1,2,3\ny,4,5,6\nz,7,8,9\n")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("more than 6 parameter values (3 sets of 3 parameters"),
+            "{e}"
+        );
+        let e = within("a,b,c,d,e\n1,2,3,4,5\n").unwrap_err().to_string();
+        assert!(e.contains("5 columns, more than the 4"), "{e}");
+        // The production column bound, checked on the header alone.
+        let header: Vec<String> = (0..=MAX_COLUMNS).map(|i| format!("c{i}")).collect();
+        let e = sets_of(&format!("{}\n", header.join(","))).unwrap_err();
+        assert!(
+            e.contains("10001 columns, more than the 10000 a sets file may have"),
+            "{e}"
+        );
     }
 }
