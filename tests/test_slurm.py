@@ -177,7 +177,7 @@ def test_a_sweep_as_a_job_array_equals_the_local_run_and_reruns_only_the_failed_
     assert f"array task {failed[0]['task']}: FAILED, log {log}" in first.stderr, first.stderr
     assert "p07: crashed: killed by SIGSEGV (signal 11)" in first.stderr
     assert "p07: error: crashed: killed by SIGSEGV" in log.read_text()
-    assert (out / "p07.csv.partial").read_text().startswith("time,y\n")
+    assert (out / "p07.csv.partial").read_text().startswith("time,y,steps\n")
 
     # The rerun submits one task for the one set without a result; the others' results
     # are not touched.
