@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ClmPlant" guid="{83e676c1-3cbf-8d37-2bed-a4cfb6873bc9}" description="Coreless linear motor: m*ddy = u - F_fric(dy, y) - F_rip(y) with Coulomb, viscous, Stribeck and position-sinusoid friction (Bolderman et al. 2021, Table I) and a force ripple" author="pgnn-fmu" version="0.1.0" generationTool="fmu-export 0.1.0" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ClmPlant" guid="{d914bde8-afb5-1971-2bbf-e88c86b0b6d8}" description="Coreless linear motor: m*ddy = u - F_fric(dy, y) - F_rip(y) with Coulomb, viscous, Stribeck and position-sinusoid friction (Bolderman et al. 2021, Table I) and a force ripple" author="pgnn-fmu" version="0.1.0" copyright="Copyright (c) the pgnn-fmu contributors" license="MIT OR Apache-2.0" generationTool="fmu-export 0.1.0" generationDateAndTime="2026-12-16T21:09:50Z" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ClmPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -7,6 +7,8 @@
     </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+      <DisplayUnit name="um" factor="1000000"/>
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
@@ -25,6 +27,7 @@
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -35,19 +38,19 @@
     <Category name="logStatusFatal" description="Log messages with status fmi2Fatal"/>
     <Category name="logAll" description="Log everything"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.0001"/>
+  <DefaultExperiment startTime="0" stopTime="3.934" stepSize="0.0001"/>
   <ModelVariables>
     <ScalarVariable name="u" valueReference="0" description="Motor force, held constant over each communication step (ZOH)" causality="input" variability="continuous">
-      <Real unit="N" start="0"/>
+      <Real quantity="Force" unit="N" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="y" valueReference="1" description="Position of the mover at the communication point" causality="output" variability="continuous">
-      <Real unit="m"/>
+      <Real quantity="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <ScalarVariable name="v" valueReference="2" description="Velocity of the mover at the communication point" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+      <Real quantity="Velocity" unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="m" valueReference="10" description="Moving mass (Table I)" causality="parameter" variability="fixed">
-      <Real unit="kg" min="0" start="19.96"/>
+    <ScalarVariable name="m" valueReference="10" description="Moving mass (Table I); must be &gt; 0, so no min is declared" causality="parameter" variability="fixed">
+      <Real quantity="Mass" unit="kg" start="19.96"/>
     </ScalarVariable>
     <ScalarVariable name="fc" valueReference="11" description="Coulomb friction (Table I)" causality="parameter" variability="fixed">
       <Real unit="N" min="0" start="8.72"/>
@@ -58,8 +61,8 @@
     <ScalarVariable name="fs" valueReference="13" description="Static friction: break-away force at rest, &gt;= fc (Table I)" causality="parameter" variability="fixed">
       <Real unit="N" min="0" start="14.63"/>
     </ScalarVariable>
-    <ScalarVariable name="vs" valueReference="14" description="Stribeck velocity (Table I)" causality="parameter" variability="fixed">
-      <Real unit="m/s" min="0" start="0.00123"/>
+    <ScalarVariable name="vs" valueReference="14" description="Stribeck velocity (Table I); must be &gt; 0, so no min is declared" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.00123"/>
     </ScalarVariable>
     <ScalarVariable name="c1" valueReference="15" description="Amplitude of the position-dependent friction sinusoid (Table I)" causality="parameter" variability="fixed">
       <Real unit="N" start="-1.44"/>
@@ -67,8 +70,8 @@
     <ScalarVariable name="omega" valueReference="16" description="Spatial frequency of the friction sinusoid (Table I)" causality="parameter" variability="fixed">
       <Real unit="rad/m" start="2.21"/>
     </ScalarVariable>
-    <ScalarVariable name="ripple_period" valueReference="20" description="Magnet pitch: period of the force ripple in position" causality="parameter" variability="fixed">
-      <Real unit="m" min="0" start="0.03"/>
+    <ScalarVariable name="ripple_period" valueReference="20" description="Magnet pitch: period of the force ripple in position; must be &gt; 0, so no min is declared" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.03"/>
     </ScalarVariable>
     <ScalarVariable name="ripple_a1" valueReference="21" description="Amplitude of the ripple's fundamental" causality="parameter" variability="fixed">
       <Real unit="N" start="0.05"/>
@@ -83,13 +86,13 @@
       <Real unit="rad" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="y0" valueReference="30" description="Initial position" causality="parameter" variability="fixed">
-      <Real unit="m" start="0"/>
+      <Real quantity="Length" unit="m" displayUnit="mm" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="v0" valueReference="31" description="Initial velocity" causality="parameter" variability="fixed">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="ts" valueReference="32" description="Integration chunk: a step of any length is split into chunks of at most ts, each integrated as one ZOH sample; at most 1e8 chunks per step" causality="parameter" variability="fixed">
-      <Real unit="s" min="0" start="0.0001"/>
+    <ScalarVariable name="ts" valueReference="32" description="Integration chunk: a step of any length is split into chunks of at most ts, each integrated as one ZOH sample; at most 1e8 chunks per step; must be &gt; 0, so no min is declared" causality="parameter" variability="fixed">
+      <Real unit="s" displayUnit="ms" start="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="substeps" valueReference="0" description="RK4 sub-steps per chunk near rest (Stribeck zone, break-away, reversals); one step per chunk elsewhere" causality="parameter" variability="fixed">
       <Integer min="1" max="100000" start="10"/>
