@@ -439,7 +439,10 @@ mod tests {
         let d = Some(dir.path());
         let err = |r: Result<FeedforwardModel, ModelFileError>| r.unwrap_err().to_string();
         assert!(err(load("pgnn9", "", d, TS)).contains("unknown feedforward kind `pgnn9`"));
-        assert!(err(load("mass", "", d, TS)).contains("cannot read"));
+        // No file of that kind in the resources: the FMU does not ship it.
+        assert!(err(load("mass", "", d, TS)).contains("needs a model file"));
+        // A named file that is not there.
+        assert!(err(load("mass", "absent.json", d, TS)).contains("cannot read"));
         assert!(err(load("mass", "", None, TS)).contains("no resources folder"));
         write(dir.path(), "mass.json", "{\"kind\": \"mass\", \"m\": ");
         assert!(err(load("mass", "", d, TS)).contains("malformed"));
