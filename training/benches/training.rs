@@ -1,8 +1,9 @@
-//! The training benchmark (issue 5): one trainlm epoch of PGNN-II (n = 2, tanh) on the full
-//! training split, on all cores and on one thread, beside a vectorized numpy
-//! implementation of the same epoch on the same data (`trainlm_numpy.py`, which checks
-//! that its `J'J`, `J'r` and sums of squares equal these), and the wall time of the
-//! paper's 50 restarts.
+//! The training benchmark (issues 5 and 13): one trainlm epoch of PGNN-II (n = 2, tanh) on
+//! the full training split, on all cores and on one thread, beside a vectorized numpy
+//! implementation of the same epoch on the same data in the same run (`trainlm_numpy.py`,
+//! which checks that its `J'J`, `J'r` and sums of squares equal these), and the wall
+//! time of the paper's 50 restarts. Prints `TABLE | figure | now | target | met|missed`
+//! lines for issue 13's table.
 //!
 //! One epoch = `normal_equations` (Jacobian, `J'J`, `J'r`, `r'r`) + one trial step
 //! (Cholesky solve of `(J'J + mu I) dp = -J'r`, the trial sum of squares) + the
@@ -20,8 +21,9 @@ use pgnn_physics::identification::{ExperimentConfig, Split, fit_friction, run_ex
 use pgnn_physics::params::PlantParams;
 use pgnn_training::dataset::{Dataset, Normalized};
 use pgnn_training::init;
-use pgnn_training::kernel;
+use pgnn_training::kernel::{self, ConstantBlock, Exec};
 use pgnn_training::lm::{LeastSquaresProblem, NormalEquations};
+use pgnn_training::prepared::PreparedProblem;
 use pgnn_training::problem::{MassFloor, NetworkProblem};
 use pgnn_training::train::{TrainConfig, train};
 
@@ -29,9 +31,9 @@ use pgnn_training::train::{TrainConfig, train};
 const REPEATS: usize = 50;
 /// trainlm's initial mu.
 const MU: f64 = 1e-3;
-/// Targets of issue 5.
+/// Targets of issue 13.
 const SPEEDUP_TARGET: f64 = 10.0;
-const RESTARTS_TARGET_S: f64 = 15.0;
+const RESTARTS_TARGET_S: f64 = 4.0;
 
 struct Epoch {
     ne: NormalEquations,
@@ -40,7 +42,7 @@ struct Epoch {
 }
 
 /// One epoch as the solver does it (`TrainLm::minimize`'s inner step with one trial).
-fn epoch(problem: &NetworkProblem<'_>, validation: &Normalized, p: &[f64]) -> Epoch {
+fn epoch(problem: &PreparedProblem<'_>, validation: &Normalized, p: &[f64]) -> Epoch {
     let ne = problem.normal_equations(p);
     let mut a = ne.jtj.clone();
     for i in 0..a.nrows() {
@@ -53,8 +55,13 @@ fn epoch(problem: &NetworkProblem<'_>, validation: &Normalized, p: &[f64]) -> Ep
     let mut trial: Vec<f64> = p.iter().zip(dp.iter()).map(|(a, b)| a + b).collect();
     problem.project(&mut trial);
     let trial_sse = problem.sum_of_squares(&trial);
-    let val_sse =
-        kernel::sum_of_squares(problem.net, &trial, &validation.columns, &validation.target);
+    let val_sse = kernel::sum_of_squares_with(
+        problem.problem.net,
+        &trial,
+        &validation.columns,
+        &validation.target,
+        problem.exec,
+    );
     Epoch {
         ne,
         trial_sse,
@@ -164,14 +171,22 @@ fn main() {
     // Restart 0 of seed 1: Nguyen-Widrow hidden layer, physics layer at the friction compensator.
     let physics = map.friction_compensator_weights(friction.m, friction.fv, friction.fc);
     let p0 = init::initial_weights(&net, physics.as_ref().map(|w| &w[..]), &mut init::rng(1, 0));
-    let problem = NetworkProblem {
-        net: &net,
-        data: &train_set,
-        mass_floor: Some(MassFloor {
-            index: layout.wp(0),
-            min: 1e-6,
-        }),
+    // As `train` prepares it: the constant physics block once; passes split over the
+    // threads (fewer restarts than cores) or serial (one restart per core).
+    let constant = ConstantBlock::new(&train_set.columns, Exec::Parallel);
+    let prepared = |exec| PreparedProblem {
+        problem: NetworkProblem {
+            net: &net,
+            data: &train_set,
+            mass_floor: Some(MassFloor {
+                index: layout.wp(0),
+                min: 1e-6,
+            }),
+        },
+        exec,
+        constant: Some(&constant),
     };
+    let (problem, serial) = (prepared(Exec::Parallel), prepared(Exec::Serial));
 
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     let all = rayon::ThreadPoolBuilder::new()
@@ -191,7 +206,7 @@ fn main() {
 
     // Results first: the same bits on any number of threads.
     let reference = all.install(|| epoch(&problem, &val_set, &p0));
-    let single = one.install(|| epoch(&problem, &val_set, &p0));
+    let single = one.install(|| epoch(&serial, &val_set, &p0));
     let same = reference.ne == single.ne
         && reference.trial_sse.to_bits() == single.trial_sse.to_bits()
         && reference.val_sse.to_bits() == single.val_sse.to_bits();
@@ -208,7 +223,7 @@ fn main() {
     });
     let t_one = one.install(|| {
         best_of(REPEATS, || {
-            drop(std::hint::black_box(epoch(&problem, &val_set, &p0)))
+            drop(std::hint::black_box(epoch(&serial, &val_set, &p0)))
         })
     });
     let t_ne = all.install(|| {
@@ -281,20 +296,27 @@ fn main() {
         t_train * 1e3 / epochs.max(1) as f64
     );
 
-    let verdict = |met: bool| if met { "target met" } else { "target missed" };
+    let verdict = |met: bool| if met { "met" } else { "missed" };
+    let figure = format!(
+        "trainlm epoch PGNN-II n={hidden}, {}k samples, vs numpy in the same run",
+        train_set.len() / 1000
+    );
     match numpy {
         Some(t) => {
             let ratio = t / ms(t_all);
+            println!("numpy epoch / rust epoch (1 thread): {:.1}x", t / ms(t_one));
             println!(
-                "numpy epoch / rust epoch ({cores} threads): {ratio:.1}x (target >= {SPEEDUP_TARGET}x): {}",
+                "TABLE | {figure} | {ratio:.1}x ({:.2} ms vs {t:.2} ms, {cores} threads) | >= {SPEEDUP_TARGET}x | {}",
+                ms(t_all),
                 verdict(ratio >= SPEEDUP_TARGET)
             );
-            println!("numpy epoch / rust epoch (1 thread): {:.1}x", t / ms(t_one));
         }
-        None => println!("numpy epoch / rust epoch: not measured (no numpy)"),
+        None => {
+            println!("TABLE | {figure} | not measured (no numpy) | >= {SPEEDUP_TARGET}x | missed")
+        }
     }
     println!(
-        "50 restarts: {t_train:.2} s (target < {RESTARTS_TARGET_S} s): {}",
+        "TABLE | 50 restarts PGNN-II n={hidden} tanh | {t_train:.2} s ({cores} threads) | < {RESTARTS_TARGET_S} s | {}",
         verdict(t_train < RESTARTS_TARGET_S)
     );
 }

@@ -8,5 +8,6 @@ pub mod guard;
 pub mod init;
 pub mod kernel;
 pub mod lm;
+pub mod prepared;
 pub mod problem;
 pub mod train;

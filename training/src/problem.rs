@@ -6,7 +6,7 @@ use nalgebra::{DMatrix, DVector};
 use pgnn_network::Network;
 
 use crate::dataset::Normalized;
-use crate::kernel;
+use crate::kernel::{self, Exec};
 use crate::lm::{LeastSquaresProblem, NormalEquations};
 
 /// Optional constraint of the physics layer: the mass weight (on `ddr`) stays above a
@@ -33,7 +33,13 @@ pub struct NetworkProblem<'a> {
 impl NetworkProblem<'_> {
     /// Mean squared error of weights `p` on `data` in normalized units.
     pub fn mse_on(net: &Network, p: &[f64], data: &Normalized) -> f64 {
-        kernel::sum_of_squares(net, p, &data.columns, &data.target) / data.len().max(1) as f64
+        Self::mse_on_with(net, p, data, Exec::Parallel)
+    }
+
+    /// [`Self::mse_on`] with the chunks run as `exec` says (same bits).
+    pub fn mse_on_with(net: &Network, p: &[f64], data: &Normalized, exec: Exec) -> f64 {
+        kernel::sum_of_squares_with(net, p, &data.columns, &data.target, exec)
+            / data.len().max(1) as f64
     }
 
     fn row(&self, t: usize) -> Vec<f64> {
@@ -76,25 +82,25 @@ impl LeastSquaresProblem for NetworkProblem<'_> {
     }
 
     fn normal_equations(&self, p: &[f64]) -> NormalEquations {
-        let s = kernel::normal_equations(self.net, p, &self.data.columns, &self.data.target);
-        let np = s.p;
-        let jtj = DMatrix::from_fn(np, np, |a, b| {
-            if a <= b {
-                s.jtj[a * np + b]
-            } else {
-                s.jtj[b * np + a]
-            }
-        });
-        NormalEquations {
-            jtj,
-            jtr: DVector::from_vec(s.jtr),
-            sse: s.sse,
-        }
+        kernel::normal_equations(self.net, p, &self.data.columns, &self.data.target).into()
     }
 
     fn project(&self, p: &mut [f64]) {
         if let Some(c) = self.mass_floor {
             p[c.index] = p[c.index].max(c.min);
+        }
+    }
+}
+
+impl From<kernel::Sums> for NormalEquations {
+    fn from(s: kernel::Sums) -> Self {
+        let np = s.p;
+        // The upper triangle is what the kernels compute; the lower is its mirror.
+        let jtj = DMatrix::from_fn(np, np, |a, b| s.jtj[a.min(b) * np + a.max(b)]);
+        NormalEquations {
+            jtj,
+            jtr: DVector::from_vec(s.jtr),
+            sse: s.sse,
         }
     }
 }

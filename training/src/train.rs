@@ -13,7 +13,9 @@ use sha2::{Digest, Sha256};
 use crate::dataset::{Dataset, Normalized};
 use crate::guard::{self, GuardResult};
 use crate::init;
+use crate::kernel::{ConstantBlock, Exec};
 use crate::lm::{Termination, TrainLm};
+use crate::prepared::PreparedProblem;
 use crate::problem::{MassFloor, NetworkProblem};
 
 /// What to train.
@@ -182,23 +184,41 @@ pub fn train(
     });
     let to_newton2 = s.output_norm.gain(0).powi(2);
     let rest_bound = data.holding_force_bound().unwrap_or(friction.fc.abs());
+    // At least as many restarts as threads: one restart per thread, each pass over the
+    // data serial (no synchronisation inside an epoch); fewer: passes split over threads.
+    let exec = if config.restarts >= rayon::current_num_threads() {
+        Exec::Serial
+    } else {
+        Exec::Parallel
+    };
+    let constant = template
+        .layout()
+        .linear
+        .then(|| ConstantBlock::new(&s.train.columns, Exec::Parallel));
     let candidates: Vec<Candidate> = (0..config.restarts)
         .into_par_iter()
+        .with_max_len(1)
         .map(|restart| {
             let mut rng = init::rng(config.seed, restart as u64);
             let p0 = init::initial_weights(&template, physics.as_ref().map(|w| &w[..]), &mut rng);
-            let problem = NetworkProblem {
-                net: &template,
-                data: &s.train,
-                mass_floor,
+            let problem = PreparedProblem {
+                problem: NetworkProblem {
+                    net: &template,
+                    data: &s.train,
+                    mass_floor,
+                },
+                exec,
+                constant: constant.as_ref(),
             };
-            let mut validation = |p: &[f64]| NetworkProblem::mse_on(&template, p, &s.validation);
+            let mut validation =
+                |p: &[f64]| NetworkProblem::mse_on_with(&template, p, &s.validation, exec);
             let report = config.solver.minimize(&problem, p0, Some(&mut validation));
             let network = Network {
                 params: report.params.clone(),
                 ..template.clone()
             };
-            let test_mse = NetworkProblem::mse_on(&network, &network.params, &s.test) * to_newton2;
+            let test_mse =
+                NetworkProblem::mse_on_with(&network, &network.params, &s.test, exec) * to_newton2;
             let guard = guard::check(&network, data.ts, s.max_force, rest_bound);
             progress();
             Candidate {

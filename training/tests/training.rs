@@ -87,3 +87,29 @@ fn the_same_seed_gives_the_same_model_file_on_any_number_of_threads() {
             .to_json()
     );
 }
+
+/// Every candidate (epochs, termination, MSEs, weights) is the same whether the restarts
+/// run one per thread with serial passes (2 restarts on 1 or 2 threads) or with each
+/// pass split over threads (2 restarts on 3 threads).
+#[test]
+fn candidates_are_identical_with_serial_and_parallel_passes() {
+    let data = data();
+    let split = Split::paper(data.usable());
+    let friction = fit_friction(&data, split.train.clone());
+    let cfg = TrainConfig {
+        solver: pgnn_training::lm::TrainLm::new().with_epochs(30),
+        ..config(Kind::Pgnn2, Activation::Tanh, 2)
+    };
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        let training = pool.install(|| train(&data, &split, &cfg, &friction, &|| {}));
+        assert!(training.candidates.iter().all(|c| c.epochs > 0));
+        format!("{:?}", training.candidates)
+    };
+    let one = run(1);
+    assert_eq!(one, run(2));
+    assert_eq!(one, run(3));
+}
