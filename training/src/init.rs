@@ -31,14 +31,14 @@ pub fn initial_weights(net: &Network, physics: Option<&[f64]>, rng: &mut ChaCha8
         p[l.w2(j)] = rng.random_range(-0.5..0.5);
     }
     p[l.b2()] = rng.random_range(-0.5..0.5);
-    if l.linear {
-        if let Some(w) = physics {
-            let (wn, bias) = net.normalized_linear(w);
-            for (i, x) in wn.iter().enumerate() {
-                p[l.wp(i)] = *x;
-            }
-            p[l.b2()] = bias;
+    if l.linear
+        && let Some(w) = physics
+    {
+        let (wn, bias) = net.normalized_linear(w);
+        for (i, x) in wn.iter().enumerate() {
+            p[l.wp(i)] = *x;
         }
+        p[l.b2()] = bias;
     }
     p
 }

@@ -107,8 +107,8 @@ pub(crate) fn normal_equations_chunk<V: Lanes>(
     for start in (0..target.len()).step_by(BLOCK) {
         let len = BLOCK.min(target.len() - start);
         for (i, col) in columns.iter().enumerate() {
-            for (t, &x) in col[start..start + len].iter().enumerate() {
-                xt[t * d + i] = x;
+            for (xt, &x) in xt.chunks_exact_mut(d).zip(&col[start..start + len]) {
+                xt[i] = x;
             }
         }
         out[..len].fill(p[l.b2()]);
@@ -147,14 +147,21 @@ pub(crate) fn normal_equations_chunk<V: Lanes>(
             }
         }
         let wp = l.wp(0);
-        for (t, row) in g.chunks_exact_mut(s).take(len).enumerate() {
-            let r = out[t] - target[start + t];
-            sse += r * r;
+        // A local of the loop, so that the (sequential) sum stays in a register.
+        let mut block_sse = sse;
+        for (t, (row, &y)) in g
+            .chunks_exact_mut(s)
+            .zip(&target[start..start + len])
+            .enumerate()
+        {
+            let r = out[t] - y;
+            block_sse += r * r;
             if l.linear {
                 row[wp..wp + d].copy_from_slice(&xt[t * d..(t + 1) * d]);
             }
             row[np] = r;
         }
+        sse = block_sse;
         plan.update::<V>(&g, len, &mut c);
     }
     ChunkSums { c, sse }
