@@ -84,6 +84,17 @@ fn ms(d: Duration) -> f64 {
     d.as_secs_f64() * 1e3
 }
 
+/// User + system CPU seconds of this process (Linux `/proc/self/stat`, whose clock ticks
+/// are `USER_HZ` = 100 on every Linux ABI), if available.
+fn process_cpu_s() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // Fields after the parenthesised command name: state is field 3, utime 14, stime 15.
+    let rest = &stat[stat.rfind(')')? + 2..];
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let ticks = f.get(11)?.parse::<f64>().ok()? + f.get(12)?.parse::<f64>().ok()?;
+    Some(ticks / 100.0)
+}
+
 fn write_f64(path: &Path, values: impl IntoIterator<Item = f64>) {
     let bytes: Vec<u8> = values.into_iter().flat_map(f64::to_le_bytes).collect();
     std::fs::write(path, bytes).unwrap();
@@ -287,14 +298,23 @@ fn main() {
 
     // The paper's training: 50 restarts on all cores.
     let config = TrainConfig::paper(kind, activation, hidden, 1);
-    let t0 = Instant::now();
+    let (t0, cpu0) = (Instant::now(), process_cpu_s());
     let training = all.install(|| train(&data, &split, &config, &friction, &|| {}));
     let t_train = t0.elapsed().as_secs_f64();
+    let cpu = process_cpu_s().zip(cpu0).map(|(b, a)| b - a);
     let epochs: usize = training.candidates.iter().map(|c| c.epochs).sum();
     println!(
         "50 restarts PGNN-II n={hidden} tanh, {cores} threads: {t_train:.2} s ({epochs} epochs in all, {:.2} ms per epoch and restart)",
         t_train * 1e3 / epochs.max(1) as f64
     );
+    if let Some(cpu) = cpu {
+        // On a machine shared with other jobs the wall time includes waiting for a core;
+        // the CPU time does not (idle machine: wall ~ CPU / threads).
+        println!(
+            "  CPU time {cpu:.2} s on {cores} threads ({:.2} s per thread)",
+            cpu / cores as f64
+        );
+    }
 
     let verdict = |met: bool| if met { "met" } else { "missed" };
     let figure = format!(
