@@ -6,7 +6,7 @@ use pgnn_physics::feedback::FeedbackSettings;
 use pgnn_physics::identification::ExperimentConfig;
 use pgnn_physics::params::PlantParams;
 
-use crate::models::{NetworkConfig, paper_configs};
+use crate::models::{NetworkConfig, extended_configs, paper_configs};
 use crate::topology::LoopTopology;
 
 /// How, and on which plant, the study simulates its loops.
@@ -62,6 +62,10 @@ pub struct StudyConfig {
     /// Whether the plant is the paper's motor (`ClmPlant`): the report then compares with
     /// the paper's numbers and lists the deviations from its set-up.
     pub paper_plant: bool,
+    /// Whether this is the extended study (issue 14): the regularized and orthogonal
+    /// PGNN-II configurations beside the paper's twelve, and the report's drift and
+    /// certificate tables.
+    pub extended: bool,
 }
 
 impl StudyConfig {
@@ -84,7 +88,20 @@ impl StudyConfig {
             ideal: Some(PlantParams::default()),
             quick: false,
             paper_plant: true,
+            extended: false,
         }
+    }
+
+    /// The same study extended (issue 14) with the regularized and orthogonal-projection
+    /// PGNN-II configurations after the paper's.
+    pub fn extended(mut self) -> Self {
+        self.extended = true;
+        for c in extended_configs() {
+            if !self.configs.contains(&c) {
+                self.configs.push(c);
+            }
+        }
+        self
     }
 
     /// The paper's study on someone else's plant (`simulation`), written to `out`: the

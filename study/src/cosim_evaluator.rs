@@ -15,7 +15,7 @@ use pgnn_physics::trajectory::Preset;
 
 use crate::controller_fmu::{export_controller, read_template};
 use crate::error::StudyError;
-use crate::evaluator::Evaluator;
+use crate::evaluator::{Evaluator, mae_or_diverged};
 use crate::motion::Motion;
 use crate::plant_loop::{PlantLoop, RunSpec};
 use crate::topology::LoopTopology;
@@ -176,5 +176,37 @@ impl Evaluator for CoSimulation {
     ) -> Result<Trace, StudyError> {
         self.plant_loop
             .track(&self.fmu_path(name)?, &Motion::Preset(preset))
+    }
+
+    /// Runs the packaged controller FMU with the candidate as its `model_file` (written
+    /// to `candidates/` beside the models' FMUs and removed afterwards) and the study's
+    /// feedback as start values: a candidate needs no FMU of its own.
+    fn score(
+        &self,
+        name: &str,
+        model: &FeedforwardModel,
+        motion: &Motion,
+    ) -> Result<f64, StudyError> {
+        let dir = self.fmu_path(name)?.with_file_name("candidates");
+        std::fs::create_dir_all(&dir).map_err(StudyError::file(&dir))?;
+        let file = dir.join(format!("{name}.json"));
+        model.write(&file).map_err(StudyError::file(&file))?;
+        // The controller resolves a relative model_file against its own working
+        // directory, which is the host's: give it the absolute path.
+        let absolute = std::path::absolute(&file).map_err(StudyError::file(&file))?;
+        let settings = [
+            ("feedforward", Value::String(model.kind().into())),
+            (
+                "model_file",
+                Value::String(absolute.to_string_lossy().into_owned()),
+            ),
+            ("fb_gain", Value::Real(self.feedback.gain)),
+            ("fb_bandwidth", Value::Real(self.feedback.bandwidth)),
+        ];
+        let run = self
+            .plant_loop
+            .track_with(&self.controller, motion, &settings);
+        let _ = std::fs::remove_file(&file);
+        mae_or_diverged(run)
     }
 }

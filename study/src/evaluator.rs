@@ -10,6 +10,8 @@ use pgnn_physics::plant::Plant;
 use pgnn_physics::trajectory::{BackAndForth, Preset};
 
 use crate::error::StudyError;
+use crate::motion::Motion;
+use crate::plant_loop::PlantLoop;
 
 /// Runs the study's simulations.
 pub trait Evaluator: Sync {
@@ -34,6 +36,27 @@ pub trait Evaluator: Sync {
         model: &FeedforwardModel,
         preset: Preset,
     ) -> Result<Trace, StudyError>;
+
+    /// The closed-loop selection's score of a candidate `model` (named `name` in files
+    /// and messages, no `prepare` needed): its tracking MAE [um] over one
+    /// back-and-forth motion of `motion`, the identification reference, no dither;
+    /// infinite when the run diverges.
+    fn score(
+        &self,
+        name: &str,
+        model: &FeedforwardModel,
+        motion: &Motion,
+    ) -> Result<f64, StudyError>;
+}
+
+/// The MAE [um] of a finished run, infinite for one that diverged; other errors stay
+/// errors.
+pub fn mae_or_diverged(run: Result<Trace, StudyError>) -> Result<f64, StudyError> {
+    match run {
+        Ok(trace) => Ok(trace.mae(0..trace.len()) * 1e6),
+        Err(StudyError::Diverged { .. }) => Ok(f64::INFINITY),
+        Err(e) => Err(e),
+    }
 }
 
 /// The in-process closed loop of `pgnn-physics` (no FMI).
@@ -61,7 +84,29 @@ impl Evaluator for InProcess {
         model: &FeedforwardModel,
         preset: Preset,
     ) -> Result<Trace, StudyError> {
-        let reference = Reference::new(BackAndForth::preset(preset, TS).positions(1));
+        self.run(model, BackAndForth::preset(preset, TS))
+    }
+
+    fn score(
+        &self,
+        _name: &str,
+        model: &FeedforwardModel,
+        motion: &Motion,
+    ) -> Result<f64, StudyError> {
+        let trace = self.run(model, motion.cycle(TS)?)?;
+        // The co-simulation stops a run whose error leaves the divergence bound; here the
+        // run goes on, so the same bound is applied to the finished trace.
+        let bound = PlantLoop::bound(motion.distance());
+        if trace.e.iter().any(|e| !(e.abs() <= bound)) {
+            return Ok(f64::INFINITY);
+        }
+        mae_or_diverged(Ok(trace))
+    }
+}
+
+impl InProcess {
+    fn run(&self, model: &FeedforwardModel, cycle: BackAndForth) -> Result<Trace, StudyError> {
+        let reference = Reference::new(cycle.positions(1));
         let n = reference.len();
         let plant = Plant::nominal(self.plant.clone())?;
         let feedback = FeedbackController::new(&self.feedback, TS)?;

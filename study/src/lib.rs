@@ -45,6 +45,7 @@ pub mod progress;
 pub mod report;
 pub mod results;
 pub mod run;
+pub mod seeds;
 pub mod ssp;
 pub mod tables;
 pub mod topology;

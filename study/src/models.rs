@@ -13,6 +13,32 @@ pub struct NamedModel {
     pub model: FeedforwardModel,
 }
 
+/// How a configuration is trained: the paper's trainlm on the MSE, or one of the same
+/// group's later methods (SPEC 6a, 6b), PGNN-II only.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Method {
+    /// The paper's: trainlm on the MSE.
+    #[default]
+    Plain,
+    /// Regularized PGNN (Bolderman et al. 2022): physics weights towards the least-squares
+    /// ones, lambda by the L-curve; names `pgnn2r-...`.
+    Regularized,
+    /// Orthogonal-projection PGNN (Kon et al. 2022): the network's output in the span of
+    /// the physics regressor penalized; names `pgnn2o-...`.
+    Orthogonal,
+}
+
+impl Method {
+    /// The suffix of the kind in a configuration's name.
+    pub fn suffix(self) -> &'static str {
+        match self {
+            Method::Plain => "",
+            Method::Regularized => "r",
+            Method::Orthogonal => "o",
+        }
+    }
+}
+
 /// One network configuration.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct NetworkConfig {
@@ -22,14 +48,17 @@ pub struct NetworkConfig {
     pub hidden: usize,
     /// Activation.
     pub activation: Activation,
+    /// Training method.
+    pub method: Method,
 }
 
 impl NetworkConfig {
-    /// `pgnn2-n2-tanh` etc.
+    /// `pgnn2-n2-tanh`, `pgnn2r-n2-tanh` etc.
     pub fn name(&self) -> String {
         format!(
-            "{}-n{}-{}",
+            "{}{}-n{}-{}",
             self.kind.name(),
+            self.method.suffix(),
             self.hidden,
             self.activation.name()
         )
@@ -46,6 +75,26 @@ pub fn paper_configs() -> Vec<NetworkConfig> {
                     kind,
                     hidden,
                     activation,
+                    method: Method::Plain,
+                });
+            }
+        }
+    }
+    v
+}
+
+/// The extended study's further eight (issue 14): regularized and orthogonal-projection
+/// PGNN-II for n = 2, 4 and ReLU, tanh.
+pub fn extended_configs() -> Vec<NetworkConfig> {
+    let mut v = Vec::new();
+    for method in [Method::Regularized, Method::Orthogonal] {
+        for hidden in [2, 4] {
+            for activation in [Activation::Relu, Activation::Tanh] {
+                v.push(NetworkConfig {
+                    kind: Kind::Pgnn2,
+                    hidden,
+                    activation,
+                    method,
                 });
             }
         }
@@ -78,6 +127,8 @@ pub fn label(name: &str) -> String {
                 Some("nnarx") => "NNARX",
                 Some("pgnn1") => "PGNN-I",
                 Some("pgnn2") => "PGNN-II",
+                Some("pgnn2r") => "regularized PGNN-II",
+                Some("pgnn2o") => "orthogonal PGNN-II",
                 _ => return other.into(),
             };
             let rest: Vec<&str> = parts.collect();

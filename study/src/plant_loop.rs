@@ -126,8 +126,22 @@ impl PlantLoop {
     /// the feedforward it ships (`feedforward = "default"`), no dither: the study's
     /// tracking run.
     pub fn track(&self, controller: &Path, motion: &Motion) -> Result<Trace, StudyError> {
+        let feedforward = [("feedforward", Value::String("default".into()))];
+        self.track_with(controller, motion, &feedforward)
+    }
+
+    /// One back-and-forth motion of `motion` with the controller FMU `controller` and
+    /// the start values `settings` (which feedforward, which model file, which
+    /// feedback), no dither. The closed-loop selection runs each candidate model this
+    /// way through the packaged controller, without exporting an FMU per candidate.
+    pub fn track_with(
+        &self,
+        controller: &Path,
+        motion: &Motion,
+        settings: &[(&str, Value)],
+    ) -> Result<Trace, StudyError> {
         let steps = motion.cycle(self.step)?.cycle_samples();
-        let mut start = vec![("feedforward", Value::String("default".into()))];
+        let mut start = settings.to_vec();
         start.extend(motion.controller_start());
         start.push(("cycles", Value::Integer(1)));
         let controller_port = |v: &str| LoopTopology::controller(v).to_string();

@@ -137,3 +137,80 @@ pub fn panels(
     root.present()
         .map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
+
+/// A curve on log-log axes with one point marked: the L-curve of the regularized PGNN
+/// (data fit against regularization, the chosen corner marked). Non-positive values
+/// cannot be drawn on a log axis and are left out.
+pub fn log_log_marked(
+    path: &Path,
+    title: &str,
+    (x_label, y_label): (&str, &str),
+    points: &[(f64, f64)],
+    marked: usize,
+    mark_label: &str,
+) -> Result<(), String> {
+    init_font()?;
+    let drawable: Vec<(f64, f64)> = points
+        .iter()
+        .copied()
+        .filter(|(x, y)| *x > 0.0 && *y > 0.0 && x.is_finite() && y.is_finite())
+        .collect();
+    if drawable.is_empty() {
+        return Err(format!("{title}: no positive points to draw"));
+    }
+    let range = |v: &mut dyn Iterator<Item = f64>| {
+        let (lo, hi) = v.fold((f64::INFINITY, 0.0_f64), |(lo, hi), x| {
+            (lo.min(x), hi.max(x))
+        });
+        let hi = if hi > lo { hi } else { lo * 10.0 };
+        (lo / 1.5)..(hi * 1.5)
+    };
+    let xr = range(&mut drawable.iter().map(|p| p.0));
+    let yr = range(&mut drawable.iter().map(|p| p.1));
+    let root = BitMapBackend::new(path, (900, 650)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| e.to_string())?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 22))
+        .margin(16)
+        .x_label_area_size(45)
+        .y_label_area_size(90)
+        .build_cartesian_2d(xr.log_scale(), yr.log_scale())
+        .map_err(|e| e.to_string())?;
+    chart
+        .configure_mesh()
+        .x_desc(x_label)
+        .y_desc(y_label)
+        .label_style(("sans-serif", 15))
+        .draw()
+        .map_err(|e| e.to_string())?;
+    chart
+        .draw_series(LineSeries::new(drawable.clone(), COLORS[0].stroke_width(2)))
+        .map_err(|e| e.to_string())?;
+    chart
+        .draw_series(
+            drawable
+                .iter()
+                .map(|p| Circle::new(*p, 4, COLORS[0].filled())),
+        )
+        .map_err(|e| e.to_string())?;
+    if let Some(p) = points.get(marked).filter(|p| p.0 > 0.0 && p.1 > 0.0) {
+        chart
+            .draw_series(std::iter::once(Circle::new(
+                *p,
+                9,
+                COLORS[1].stroke_width(3),
+            )))
+            .map_err(|e| e.to_string())?
+            .label(mark_label)
+            .legend(|(a, b)| Circle::new((a + 10, b), 6, COLORS[1].stroke_width(3)));
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 15))
+            .draw()
+            .map_err(|e| e.to_string())?;
+    }
+    root.present()
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))
+}

@@ -6,8 +6,10 @@ use std::fmt::Write as _;
 use pgnn_physics::identification::ExperimentConfig;
 
 use crate::claims::Claim;
+use crate::models::label;
 use crate::results::StudyResults;
 use crate::tables::{table_ii, table_iii};
+use crate::training::SelectionRule;
 
 /// Training statistics of one configuration.
 #[derive(Debug, Clone, PartialEq)]
@@ -105,8 +107,10 @@ pub fn render(r: &ReportInput<'_>) -> String {
     let _ = writeln!(
         s,
         "- Training: trainlm (mu 1e-3, mu_dec 0.1, mu_inc 10, mu_max 1e10, 1000 epochs, min_grad 1e-7, max_fail 6), \
-         {} restarts per configuration (seed {}){}; selection: best validation MSE among candidates passing the guard \
-         (bounded recursion, net standstill force below the largest holding force seen in the data).",
+         {} restarts per configuration (seed {}){}; the guard rejects candidates with an unbounded recursion or a net \
+         standstill force above the largest holding force seen in the data; of the others, the one with the lowest \
+         closed-loop tracking MAE on the identification reference (nominal, no dither) is selected (beyond the paper, \
+         which selects by validation MSE; both rules are compared below).",
         r.restarts,
         r.train_seed,
         if r.quick { ", quick run" } else { "" }
@@ -170,6 +174,7 @@ pub fn render(r: &ReportInput<'_>) -> String {
          reference (the training reference) extrapolates worse to the fast one, whose velocities are four times those \
          of the training data: the paper's own observation that n = 4 overfits.\n"
     );
+    selection_rules(&mut s, r.results);
     let _ = writeln!(
         s,
         "## Training\n\n| configuration | restarts | epochs | best validation MSE | median validation MSE | selected test MSE | guard rejected | guard changed selection |\n|---|---:|---:|---:|---:|---:|---:|---|"
@@ -214,8 +219,56 @@ pub fn render(r: &ReportInput<'_>) -> String {
     let _ = writeln!(
         s,
         "- MATLAB's random data division is replaced by contiguous blocks; Nguyen-Widrow initialization as MATLAB's initnw.\n\
-         - Selection adds a guard to the validation MSE (see Training).\n\
+         - Selection adds a guard, and selects by closed-loop tracking on the identification reference instead of \
+           validation MSE (see Selection rules).\n\
          - The tables of the paper are images not included in its source, so only its stated relations are compared."
     );
     s
+}
+
+/// The table of what each selection rule chose and how its choice tracks.
+fn selection_rules(s: &mut String, results: &StudyResults) {
+    if results.selection.is_empty() {
+        return;
+    }
+    let _ = writeln!(
+        s,
+        "## Selection rules\n\n\
+         Per configuration, the restart each rule selects among the candidates passing the guard, and how that model \
+         then tracks. The closed-loop rule runs each candidate in closed loop on the identification reference (nominal, \
+         no dither) and keeps the lowest MAE; it never sees the fast and slow references. The tables above show the \
+         rule marked in force.\n\n\
+         | configuration | rule | restart | test MSE [N^2] | nominal [um] | fast [um] | slow [um] |\n\
+         |---|---|---:|---:|---:|---:|---:|"
+    );
+    for (name, sel) in &results.selection {
+        let rows = [
+            (SelectionRule::Validation, Some(sel.by_validation)),
+            (SelectionRule::ClosedLoop, sel.by_closed_loop),
+        ];
+        for (rule, choice) in rows {
+            let Some(c) = choice else { continue };
+            let mark = if rule == sel.rule { " (in force)" } else { "" };
+            let _ = writeln!(
+                s,
+                "| {} | {}{mark} | {} | {:.4} | {} | {} | {} |",
+                label(name),
+                rule.describe(),
+                c.restart,
+                c.test_mse_n2,
+                um(c.mae_um.nominal),
+                um(c.mae_um.fast),
+                um(c.mae_um.slow)
+            );
+        }
+    }
+    let _ = writeln!(s);
+}
+
+fn um(x: f64) -> String {
+    if x.is_finite() {
+        format!("{x:.3}")
+    } else {
+        "diverged".into()
+    }
 }

@@ -4,6 +4,8 @@ use std::collections::BTreeMap;
 
 use serde::Serialize;
 
+use crate::training::SelectionRule;
+
 /// MAE per reference [um].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct PerReference {
@@ -26,11 +28,41 @@ impl PerReference {
     }
 }
 
-/// `{"mse_n2": {MODEL: ..}, "mae_um": {MODEL: {"nominal": .., "fast": .., "slow": ..}}}`.
+/// One selection rule's choice for one configuration and how that model then does.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RuleChoice {
+    /// The restart selected.
+    pub restart: usize,
+    /// Its closed-loop MAE on the identification reference [um], what the closed-loop
+    /// rule compares (`None`: not run, e.g. rejected by the guard).
+    pub nominal_selection_mae_um: Option<f64>,
+    /// Its one-step test MSE [N^2].
+    pub test_mse_n2: f64,
+    /// Its tracking MAE [um] on the three references.
+    pub mae_um: PerReference,
+}
+
+/// What the two selection rules chose for one configuration.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SelectionResult {
+    /// The rule whose choice is in the tables (`mse_n2`, `mae_um`).
+    pub rule: SelectionRule,
+    /// Best validation MSE among the candidates passing the guard.
+    pub by_validation: RuleChoice,
+    /// Lowest closed-loop MAE on the identification reference among them (`None`
+    /// without a plant).
+    pub by_closed_loop: Option<RuleChoice>,
+}
+
+/// `{"mse_n2": {MODEL: ..}, "mae_um": {MODEL: {"nominal": .., "fast": .., "slow": ..}},
+/// "selection": {CONFIGURATION: {..}}}`.
 #[derive(Debug, Clone, PartialEq, Serialize, Default)]
 pub struct StudyResults {
     /// One-step test MSE [N^2] per model (`ideal` has none: it is not identified).
     pub mse_n2: BTreeMap<String, f64>,
     /// Tracking MAE [um] per model and reference.
     pub mae_um: BTreeMap<String, PerReference>,
+    /// Per network configuration, what each selection rule chose.
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    pub selection: BTreeMap<String, SelectionResult>,
 }

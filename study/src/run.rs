@@ -1,6 +1,7 @@
 //! The study end to end: identification, least-squares baselines, training, closed-loop
 //! evaluation, `results.json`, figures and `report.md`.
 
+use std::collections::BTreeMap;
 use std::path::Path;
 use std::time::{Duration, Instant};
 
@@ -19,11 +20,13 @@ use crate::evaluator::{Evaluator, InProcess};
 use crate::figures::{Figure, write_figures};
 use crate::io_csv;
 use crate::models::{NamedModel, table_order};
+use crate::motion::Motion;
 use crate::progress::Progress;
 use crate::report::{self, ReportInput, TrainingSummary};
 use crate::results::StudyResults;
+use crate::results::{PerReference, RuleChoice, SelectionResult};
 use crate::tables::{table_ii, table_iii};
-use crate::training::train_all;
+use crate::training::{ClosedLoopSelection, Selection, train_all};
 
 /// What a study run found and wrote.
 #[derive(Debug, Clone)]
@@ -102,8 +105,15 @@ pub fn run_with(
     let mass = try_fit_mass(&data, split.train.clone())?;
     let friction = try_fit_friction(&data, split.train.clone())?;
 
-    let part = format!("training ({} configurations)", config.configs.len());
-    let (learned, training) = time(&mut timings, &part, || {
+    let part = format!(
+        "training and closed-loop selection ({} configurations)",
+        config.configs.len()
+    );
+    let selection = ClosedLoopSelection {
+        evaluator,
+        motion: Motion::of(&config.experiment),
+    };
+    let trained = time(&mut timings, &part, || {
         train_all(
             &data,
             &split,
@@ -111,9 +121,11 @@ pub fn run_with(
             &config.configs,
             config.restarts,
             config.train_seed,
+            Some(selection),
             progress,
         )
-    });
+    })?;
+    let training = trained.summaries;
     let mut models = vec![
         named("none", FeedforwardModel::None),
         named("mass", FeedforwardModel::Mass(mass)),
@@ -128,16 +140,31 @@ pub fn run_with(
             }),
         ));
     }
-    models.extend(learned);
-    for m in &models {
-        let path = out.join("models").join(format!("{}.json", m.name));
-        m.model.write(&path).map_err(StudyError::file(&path))?;
-    }
+    models.extend(trained.models);
+    write_models(&out.join("models"), &models)?;
+    // The validation rule's choices where the closed-loop rule chose another restart:
+    // their own files and FMUs, for the comparison of the rules.
+    let by_validation: Vec<NamedModel> = trained
+        .by_validation
+        .into_iter()
+        .map(|m| named(&format!("{}.by-validation", m.name), m.model))
+        .collect();
+    write_models(&out.join("models"), &by_validation)?;
 
-    let evaluation = time(&mut timings, "evaluation (closed-loop runs)", || {
-        evaluate(evaluator, &models, progress)
+    let everything: Vec<NamedModel> = models.iter().chain(&by_validation).cloned().collect();
+    let mut evaluation = time(&mut timings, "evaluation (closed-loop runs)", || {
+        evaluate(evaluator, &everything, progress)
     })?;
-    let results = results(&data, &split, &models, &evaluation.mae);
+    let validation_mae = evaluation.mae.split_off(models.len());
+    evaluation.nominal.truncate(models.len());
+    let mut results = results(&data, &split, &models, &evaluation.mae);
+    results.selection = selection_results(
+        &trained.selections,
+        &results,
+        &by_validation,
+        &validation_mae,
+        |m| data.mse(m, split.test.clone()),
+    );
     let traces = evaluation.nominal;
     let path = out.join("results.json");
     let json = serde_json::to_string_pretty(&results).expect("numbers and names serialize");
@@ -194,6 +221,61 @@ fn named(name: &str, model: FeedforwardModel) -> NamedModel {
     }
 }
 
+fn write_models(dir: &Path, models: &[NamedModel]) -> Result<(), StudyError> {
+    for m in models {
+        let path = dir.join(format!("{}.json", m.name));
+        m.model.write(&path).map_err(StudyError::file(&path))?;
+    }
+    Ok(())
+}
+
+/// What each rule selected per configuration, with the numbers of the selected models:
+/// the tables' model for the rule in force, the `*.by-validation` model (evaluated in
+/// `validation_mae`) where the rules differ.
+fn selection_results(
+    selections: &[Selection],
+    results: &StudyResults,
+    by_validation: &[NamedModel],
+    validation_mae: &[PerReference],
+    test_mse: impl Fn(&FeedforwardModel) -> f64,
+) -> BTreeMap<String, SelectionResult> {
+    selections
+        .iter()
+        .map(|s| {
+            let in_tables = RuleChoice {
+                restart: s.selected(),
+                nominal_selection_mae_um: s.nominal_mae_um[s.selected()],
+                test_mse_n2: results.mse_n2[&s.name],
+                mae_um: results.mae_um[&s.name],
+            };
+            let validation = match by_validation
+                .iter()
+                .position(|m| m.name == format!("{}.by-validation", s.name))
+            {
+                Some(i) => RuleChoice {
+                    restart: s.by_validation,
+                    nominal_selection_mae_um: s.nominal_mae_um[s.by_validation],
+                    test_mse_n2: test_mse(&by_validation[i].model),
+                    mae_um: validation_mae[i],
+                },
+                None => RuleChoice {
+                    restart: s.by_validation,
+                    ..in_tables
+                },
+            };
+            let closed_loop = s.by_closed_loop.map(|_| in_tables);
+            (
+                s.name.clone(),
+                SelectionResult {
+                    rule: s.rule,
+                    by_validation: validation,
+                    by_closed_loop: closed_loop,
+                },
+            )
+        })
+        .collect()
+}
+
 fn create_dir(dir: &Path) -> Result<(), StudyError> {
     std::fs::create_dir_all(dir).map_err(StudyError::file(dir))
 }
@@ -211,7 +293,7 @@ fn results(
     data: &IoData,
     split: &Split,
     models: &[NamedModel],
-    mae: &[crate::results::PerReference],
+    mae: &[PerReference],
 ) -> StudyResults {
     let mut results = StudyResults::default();
     results

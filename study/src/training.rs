@@ -1,17 +1,120 @@
-//! Training every network configuration of the study on the identification data.
+//! Training every network configuration of the study on the identification data, and
+//! the selection of one restart per configuration.
+//!
+//! Two selection rules (issue 14, SPEC 6): the paper's, the best validation MSE among the
+//! candidates that pass the guard ([`pgnn_training::guard`]), and the closed-loop rule,
+//! the guard's candidates run as feedforward in closed loop on the identification
+//! reference (the nominal motion, no dither), the lowest tracking MAE selected. Validation
+//! MSE is one step ahead on dithered data, which says little about a recursion that runs
+//! on its own output; the closed-loop run measures what the model is for. It never looks
+//! at the fast and slow references, which stay the test of extrapolation. Without a plant
+//! (no evaluator) the validation rule is the only one.
 
 use pgnn_physics::feedforward::FrictionCompensator;
 use pgnn_physics::identification::{IoData, Split};
-use pgnn_training::train::{TrainConfig, train};
+use pgnn_training::train::{TrainConfig, Training, train};
+use rayon::prelude::*;
+use serde::Serialize;
 
+use crate::error::StudyError;
+use crate::evaluator::Evaluator;
 use crate::models::{NamedModel, NetworkConfig};
+use crate::motion::Motion;
 use crate::progress::{Progress, Stage};
 use crate::report::TrainingSummary;
 
+/// Which rule selects the restart of a configuration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SelectionRule {
+    /// Best validation MSE among the candidates passing the guard (the paper's, plus the
+    /// guard).
+    Validation,
+    /// Lowest closed-loop tracking MAE on the identification reference among the
+    /// candidates passing the guard.
+    ClosedLoop,
+}
+
+impl SelectionRule {
+    /// For tables: "validation MSE", "closed-loop MAE".
+    pub fn describe(self) -> &'static str {
+        match self {
+            SelectionRule::Validation => "validation MSE",
+            SelectionRule::ClosedLoop => "closed-loop MAE",
+        }
+    }
+}
+
+/// The closed-loop selection's plant: the evaluator that runs the candidates and the
+/// identification reference they run on.
+#[derive(Clone, Copy)]
+pub struct ClosedLoopSelection<'a> {
+    /// Runs the candidates.
+    pub evaluator: &'a dyn Evaluator,
+    /// The identification reference (one back-and-forth motion of it).
+    pub motion: Motion,
+}
+
+impl std::fmt::Debug for ClosedLoopSelection<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ClosedLoopSelection")
+            .field("evaluator", &self.evaluator.describe())
+            .field("motion", &self.motion)
+            .finish()
+    }
+}
+
+/// What each rule selected for one configuration.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Selection {
+    /// Configuration name.
+    pub name: String,
+    /// The rule whose choice is the configuration's model in the tables.
+    pub rule: SelectionRule,
+    /// The restart the validation rule selects.
+    pub by_validation: usize,
+    /// The restart the closed-loop rule selects (`None`: no plant, or no candidate passed
+    /// the guard and ran without diverging).
+    pub by_closed_loop: Option<usize>,
+    /// Closed-loop MAE [um] on the identification reference per restart (`None` for a
+    /// candidate the guard rejected or that was not run; infinite for one that diverged).
+    pub nominal_mae_um: Vec<Option<f64>>,
+}
+
+impl Selection {
+    /// The restart in the tables.
+    pub fn selected(&self) -> usize {
+        match self.rule {
+            SelectionRule::Validation => self.by_validation,
+            SelectionRule::ClosedLoop => self.by_closed_loop.unwrap_or(self.by_validation),
+        }
+    }
+
+    /// Whether the two rules choose different restarts.
+    pub fn rules_differ(&self) -> bool {
+        self.by_closed_loop.is_some_and(|c| c != self.by_validation)
+    }
+}
+
+/// The trained configurations.
+#[derive(Debug, Clone, Default)]
+pub struct Trained {
+    /// The selected model of each configuration, in `configs` order.
+    pub models: Vec<NamedModel>,
+    /// The validation rule's model of each configuration where the closed-loop rule chose
+    /// another restart (named as the configuration), for the comparison of the rules.
+    pub by_validation: Vec<NamedModel>,
+    /// Training statistics, in `configs` order.
+    pub summaries: Vec<TrainingSummary>,
+    /// What each rule selected, in `configs` order.
+    pub selections: Vec<Selection>,
+}
+
 /// Trains each of `configs` with `restarts` restarts from initial weights of `seed`, on the
 /// `split` of `data` with the friction compensator `friction` identified on its training
-/// block (the PGNNs' physics layers start from it); returns the selected models and the
-/// training summaries, in `configs` order.
+/// block (the PGNNs' physics layers start from it), and selects one restart of each: by
+/// closed-loop tracking when `closed_loop` gives a plant, else by validation MSE.
+#[allow(clippy::too_many_arguments)]
 pub fn train_all(
     data: &IoData,
     split: &Split,
@@ -19,11 +122,11 @@ pub fn train_all(
     configs: &[NetworkConfig],
     restarts: usize,
     seed: u64,
+    closed_loop: Option<ClosedLoopSelection<'_>>,
     progress: &dyn Progress,
-) -> (Vec<NamedModel>, Vec<TrainingSummary>) {
+) -> Result<Trained, StudyError> {
     progress.start(Stage::Training, configs.len() as u64);
-    let mut models = Vec::new();
-    let mut summaries = Vec::new();
+    let mut out = Trained::default();
     for c in configs {
         let name = c.name();
         let cfg = TrainConfig {
@@ -32,26 +135,83 @@ pub fn train_all(
         };
         let stage = Stage::Configuration(&name);
         progress.start(stage, restarts as u64);
-        let t = train(data, split, &cfg, friction, &|| progress.advance(stage));
+        let mut t = train(data, split, &cfg, friction, &|| progress.advance(stage));
         progress.finish(stage);
         progress.advance(Stage::Training);
+        let selection = select(&name, &t, &cfg, closed_loop)?;
         let mut vals: Vec<f64> = t.candidates.iter().map(|x| x.validation_mse).collect();
         vals.sort_by(f64::total_cmp);
-        summaries.push(TrainingSummary {
+        if selection.rules_differ() {
+            out.by_validation.push(NamedModel {
+                name: name.clone(),
+                model: t.model_file(&cfg),
+            });
+        }
+        t.selected = selection.selected();
+        out.summaries.push(TrainingSummary {
             name: name.clone(),
             restarts,
             median_validation: vals[vals.len() / 2],
             best_validation: vals[0],
             selected_test: t.best().test_mse,
             rejected: t.rejected(),
-            guard_changed: t.selected != t.best_validation,
+            guard_changed: selection.by_validation != t.best_validation,
             epochs: t.candidates.iter().map(|x| x.epochs).sum(),
         });
-        models.push(NamedModel {
+        out.models.push(NamedModel {
             name,
             model: t.model_file(&cfg),
         });
+        out.selections.push(selection);
     }
     progress.finish(Stage::Training);
-    (models, summaries)
+    Ok(out)
+}
+
+/// Both rules on the training `t` of configuration `name`.
+fn select(
+    name: &str,
+    t: &Training,
+    cfg: &TrainConfig,
+    closed_loop: Option<ClosedLoopSelection<'_>>,
+) -> Result<Selection, StudyError> {
+    let Some(cl) = closed_loop else {
+        return Ok(Selection {
+            name: name.into(),
+            rule: SelectionRule::Validation,
+            by_validation: t.selected,
+            by_closed_loop: None,
+            nominal_mae_um: vec![None; t.candidates.len()],
+        });
+    };
+    let scores: Vec<Option<f64>> = t
+        .candidates
+        .par_iter()
+        .map(|c| {
+            if !c.guard.passed() {
+                return Ok(None);
+            }
+            let model = t.model_file_of(cfg, c.restart);
+            cl.evaluator
+                .score(&format!("{name}-r{}", c.restart), &model, &cl.motion)
+                .map(Some)
+        })
+        .collect::<Result<_, StudyError>>()?;
+    Ok(Selection {
+        name: name.into(),
+        rule: SelectionRule::ClosedLoop,
+        by_validation: t.selected,
+        by_closed_loop: lowest(&scores),
+        nominal_mae_um: scores,
+    })
+}
+
+/// The restart with the lowest finite score (the earlier restart on a tie).
+pub fn lowest(scores: &[Option<f64>]) -> Option<usize> {
+    scores
+        .iter()
+        .enumerate()
+        .filter_map(|(i, s)| s.filter(|x| x.is_finite()).map(|x| (i, x)))
+        .min_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)))
+        .map(|(i, _)| i)
 }

@@ -9,7 +9,7 @@ use pgnn_physics::evaluation::tracking_mae;
 use pgnn_physics::identification::ExperimentConfig;
 use pgnn_physics::params::{PlantParams, TS};
 use pgnn_physics::trajectory::Preset;
-use pgnn_study::models::{NetworkConfig, paper_configs};
+use pgnn_study::models::{Method, NetworkConfig, paper_configs};
 use pgnn_study::{Progress, Simulation, Stage, StudyConfig, run};
 
 /// Records every progress call as text.
@@ -61,6 +61,7 @@ fn one_configuration_in_process_writes_everything_and_reports_progress() {
             kind: Kind::Pgnn2,
             hidden: 2,
             activation: Activation::Tanh,
+            method: Method::Plain,
         }],
         restarts: 1,
         ..StudyConfig::paper(dir.path(), Simulation::InProcess(PlantParams::default()))
@@ -101,7 +102,7 @@ fn one_configuration_in_process_writes_everything_and_reports_progress() {
         parts,
         [
             "identification experiment",
-            "training (1 configurations)",
+            "training and closed-loop selection (1 configurations)",
             "evaluation (closed-loop runs)",
             "figures",
             "total"

@@ -88,7 +88,12 @@ pub struct Training {
 impl Training {
     /// The model file of the selected candidate.
     pub fn model_file(&self, config: &TrainConfig) -> FeedforwardModel {
-        let best = self.best();
+        self.model_file_of(config, self.selected)
+    }
+
+    /// The model file of candidate `index` (a restart another rule selects, say).
+    pub fn model_file_of(&self, config: &TrainConfig, index: usize) -> FeedforwardModel {
+        let best = &self.candidates[index];
         let record = TrainingRecord {
             data_hash: self.data_hash.clone(),
             seed: config.seed,

@@ -27,6 +27,15 @@ pub struct Args {
     /// Seed of the networks' initial weights.
     #[arg(long, default_value_t = 1)]
     pub train_seed: u64,
+    /// Repeat the study for K pairs of seeds (--seed + i, --train-seed + i), each into
+    /// OUT/seeds-<seed>-<train seed>/, and write how often each claim holds to
+    /// OUT/seeds.md and seeds.json.
+    #[arg(long, value_name = "K", value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..=1000))]
+    pub seeds: Option<usize>,
+    /// Add the regularized and orthogonal-projection PGNN-II (pgnn2r-*, pgnn2o-*), the
+    /// parameter drift and the stability certificates to the tables (beyond the paper).
+    #[arg(long)]
+    pub extended: bool,
     /// Simulate in process instead of through the FMUs and the master.
     #[arg(long)]
     pub in_process: bool,
@@ -56,16 +65,21 @@ pub fn config(args: &Args) -> Result<StudyConfig, String> {
         }
         simulation
     };
-    Ok(StudyConfig {
+    let config = StudyConfig {
         experiment: ExperimentConfig::paper(args.seed),
         restarts: super::study::restarts(args.restarts, args.quick),
         train_seed: args.train_seed,
         quick: args.quick,
         ..StudyConfig::paper(&args.out, simulation)
+    };
+    Ok(if args.extended {
+        config.extended()
+    } else {
+        config
     })
 }
 
 /// Runs the subcommand: `pgnn study` on `ClmPlant.fmu` with the paper's settings.
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
-    super::study::execute(&config(args)?)
+    super::study::execute(&config(args)?, args.seeds)
 }

@@ -8,6 +8,7 @@ use std::path::PathBuf;
 
 use pgnn_physics::identification::ExperimentConfig;
 use pgnn_study::claims::Claim;
+use pgnn_study::seeds::{SeedPair, render, run_seeds};
 use pgnn_study::{Simulation, StudyConfig, StudyOutcome, inspect_plant};
 
 use super::bars::Bars;
@@ -35,6 +36,15 @@ pub struct Args {
     /// Seed of the networks' initial weights.
     #[arg(long, default_value_t = 1)]
     pub train_seed: u64,
+    /// Repeat the study for K pairs of seeds (--seed + i, --train-seed + i), each into
+    /// OUT/seeds-<seed>-<train seed>/, and write how often each claim holds to
+    /// OUT/seeds.md and seeds.json.
+    #[arg(long, value_name = "K", value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..=1000))]
+    pub seeds: Option<usize>,
+    /// Add the regularized and orthogonal-projection PGNN-II (pgnn2r-*, pgnn2o-*), the
+    /// parameter drift and the stability certificates to the tables (beyond the paper).
+    #[arg(long)]
+    pub extended: bool,
     /// The controller FMU (from `cargo xtask fmu`).
     #[arg(long, default_value = DEFAULT_CONTROLLER)]
     pub controller: PathBuf,
@@ -68,6 +78,7 @@ pub fn config(args: &Args) -> Result<StudyConfig, Box<dyn std::error::Error>> {
         topology: ports.topology,
     };
     let base = StudyConfig::plant(&args.out, simulation, feedback);
+    let base = if args.extended { base.extended() } else { base };
     Ok(StudyConfig {
         experiment: ExperimentConfig {
             feedback,
@@ -83,19 +94,44 @@ pub fn config(args: &Args) -> Result<StudyConfig, Box<dyn std::error::Error>> {
 }
 
 /// Runs the study `config` with progress bars, then prints Tables II and III and the
-/// claims.
-pub fn execute(config: &StudyConfig) -> Result<(), Box<dyn std::error::Error>> {
-    let outcome = pgnn_study::run(config, &Bars::new())?;
-    for w in &outcome.warnings {
+/// claims; with `seeds`, once per seed pair, then how often each claim held.
+pub fn execute(
+    config: &StudyConfig,
+    seeds: Option<usize>,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let Some(k) = seeds else {
+        let outcome = pgnn_study::run(config, &Bars::new())?;
+        for w in &outcome.warnings {
+            eprintln!("pgnn: warning: {w}");
+        }
+        print(&outcome, config);
+        return Ok(());
+    };
+    let first = SeedPair {
+        identification: config.experiment.dither.seed,
+        training: config.train_seed,
+    };
+    let pairs = SeedPair::sequence(first, k);
+    let (summary, outcomes) = run_seeds(config, &pairs, &Bars::new())?;
+    for w in outcomes.iter().flat_map(|o| &o.warnings) {
         eprintln!("pgnn: warning: {w}");
     }
-    print(&outcome, config);
+    let order = outcomes
+        .first()
+        .map(|o| o.order.clone())
+        .unwrap_or_default();
+    print!("{}", render(&summary, &order));
+    println!(
+        "
+studies in {}/seeds-*/, summary in seeds.md and seeds.json",
+        config.out.display()
+    );
     Ok(())
 }
 
 /// Runs the subcommand.
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
-    execute(&config(args)?)
+    execute(&config(args)?, args.seeds)
 }
 
 fn print_claims(claims: &[Claim], with_detail: bool) {
