@@ -28,9 +28,19 @@ def best_of(mae, kind):
     return min(names, key=lambda n: mae[n]["nominal"])
 
 
-def test_the_papers_claims_hold_on_the_quick_run(runs):
+def by_validation(results):
+    """The numbers the paper's selection rule (validation MSE, with the guard) gives:
+    the tables of the study before closed-loop selection."""
+    mae, mse = dict(results["mae_um"]), dict(results["mse_n2"])
+    for name, sel in results["selection"].items():
+        mae[name] = sel["by_validation"]["mae_um"]
+        mse[name] = sel["by_validation"]["test_mse_n2"]
+    return mae, mse
+
+
+def test_the_papers_claims_hold_on_the_quick_run_with_the_papers_selection(runs):
     results = json.loads((runs[0] / "results.json").read_text())
-    mae, mse = results["mae_um"], results["mse_n2"]
+    mae, mse = by_validation(results)
     for name in ["none", "mass", "friction"] + [f"{k}-n{n}-{a}" for k in ("nnarx", "pgnn1", "pgnn2") for n in (2, 4) for a in ("relu", "tanh")]:
         assert name in mse and name in mae, name
         assert all(mae[name][p] > 0 for p in PRESETS)
@@ -51,10 +61,37 @@ def test_the_papers_claims_hold_on_the_quick_run(runs):
     assert min(mse[n] for n in mse if n.startswith("pgnn")) < mse["friction"]
 
 
+def test_closed_loop_selection_tracks_the_nominal_reference_at_least_as_well(runs):
+    results = json.loads((runs[0] / "results.json").read_text())
+    mae, selection = results["mae_um"], results["selection"]
+    assert len(selection) == 12
+    for name, sel in selection.items():
+        assert sel["rule"] == "closed_loop"
+        cl, v = sel["by_closed_loop"], sel["by_validation"]
+        if cl is None:  # no candidate passed the guard: the validation rule's fallback
+            assert mae[name] == v["mae_um"], name
+            continue
+        # The candidate's run through the packaged controller with model_file is the
+        # tables' run through its exported FMU, bit for bit.
+        assert cl["nominal_selection_mae_um"] == mae[name]["nominal"], name
+        assert cl["mae_um"] == mae[name]
+        # The validation rule's choice was among the candidates ranked.
+        assert v["mae_um"]["nominal"] >= cl["mae_um"]["nominal"], name
+        if name.startswith("pgnn"):
+            # No selected PGNN tracks the identification reference worse than the
+            # friction compensator (the validation rule's choices did, at M = 50).
+            assert mae[name]["nominal"] < mae["friction"]["nominal"], name
+    p1, p2 = best_of(mae, "pgnn1"), best_of(mae, "pgnn2")
+    assert mae[p1]["nominal"] < 10 and mae[p2]["nominal"] < 10
+    assert mae["mass"]["nominal"] >= 20 * max(mae[p1]["nominal"], mae[p2]["nominal"])
+
+
 def test_the_run_writes_report_models_fmus_and_figures(runs):
     d = runs[0]
     report = (d / "report.md").read_text()
     assert "Table II" in report and "Table III" in report and "holds" in report
+    assert "## Selection rules" in report and "closed-loop MAE (in force)" in report
+    assert not list((d / "fmus" / "candidates").glob("*.json")), "candidates' model files are removed"
     assert (d / "models" / "pgnn2-n2-tanh.json").exists()
     assert (d / "fmus" / "PgnnController-pgnn2-n2-tanh.fmu").exists()
     for fig in ("feedforward_nominal.png", "tracking_errors_nominal.png", "nnarx_constant_velocity.png"):

@@ -248,7 +248,17 @@ fn selection_rules(s: &mut String, results: &StudyResults) {
         ];
         for (rule, choice) in rows {
             let Some(c) = choice else { continue };
-            let mark = if rule == sel.rule { " (in force)" } else { "" };
+            let in_force = match sel.by_closed_loop {
+                Some(_) => rule == sel.rule,
+                None => rule == SelectionRule::Validation,
+            };
+            let mark = match (in_force, sel.by_closed_loop) {
+                (true, None) if sel.rule == SelectionRule::ClosedLoop => {
+                    " (in force: no guard-passing candidate ran)"
+                }
+                (true, _) => " (in force)",
+                (false, _) => "",
+            };
             let _ = writeln!(
                 s,
                 "| {} | {}{mark} | {} | {:.4} | {} | {} | {} |",

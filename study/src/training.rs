@@ -215,3 +215,40 @@ pub fn lowest(scores: &[Option<f64>]) -> Option<usize> {
         .min_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)))
         .map(|(i, _)| i)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_lowest_finite_score_wins_and_ties_go_to_the_earlier_restart() {
+        let s = [None, Some(3.0), Some(f64::INFINITY), Some(2.0), Some(2.0)];
+        assert_eq!(lowest(&s), Some(3));
+        assert_eq!(lowest(&[None, Some(f64::INFINITY), Some(f64::NAN)]), None);
+        assert_eq!(lowest(&[]), None);
+    }
+
+    #[test]
+    fn without_a_closed_loop_choice_the_validation_rule_is_in_force() {
+        let sel = Selection {
+            name: "pgnn2-n2-tanh".into(),
+            rule: SelectionRule::ClosedLoop,
+            by_validation: 2,
+            by_closed_loop: None,
+            nominal_mae_um: vec![None; 3],
+        };
+        assert_eq!(sel.selected(), 2);
+        assert!(!sel.rules_differ());
+        let chosen = Selection {
+            by_closed_loop: Some(1),
+            ..sel.clone()
+        };
+        assert_eq!(chosen.selected(), 1);
+        assert!(chosen.rules_differ());
+        let paper = Selection {
+            rule: SelectionRule::Validation,
+            ..chosen
+        };
+        assert_eq!(paper.selected(), 2);
+    }
+}

@@ -149,3 +149,43 @@ fn one_configuration_in_process_writes_everything_and_reports_progress() {
     assert_eq!(events[7..22], ["advance Evaluation"; 15]);
     assert_eq!(events[22..], ["finish Evaluation"]);
 }
+
+#[test]
+fn closed_loop_selection_keeps_the_restart_that_tracks_best_on_the_identification_reference() {
+    let dir = tempfile::tempdir().unwrap();
+    let config = StudyConfig {
+        configs: vec![NetworkConfig {
+            kind: Kind::Pgnn1,
+            hidden: 2,
+            activation: Activation::Tanh,
+            method: Method::Plain,
+        }],
+        restarts: 4,
+        ..StudyConfig::paper(dir.path(), Simulation::InProcess(PlantParams::default()))
+    };
+    let outcome = run(&config, &pgnn_study::Silent).unwrap();
+    let r = &outcome.results;
+    let sel = &r.selection["pgnn1-n2-tanh"];
+    let cl = sel.by_closed_loop.expect("a candidate passes the guard");
+    // The selection's run is the tables' nominal run, bit for bit.
+    assert_eq!(cl.nominal_selection_mae_um, Some(r.mae_um["pgnn1-n2-tanh"].nominal));
+    assert_eq!(cl.mae_um, r.mae_um["pgnn1-n2-tanh"]);
+    // The validation rule's choice is one of the candidates the closed-loop rule ranked,
+    // so it cannot track the identification reference better.
+    let v = sel.by_validation;
+    assert!(v.mae_um.nominal >= cl.mae_um.nominal, "{v:?} {cl:?}");
+    assert_eq!(v.nominal_selection_mae_um, Some(v.mae_um.nominal));
+    // The model file is the closed-loop choice's restart.
+    let file = std::fs::read_to_string(dir.path().join("models/pgnn1-n2-tanh.json")).unwrap();
+    assert!(file.contains(&format!("\"restart\": {}", cl.restart)), "{file}");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("results.json")).unwrap())
+            .unwrap();
+    assert_eq!(
+        json["selection"]["pgnn1-n2-tanh"]["rule"].as_str(),
+        Some("closed_loop")
+    );
+    let report = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
+    assert!(report.contains("## Selection rules"), "{report}");
+    assert!(report.contains("closed-loop MAE (in force)"), "{report}");
+}
