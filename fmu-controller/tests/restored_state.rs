@@ -48,6 +48,7 @@ fn pgnn1() -> FeedforwardModel {
         validation_mse: 1.5,
         test_mse: 2.0,
         guard_passed: true,
+        regularization: None,
     };
     FeedforwardModel::learned(LearnedModel::new(network, record))
 }

@@ -51,6 +51,7 @@ pub fn learned(kind: Kind, hidden: usize) -> FeedforwardModel {
         validation_mse: 1.5,
         test_mse: 2.0,
         guard_passed: true,
+        regularization: None,
     };
     FeedforwardModel::learned(LearnedModel::new(network, record))
 }

@@ -104,3 +104,180 @@ fn bad_train_arguments_are_refused_clearly() {
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("missing.csv"));
 }
+
+#[test]
+fn regularized_pgnn2_trains_and_prints_the_l_curve() {
+    let dir = tempfile::tempdir().unwrap();
+    let data = dir.path().join("ident.csv");
+    assert!(
+        pgnn(&["identify", "--out", data.to_str().unwrap()])
+            .status
+            .success()
+    );
+    let model = dir.path().join("r.json");
+    let curve = dir.path().join("lcurve.csv");
+    let out = pgnn(&[
+        "train",
+        "--kind",
+        "pgnn2",
+        "--restarts",
+        "1",
+        "--regularization",
+        "physics",
+        "--lambda",
+        "auto",
+        "--lcurve",
+        curve.to_str().unwrap(),
+        "--data",
+        data.to_str().unwrap(),
+        "--out",
+        model.to_str().unwrap(),
+    ]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        stdout.contains("regularization: physics, lambda from the L-curve"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("chosen lambda") && stdout.contains("->"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("physics layer (physical units): ddr(t) "),
+        "{stdout}"
+    );
+    let csv = std::fs::read_to_string(&curve).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines[0], "lambda,data_fit,penalty,chosen");
+    assert_eq!(lines.len(), 21);
+    assert_eq!(lines.iter().filter(|l| l.ends_with(",1")).count(), 1);
+    assert!(lines[1].starts_with("1e-5,"), "{}", lines[1]);
+    let m = pgnn_models::FeedforwardModel::read(&model).unwrap();
+    let pgnn_models::FeedforwardModel::Pgnn2(learned) = m else {
+        panic!("a PGNN-II model")
+    };
+    let Some(pgnn_models::RegularizationRecord::Physics { lambda, l_curve }) =
+        learned.training.regularization
+    else {
+        panic!("recorded: {:?}", learned.training.regularization)
+    };
+    assert!(l_curve);
+    let chosen = lines.iter().find(|l| l.ends_with(",1")).unwrap();
+    let csv_lambda: f64 = chosen.split(',').next().unwrap().parse().unwrap();
+    assert_eq!(lambda, csv_lambda);
+
+    let out = pgnn(&[
+        "train",
+        "--kind",
+        "pgnn2",
+        "--restarts",
+        "1",
+        "--regularization",
+        "orthogonal",
+        "--beta",
+        "2",
+        "--data",
+        data.to_str().unwrap(),
+        "--out",
+        model.to_str().unwrap(),
+    ]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        stdout.contains("regularization: orthogonal, beta 2e0"),
+        "{stdout}"
+    );
+    let text = std::fs::read_to_string(&model).unwrap();
+    assert!(
+        text.contains("\"method\": \"orthogonal\"") && text.contains("\"beta\": 2.0"),
+        "{text}"
+    );
+}
+
+#[test]
+fn bad_regularization_arguments_are_refused_clearly() {
+    let dir = tempfile::tempdir().unwrap();
+    let data = dir.path().join("never-read.csv");
+    for (args, message) in [
+        (
+            &["--kind", "pgnn1", "--regularization", "physics"][..],
+            "--regularization physics needs the physics layer of PGNN-II (--kind pgnn2), not pgnn1",
+        ),
+        (
+            &["--kind", "nnarx", "--regularization", "orthogonal"][..],
+            "needs the physics layer of PGNN-II (--kind pgnn2), not nnarx",
+        ),
+        (
+            &["--kind", "pgnn2", "--regularization", "ridge"][..],
+            "unknown --regularization `ridge`; expected none, physics or orthogonal",
+        ),
+        (
+            &[
+                "--kind",
+                "pgnn2",
+                "--regularization",
+                "physics",
+                "--lambda",
+                "big",
+            ][..],
+            "invalid --lambda `big`: expected a number >= 0 or `auto`",
+        ),
+        (
+            &[
+                "--kind",
+                "pgnn2",
+                "--regularization",
+                "physics",
+                "--lambda",
+                "-1",
+            ][..],
+            "lambda must be a finite number >= 0, got -1",
+        ),
+        (
+            &["--kind", "pgnn2", "--beta", "1"][..],
+            "--beta needs --regularization orthogonal",
+        ),
+        (
+            &[
+                "--kind",
+                "pgnn2",
+                "--regularization",
+                "orthogonal",
+                "--lambda",
+                "1",
+            ][..],
+            "--lambda needs --regularization physics",
+        ),
+        (
+            &[
+                "--kind",
+                "pgnn2",
+                "--regularization",
+                "physics",
+                "--lambda",
+                "0.1",
+                "--lcurve",
+                "c.csv",
+            ][..],
+            "--lcurve needs --regularization physics with --lambda auto",
+        ),
+    ] {
+        let mut all = vec!["train"];
+        all.extend_from_slice(args);
+        all.extend_from_slice(&["--data", data.to_str().unwrap(), "--out", "x.json"]);
+        let out = pgnn(&all);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{args:?}");
+        assert!(stderr.contains(message), "{args:?}: {stderr}");
+        assert!(!stderr.contains("panicked"), "{stderr}");
+    }
+}

@@ -31,6 +31,32 @@ pub struct TrainingRecord {
     pub test_mse: f64,
     /// Whether it passed the selection guard (bounded recursion, quiet at rest).
     pub guard_passed: bool,
+    /// The regularization it was trained with (PGNN-II, SPEC 6a/6b); absent for plain
+    /// training, so that files of plain models stay as they were and older files load.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub regularization: Option<RegularizationRecord>,
+}
+
+/// How a regularized PGNN-II was trained: the method and its weight, as the model file
+/// records it (`{"method": "physics", "lambda": 0.01, "l_curve": true}` or
+/// `{"method": "orthogonal", "beta": 1.0}`). Informative: inference does not use it.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "method", rename_all = "snake_case", deny_unknown_fields)]
+pub enum RegularizationRecord {
+    /// Physics-layer weights towards the least-squares physics, network weights towards
+    /// zero (Bolderman et al. 2022; SPEC 6a).
+    Physics {
+        /// The weight `lambda` trained with.
+        lambda: f64,
+        /// Whether `lambda` was chosen at the corner of an L-curve.
+        l_curve: bool,
+    },
+    /// The network's output in the span of the physics regressor penalized (Kon et al.
+    /// 2022; SPEC 6b).
+    Orthogonal {
+        /// The weight `beta` trained with.
+        beta: f64,
+    },
 }
 
 /// A trained network and its record.

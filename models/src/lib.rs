@@ -17,7 +17,7 @@ use serde::{Deserialize, Serialize};
 mod learned;
 pub mod shipped;
 
-pub use learned::{LearnedModel, MAX_HIDDEN, TrainingRecord};
+pub use learned::{LearnedModel, MAX_HIDDEN, RegularizationRecord, TrainingRecord};
 
 /// The largest model file read (bytes): a learned model of [`MAX_HIDDEN`] neurons is
 /// below 1 MiB of JSON.

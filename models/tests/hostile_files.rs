@@ -7,7 +7,8 @@ use std::path::Path;
 use std::time::{Duration, Instant};
 
 use pgnn_models::{
-    FeedforwardModel, LearnedModel, MAX_MODEL_FILE_BYTES, ModelFileError, TrainingRecord,
+    FeedforwardModel, LearnedModel, MAX_MODEL_FILE_BYTES, ModelFileError, RegularizationRecord,
+    TrainingRecord,
 };
 use pgnn_network::{Activation, Kind, MinMax, Network};
 use pgnn_physics::params::TS;
@@ -40,6 +41,7 @@ fn pgnn1(hidden: usize) -> FeedforwardModel {
         validation_mse: 1.5,
         test_mse: 2.0,
         guard_passed: true,
+        regularization: None,
     };
     FeedforwardModel::learned(LearnedModel::new(network, record))
 }
@@ -55,6 +57,47 @@ fn a_sound_learned_model_round_trips() {
     let m = pgnn1(2);
     m.write(&p).unwrap();
     assert_eq!(FeedforwardModel::read(&p).unwrap(), m);
+}
+
+#[test]
+fn the_regularization_record_is_optional_and_round_trips() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("m.json");
+    let plain = pgnn1(2);
+    // A plain model's file has no field for it (older files are byte for byte the same).
+    assert!(!plain.to_json().contains("regularization"));
+    for record in [
+        RegularizationRecord::Physics {
+            lambda: 1.2e-3,
+            l_curve: true,
+        },
+        RegularizationRecord::Orthogonal { beta: 0.5 },
+    ] {
+        let FeedforwardModel::Pgnn1(mut learned) = plain.clone() else {
+            unreachable!()
+        };
+        learned.training.regularization = Some(record);
+        let m = FeedforwardModel::Pgnn1(learned);
+        m.write(&p).unwrap();
+        assert_eq!(FeedforwardModel::read(&p).unwrap(), m);
+        // Removing the field gives the plain model's file, which loads as plain.
+        let text = std::fs::read_to_string(&p).unwrap();
+        let start = text
+            .find(",\n    \"regularization\"")
+            .expect("the field is written");
+        let end = start + text[start..].find('}').unwrap() + 1;
+        let stripped = format!("{}{}", &text[..start], &text[end..]);
+        assert_eq!(stripped, plain.to_json());
+    }
+    // An unknown method or field is refused with the reason.
+    let text = plain.to_json().replacen(
+        "\"guard_passed\": true",
+        "\"guard_passed\": true, \"regularization\": {\"method\": \"ridge\", \"lambda\": 1}",
+        1,
+    );
+    std::fs::write(&p, text).unwrap();
+    let e = read_err(&p);
+    assert!(e.contains("malformed") && e.contains("ridge"), "{e}");
 }
 
 #[test]

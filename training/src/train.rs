@@ -13,8 +13,9 @@ use sha2::{Digest, Sha256};
 use crate::dataset::{Dataset, Normalized};
 use crate::guard::{self, GuardResult};
 use crate::init;
-use crate::lm::{Termination, TrainLm};
+use crate::lm::{Termination, TrainLm, TrainReport};
 use crate::problem::{MassFloor, NetworkProblem};
+use crate::regularization::{LCurve, Regularization};
 
 /// What to train.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -33,6 +34,8 @@ pub struct TrainConfig {
     pub solver: TrainLm,
     /// PGNN-II: keep the physics layer's mass weight positive.
     pub positive_mass: bool,
+    /// PGNN-II: how its weights are regularized (issue 14; SPEC 6a, 6b).
+    pub regularization: Regularization,
 }
 
 impl TrainConfig {
@@ -46,6 +49,7 @@ impl TrainConfig {
             seed,
             solver: TrainLm::new(),
             positive_mass: true,
+            regularization: Regularization::None,
         }
     }
 }
@@ -83,6 +87,9 @@ pub struct Training {
     pub best_validation: usize,
     /// SHA-256 of the identification data (inputs and outputs, little-endian bits).
     pub data_hash: String,
+    /// The L-curve, when `lambda` was chosen by it ([`Lambda::Auto`](crate::regularization::Lambda::Auto)).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lcurve: Option<LCurve>,
 }
 
 impl Training {
@@ -100,6 +107,9 @@ impl Training {
             validation_mse: best.validation_mse,
             test_mse: best.test_mse,
             guard_passed: best.guard.passed(),
+            regularization: config
+                .regularization
+                .record(self.lcurve.as_ref().map(LCurve::lambda)),
         };
         FeedforwardModel::learned(LearnedModel::new(best.network.clone(), record))
     }
@@ -125,13 +135,13 @@ pub fn data_hash(data: &IoData) -> String {
     h.finalize().iter().map(|b| format!("{b:02x}")).collect()
 }
 
-struct Sets {
-    input_norm: MinMax,
-    output_norm: MinMax,
-    train: Normalized,
-    validation: Normalized,
-    test: Normalized,
-    max_force: f64,
+pub(crate) struct Sets {
+    pub(crate) input_norm: MinMax,
+    pub(crate) output_norm: MinMax,
+    pub(crate) train: Normalized,
+    pub(crate) validation: Normalized,
+    pub(crate) test: Normalized,
+    pub(crate) max_force: f64,
 }
 
 fn sets(data: &IoData, split: &Split, kind: Kind) -> Sets {
@@ -152,67 +162,111 @@ fn sets(data: &IoData, split: &Split, kind: Kind) -> Sets {
     }
 }
 
-/// Trains `config` on the identification `data`; `friction` is the least-squares friction
-/// compensator (PGNN-II's start). `progress` is called once per finished restart.
-pub fn train(
-    data: &IoData,
-    split: &Split,
-    config: &TrainConfig,
-    friction: &FrictionCompensator,
-    progress: &(dyn Fn() + Sync),
-) -> Training {
-    let s = sets(data, split, config.kind);
-    let template = Network {
-        kind: config.kind,
-        activation: config.activation,
-        hidden: config.hidden,
-        input_norm: s.input_norm.clone(),
-        output_norm: s.output_norm.clone(),
-        ts: data.ts,
-        params: vec![0.0; config.kind.layout(config.hidden).len()],
-    };
-    let physics = config.kind.feature_map().friction_compensator_weights(
-        friction.m,
-        friction.fv,
-        friction.fc,
-    );
-    let mass_floor = (config.positive_mass && config.kind.has_physics_layer()).then(|| MassFloor {
-        index: template.layout().wp(0),
-        min: 1e-6,
-    });
-    let to_newton2 = s.output_norm.gain(0).powi(2);
-    let rest_bound = data.holding_force_bound().unwrap_or(friction.fc.abs());
-    let candidates: Vec<Candidate> = (0..config.restarts)
-        .into_par_iter()
-        .map(|restart| {
-            let mut rng = init::rng(config.seed, restart as u64);
-            let p0 = init::initial_weights(&template, physics.as_ref().map(|w| &w[..]), &mut rng);
-            let problem = NetworkProblem {
-                net: &template,
-                data: &s.train,
-                mass_floor,
-            };
-            let mut validation = |p: &[f64]| NetworkProblem::mse_on(&template, p, &s.validation);
-            let report = config.solver.minimize(&problem, p0, Some(&mut validation));
-            let network = Network {
-                params: report.params.clone(),
-                ..template.clone()
-            };
-            let test_mse = NetworkProblem::mse_on(&network, &network.params, &s.test) * to_newton2;
-            let guard = guard::check(&network, data.ts, s.max_force, rest_bound);
-            progress();
-            Candidate {
-                restart,
-                epochs: report.epochs,
-                termination: report.termination,
-                train_mse: report.train_mse * to_newton2,
-                validation_mse: report.validation_mse * to_newton2,
-                test_mse,
-                guard,
-                network,
-            }
-        })
-        .collect();
+/// What every restart of a configuration shares: the normalized data, the network
+/// template, the physics-layer start, the constraint and the guard's bounds.
+pub(crate) struct Setup {
+    pub(crate) sets: Sets,
+    pub(crate) template: Network,
+    pub(crate) physics: Option<[f64; pgnn_network::MAX_FEATURES]>,
+    pub(crate) mass_floor: Option<MassFloor>,
+    pub(crate) to_newton2: f64,
+    pub(crate) rest_bound: f64,
+    pub(crate) ts: f64,
+}
+
+impl Setup {
+    pub(crate) fn new(
+        data: &IoData,
+        split: &Split,
+        config: &TrainConfig,
+        friction: &FrictionCompensator,
+    ) -> Self {
+        let s = sets(data, split, config.kind);
+        let template = Network {
+            kind: config.kind,
+            activation: config.activation,
+            hidden: config.hidden,
+            input_norm: s.input_norm.clone(),
+            output_norm: s.output_norm.clone(),
+            ts: data.ts,
+            params: vec![0.0; config.kind.layout(config.hidden).len()],
+        };
+        let physics = config.kind.feature_map().friction_compensator_weights(
+            friction.m,
+            friction.fv,
+            friction.fc,
+        );
+        let mass_floor =
+            (config.positive_mass && config.kind.has_physics_layer()).then(|| MassFloor {
+                index: template.layout().wp(0),
+                min: 1e-6,
+            });
+        Self {
+            to_newton2: s.output_norm.gain(0).powi(2),
+            rest_bound: data.holding_force_bound().unwrap_or(friction.fc.abs()),
+            sets: s,
+            template,
+            physics,
+            mass_floor,
+            ts: data.ts,
+        }
+    }
+
+    /// The plain data problem on the training block.
+    pub(crate) fn problem(&self) -> NetworkProblem<'_> {
+        NetworkProblem {
+            net: &self.template,
+            data: &self.sets.train,
+            mass_floor: self.mass_floor,
+        }
+    }
+
+    /// Restart `restart`'s initial weights (Nguyen-Widrow, physics layer at the friction
+    /// compensator).
+    pub(crate) fn initial_weights(&self, seed: u64, restart: usize) -> Vec<f64> {
+        let mut rng = init::rng(seed, restart as u64);
+        init::initial_weights(
+            &self.template,
+            self.physics.as_ref().map(|w| &w[..]),
+            &mut rng,
+        )
+    }
+
+    /// Validation MSE (normalized units) of weights `p`.
+    pub(crate) fn validation_mse(&self, p: &[f64]) -> f64 {
+        NetworkProblem::mse_on(&self.template, p, &self.sets.validation)
+    }
+
+    /// The candidate of a finished trainlm run; `train_mse` in normalized units.
+    pub(crate) fn candidate(
+        &self,
+        restart: usize,
+        report: TrainReport,
+        train_mse: f64,
+    ) -> Candidate {
+        let network = Network {
+            params: report.params,
+            ..self.template.clone()
+        };
+        let test_mse =
+            NetworkProblem::mse_on(&network, &network.params, &self.sets.test) * self.to_newton2;
+        let guard = guard::check(&network, self.ts, self.sets.max_force, self.rest_bound);
+        Candidate {
+            restart,
+            epochs: report.epochs,
+            termination: report.termination,
+            train_mse: train_mse * self.to_newton2,
+            validation_mse: report.validation_mse * self.to_newton2,
+            test_mse,
+            guard,
+            network,
+        }
+    }
+}
+
+/// Indices of the selected candidate (best validation among those passing the guard, best
+/// validation overall if none passes) and of the best validation MSE.
+pub(crate) fn select(candidates: &[Candidate]) -> (usize, usize) {
     let by_validation = |a: &&Candidate, b: &&Candidate| {
         a.validation_mse
             .total_cmp(&b.validation_mse)
@@ -227,10 +281,53 @@ pub fn train(
         .filter(|c| c.guard.passed())
         .min_by(by_validation)
         .map_or(best_validation, |c| c.restart);
+    (selected, best_validation)
+}
+
+/// Trains `config` on the identification `data`; `friction` is the least-squares friction
+/// compensator (PGNN-II's start). `progress` is called once per finished restart.
+///
+/// # Panics
+/// If `config.regularization` does not fit the kind or has an unusable weight
+/// ([`Regularization::validate`]; check it first).
+pub fn train(
+    data: &IoData,
+    split: &Split,
+    config: &TrainConfig,
+    friction: &FrictionCompensator,
+    progress: &(dyn Fn() + Sync),
+) -> Training {
+    if let Err(e) = config.regularization.validate(config.kind) {
+        panic!("{e}");
+    }
+    let setup = Setup::new(data, split, config, friction);
+    let (candidates, lcurve) = match config.regularization {
+        Regularization::None => (plain(&setup, config, progress), None),
+        _ => crate::regularized::train(&setup, config, progress),
+    };
+    let (selected, best_validation) = select(&candidates);
     Training {
         candidates,
         selected,
         best_validation,
         data_hash: data_hash(data),
+        lcurve,
     }
+}
+
+/// The paper's restarts.
+fn plain(setup: &Setup, config: &TrainConfig, progress: &(dyn Fn() + Sync)) -> Vec<Candidate> {
+    (0..config.restarts)
+        .into_par_iter()
+        .map(|restart| {
+            let p0 = setup.initial_weights(config.seed, restart);
+            let problem = setup.problem();
+            let mut validation = |p: &[f64]| setup.validation_mse(p);
+            let report = config.solver.minimize(&problem, p0, Some(&mut validation));
+            let train_mse = report.train_mse;
+            let candidate = setup.candidate(restart, report, train_mse);
+            progress();
+            candidate
+        })
+        .collect()
 }

@@ -12,3 +12,4 @@ pub mod run_loop;
 pub mod simulate;
 pub mod study;
 pub mod train;
+pub mod train_regularization;

@@ -1,5 +1,6 @@
 //! `pgnn train`: trains NNARX, PGNN-I or PGNN-II on identification data by trainlm with
-//! seeded restarts on all cores, selects with the guard, writes the model file.
+//! seeded restarts on all cores, selects with the guard, writes the model file; PGNN-II
+//! optionally regularized ([`super::train_regularization`]).
 
 use std::path::PathBuf;
 
@@ -10,6 +11,8 @@ use pgnn_physics::identification::{FitError, IoData, Split, try_fit_friction};
 use pgnn_study::io_csv;
 use pgnn_training::dataset::check_data;
 use pgnn_training::train::{TrainConfig, Training, train};
+
+use super::train_regularization::{RegularizationArgs, describe, physics_layer};
 
 /// Arguments of `pgnn train`.
 #[derive(Debug, clap::Args)]
@@ -42,6 +45,9 @@ pub struct Args {
     /// Print one line per restart.
     #[arg(long)]
     pub verbose: bool,
+    /// Regularization of PGNN-II.
+    #[command(flatten)]
+    pub regularization: RegularizationArgs,
 }
 
 /// Parsed settings.
@@ -63,6 +69,7 @@ pub fn config(args: &Args) -> Result<TrainConfig, String> {
     }
     Ok(TrainConfig {
         restarts: args.restarts,
+        regularization: args.regularization.regularization(kind)?,
         ..TrainConfig::paper(kind, activation, args.neurons, args.seed)
     })
 }
@@ -87,8 +94,8 @@ fn quantiles(mut v: Vec<f64>) -> (f64, f64, f64) {
 }
 
 /// The summary printed after training.
-pub fn summary(t: &Training, verbose: bool) -> String {
-    let mut s = String::new();
+pub fn summary(t: &Training, config: &TrainConfig, verbose: bool) -> String {
+    let mut s = describe(&config.regularization, t.lcurve.as_ref());
     if verbose {
         s += "restart  epochs  stop              train MSE   valid MSE    test MSE  guard\n";
         for c in &t.candidates {
@@ -148,6 +155,9 @@ pub fn summary(t: &Training, verbose: bool) -> String {
         b.validation_mse,
         b.test_mse
     );
+    if let Some(p) = physics_layer(&b.network) {
+        s += &p;
+    }
     s
 }
 
@@ -157,8 +167,14 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let data = io_csv::read(&args.data)?;
     // Before any fit: data no solver could converge on is an error, not a hang.
     check_data(&data).map_err(|e| format!("{}: {e}", args.data.display()))?;
+    let lcurve_first = match config.regularization {
+        pgnn_training::Regularization::Physics {
+            lambda: pgnn_training::Lambda::Auto,
+        } => " (after the L-curve)",
+        _ => "",
+    };
     let bar = ProgressBar::new(config.restarts as u64).with_message(format!(
-        "training {}-n{}-{}",
+        "training {}-n{}-{}{lcurve_first}",
         args.kind, args.neurons, args.activation
     ));
     bar.set_style(
@@ -195,7 +211,11 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     model
         .write(&args.out)
         .map_err(|e| format!("cannot write {}: {e}", args.out.display()))?;
-    print!("{}", summary(&training, args.verbose));
+    if let (Some(path), Some(curve)) = (&args.regularization.lcurve, &training.lcurve) {
+        std::fs::write(path, curve.to_csv())
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    }
+    print!("{}", summary(&training, &config, args.verbose));
     println!("model -> {}", args.out.display());
     Ok(())
 }

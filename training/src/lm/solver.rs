@@ -131,6 +131,11 @@ impl TrainLm {
         self
     }
 
+    /// The gradient-norm threshold.
+    pub fn min_grad(&self) -> f64 {
+        self.min_grad
+    }
+
     /// Training-MSE goal.
     pub fn with_goal(mut self, goal: f64) -> Self {
         self.goal = goal;
