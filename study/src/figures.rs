@@ -105,3 +105,41 @@ pub fn write_figures(
     }
     Ok(figs)
 }
+
+/// The L-curve of each regularized configuration (data fit against regularization over
+/// the lambdas, the chosen corner marked), `lcurve_<configuration>.png`.
+pub fn write_lcurves(
+    dir: &Path,
+    lcurves: &[(String, pgnn_training::regularization::LCurve)],
+) -> Result<Vec<Figure>, String> {
+    let mut out = Vec::new();
+    for (name, curve) in lcurves {
+        let file = format!("lcurve_{name}.png");
+        let points: Vec<(f64, f64)> = curve
+            .points
+            .iter()
+            .map(|p| (p.data_fit, p.penalty))
+            .collect();
+        plot::log_log_marked(
+            &dir.join(&file),
+            &format!("L-curve of {}", label(name)),
+            (
+                "training MSE of the data [N^2]",
+                "regularization term [N^2]",
+            ),
+            &points,
+            curve.chosen,
+            &format!("corner: lambda = {:.3e}", curve.lambda()),
+        )?;
+        out.push((
+            file,
+            format!(
+                "L-curve of {} over {} log-spaced lambdas (warm starts); the corner (maximum curvature), lambda = {:.3e}, is chosen.",
+                label(name),
+                curve.points.len(),
+                curve.lambda()
+            ),
+        ));
+    }
+    Ok(out)
+}

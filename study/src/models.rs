@@ -3,6 +3,7 @@
 
 use pgnn_models::FeedforwardModel;
 use pgnn_network::{Activation, Kind};
+use pgnn_training::regularization::{DEFAULT_BETA, Lambda, Regularization};
 
 /// A model of the study with its name.
 #[derive(Debug, Clone, PartialEq)]
@@ -29,6 +30,18 @@ pub enum Method {
 }
 
 impl Method {
+    /// The training's regularization: none; the physics regularization with lambda at the
+    /// L-curve's corner; the orthogonal projection with the default beta.
+    pub fn regularization(self) -> Regularization {
+        match self {
+            Method::Plain => Regularization::None,
+            Method::Regularized => Regularization::Physics {
+                lambda: Lambda::Auto,
+            },
+            Method::Orthogonal => Regularization::Orthogonal { beta: DEFAULT_BETA },
+        }
+    }
+
     /// The suffix of the kind in a configuration's name.
     pub fn suffix(self) -> &'static str {
         match self {

@@ -138,9 +138,10 @@ pub fn panels(
         .map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
-/// A curve on log-log axes with one point marked: the L-curve of the regularized PGNN
-/// (data fit against regularization, the chosen corner marked). Non-positive values
-/// cannot be drawn on a log axis and are left out.
+/// A curve on logarithmic axes with one point marked: the L-curve of the regularized PGNN
+/// (data fit against regularization, the chosen corner marked). The axes show the decimal
+/// logarithms on a linear scale, so that a curve spanning less than a decade (the data fit
+/// often does) still gets tick labels. Non-positive values cannot be drawn and are left out.
 pub fn log_log_marked(
     path: &Path,
     title: &str,
@@ -150,20 +151,19 @@ pub fn log_log_marked(
     mark_label: &str,
 ) -> Result<(), String> {
     init_font()?;
-    let drawable: Vec<(f64, f64)> = points
-        .iter()
-        .copied()
-        .filter(|(x, y)| *x > 0.0 && *y > 0.0 && x.is_finite() && y.is_finite())
-        .collect();
+    let log = |(x, y): (f64, f64)| {
+        (x > 0.0 && y > 0.0 && x.is_finite() && y.is_finite()).then(|| (x.log10(), y.log10()))
+    };
+    let drawable: Vec<(f64, f64)> = points.iter().copied().filter_map(log).collect();
     if drawable.is_empty() {
         return Err(format!("{title}: no positive points to draw"));
     }
     let range = |v: &mut dyn Iterator<Item = f64>| {
-        let (lo, hi) = v.fold((f64::INFINITY, 0.0_f64), |(lo, hi), x| {
+        let (lo, hi) = v.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
             (lo.min(x), hi.max(x))
         });
-        let hi = if hi > lo { hi } else { lo * 10.0 };
-        (lo / 1.5)..(hi * 1.5)
+        let pad = ((hi - lo) * 0.08).max(1e-3);
+        (lo - pad)..(hi + pad)
     };
     let xr = range(&mut drawable.iter().map(|p| p.0));
     let yr = range(&mut drawable.iter().map(|p| p.1));
@@ -174,12 +174,12 @@ pub fn log_log_marked(
         .margin(16)
         .x_label_area_size(45)
         .y_label_area_size(90)
-        .build_cartesian_2d(xr.log_scale(), yr.log_scale())
+        .build_cartesian_2d(xr, yr)
         .map_err(|e| e.to_string())?;
     chart
         .configure_mesh()
-        .x_desc(x_label)
-        .y_desc(y_label)
+        .x_desc(format!("log10 {x_label}"))
+        .y_desc(format!("log10 {y_label}"))
         .label_style(("sans-serif", 15))
         .draw()
         .map_err(|e| e.to_string())?;
@@ -193,10 +193,10 @@ pub fn log_log_marked(
                 .map(|p| Circle::new(*p, 4, COLORS[0].filled())),
         )
         .map_err(|e| e.to_string())?;
-    if let Some(p) = points.get(marked).filter(|p| p.0 > 0.0 && p.1 > 0.0) {
+    if let Some(p) = points.get(marked).copied().and_then(log) {
         chart
             .draw_series(std::iter::once(Circle::new(
-                *p,
+                p,
                 9,
                 COLORS[1].stroke_width(3),
             )))

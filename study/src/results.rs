@@ -4,6 +4,8 @@ use std::collections::BTreeMap;
 
 use serde::Serialize;
 
+use pgnn_training::regularization::LCurve;
+
 use crate::training::SelectionRule;
 
 /// MAE per reference [um].
@@ -65,4 +67,7 @@ pub struct StudyResults {
     /// Per network configuration, what each selection rule chose.
     #[serde(skip_serializing_if = "BTreeMap::is_empty")]
     pub selection: BTreeMap<String, SelectionResult>,
+    /// Per regularized configuration, its L-curve and the lambda chosen (extended study).
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    pub lcurves: BTreeMap<String, LCurve>,
 }

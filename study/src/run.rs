@@ -17,7 +17,7 @@ use crate::cosim_evaluator::CoSimulation;
 use crate::error::StudyError;
 use crate::evaluation::evaluate;
 use crate::evaluator::{Evaluator, InProcess};
-use crate::figures::{Figure, write_figures};
+use crate::figures::{Figure, write_figures, write_lcurves};
 use crate::io_csv;
 use crate::models::{NamedModel, table_order};
 use crate::motion::Motion;
@@ -126,6 +126,7 @@ pub fn run_with(
         )
     })?;
     let training = trained.summaries;
+    let lcurves = trained.lcurves;
     let mut models = vec![
         named("none", FeedforwardModel::None),
         named("mass", FeedforwardModel::Mass(mass)),
@@ -158,6 +159,7 @@ pub fn run_with(
     let validation_mae = evaluation.mae.split_off(models.len());
     evaluation.nominal.truncate(models.len());
     let mut results = results(&data, &split, &models, &evaluation.mae);
+    results.lcurves = lcurves.iter().cloned().collect();
     results.selection = selection_results(
         &trained.selections,
         &results,
@@ -176,7 +178,12 @@ pub fn run_with(
         .map(|d| format!("diverged: {d}"))
         .collect();
     let figures = time(&mut timings, "figures", || {
-        figures_or_warning(out, &models, &traces, &results, &mut warnings)
+        let mut f = figures_or_warning(out, &models, &traces, &results, &mut warnings);
+        match write_lcurves(out, &lcurves) {
+            Ok(more) => f.extend(more),
+            Err(e) => warnings.push(e),
+        }
+        f
     });
     timings.push(("total".into(), total.elapsed().as_secs_f64()));
 

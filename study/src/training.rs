@@ -12,6 +12,7 @@
 
 use pgnn_physics::feedforward::FrictionCompensator;
 use pgnn_physics::identification::{IoData, Split};
+use pgnn_training::regularization::LCurve;
 use pgnn_training::train::{TrainConfig, Training, train};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -108,6 +109,8 @@ pub struct Trained {
     pub summaries: Vec<TrainingSummary>,
     /// What each rule selected, in `configs` order.
     pub selections: Vec<Selection>,
+    /// The L-curves of the configurations whose lambda was chosen by one.
+    pub lcurves: Vec<(String, LCurve)>,
 }
 
 /// Trains each of `configs` with `restarts` restarts from initial weights of `seed`, on the
@@ -131,6 +134,7 @@ pub fn train_all(
         let name = c.name();
         let cfg = TrainConfig {
             restarts,
+            regularization: c.method.regularization(),
             ..TrainConfig::paper(c.kind, c.activation, c.hidden, seed)
         };
         let stage = Stage::Configuration(&name);
@@ -158,10 +162,11 @@ pub fn train_all(
             guard_changed: selection.by_validation != t.best_validation,
             epochs: t.candidates.iter().map(|x| x.epochs).sum(),
         });
-        out.models.push(NamedModel {
-            name,
-            model: t.model_file(&cfg),
-        });
+        let model = t.model_file(&cfg);
+        if let Some(curve) = t.lcurve.take() {
+            out.lcurves.push((name.clone(), curve));
+        }
+        out.models.push(NamedModel { name, model });
         out.selections.push(selection);
     }
     progress.finish(Stage::Training);

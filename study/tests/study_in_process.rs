@@ -168,7 +168,10 @@ fn closed_loop_selection_keeps_the_restart_that_tracks_best_on_the_identificatio
     let sel = &r.selection["pgnn1-n2-tanh"];
     let cl = sel.by_closed_loop.expect("a candidate passes the guard");
     // The selection's run is the tables' nominal run, bit for bit.
-    assert_eq!(cl.nominal_selection_mae_um, Some(r.mae_um["pgnn1-n2-tanh"].nominal));
+    assert_eq!(
+        cl.nominal_selection_mae_um,
+        Some(r.mae_um["pgnn1-n2-tanh"].nominal)
+    );
     assert_eq!(cl.mae_um, r.mae_um["pgnn1-n2-tanh"]);
     // The validation rule's choice is one of the candidates the closed-loop rule ranked,
     // so it cannot track the identification reference better.
@@ -177,7 +180,10 @@ fn closed_loop_selection_keeps_the_restart_that_tracks_best_on_the_identificatio
     assert_eq!(v.nominal_selection_mae_um, Some(v.mae_um.nominal));
     // The model file is the closed-loop choice's restart.
     let file = std::fs::read_to_string(dir.path().join("models/pgnn1-n2-tanh.json")).unwrap();
-    assert!(file.contains(&format!("\"restart\": {}", cl.restart)), "{file}");
+    assert!(
+        file.contains(&format!("\"restart\": {}", cl.restart)),
+        "{file}"
+    );
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.path().join("results.json")).unwrap())
             .unwrap();
