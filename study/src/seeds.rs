@@ -104,8 +104,11 @@ impl ClaimMethod {
                 if replacing.is_empty() {
                     return None;
                 }
-                v.mae_um.retain(|n, _| !n.starts_with("pgnn2-"));
-                v.mse_n2.retain(|n, _| !n.starts_with("pgnn2-"));
+                // Only the method's PGNN-II remains, under the plain names.
+                let keep = |n: &String| !n.starts_with("pgnn2");
+                v.mae_um.retain(|n, _| keep(n));
+                v.mse_n2.retain(|n, _| keep(n));
+                v.selection.retain(|n, _| keep(n));
                 for (from, rest) in replacing {
                     let to = format!("pgnn2-{rest}");
                     v.mae_um.insert(to.clone(), results.mae_um[&from]);
