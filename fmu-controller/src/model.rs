@@ -358,6 +358,7 @@ impl Model for PgnnController {
             p.ts,
         )
         .map_err(|e| e.to_string())?;
+        warn_if_uncertified(&model, log);
         let reference = match p.reference()? {
             Some(r) => {
                 let w = r.window(0);
@@ -524,6 +525,25 @@ impl Model for PgnnController {
         run.offset = step.offset;
         run.held = if step.ends_at_instant() { None } else { last };
         Ok(())
+    }
+}
+
+/// Logs an fmi2Warning (`logStatusWarning`) when a learned model's recursion is not
+/// certified stable (SPEC 6c: Lipschitz bound in `u(t-1)` not below 1), with the bound and
+/// what it means. The physics baselines are not warned about: their `L = 1` is the exact
+/// `-u(t-1)` of eq. (7), whose bounded output rests on the forcing telescoping, which
+/// holds by construction; a learned model has no such guarantee.
+fn warn_if_uncertified(model: &FeedforwardModel, log: &Logger) {
+    let certificate = model.certificate();
+    if model.network().is_some() && !certificate.certified {
+        log.warning(
+            "logStatusWarning",
+            &format!(
+                "the {} feedforward is not certified stable: {}",
+                model.kind(),
+                certificate.describe()
+            ),
+        );
     }
 }
 

@@ -53,6 +53,12 @@ fn identify_then_train_every_kind() {
         );
         let m = pgnn_models::FeedforwardModel::read(&model).unwrap();
         assert_eq!(m.kind(), kind);
+        // The stability certificate (SPEC 6c) of the model written, as stored in it.
+        let c = m.certificate();
+        assert!(
+            stdout.contains(&format!("certificate: L = {:.4}", c.lipschitz_u_prev)),
+            "{stdout}"
+        );
         let net = m.network().unwrap();
         assert_eq!((net.hidden, net.activation.name()), (2, activation));
     }

@@ -4,6 +4,8 @@
 use pgnn_network::Network;
 use serde::{Deserialize, Serialize};
 
+use crate::Certificate;
+
 /// The most hidden neurons a model file may declare: far above any network worth running
 /// at 10 kHz (the paper's have 2 and 4), far below sizes whose arithmetic could overflow.
 pub const MAX_HIDDEN: usize = 4096;
@@ -42,6 +44,12 @@ pub struct LearnedModel {
     pub network: Network,
     /// How it was trained.
     pub training: TrainingRecord,
+    /// The stability certificate of its recursion (SPEC 6c), for people and other tools
+    /// reading the file. Optional, so files from before it load; never trusted: on load
+    /// it is recomputed from the weights and a file whose claim differs is refused
+    /// ([`LearnedModel::check`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub certificate: Option<Certificate>,
 }
 
 impl LearnedModel {
@@ -54,17 +62,22 @@ impl LearnedModel {
             .iter()
             .map(|s| (*s).to_owned())
             .collect();
+        let certificate = Some(Certificate::of_network(&network));
         Self {
             features,
             network,
             training,
+            certificate,
         }
     }
 
     /// Checks the network against its declared kind and inputs. The sizes come from the
     /// file, so they are bounded and counted with checked arithmetic before the network's
     /// own validation computes with them (a `hidden` near 2^63 would wrap the parameter
-    /// count to a small number and pass).
+    /// count to a small number and pass). A stored certificate must be the one the
+    /// weights give: a file that claims another bound, or certifies a model that is not,
+    /// is refused rather than warned about, since a wrong stability claim means the file
+    /// was edited or written by something broken, and other tools read the claim.
     pub fn check(&self, kind: &str) -> Result<(), String> {
         let hidden = self.network.hidden;
         if hidden > MAX_HIDDEN {
@@ -97,6 +110,27 @@ impl LearnedModel {
                 self.features
             ));
         }
+        if let Some(stored) = &self.certificate {
+            let actual = Certificate::of_network(&self.network);
+            if !actual.matches(stored) {
+                return Err(format!(
+                    "its certificate claims L = {} ({}), but its weights give L = {} ({}); \
+                     remove the `certificate` field to load the weights anyway",
+                    stored.lipschitz_u_prev,
+                    verdict(stored.certified),
+                    actual.lipschitz_u_prev,
+                    verdict(actual.certified)
+                ));
+            }
+        }
         Ok(())
+    }
+}
+
+fn verdict(certified: bool) -> &'static str {
+    if certified {
+        "certified"
+    } else {
+        "not certified"
     }
 }

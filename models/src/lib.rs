@@ -14,9 +14,11 @@ use pgnn_physics::feedforward::{
 };
 use serde::{Deserialize, Serialize};
 
+mod certificate;
 mod learned;
 pub mod shipped;
 
+pub use certificate::Certificate;
 pub use learned::{LearnedModel, MAX_HIDDEN, TrainingRecord};
 
 /// The largest model file read (bytes): a learned model of [`MAX_HIDDEN`] neurons is

@@ -4,16 +4,21 @@
 //! PGNN-II a parallel linear physics-guided layer on the same inputs.
 //!
 //! This crate holds inference and the analytic gradient with respect to every weight
-//! (what training needs); the training itself is `pgnn-training`.
+//! (what training needs), the bound on the recursion's gain through `u(t-1)` (SPEC 6c)
+//! and PGNN-II's physics layer in physical units; the training itself is `pgnn-training`.
 
 mod activation;
 mod features;
 mod layout;
 mod network;
 mod normalization;
+mod physics_parameters;
+mod recursion;
 
 pub use activation::{Activation, relu, tanh};
 pub use features::{FeatureMap, Features, MAX_FEATURES};
 pub use layout::Layout;
 pub use network::{Kind, Network, NetworkError};
 pub use normalization::MinMax;
+pub use physics_parameters::PhysicsParameters;
+pub use recursion::SlopeRange;

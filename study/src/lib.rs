@@ -31,6 +31,7 @@ pub mod config;
 pub mod controller_fmu;
 pub mod cosim_evaluator;
 pub mod divergence;
+pub mod drift;
 pub mod error;
 pub mod evaluation;
 pub mod evaluator;

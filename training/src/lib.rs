@@ -3,6 +3,7 @@
 //! restarts across all cores, and a selection that guards against networks that
 //! misbehave where the data are thin.
 
+pub mod certify;
 pub mod dataset;
 pub mod guard;
 pub mod init;

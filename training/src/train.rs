@@ -10,6 +10,7 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
+use crate::certify::Certified;
 use crate::dataset::{Dataset, Normalized};
 use crate::guard::{self, GuardResult};
 use crate::init;
@@ -33,6 +34,10 @@ pub struct TrainConfig {
     pub solver: TrainLm,
     /// PGNN-II: keep the physics layer's mass weight positive.
     pub positive_mass: bool,
+    /// Impose the stability certificate: project the weights onto a Lipschitz bound in
+    /// `u(t-1)` of at most this (`pgnn train --certify`, [`crate::certify`]); `None` in
+    /// the paper.
+    pub certify: Option<f64>,
 }
 
 impl TrainConfig {
@@ -46,6 +51,7 @@ impl TrainConfig {
             seed,
             solver: TrainLm::new(),
             positive_mass: true,
+            certify: None,
         }
     }
 }
@@ -193,7 +199,19 @@ pub fn train(
                 mass_floor,
             };
             let mut validation = |p: &[f64]| NetworkProblem::mse_on(&template, p, &s.validation);
-            let report = config.solver.minimize(&problem, p0, Some(&mut validation));
+            let report = match config.certify {
+                Some(max_lipschitz) => {
+                    let certified = Certified {
+                        inner: &problem,
+                        net: &template,
+                        max_lipschitz,
+                    };
+                    config
+                        .solver
+                        .minimize(&certified, p0, Some(&mut validation))
+                }
+                None => config.solver.minimize(&problem, p0, Some(&mut validation)),
+            };
             let network = Network {
                 params: report.params.clone(),
                 ..template.clone()

@@ -42,6 +42,11 @@ pub struct Args {
     /// Print one line per restart.
     #[arg(long)]
     pub verbose: bool,
+    /// Impose the stability certificate (SPEC 6c): after every step the weights are
+    /// projected onto a Lipschitz bound in u(t-1) of at most 0.99, so that the recursion
+    /// is a contraction (the paper's -u(t-1) has bound 1: this gives up that form).
+    #[arg(long)]
+    pub certify: bool,
 }
 
 /// Parsed settings.
@@ -63,6 +68,9 @@ pub fn config(args: &Args) -> Result<TrainConfig, String> {
     }
     Ok(TrainConfig {
         restarts: args.restarts,
+        certify: args
+            .certify
+            .then_some(pgnn_training::certify::CERTIFY_MAX_LIPSCHITZ),
         ..TrainConfig::paper(kind, activation, args.neurons, args.seed)
     })
 }
@@ -196,6 +204,8 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         .write(&args.out)
         .map_err(|e| format!("cannot write {}: {e}", args.out.display()))?;
     print!("{}", summary(&training, args.verbose));
+    // SPEC 6c: whether the model's recursion on its own u(t-1) is proven stable.
+    println!("certificate: {}", model.certificate().describe());
     println!("model -> {}", args.out.display());
     Ok(())
 }
