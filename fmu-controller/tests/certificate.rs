@@ -8,53 +8,25 @@ mod common;
 use common::{fmi, items};
 use fmi2_testkit::{Fmi2Status, Message, file_uri};
 use pgnn_models::{FeedforwardModel, LearnedModel, TrainingRecord};
-use pgnn_network::{Activation, Kind, MinMax, Network};
+use pgnn_network::{Activation, Kind, Network};
 use pgnn_physics::feedforward::FrictionCompensator;
 use pgnn_physics::params::TS;
 
-/// A PGNN-II made by hand: the friction compensator's physics layer with `theta_u` on
-/// `u(t-1)` and one neuron that adds at most `c` through it; unit normalization gains,
-/// so `L = max(|theta_u|, |theta_u + c|)` for `c` of either sign.
+/// A PGNN-II set by hand in physical units: the friction compensator's physics layer with
+/// `theta_u` on `u(t-1)` and one neuron that adds at most `c` through it, so
+/// `L = max(|theta_u|, |theta_u + c|)`.
 fn pgnn2(theta_u: f64, c: f64) -> FeedforwardModel {
-    let layout = Kind::Pgnn2.layout(1);
+    let l = Kind::Pgnn2.layout(1);
     let map = Kind::Pgnn2.feature_map();
-    let mut params = vec![0.0; layout.len()];
+    let mut params = vec![0.0; l.len()];
     let w = map.friction_compensator_weights(20.0, 40.0, 9.0).unwrap();
     for (i, wi) in w.iter().enumerate() {
-        params[layout.wp(i)] = *wi;
+        params[l.wp(i)] = *wi;
     }
     let k = map.u_prev_index();
-    params[layout.wp(k)] = theta_u;
-    params[layout.w1(0, k)] = c;
-    params[layout.w2(0)] = 1.0;
-    let network = Network {
-        kind: Kind::Pgnn2,
-        activation: Activation::Tanh,
-        hidden: 1,
-        input_norm: MinMax {
-            min: vec![-1.0; layout.inputs],
-            max: vec![1.0; layout.inputs],
-        },
-        output_norm: MinMax {
-            min: vec![-1.0],
-            max: vec![1.0],
-        },
-        ts: TS,
-        params,
-    };
-    let record = TrainingRecord {
-        data_hash: "00".into(),
-        seed: 1,
-        restarts: 1,
-        restart: 0,
-        epochs: 3,
-        termination: "max epochs".into(),
-        train_mse: 1.0,
-        validation_mse: 1.5,
-        test_mse: 2.0,
-        guard_passed: true,
-    };
-    FeedforwardModel::learned(LearnedModel::new(network, record))
+    (params[l.wp(k)], params[l.w1(0, k)], params[l.w2(0)]) = (theta_u, c, 1.0);
+    let network = Network::unnormalized(Kind::Pgnn2, Activation::Tanh, 1, TS, params);
+    FeedforwardModel::learned(LearnedModel::new(network, TrainingRecord::set_by_hand()))
 }
 
 /// The warnings an instance logs through initialization with `model` (written as

@@ -35,6 +35,26 @@ pub struct TrainingRecord {
     pub guard_passed: bool,
 }
 
+impl TrainingRecord {
+    /// The record of weights that were set rather than trained (examples, tests, what-if
+    /// studies of a certificate or a drift): no data (`data_hash` empty), no restart or
+    /// epoch, termination `set by hand`, MSEs 0 (not measured), guard not run (`false`).
+    pub fn set_by_hand() -> Self {
+        Self {
+            data_hash: String::new(),
+            seed: 0,
+            restarts: 0,
+            restart: 0,
+            epochs: 0,
+            termination: "set by hand".into(),
+            train_mse: 0.0,
+            validation_mse: 0.0,
+            test_mse: 0.0,
+            guard_passed: false,
+        }
+    }
+}
+
 /// A trained network and its record.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LearnedModel {

@@ -5,47 +5,19 @@
 use std::path::Path;
 
 use pgnn_models::{Certificate, FeedforwardModel, LearnedModel, TrainingRecord};
-use pgnn_network::{Activation, Kind, MinMax, Network};
+use pgnn_network::{Activation, Kind, Network};
 use pgnn_physics::feedforward::{FrictionCompensator, IdealFeedforward, MassFeedforward};
 use pgnn_physics::params::{PlantParams, TS};
 
-/// A PGNN-II whose physics weight on `u(t-1)` is `theta_u` (physical and normalized units
-/// agree: unit gains) and whose one neuron adds `c` through `u(t-1)`.
+/// A PGNN-II whose physics weight on `u(t-1)` is `theta_u` and whose one neuron adds `c`
+/// through `u(t-1)` (weights in physical units).
 fn pgnn2(theta_u: f64, c: f64) -> FeedforwardModel {
-    let layout = Kind::Pgnn2.layout(1);
-    let mut params = vec![0.05; layout.len()];
+    let l = Kind::Pgnn2.layout(1);
     let k = Kind::Pgnn2.feature_map().u_prev_index();
-    params[layout.w1(0, k)] = c;
-    params[layout.w2(0)] = 1.0;
-    params[layout.wp(k)] = theta_u;
-    let network = Network {
-        kind: Kind::Pgnn2,
-        activation: Activation::Tanh,
-        hidden: 1,
-        input_norm: MinMax {
-            min: vec![-1.0; layout.inputs],
-            max: vec![1.0; layout.inputs],
-        },
-        output_norm: MinMax {
-            min: vec![-1.0],
-            max: vec![1.0],
-        },
-        ts: TS,
-        params,
-    };
-    let record = TrainingRecord {
-        data_hash: "00".into(),
-        seed: 1,
-        restarts: 1,
-        restart: 0,
-        epochs: 3,
-        termination: "max epochs".into(),
-        train_mse: 1.0,
-        validation_mse: 1.5,
-        test_mse: 2.0,
-        guard_passed: true,
-    };
-    FeedforwardModel::learned(LearnedModel::new(network, record))
+    let mut params = vec![0.05; l.len()];
+    (params[l.wp(k)], params[l.w1(0, k)], params[l.w2(0)]) = (theta_u, c, 1.0);
+    let network = Network::unnormalized(Kind::Pgnn2, Activation::Tanh, 1, TS, params);
+    FeedforwardModel::learned(LearnedModel::new(network, TrainingRecord::set_by_hand()))
 }
 
 fn stored(model: &FeedforwardModel) -> Option<Certificate> {

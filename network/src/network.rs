@@ -120,6 +120,27 @@ pub struct Network {
 }
 
 impl Network {
+    /// A network whose weights `params` ([`Layout`] order) are set in physical units
+    /// rather than trained: the identity normalization ([`MinMax::identity`]) on every
+    /// input and the output.
+    pub fn unnormalized(
+        kind: Kind,
+        activation: Activation,
+        hidden: usize,
+        ts: f64,
+        params: Vec<f64>,
+    ) -> Self {
+        Self {
+            kind,
+            activation,
+            hidden,
+            input_norm: MinMax::identity(kind.feature_map().dim()),
+            output_norm: MinMax::identity(1),
+            ts,
+            params,
+        }
+    }
+
     /// Checks sizes, normalizations and that every weight is finite.
     pub fn validate(&self) -> Result<(), NetworkError> {
         if self.hidden == 0 {

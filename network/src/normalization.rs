@@ -26,6 +26,15 @@ impl MinMax {
         Self { min, max }
     }
 
+    /// `dim` channels of range [-1, 1]: the normalization is then the identity, so a
+    /// network's weights are in physical units (for weights that are set, not fitted).
+    pub fn identity(dim: usize) -> Self {
+        Self {
+            min: vec![-1.0; dim],
+            max: vec![1.0; dim],
+        }
+    }
+
     /// Number of channels.
     pub fn dim(&self) -> usize {
         self.min.len()

@@ -23,22 +23,13 @@ impl Rng {
 /// (so that the normalization's gains matter).
 fn random_network(kind: Kind, activation: Activation, hidden: usize, rng: &mut Rng) -> Network {
     let l = kind.layout(hidden);
-    let d = l.inputs;
-    Network {
-        kind,
-        activation,
-        hidden,
-        input_norm: MinMax {
-            min: (0..d).map(|i| -1.0 - 3.0 * i as f64).collect(),
-            max: (0..d).map(|i| 2.0 + 10.0 * i as f64).collect(),
-        },
-        output_norm: MinMax {
-            min: vec![-150.0],
-            max: vec![230.0],
-        },
-        ts: 1e-4,
-        params: (0..l.len()).map(|_| rng.uniform(-2.0, 2.0)).collect(),
-    }
+    let params = (0..l.len()).map(|_| rng.uniform(-2.0, 2.0)).collect();
+    let mut net = Network::unnormalized(kind, activation, hidden, 1e-4, params);
+    let d = l.inputs as u32;
+    net.input_norm.min = (0..d).map(|i| -1.0 - 3.0 * f64::from(i)).collect();
+    net.input_norm.max = (0..d).map(|i| 2.0 + 10.0 * f64::from(i)).collect();
+    net.output_norm = MinMax::fit(1, [&[-150.0][..], &[230.0][..]]);
+    net
 }
 
 /// Raw features spread over (and a little beyond) the normalization's ranges.
@@ -186,41 +177,29 @@ fn kinds_without_a_physics_layer_have_theta_u_zero() {
 #[test]
 fn physics_parameters_are_the_physical_weights_and_the_bias_of_the_linear_part() {
     let mut rng = Rng(21);
-    let mut net = random_network(Kind::Pgnn2, Activation::Tanh, 2, &mut rng);
-    let l = net.layout();
-    // Started at the friction compensator, hidden layer silent: the parameters are the
-    // compensator's, the bias 0, and L = |theta_u| = 1 (the pole at z = -1).
-    let w = net
-        .kind
+    // The friction compensator's start with the hidden layer silent: L = |theta_u| = 1,
+    // the pole at z = -1.
+    let l = Kind::Pgnn2.layout(2);
+    let w = Kind::Pgnn2
         .feature_map()
         .friction_compensator_weights(19.97, 39.4, 8.9)
         .unwrap();
-    let (wn, b) = net.normalized_linear(&w);
-    for j in 0..l.hidden {
-        net.params[l.w2(j)] = 0.0;
-    }
-    for i in 0..l.inputs {
-        net.params[l.wp(i)] = wn[i];
-    }
-    net.params[l.b2()] = b;
-    let p = net.physics_parameters().unwrap();
-    let got = [
-        p.m, p.u_prev, p.r, p.r_prev, p.fv, p.fv_prev, p.fc, p.fc_prev,
-    ];
-    for (a, e) in got.iter().zip(w) {
-        assert!((a - e).abs() < 1e-12 * (1.0 + e.abs()), "{got:?} vs {w:?}");
-    }
-    assert!(p.bias.abs() < 1e-10, "bias {}", p.bias);
-    assert!((p.fv_mean() - 39.4).abs() < 1e-12 && (p.fc_mean() - 8.9).abs() < 1e-12);
-    assert!((net.u_prev_lipschitz_bound() - 1.0).abs() < 1e-12);
+    let mut params = vec![0.0; l.len()];
+    params[l.wp(0)..l.wp(0) + 8].copy_from_slice(&w);
+    let start = Network::unnormalized(Kind::Pgnn2, Activation::Tanh, 2, 1e-4, params);
+    assert_eq!(start.u_prev_lipschitz_bound(), 1.0);
+    let p = start.physics_parameters().unwrap();
+    assert_eq!((p.fv_mean(), p.fc_mean(), p.bias), (39.4, 8.9, 0.0));
 
-    // Any weights: force = linear part + output gain * sum_j W2_j h_j.
+    // Any weights: the fields are the physical weights in input order, and force =
+    // linear part + output gain * sum_j W2_j h_j.
     let net = random_network(Kind::Pgnn2, Activation::Relu, 3, &mut rng);
     let p = net.physics_parameters().unwrap();
     let l = net.layout();
     let weights = [
         p.m, p.u_prev, p.r, p.r_prev, p.fv, p.fv_prev, p.fc, p.fc_prev,
     ];
+    assert_eq!(weights.to_vec(), net.physical_weights().unwrap());
     for _ in 0..50 {
         let x = random_features(&net, &mut rng);
         let xn = net.normalize(&x);

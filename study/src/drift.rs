@@ -170,44 +170,18 @@ impl Drift {
 mod tests {
     use super::*;
     use pgnn_models::{LearnedModel, TrainingRecord};
-    use pgnn_network::{Activation, Kind, MinMax, Network};
+    use pgnn_network::{Activation, Kind, Network};
     use pgnn_physics::params::TS;
 
-    /// A PGNN-II whose physics layer is `w` in physical units (unit normalization).
+    /// A PGNN-II whose physics layer is `w` in physical units.
     fn pgnn2(w: [f64; 8]) -> FeedforwardModel {
-        let layout = Kind::Pgnn2.layout(1);
-        let mut params = vec![0.0; layout.len()];
+        let l = Kind::Pgnn2.layout(1);
+        let mut params = vec![0.0; l.len()];
         for (i, wi) in w.iter().enumerate() {
-            params[layout.wp(i)] = *wi;
+            params[l.wp(i)] = *wi;
         }
-        let network = Network {
-            kind: Kind::Pgnn2,
-            activation: Activation::Relu,
-            hidden: 1,
-            input_norm: MinMax {
-                min: vec![-1.0; 8],
-                max: vec![1.0; 8],
-            },
-            output_norm: MinMax {
-                min: vec![-1.0],
-                max: vec![1.0],
-            },
-            ts: TS,
-            params,
-        };
-        let record = TrainingRecord {
-            data_hash: "00".into(),
-            seed: 1,
-            restarts: 1,
-            restart: 0,
-            epochs: 1,
-            termination: "max epochs".into(),
-            train_mse: 1.0,
-            validation_mse: 1.0,
-            test_mse: 1.0,
-            guard_passed: true,
-        };
-        FeedforwardModel::learned(LearnedModel::new(network, record))
+        let network = Network::unnormalized(Kind::Pgnn2, Activation::Relu, 1, TS, params);
+        FeedforwardModel::learned(LearnedModel::new(network, TrainingRecord::set_by_hand()))
     }
 
     fn named(name: &str, model: FeedforwardModel) -> NamedModel {

@@ -8,29 +8,22 @@ use pgnn_physics::params::{PlantParams, TS};
 use pgnn_training::certify::{CERTIFY_MAX_LIPSCHITZ, project};
 use pgnn_training::train::{TrainConfig, train};
 
+/// A PGNN-II with gains 2 on `u(t-1)` and 4 on the output (physical = 2 x normalized).
 fn pgnn2(theta_u: f64, c: f64) -> Network {
-    let layout = Kind::Pgnn2.layout(1);
+    let l = Kind::Pgnn2.layout(1);
     let k = Kind::Pgnn2.feature_map().u_prev_index();
-    let mut params = vec![0.3; layout.len()];
-    params[layout.wp(k)] = theta_u;
-    params[layout.w1(0, k)] = c;
-    params[layout.w2(0)] = 1.0;
-    Network {
-        kind: Kind::Pgnn2,
-        activation: Activation::Tanh,
-        hidden: 1,
-        // Gains 2 on u(t-1), 4 on the output: physical = 2 x normalized.
-        input_norm: MinMax {
-            min: vec![-2.0; layout.inputs],
-            max: vec![2.0; layout.inputs],
-        },
-        output_norm: MinMax {
-            min: vec![-4.0],
-            max: vec![4.0],
-        },
-        ts: TS,
-        params,
-    }
+    let mut params = vec![0.3; l.len()];
+    (params[l.wp(k)], params[l.w1(0, k)], params[l.w2(0)]) = (theta_u, c, 1.0);
+    let mut net = Network::unnormalized(Kind::Pgnn2, Activation::Tanh, 1, TS, params);
+    net.input_norm = MinMax {
+        min: vec![-2.0; l.inputs],
+        max: vec![2.0; l.inputs],
+    };
+    net.output_norm = MinMax {
+        min: vec![-4.0],
+        max: vec![4.0],
+    };
+    net
 }
 
 #[test]
