@@ -7,7 +7,10 @@
 //! Eq. (9) has `fv` on both `dr(t)` and `dr(t-1)` and `fc` on both signs; PGNN-II trains
 //! the two weights separately, so the table shows their mean as the model's `fv` (`fc`)
 //! and both weights beside it, and the weight on `u(t-1)` (-1 in eq. (9)), without which
-//! the others are not comparable to physical values.
+//! the others are not comparable to physical values. Only the mean is a friction
+//! estimate: `dr(t)` and `dr(t-1)` are nearly collinear (their difference is about `Ts`
+//! times the acceleration), so training can put large opposite weights on them, whose
+//! difference acts as a small extra mass.
 
 use pgnn_models::FeedforwardModel;
 use pgnn_network::PhysicsParameters;
