@@ -5,6 +5,7 @@
 //! regularized towards its physics, or with the network kept out of the physics' span.
 
 pub mod augmented;
+pub mod certify;
 pub mod dataset;
 pub mod decomposition;
 pub mod guard;

@@ -10,6 +10,7 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
+use crate::certify::Certified;
 use crate::dataset::{Dataset, Normalized};
 use crate::guard::{self, GuardResult};
 use crate::init;
@@ -38,6 +39,10 @@ pub struct TrainConfig {
     pub positive_mass: bool,
     /// PGNN-II: how its weights are regularized (issue 14; SPEC 6a, 6b).
     pub regularization: Regularization,
+    /// Impose the stability certificate: project the weights onto a Lipschitz bound in
+    /// `u(t-1)` of at most this (`pgnn train --certify`, [`crate::certify`]); `None` in
+    /// the paper. The paper's training only (not with a regularization).
+    pub certify: Option<f64>,
 }
 
 impl TrainConfig {
@@ -52,6 +57,7 @@ impl TrainConfig {
             solver: TrainLm::new(),
             positive_mass: true,
             regularization: Regularization::None,
+            certify: None,
         }
     }
 }
@@ -351,7 +357,19 @@ fn plain(setup: &Setup, config: &TrainConfig, progress: &(dyn Fn() + Sync)) -> V
             let mut validation = |p: &[f64]| {
                 NetworkProblem::mse_on_with(&setup.template, p, &setup.sets.validation, exec)
             };
-            let report = config.solver.minimize(&problem, p0, Some(&mut validation));
+            let report = match config.certify {
+                Some(max_lipschitz) => {
+                    let certified = Certified {
+                        inner: &problem,
+                        net: &setup.template,
+                        max_lipschitz,
+                    };
+                    config
+                        .solver
+                        .minimize(&certified, p0, Some(&mut validation))
+                }
+                None => config.solver.minimize(&problem, p0, Some(&mut validation)),
+            };
             let train_mse = report.train_mse;
             let candidate = setup.candidate(restart, report, train_mse);
             progress();

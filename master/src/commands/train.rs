@@ -10,6 +10,7 @@ use pgnn_network::{Activation, Kind};
 use pgnn_physics::identification::{FitError, IoData, Split, try_fit_friction};
 use pgnn_study::io_csv;
 use pgnn_training::dataset::check_data;
+use pgnn_training::Regularization;
 use pgnn_training::train::{TrainConfig, Training, train};
 
 use super::train_regularization::{RegularizationArgs, describe, physics_layer};
@@ -48,6 +49,11 @@ pub struct Args {
     /// Regularization of PGNN-II.
     #[command(flatten)]
     pub regularization: RegularizationArgs,
+    /// Impose the stability certificate (SPEC 6c): after every step the weights are
+    /// projected onto a Lipschitz bound in u(t-1) of at most 0.99, so that the recursion
+    /// is a contraction (the paper's -u(t-1) has bound 1: this gives up that form).
+    #[arg(long)]
+    pub certify: bool,
 }
 
 /// Parsed settings.
@@ -67,9 +73,18 @@ pub fn config(args: &Args) -> Result<TrainConfig, String> {
     if args.neurons == 0 || args.restarts == 0 {
         return Err("--neurons and --restarts must be at least 1".into());
     }
+    let regularization = args.regularization.regularization(kind)?;
+    if args.certify && regularization != Regularization::None {
+        return Err(
+            "--certify applies to the paper's training only, not with --regularization".into(),
+        );
+    }
     Ok(TrainConfig {
         restarts: args.restarts,
-        regularization: args.regularization.regularization(kind)?,
+        regularization,
+        certify: args
+            .certify
+            .then_some(pgnn_training::certify::CERTIFY_MAX_LIPSCHITZ),
         ..TrainConfig::paper(kind, activation, args.neurons, args.seed)
     })
 }
@@ -216,6 +231,8 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
     print!("{}", summary(&training, &config, args.verbose));
+    // SPEC 6c: whether the model's recursion on its own u(t-1) is proven stable.
+    println!("certificate: {}", model.certificate().describe());
     println!("model -> {}", args.out.display());
     Ok(())
 }
