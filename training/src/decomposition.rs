@@ -80,9 +80,10 @@ impl Decomposition {
         grad[l.b2()] = 1.0;
     }
 
-    /// The hidden layer's contribution `sum_j W2_j h_j` at normalized input `xn`, and its
-    /// gradient with respect to `W1`, `b1`, `W2` into `grad[hidden_indices()]` (the other
-    /// entries untouched).
+    /// The hidden layer's contribution `sum_j W2_j h_j` at normalized input `xn` (the
+    /// network's output less `b2 + Wp xn`); with `grad`, the network's gradient into it
+    /// (`layout().len()` long), of which the entries of [`Self::hidden_indices`] are this
+    /// contribution's.
     #[inline]
     pub fn hidden_output(
         &self,
@@ -92,30 +93,12 @@ impl Decomposition {
         grad: Option<&mut [f64]>,
     ) -> f64 {
         let l = self.layout;
-        let mut out = 0.0;
-        match grad {
-            None => {
-                for j in 0..l.hidden {
-                    let z = hidden_input(&l, p, xn, j);
-                    out += p[l.w2(j)] * net.activation.eval(z).0;
-                }
-            }
-            Some(g) => {
-                for j in 0..l.hidden {
-                    let z = hidden_input(&l, p, xn, j);
-                    let (h, dh) = net.activation.eval(z);
-                    let w2 = p[l.w2(j)];
-                    out += w2 * h;
-                    let a = w2 * dh;
-                    for i in 0..l.inputs {
-                        g[l.w1(j, i)] = a * xn[i];
-                    }
-                    g[l.b1(j)] = a;
-                    g[l.w2(j)] = h;
-                }
-            }
-        }
-        out
+        let out = match grad {
+            None => net.output_with(p, xn),
+            Some(g) => net.output_and_gradient(p, xn, g),
+        };
+        let linear: f64 = (0..l.inputs).map(|i| p[l.wp(i)] * xn[i]).sum();
+        out - p[l.b2()] - linear
     }
 
     /// The physics regressor `x_i / g_i = xn_i + c_i / g_i` of sample `t` (its span is that
@@ -125,13 +108,4 @@ impl Decomposition {
             *r = data.columns[i][t] + self.input_offset[i];
         }
     }
-}
-
-#[inline]
-fn hidden_input(l: &Layout, p: &[f64], xn: &[f64], j: usize) -> f64 {
-    let mut z = p[l.b1(j)];
-    for i in 0..l.inputs {
-        z += p[l.w1(j, i)] * xn[i];
-    }
-    z
 }

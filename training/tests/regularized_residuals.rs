@@ -3,27 +3,24 @@
 //! Jacobian against finite differences, the sparse normal equations against the dense ones,
 //! and the optimized initialization against a direct least-squares solve.
 
+mod common;
+
+use common::{augmented, one_cycle, pgnn2};
 use nalgebra::{DMatrix, DVector};
-use pgnn_network::{Activation, Kind, Network};
-use pgnn_physics::identification::{ExperimentConfig, Split, fit_friction, run_experiment};
-use pgnn_physics::params::{PlantParams, TS};
-use pgnn_training::augmented::{Augmented, ExtraResiduals};
+use pgnn_network::{Kind, Network};
+use pgnn_physics::identification::{Split, fit_friction};
+use pgnn_training::augmented::ExtraResiduals;
 use pgnn_training::dataset::{Dataset, Normalized};
 use pgnn_training::decomposition::Decomposition;
 use pgnn_training::init;
 use pgnn_training::lm::LeastSquaresProblem;
 use pgnn_training::orthogonal::{OrthogonalPenalty, PhysicsBasis};
 use pgnn_training::physics_penalty::{PhysicsPenalty, PhysicsScaling, optimized_init};
-use pgnn_training::problem::NetworkProblem;
 
 /// A PGNN-II with 2 tanh neurons and arbitrary weights on `samples` training samples of the
 /// identification experiment (one cycle, dither seed 1).
 fn setup(samples: usize) -> (Network, Normalized) {
-    let config = ExperimentConfig {
-        cycles: 1,
-        ..ExperimentConfig::paper(1)
-    };
-    let data = run_experiment(&PlantParams::default(), &config).unwrap();
+    let data = one_cycle(1);
     let split = Split::paper(data.usable());
     let range = split.train.start..split.train.start + samples;
     let ds = Dataset::from_io(&data, Kind::Pgnn2.feature_map(), range);
@@ -33,16 +30,7 @@ fn setup(samples: usize) -> (Network, Normalized) {
     let params = (0..l.len())
         .map(|i| ((i * 37 % 17) as f64 / 8.5 - 1.0) * 0.9)
         .collect();
-    let net = Network {
-        kind: Kind::Pgnn2,
-        activation: Activation::Tanh,
-        hidden: 2,
-        input_norm,
-        output_norm,
-        ts: TS,
-        params,
-    };
-    (net, norm)
+    (pgnn2(input_norm, output_norm, params), norm)
 }
 
 fn row(data: &Normalized, t: usize) -> Vec<f64> {
@@ -103,12 +91,16 @@ fn the_split_adds_up_to_the_network_in_normalized_and_physical_units() {
             (u - split_u).abs() < 1e-9 * u.abs().max(1.0),
             "{u} vs {split_u}"
         );
-        // The gradient of the hidden part equals the network's on W1, b1, W2.
-        let mut full = vec![0.0; l.len()];
-        net.output_and_gradient(&net.params, &xn, &mut full);
-        for k in split.hidden_indices() {
-            assert_eq!(g[k].to_bits(), full[k].to_bits(), "d/dp[{k}]");
-        }
+        // The hidden part is sum_j W2_j tanh(W1_j xn + b1_j).
+        let p = &net.params;
+        let direct: f64 = (0..l.hidden)
+            .map(|j| {
+                let z = p[l.b1(j)] + (0..8).map(|i| p[l.w1(j, i)] * xn[i]).sum::<f64>();
+                p[l.w2(j)] * z.tanh()
+            })
+            .sum();
+        assert!((hidden - direct).abs() < 1e-12, "{hidden} vs {direct}");
+        assert!(g[split.hidden_indices()].iter().all(|x| x.is_finite()));
     }
     // At the friction-compensator start the network's bias is zero.
     let mut p = vec![0.0; l.len()];
@@ -158,15 +150,7 @@ fn physics_penalty_residuals_and_jacobian_equal_their_definitions() {
         (e.norm_squared() - data.len() as f64 * lambda * (phys + nn)).abs()
             < 1e-10 * e.norm_squared()
     );
-    let problem = Augmented {
-        data: NetworkProblem {
-            net: &net,
-            data: &data,
-            mass_floor: None,
-        },
-        extra: penalty,
-    };
-    check_problem(&problem, p);
+    check_problem(&augmented(&net, &data, penalty), p);
 }
 
 #[test]
@@ -203,15 +187,7 @@ fn orthogonal_residuals_and_jacobian_equal_their_definitions() {
     let expected = basis.q.tr_mul(&f) * beta.sqrt();
     let e = penalty.residuals(p);
     assert!((&e - &expected).amax() < 1e-10 * expected.amax());
-    let problem = Augmented {
-        data: NetworkProblem {
-            net: &net,
-            data: &data,
-            mass_floor: None,
-        },
-        extra: penalty,
-    };
-    check_problem(&problem, p);
+    check_problem(&augmented(&net, &data, penalty), p);
 }
 
 #[test]
@@ -231,17 +207,8 @@ fn the_optimized_initialization_is_the_direct_regularized_least_squares_solution
     let (net, data) = setup(3000);
     let l = net.layout();
     let n = data.len() as f64;
-    let data_problem = NetworkProblem {
-        net: &net,
-        data: &data,
-        mass_floor: None,
-    };
     // theta* and MSE* of a friction compensator fitted on the whole experiment.
-    let config = ExperimentConfig {
-        cycles: 1,
-        ..ExperimentConfig::paper(1)
-    };
-    let io = run_experiment(&PlantParams::default(), &config).unwrap();
+    let io = one_cycle(1);
     let fc = fit_friction(&io, Split::paper(io.usable()).train);
     let physical = [fc.m, -1.0, 0.0, 0.0, fc.fv, fc.fv, fc.fc, fc.fc];
     let (theta_star, _) = net.normalized_linear(&physical);
@@ -249,10 +216,8 @@ fn the_optimized_initialization_is_the_direct_regularized_least_squares_solution
     let mut rng = init::rng(3, 0);
     let p0 = init::initial_weights(&net, Some(&physical), &mut rng);
     for lambda in [1e-4, 0.1] {
-        let problem = Augmented {
-            data: data_problem.clone(),
-            extra: PhysicsPenalty::new(&net, scaling.clone(), lambda, data.len()),
-        };
+        let penalty = PhysicsPenalty::new(&net, scaling.clone(), lambda, data.len());
+        let problem = augmented(&net, &data, penalty);
         let p = optimized_init(&problem, p0.clone());
         // The hidden layer is kept.
         for k in 0..l.w2(0) {

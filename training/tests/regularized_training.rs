@@ -2,11 +2,12 @@
 //! (SPEC 6b): the large-beta limit is the least-squares physics, the L-curve and its
 //! corner, the model file's record, and the restarts going through the usual selection.
 
+mod common;
+
+use common::{augmented, one_cycle, pgnn2};
 use nalgebra::{DMatrix, DVector};
 use pgnn_network::{Activation, Kind, Network};
-use pgnn_physics::identification::{ExperimentConfig, IoData, Split, fit_friction, run_experiment};
-use pgnn_physics::params::{PlantParams, TS};
-use pgnn_training::augmented::Augmented;
+use pgnn_physics::identification::{Split, fit_friction};
 use pgnn_training::dataset::Dataset;
 use pgnn_training::decomposition::Decomposition;
 use pgnn_training::init;
@@ -16,14 +17,6 @@ use pgnn_training::orthogonal::{OrthogonalPenalty, PhysicsBasis};
 use pgnn_training::problem::NetworkProblem;
 use pgnn_training::train::{TrainConfig, train};
 use pgnn_training::{LCurvePoint, Lambda, Regularization};
-
-fn one_cycle(seed: u64) -> IoData {
-    let config = ExperimentConfig {
-        cycles: 1,
-        ..ExperimentConfig::paper(seed)
-    };
-    run_experiment(&PlantParams::default(), &config).unwrap()
-}
 
 #[test]
 fn with_a_large_beta_the_physics_layer_is_the_least_squares_fit() {
@@ -35,35 +28,25 @@ fn with_a_large_beta_the_physics_layer_is_the_least_squares_fit() {
     let norm = ds.normalized(&input_norm, &output_norm);
     let fc = fit_friction(&data, split.train.clone());
     let theta0 = [fc.m, -1.0, 0.0, 0.0, fc.fv, fc.fv, fc.fc, fc.fc];
-    let net = Network {
-        kind: Kind::Pgnn2,
-        activation: Activation::Tanh,
-        hidden: 2,
+    let net = pgnn2(
         input_norm,
         output_norm,
-        ts: TS,
-        params: vec![0.0; Kind::Pgnn2.layout(2).len()],
-    };
+        vec![0.0; Kind::Pgnn2.layout(2).len()],
+    );
     let split_nn = Decomposition::new(&net);
     let basis = PhysicsBasis::new(&split_nn, &norm);
     // Large against the data fit: the in-span part of the network costs 100 times its
     // mean square. (Far larger weights make the penalty stiff: trainlm then crawls along
     // the constraint and has not converged in 400 epochs.)
     let beta = 100.0_f64;
-    let problem = Augmented {
-        data: NetworkProblem {
-            net: &net,
-            data: &norm,
-            mass_floor: None,
-        },
-        extra: OrthogonalPenalty {
-            net: &net,
-            data: &norm,
-            split: split_nn.clone(),
-            basis: &basis,
-            beta,
-        },
+    let penalty = OrthogonalPenalty {
+        net: &net,
+        data: &norm,
+        split: split_nn.clone(),
+        basis: &basis,
+        beta,
     };
+    let problem = augmented(&net, &norm, penalty);
     let p0 = init::initial_weights(&net, Some(&theta0), &mut init::rng(7, 0));
     let report = TrainLm::new().with_epochs(400).minimize(&problem, p0, None);
     let trained = Network {
