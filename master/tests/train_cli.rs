@@ -105,6 +105,26 @@ fn bad_train_arguments_are_refused_clearly() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("missing.csv"));
 }
 
+/// `pgnn train --kind pgnn2 --restarts 1` on `data` into `model` with `extra` arguments;
+/// asserts success and returns what it printed.
+fn train_pgnn2(data: &std::path::Path, model: &std::path::Path, extra: &[&str]) -> String {
+    let mut args = vec!["train", "--kind", "pgnn2", "--restarts", "1"];
+    args.extend_from_slice(extra);
+    args.extend_from_slice(&[
+        "--data",
+        data.to_str().unwrap(),
+        "--out",
+        model.to_str().unwrap(),
+    ]);
+    let out = pgnn(&args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
 #[test]
 fn regularized_pgnn2_trains_and_prints_the_l_curve() {
     let dir = tempfile::tempdir().unwrap();
@@ -116,28 +136,17 @@ fn regularized_pgnn2_trains_and_prints_the_l_curve() {
     );
     let model = dir.path().join("r.json");
     let curve = dir.path().join("lcurve.csv");
-    let out = pgnn(&[
-        "train",
-        "--kind",
-        "pgnn2",
-        "--restarts",
-        "1",
-        "--regularization",
-        "physics",
-        "--lambda",
-        "auto",
-        "--lcurve",
-        curve.to_str().unwrap(),
-        "--data",
-        data.to_str().unwrap(),
-        "--out",
-        model.to_str().unwrap(),
-    ]);
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let stdout = train_pgnn2(
+        &data,
+        &model,
+        &[
+            "--regularization",
+            "physics",
+            "--lambda",
+            "auto",
+            "--lcurve",
+            curve.to_str().unwrap(),
+        ],
     );
     assert!(
         stdout.contains("regularization: physics, lambda from the L-curve"),
@@ -171,26 +180,10 @@ fn regularized_pgnn2_trains_and_prints_the_l_curve() {
     let csv_lambda: f64 = chosen.split(',').next().unwrap().parse().unwrap();
     assert_eq!(lambda, csv_lambda);
 
-    let out = pgnn(&[
-        "train",
-        "--kind",
-        "pgnn2",
-        "--restarts",
-        "1",
-        "--regularization",
-        "orthogonal",
-        "--beta",
-        "2",
-        "--data",
-        data.to_str().unwrap(),
-        "--out",
-        model.to_str().unwrap(),
-    ]);
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let stdout = train_pgnn2(
+        &data,
+        &model,
+        &["--regularization", "orthogonal", "--beta", "2"],
     );
     assert!(
         stdout.contains("regularization: orthogonal, beta 2e0"),

@@ -3,12 +3,16 @@
 use crate::regularization::{LCURVE_MAX, LCURVE_MIN, LCURVE_POINTS, LCurvePoint};
 
 /// The L-curve's `lambda`s: [`LCURVE_POINTS`] values log-spaced from [`LCURVE_MIN`] to
-/// [`LCURVE_MAX`], increasing.
+/// [`LCURVE_MAX`], increasing (the ends exactly).
 pub fn lambdas() -> Vec<f64> {
     let (a, b) = (LCURVE_MIN.ln(), LCURVE_MAX.ln());
-    let last = (LCURVE_POINTS - 1) as f64;
+    let last = LCURVE_POINTS - 1;
     (0..LCURVE_POINTS)
-        .map(|k| (a + (b - a) * k as f64 / last).exp())
+        .map(|k| match k {
+            0 => LCURVE_MIN,
+            k if k == last => LCURVE_MAX,
+            k => (a + (b - a) * k as f64 / last as f64).exp(),
+        })
         .collect()
 }
 

@@ -127,7 +127,7 @@ fn with_a_large_beta_the_physics_layer_is_the_least_squares_fit() {
 fn the_l_curve_spans_the_toolbox_range_and_its_corner_is_the_bend() {
     let l = lambdas();
     assert_eq!(l.len(), 20);
-    assert!((l[0] - 1e-5).abs() < 1e-18 && (l[19] - 10.0).abs() < 1e-12);
+    assert_eq!((l[0], l[19]), (1e-5, 10.0));
     let ratio = l[1] / l[0];
     for w in l.windows(2) {
         assert!((w[1] / w[0] - ratio).abs() < 1e-12);
