@@ -18,9 +18,9 @@ pub fn lambdas() -> Vec<f64> {
 
 /// The signed curvature of the curve `(ln data_fit, ln penalty)` at each point, by
 /// increasing `lambda` (central differences in the index, i.e. in `ln lambda` for
-/// log-spaced `lambda`s); `NaN` at the two ends, where it is not defined, and where a value
-/// is not positive. Positive where the curve bends as an L does at its corner (data fit
-/// rising, penalty falling, turning from steep to flat).
+/// log-spaced `lambda`s); `NaN` at the two ends, where it is not defined. Positive where
+/// the curve bends as an L does at its corner (data fit rising, penalty falling, turning
+/// from steep to flat).
 pub fn curvature(points: &[LCurvePoint]) -> Vec<f64> {
     let x: Vec<f64> = points.iter().map(|p| p.data_fit.ln()).collect();
     let y: Vec<f64> = points.iter().map(|p| p.penalty.ln()).collect();
@@ -40,9 +40,8 @@ pub fn curvature(points: &[LCurvePoint]) -> Vec<f64> {
 }
 
 /// The corner: the interior point of largest curvature ([`curvature`]); among equal ones
-/// the smaller `lambda`. With fewer than three points, or no finite curvature (a flat or
-/// degenerate curve), the point of smallest `data_fit + penalty` product's logarithm sum,
-/// i.e. of smallest `ln data_fit + ln penalty`.
+/// the smaller `lambda`. Without any finite curvature (fewer than three points, or a curve
+/// that does not move), the point of smallest `ln data_fit + ln penalty`.
 pub fn corner(points: &[LCurvePoint]) -> usize {
     let kappa = curvature(points);
     let best = kappa

@@ -16,7 +16,7 @@
 //! Why any `beta > 0` works: for given `f_NN` the data fit over the physics weights only
 //! sees `(I - P) f_NN`, so the in-span part of the network can move to the physics layer
 //! at no cost in data fit; as `beta` grows the physics weights tend to the least-squares
-//! fit of `u` on `Phi` (tested in `tests/regularized.rs`).
+//! fit of `u` on `Phi` (tested in `tests/regularized_training.rs`).
 //!
 //! The regressor is rank deficient: `ddr(t) = 4/Ts dr(t) + 4/Ts^2 (r(t-1) - r(t))`
 //! exactly (three-point differences of the same positions), so the span has dimension 7,
