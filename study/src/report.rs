@@ -1,12 +1,14 @@
 //! `report.md`: settings, Tables II and III, the claims, training statistics, timings,
 //! deviations from the paper, and the figures.
 
+use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
+use pgnn_models::Certificate;
 use pgnn_physics::identification::ExperimentConfig;
 
 use crate::claims::Claim;
-use crate::models::label;
+use crate::models::{BASELINES, label};
 use crate::results::StudyResults;
 use crate::tables::{table_ii, table_iii};
 use crate::training::SelectionRule;
@@ -63,6 +65,8 @@ pub struct ReportInput<'a> {
     pub timings: &'a [(String, f64)],
     /// Figure file names with captions.
     pub figures: &'a [(String, String)],
+    /// Every model's stability certificate (SPEC 6c).
+    pub certificates: &'a BTreeMap<String, Certificate>,
 }
 
 /// The Markdown text.
@@ -175,6 +179,8 @@ pub fn render(r: &ReportInput<'_>) -> String {
          of the training data: the paper's own observation that n = 4 overfits.\n"
     );
     selection_rules(&mut s, r.results);
+    certificates(&mut s, r.certificates, r.order);
+    beyond_the_paper(&mut s, r.results);
     let _ = writeln!(
         s,
         "## Training\n\n| configuration | restarts | epochs | best validation MSE | median validation MSE | selected test MSE | guard rejected | guard changed selection |\n|---|---:|---:|---:|---:|---:|---:|---|"
@@ -280,5 +286,75 @@ fn um(x: f64) -> String {
         format!("{x:.3}")
     } else {
         "diverged".into()
+    }
+}
+
+/// How many learned models are certified, and every model's bound.
+fn certificates(s: &mut String, certificates: &BTreeMap<String, Certificate>, order: &[String]) {
+    let learned: Vec<&String> = order
+        .iter()
+        .filter(|n| certificates.contains_key(*n) && !BASELINES.contains(&n.as_str()))
+        .collect();
+    let certified = learned
+        .iter()
+        .filter(|n| certificates[**n].certified)
+        .count();
+    let _ = writeln!(
+        s,
+        "## Stability certificates of the recursion
+
+\
+         Every feedforward runs on its own output, u(t) = g(u(t-1), r). A Lipschitz constant L < 1 of g in u(t-1) \
+         (a sufficient bound from the weights, SPEC 6c) makes the recursion a contraction, hence input-to-state \
+         stable; L >= 1 proves nothing either way. The paper's form has -u(t-1) (L = 1 for mass, friction and ideal: \
+         marginally stable). **{certified} of the {} selected networks are certified.**\n\n\
+         | model | L in u(t-1) | certified |\n|---|---:|---|",
+        learned.len()
+    );
+    for n in order {
+        if let Some(c) = certificates.get(n) {
+            let _ = writeln!(
+                s,
+                "| {} | {:.4} | {} |",
+                label(n),
+                c.lipschitz_u_prev,
+                if c.certified { "yes" } else { "no" }
+            );
+        }
+    }
+    let _ = writeln!(s);
+}
+
+/// The extended study's parameter drift and the L-curves' choices.
+fn beyond_the_paper(s: &mut String, results: &StudyResults) {
+    if let Some(d) = &results.drift {
+        let _ = writeln!(
+            s,
+            "## Parameter drift of PGNN-II's physics layer
+
+\
+             Each PGNN-II's physics-layer mass and friction in physical units, beside the plant's and the least-squares \
+             ones (the plant's true values are what no real motor offers).\n\n{}",
+            d.markdown()
+        );
+    }
+    if !results.lcurves.is_empty() {
+        let _ = writeln!(
+            s,
+            "## Regularized PGNN-II: lambda by the L-curve\n\n\
+             | configuration | chosen lambda | its training MSE [N^2] | its regularization term [N^2] |\n|---|---:|---:|---:|"
+        );
+        for (name, c) in &results.lcurves {
+            let p = &c.points[c.chosen];
+            let _ = writeln!(
+                s,
+                "| {} | {:.3e} | {:.4} | {:.4} |",
+                label(name),
+                p.lambda,
+                p.data_fit,
+                p.penalty
+            );
+        }
+        let _ = writeln!(s);
     }
 }

@@ -4,7 +4,10 @@ use std::collections::BTreeMap;
 
 use serde::Serialize;
 
+use pgnn_models::Certificate;
 use pgnn_training::regularization::LCurve;
+
+use crate::drift::Drift;
 
 use crate::training::SelectionRule;
 
@@ -70,4 +73,11 @@ pub struct StudyResults {
     /// Per regularized configuration, its L-curve and the lambda chosen (extended study).
     #[serde(skip_serializing_if = "BTreeMap::is_empty")]
     pub lcurves: BTreeMap<String, LCurve>,
+    /// The stability certificate of every model's recursion (SPEC 6c; extended study).
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    pub certificates: BTreeMap<String, Certificate>,
+    /// The physics-layer parameters of every PGNN-II beside the true and least-squares
+    /// ones (extended study).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub drift: Option<Drift>,
 }

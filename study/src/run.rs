@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 use std::time::{Duration, Instant};
 
-use pgnn_models::FeedforwardModel;
+use pgnn_models::{Certificate, FeedforwardModel};
 use pgnn_physics::closed_loop::Trace;
 use pgnn_physics::feedforward::{IdealFeedforward, NoFeedforward};
 use pgnn_physics::identification::{IoData, Split, try_fit_friction, try_fit_mass};
@@ -14,6 +14,7 @@ use pgnn_physics::params::TS;
 use crate::claims::{self, Claim};
 use crate::config::{Simulation, StudyConfig};
 use crate::cosim_evaluator::CoSimulation;
+use crate::drift::drift;
 use crate::error::StudyError;
 use crate::evaluation::evaluate;
 use crate::evaluator::{Evaluator, InProcess};
@@ -160,6 +161,14 @@ pub fn run_with(
     evaluation.nominal.truncate(models.len());
     let mut results = results(&data, &split, &models, &evaluation.mae);
     results.lcurves = lcurves.iter().cloned().collect();
+    let certificates: BTreeMap<String, Certificate> = models
+        .iter()
+        .map(|m| (m.name.clone(), m.model.certificate()))
+        .collect();
+    if config.extended {
+        results.certificates = certificates.clone();
+        results.drift = Some(drift(&models, config.ideal.as_ref(), &friction));
+    }
     results.selection = selection_results(
         &trained.selections,
         &results,
@@ -205,6 +214,7 @@ pub fn run_with(
         training: &training,
         timings: &timings,
         figures: &figures,
+        certificates: &certificates,
     });
     let path = out.join("report.md");
     std::fs::write(&path, text).map_err(StudyError::file(&path))?;
