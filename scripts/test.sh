@@ -9,6 +9,8 @@ bash scripts/setup.sh
 cargo fmt --all --check
 cargo clippy --workspace --all-targets --release -- -D warnings
 cargo test --workspace --release
+# Benchmarks are not tests: only that they build (scripts/bench.sh times them).
+cargo test --workspace --release --benches --no-run
 if compgen -G "tests/test_*.py" >/dev/null; then
     # Every platform, so that tests/test_platforms.py runs the win64 DLLs under Wine and
     # the aarch64 libraries under qemu-user.

@@ -10,6 +10,7 @@
 //! - [`ssp`]: reads and writes SSP 1.0 system structure files (`.ssd`, `.ssp`).
 //! - [`algorithm`]: Gauss-Seidel (ordered by declared direct feedthrough) and Jacobi, fixed
 //!   communication step.
+//! - [`batch`]: variables of one slave and type read or set in one call (plans, recording).
 //! - [`observer`]: CSV recording with decimation, whole rows only.
 //! - [`result_file`]: the result CSV written beside its target, renamed into place at the end.
 //! - [`execution`]: the run loop, start values, progress and summary.
@@ -19,6 +20,7 @@
 //!   CSV ([`input`]).
 
 pub mod algorithm;
+pub mod batch;
 pub mod error;
 pub mod execution;
 pub mod import;

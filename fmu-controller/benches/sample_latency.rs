@@ -249,5 +249,20 @@ fn main() {
             us(*lo),
             us(*hi)
         );
+        // The row of issue 13's table, for tests/bench_table.py.
+        println!(
+            "TABLE | controller FMU, one sample through the C API (set y, get u, doStep), {name} | \
+             p99.9 {} - {} in {} runs of {} samples | p99.9 < 1 us (no allocation: \
+             tests/no_allocation.rs) | {}",
+            us(*lo),
+            us(*hi),
+            o.runs,
+            o.samples,
+            if *hi < TARGET_P999_NS {
+                "met"
+            } else {
+                "missed"
+            }
+        );
     }
 }

@@ -12,12 +12,11 @@
 
 mod common;
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
 use std::ffi::CString;
 use std::sync::Mutex;
 
 use common::{guid, trained, vr};
+use fmi2_testkit::counting_alloc::{Counting, allocations};
 use fmi2_testkit::{FMI2_FALSE, FMI2_TRUE, Message, ShimCallbacks, callbacks, file_uri};
 use fmu_controller::PgnnController;
 use fmu_export::abi::{Fmi2Component, Fmi2Status, Fmi2Type};
@@ -31,47 +30,7 @@ use pgnn_physics::params::{PlantParams, TS};
 use pgnn_physics::plant::Plant;
 use pgnn_physics::trajectory::{BackAndForth, Preset};
 
-/// The system allocator, counting `alloc`, `alloc_zeroed` and `realloc` calls per thread
-/// (the test harness runs other tests on other threads).
-struct Counting;
-
-thread_local! {
-    static ALLOCATIONS: Cell<u64> = const { Cell::new(0) };
-}
-
-fn count() {
-    // `try_with`: an allocation during the thread's teardown is not this test's.
-    let _ = ALLOCATIONS.try_with(|n| n.set(n.get() + 1));
-}
-
-/// Allocations made by this thread so far.
-fn allocations() -> u64 {
-    ALLOCATIONS.with(Cell::get)
-}
-
-// SAFETY: forwards every call to `System` unchanged.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        count();
-        // SAFETY: the caller's contract, passed on.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
-        count();
-        // SAFETY: the caller's contract, passed on.
-        unsafe { System.alloc_zeroed(layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        count();
-        // SAFETY: the caller's contract, passed on.
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: the caller's contract, passed on.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
-
+/// Counts this thread's allocations (see the testkit's module).
 #[global_allocator]
 static ALLOCATOR: Counting = Counting;
 

@@ -7,6 +7,7 @@ use crate::abi::Fmi2Status;
 use crate::call_state::CallState;
 use crate::logger::Logger;
 use crate::model::{InstantiateContext, Model};
+use crate::vr_index::VrIndex;
 
 /// Category of the layer's own error messages.
 pub(crate) const ERROR_CATEGORY: &str = "logStatusError";
@@ -30,6 +31,8 @@ pub struct Instance<M> {
     /// Backing store of the strings the last `fmi2GetString` returned (valid until the next
     /// call, as the standard allows).
     pub(crate) strings: Vec<CString>,
+    /// The model's variable table by value reference, for the get and set calls.
+    pub(crate) index: VrIndex,
 }
 
 impl<M: Model> Instance<M> {

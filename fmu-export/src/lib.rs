@@ -28,6 +28,7 @@ mod model;
 mod resource_uri;
 pub mod restore;
 mod variables;
+mod vr_index;
 
 /// The FMI 2.0 C ABI (types, status, function types), re-exported for [`export_fmi2!`] and
 /// for tests that call the exported functions.

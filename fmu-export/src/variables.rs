@@ -393,11 +393,3 @@ impl UnitDef {
         self
     }
 }
-
-/// Finds the variable that `fmi2Get*`/`fmi2Set*` of family `base` reach with value
-/// reference `vr` (Enumerations through the Integer family).
-pub fn find(table: &'static [Variable], base: BaseType, vr: u32) -> Option<&'static Variable> {
-    table
-        .iter()
-        .find(|v| v.value_reference == vr && v.access_type() == base)
-}

@@ -1,16 +1,17 @@
 //! Gauss-Seidel at a communication point: connections resolved in feedthrough order, then
 //! every slave steps.
 
-use super::{Algorithm, SystemStep, exchange_order, read, step_all, write};
+use super::plan::{Stage, gauss_seidel_stages};
+use super::{Algorithm, SystemStep, exchange_order, step_all};
 use crate::error::Result;
-use crate::system::{Connection, System};
+use crate::system::System;
 
 /// See the [module documentation](super).
 #[derive(Debug, Default)]
 pub struct GaussSeidel {
     order: Vec<usize>,
-    /// The connections in that order, copied once so a step allocates nothing.
-    plan: Vec<Connection>,
+    /// The connections in that order, in stages that read one slave's outputs at once.
+    plan: Vec<Stage>,
 }
 
 impl GaussSeidel {
@@ -31,18 +32,14 @@ impl Algorithm for GaussSeidel {
 
     fn prepare(&mut self, system: &System) -> Result<()> {
         self.order = exchange_order(system)?;
-        self.plan = self
-            .order
-            .iter()
-            .map(|&i| system.connections()[i].clone())
-            .collect();
+        self.plan = gauss_seidel_stages(system, &self.order);
         Ok(())
     }
 
     fn exchange(&mut self, system: &mut System) -> Result<()> {
-        for c in &self.plan {
-            let value = read(system, c)?;
-            write(system, c, &value)?;
+        for stage in &mut self.plan {
+            stage.read(system)?;
+            stage.write(system)?;
         }
         Ok(())
     }

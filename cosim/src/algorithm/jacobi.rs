@@ -3,17 +3,17 @@
 
 use rayon::prelude::*;
 
-use super::{Algorithm, SystemStep, read, step_all, write};
+use super::plan::{Stage, jacobi_stages};
+use super::{Algorithm, SystemStep, step_all};
 use crate::error::Result;
-use crate::system::{Connection, System};
-use crate::value::Value;
+use crate::system::System;
 
 /// See the [module documentation](super).
 #[derive(Debug, Default)]
 pub struct Jacobi {
     parallel: bool,
-    connections: Vec<Connection>,
-    values: Vec<Value>,
+    /// The connections grouped by source slave and type.
+    plan: Vec<Stage>,
 }
 
 impl Jacobi {
@@ -37,17 +37,16 @@ impl Algorithm for Jacobi {
     }
 
     fn prepare(&mut self, system: &System) -> Result<()> {
-        self.connections = system.connections().to_vec();
-        self.values = vec![Value::Real(0.0); self.connections.len()];
+        self.plan = jacobi_stages(system);
         Ok(())
     }
 
     fn exchange(&mut self, system: &mut System) -> Result<()> {
-        for (c, v) in self.connections.iter().zip(self.values.iter_mut()) {
-            *v = read(system, c)?;
+        for stage in &mut self.plan {
+            stage.read(system)?;
         }
-        for (c, v) in self.connections.iter().zip(&self.values) {
-            write(system, c, v)?;
+        for stage in &self.plan {
+            stage.write(system)?;
         }
         Ok(())
     }

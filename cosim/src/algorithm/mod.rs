@@ -14,6 +14,7 @@
 pub mod gauss_seidel;
 pub mod jacobi;
 pub mod order;
+mod plan;
 
 use std::str::FromStr;
 
@@ -23,8 +24,7 @@ pub use order::exchange_order;
 
 use crate::error::{Error, Result};
 use crate::slave::StepOutcome;
-use crate::system::{Connection, System};
-use crate::value::{Value, ValueType};
+use crate::system::System;
 
 /// What the execution asks of an algorithm at each communication point.
 pub trait Algorithm: Send {
@@ -106,26 +106,6 @@ impl FromStr for AlgorithmKind {
             ))),
         }
     }
-}
-
-/// Reads a connection's source value.
-fn read(system: &mut System, c: &Connection) -> Result<Value> {
-    let slave = &mut system.slaves_mut()[c.source.slave];
-    if c.source.value_type == ValueType::Real {
-        let mut x = [0.0];
-        slave.get_real(&[c.source.value_reference], &mut x)?;
-        return Ok(Value::Real(x[0]));
-    }
-    slave.get_value(c.source.value_reference, c.source.value_type)
-}
-
-/// Sets a connection's target to `value`.
-fn write(system: &mut System, c: &Connection, value: &Value) -> Result<()> {
-    let slave = &mut system.slaves_mut()[c.target.slave];
-    if let Value::Real(x) = value {
-        return slave.set_real(&[c.target.value_reference], &[*x]);
-    }
-    slave.set_value(c.target.value_reference, value)
 }
 
 /// Steps the slaves one after the other, up to the first that does not complete the step

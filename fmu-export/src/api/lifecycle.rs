@@ -11,6 +11,7 @@ use crate::logger::{Logger, STANDARD_CATEGORIES};
 use crate::model::{InstantiateContext, Model};
 use crate::resource_uri::resources_path;
 use crate::variables::VarKind;
+use crate::vr_index::VrIndex;
 
 use super::c_str;
 
@@ -90,6 +91,7 @@ pub unsafe fn instantiate<M: Model>(
         ctx,
         guid,
         strings: Vec::new(),
+        index: VrIndex::new(M::INFO.variables),
     };
     Box::into_raw(Box::new(instance)).cast()
 }

@@ -18,7 +18,6 @@ use crate::call_state::mask;
 use crate::guard::with_instance;
 use crate::instance::Instance;
 use crate::model::Model;
-use crate::variables::find;
 
 use super::c_str;
 use super::set_rules::{check_integer, check_real, no_check, settable};
@@ -45,7 +44,7 @@ unsafe fn get_values<M: Model, T>(
             }
             let vrs = std::slice::from_raw_parts(vr, nvr);
             for (i, &r) in vrs.iter().enumerate() {
-                if find(M::INFO.variables, base, r).is_none() {
+                if inst.index.find(base, r).is_none() {
                     return inst.reject(function, &format!("unknown {base} value reference {r}"));
                 }
                 match read(inst, r) {
@@ -87,7 +86,7 @@ unsafe fn set_values<M: Model, R: Copy, T>(
             // write) instead of collecting the checked values: a set call allocates
             // nothing, which a real-time host stepping the FMU needs.
             for (&r, &raw) in vrs.iter().zip(raw) {
-                let Some(var) = find(M::INFO.variables, base, r) else {
+                let Some(var) = inst.index.find(base, r) else {
                     return inst.reject(function, &format!("unknown {base} value reference {r}"));
                 };
                 let Some(value) = convert(raw) else {

@@ -26,6 +26,7 @@ pub use fmi2_abi::*;
 use libloading::Library;
 
 pub mod conformance;
+pub mod counting_alloc;
 pub mod soak;
 pub mod timing;
 
