@@ -141,6 +141,7 @@ impl Fmu2Instance {
     }
 
     /// Fails before calling the FMU when `function` is illegal in the current state.
+    #[inline]
     fn require(&self, function: &str, legal: &[InstanceState]) -> Result<()> {
         if legal.contains(&self.state) {
             Ok(())
@@ -156,12 +157,17 @@ impl Fmu2Instance {
     /// Maps a returned status to `Result`, recording a warning and moving to the Error or
     /// Fatal state as the standard says. A number that is no fmi2Status means the FMU broke
     /// the ABI: treated as fatal.
+    #[inline]
     fn check(
         &mut self,
         function: impl FnOnce(&Self) -> String,
         mark: u64,
         raw: Fmi2Status,
     ) -> Result<()> {
+        // The answer of nearly every call, decided without the status table.
+        if raw == Fmi2Status::OK {
+            return Ok(());
+        }
         let status = match Status::try_from(raw) {
             Ok(status) => status,
             Err(UnknownStatus(value)) => {
