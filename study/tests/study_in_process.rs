@@ -195,3 +195,62 @@ fn closed_loop_selection_keeps_the_restart_that_tracks_best_on_the_identificatio
     assert!(report.contains("## Selection rules"), "{report}");
     assert!(report.contains("closed-loop MAE (in force)"), "{report}");
 }
+
+#[test]
+fn seeds_repeat_the_study_per_pair_and_the_first_pair_is_the_single_study() {
+    use pgnn_study::seeds::{SeedPair, run_seeds};
+    let dir = tempfile::tempdir().unwrap();
+    let config = StudyConfig {
+        configs: vec![NetworkConfig {
+            kind: Kind::Pgnn2,
+            hidden: 2,
+            activation: Activation::Relu,
+            method: Method::Plain,
+        }],
+        restarts: 1,
+        ..StudyConfig::paper(dir.path(), Simulation::InProcess(PlantParams::default()))
+    };
+    let pairs = SeedPair::sequence(
+        SeedPair {
+            identification: 0,
+            training: 1,
+        },
+        2,
+    );
+    let (summary, outcomes) = run_seeds(&config, &pairs, &pgnn_study::Silent).unwrap();
+    assert_eq!(outcomes.len(), 2);
+    // Another dither seed is another identification experiment: other baselines.
+    assert_ne!(
+        outcomes[0].results.mse_n2["friction"],
+        outcomes[1].results.mse_n2["friction"]
+    );
+    let single = StudyConfig {
+        out: dir.path().join("single"),
+        ..config.clone()
+    };
+    let alone = run(&single, &pgnn_study::Silent).unwrap();
+    assert_eq!(alone.results, outcomes[0].results);
+    for folder in ["seeds-0-1", "seeds-1-2"] {
+        assert!(
+            dir.path().join(folder).join("results.json").exists(),
+            "{folder}"
+        );
+    }
+    let md = std::fs::read_to_string(dir.path().join("seeds.md")).unwrap();
+    assert!(
+        md.contains("2 pairs of (identification dither seed, training seed): (0, 1), (1, 2)."),
+        "{md}"
+    );
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("seeds.json")).unwrap())
+            .unwrap();
+    let spread = &json["mae_um"]["friction"]["nominal"];
+    let values = [
+        outcomes[0].results.mae_um["friction"].nominal,
+        outcomes[1].results.mae_um["friction"].nominal,
+    ];
+    assert_eq!(spread["min"].as_f64(), Some(values[0].min(values[1])));
+    assert_eq!(spread["max"].as_f64(), Some(values[0].max(values[1])));
+    // One configuration: no claims to count.
+    assert!(summary.claims.is_empty());
+}
