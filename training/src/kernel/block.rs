@@ -6,7 +6,7 @@
 //! in the same order (the per-sample loops vectorize over samples, which does not
 //! change any sample's arithmetic), so the bits do not depend on the block layout.
 
-use pgnn_network::{Activation, Network, relu, tanh};
+use pgnn_network::{Activation, Layout, Network, relu, tanh};
 
 use super::BLOCK;
 use super::syrk::{Lanes, Plan};
@@ -42,13 +42,7 @@ fn block_output(
     out[..len].fill(p[l.b2()]);
     let mut z = [0.0; BLOCK];
     for j in 0..l.hidden {
-        z[..len].fill(p[l.b1(j)]);
-        for (i, col) in columns.iter().enumerate() {
-            let w = p[l.w1(j, i)];
-            for (zt, &x) in z[..len].iter_mut().zip(&col[start..start + len]) {
-                *zt += w * x;
-            }
-        }
+        preactivation(p, &l, j, columns, start, &mut z[..len]);
         let w2 = p[l.w2(j)];
         for (o, &zt) in out[..len].iter_mut().zip(&z[..len]) {
             *o += w2 * act(net.activation, zt).0;
@@ -78,6 +72,21 @@ pub(crate) fn sse_chunk(net: &Network, p: &[f64], columns: &[&[f64]], target: &[
         }
     }
     sse
+}
+
+/// Hidden neuron `j`'s pre-activation `b1_j + sum_i w1_ji x_i` for the samples
+/// `start..start + z.len()` of `columns`, summed in input order (the output pass and the
+/// Jacobian pass share it, so both give the same bits).
+#[inline(always)]
+fn preactivation(p: &[f64], l: &Layout, j: usize, columns: &[&[f64]], start: usize, z: &mut [f64]) {
+    let len = z.len();
+    z.fill(p[l.b1(j)]);
+    for (i, col) in columns.iter().enumerate() {
+        let w = p[l.w1(j, i)];
+        for (zt, &x) in z.iter_mut().zip(&col[start..start + len]) {
+            *zt += w * x;
+        }
+    }
 }
 
 /// `[J'J | J'r]` (the entries `plan` covers) and `r'r` of one chunk. `G`'s columns are
@@ -113,13 +122,7 @@ pub(crate) fn normal_equations_chunk<V: Lanes>(
         }
         out[..len].fill(p[l.b2()]);
         for j in 0..l.hidden {
-            z[..len].fill(p[l.b1(j)]);
-            for (i, col) in columns.iter().enumerate() {
-                let w = p[l.w1(j, i)];
-                for (zt, &x) in z[..len].iter_mut().zip(&col[start..start + len]) {
-                    *zt += w * x;
-                }
-            }
+            preactivation(p, &l, j, columns, start, &mut z[..len]);
             let w2 = p[l.w2(j)];
             for t in 0..len {
                 let (ht, dh) = act(net.activation, z[t]);
