@@ -12,6 +12,7 @@ the study's feedforwards models, and every model tracks within 0.1 um of the oth
 import hashlib
 import json
 import math
+import re
 import shutil
 import struct
 import subprocess
@@ -174,6 +175,41 @@ def test_the_exported_fmu_in_an_fmpy_loop_with_motor8_tracks_as_pgnn_evaluate_sa
     plain = fmpy_plant_loop(motor8, chain["fmu"], NOMINAL_CYCLE, plant_input="F", plant_output="x",
                             controller_start={"feedforward": "default", "trajectory": "nominal", "cycles": 1})
     assert abs(np.mean(np.abs(plain["e"])) * 1e6 / ev["mae_um"]["nominal"] - 1) < 1e-9
+
+
+def test_train_with_the_plant_selects_the_restart_that_tracks_best_as_evaluate_measures_it(pgnn, chain, motor8, tmp_path):
+    """`pgnn train --plant` (issue 14): the same training as the chain's, each candidate
+    run in closed loop with Motor8 on the nominal reference; the lowest MAE is written,
+    and the MAEs it printed are what `pgnn evaluate` measures of the exported models."""
+    model, fmu, ev = tmp_path / "cl.json", tmp_path / "cl.fmu", tmp_path / "cl-eval.json"
+    out = run(pgnn, "train", "--kind", "pgnn2", "--restarts", 3, "--data", chain["ident"], "--out", model,
+              "--plant", motor8, *FEEDBACK, "--verbose").stdout
+    assert "closed-loop selection on the nominal reference of" in out and "Motor8.fmu: 3 candidates run, 0 diverged" in out, out
+    mae = {int(m[1]): float(m[2]) for m in re.finditer(r"restart +(\d+): ([0-9.]+) um", out)}
+    assert sorted(mae) == [0, 1, 2], out
+    chosen = min(mae, key=mae.get)
+    assert f"closed-loop rule: restart {chosen}, MAE {mae[chosen]:.3f} um" in out, out
+    assert json.loads(model.read_text())["training"]["restart"] == chosen
+    # The validation rule's restart is the chain's model (same data, seed and restarts) ...
+    validation = json.loads(chain["model"].read_text())["training"]["restart"]
+    assert f"validation rule:  restart {validation}, MAE {mae[validation]:.3f} um" in out, out
+    # ... whose closed-loop MAE is the one `pgnn evaluate` measured of its export.
+    assert f"{chain['eval']['mae_um']['nominal']:.3f}" == f"{mae[validation]:.3f}"
+    run(pgnn, "export", "--model", model, *FEEDBACK, "--out", fmu)
+    run(pgnn, "evaluate", "--plant", motor8, "--controller", fmu, "--trajectory", "nominal", "--json", ev)
+    assert f"{json.loads(ev.read_text())['mae_um']['nominal']:.3f}" == f"{mae[chosen]:.3f}"
+    assert mae[chosen] <= mae[validation]
+
+
+def test_train_refuses_plant_options_without_a_plant_and_data_of_another_sample_time(pgnn, fmus, motor8, tmp_path):
+    refused(pgnn, "train", "--kind", "pgnn2", "--data", tmp_path / "none.csv", "--out", tmp_path / "m.json", *FEEDBACK,
+            expected="--mass, --fb-gain and --fb-bandwidth set the feedback of the closed-loop selection: they need --plant")
+    ident = tmp_path / "slow.csv"
+    run(pgnn, "identify", "--plant", motor8, *FEEDBACK, "--step", "2e-4", "--cycles", 1, "--out", ident)
+    refused(pgnn, "train", "--kind", "pgnn2", "--restarts", 1, "--data", ident, "--out", tmp_path / "m.json",
+            "--plant", motor8, *FEEDBACK,
+            expected="slow.csv: the data are sampled at 0.0002 s, but the closed-loop selection runs the controller FMU at 0.0001 s")
+    assert not (tmp_path / "m.json").exists()
 
 
 # ----------------------------------------------------------------------------- the study

@@ -173,8 +173,10 @@ pub fn train_all(
     Ok(out)
 }
 
-/// Both rules on the training `t` of configuration `name`.
-fn select(
+/// Both rules on the training `t` of configuration `name` (trained with `cfg`): the
+/// closed-loop rule's choice when `closed_loop` gives a plant, the validation rule's
+/// always.
+pub fn select(
     name: &str,
     t: &Training,
     cfg: &TrainConfig,

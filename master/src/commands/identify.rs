@@ -14,7 +14,7 @@ use pgnn_physics::params::{PlantParams, Ripple, TS};
 use pgnn_study::io_csv;
 use pgnn_study::{CoSimulation, Motion, inspect_plant};
 
-use super::options::{DEFAULT_CONTROLLER, FeedbackArgs, LimitArgs, PortArgs, require_file};
+use super::options::{PlantArgs, require_file};
 
 /// Arguments of `pgnn identify`.
 #[derive(Debug, clap::Args)]
@@ -32,29 +32,14 @@ pub struct Args {
     /// Amplitude of the built-in plant's force ripple [N] (without --plant).
     #[arg(long, default_value_t = Ripple::DEFAULT_AMPLITUDE, conflicts_with = "plant")]
     pub ripple_amplitude: f64,
-    /// Your plant FMU (FMI 2.0 co-simulation), identified in closed loop with the
-    /// controller FMU instead of the built-in plant in process.
-    #[arg(long)]
-    pub plant: Option<PathBuf>,
-    /// The controller FMU (with --plant).
-    #[arg(long, default_value = DEFAULT_CONTROLLER, requires = "plant")]
-    pub controller: PathBuf,
     #[command(flatten)]
-    pub ports: PortArgs,
-    #[command(flatten)]
-    pub feedback: FeedbackArgs,
+    pub plant: PlantArgs,
     /// Standard deviation of the dither [N] (with --plant).
     #[arg(long, default_value_t = DitherConfig::paper(0).std_dev, requires = "plant")]
     pub dither_std: f64,
     /// How long each dither value is held [s] (with --plant).
     #[arg(long, default_value_t = ExperimentConfig::paper(0).dither_hold_time(), requires = "plant")]
     pub dither_hold: f64,
-    /// Reference: nominal (the paper's), fast, slow, or custom (--distance, --max-velocity,
-    /// --max-acceleration, --max-jerk) (with --plant).
-    #[arg(long, default_value = "nominal", requires = "plant")]
-    pub trajectory: String,
-    #[command(flatten)]
-    pub limits: LimitArgs,
     /// Communication step [s]: a whole number of the controller's 1e-4 s samples; the data
     /// are sampled at it (with --plant).
     #[arg(long, default_value_t = TS, requires = "plant")]
@@ -72,7 +57,7 @@ pub fn plant_experiment(args: &Args) -> Result<ExperimentConfig, Box<dyn std::er
         )
         .into());
     }
-    let motion = args.limits.motion(&args.trajectory)?;
+    let motion = args.plant.motion()?;
     let (preset, custom) = match motion {
         Motion::Preset(p) => (p, None),
         Motion::Custom(l) => (paper.preset, Some(l)),
@@ -86,22 +71,22 @@ pub fn plant_experiment(args: &Args) -> Result<ExperimentConfig, Box<dyn std::er
             hold_samples: hold as u32,
             ..paper.dither
         },
-        feedback: args.feedback.settings()?,
+        feedback: args.plant.feedback.settings()?,
         ..paper
     })
 }
 
 fn on_plant(args: &Args, plant: &std::path::Path) -> Result<(), Box<dyn std::error::Error>> {
     require_file(plant, "the plant FMU")?;
-    require_file(&args.controller, "the controller FMU")?;
+    require_file(&args.plant.controller, "the controller FMU")?;
     let config = plant_experiment(args)?;
     let ports = inspect_plant(
         plant,
-        args.ports.input.as_deref(),
-        args.ports.output.as_deref(),
+        args.plant.ports.input.as_deref(),
+        args.plant.ports.output.as_deref(),
     )?;
     let topology = ports.topology;
-    let sim = CoSimulation::identification(plant, &args.controller, topology.clone())?
+    let sim = CoSimulation::identification(plant, &args.plant.controller, topology.clone())?
         .with_step(args.step);
     let (data, r) = sim.identify_with_reference(&config)?;
     io_csv::write_with_reference(&args.out, &data, &r)?;
@@ -123,18 +108,11 @@ fn on_plant(args: &Args, plant: &std::path::Path) -> Result<(), Box<dyn std::err
 
 /// Runs the subcommand.
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
-    if let Some(plant) = &args.plant {
+    if let Some(plant) = &args.plant.plant {
         return on_plant(args, plant);
     }
-    let f = &args.feedback;
-    if f.mass.is_some() || f.fb_gain.is_some() || f.fb_bandwidth.is_some() {
-        return Err("--mass, --fb-gain and --fb-bandwidth set the controller FMU's feedback: they need --plant".into());
-    }
-    if args.ports.input.is_some() || args.ports.output.is_some() {
-        return Err(
-            "--input and --output name the plant FMU's variables: they need --plant".into(),
-        );
-    }
+    args.plant
+        .refuse_loop_options("the controller FMU's feedback")?;
     let plant = PlantParams::with_ripple_amplitude(args.ripple_amplitude);
     let config = ExperimentConfig {
         cycles: args.cycles,

@@ -13,3 +13,4 @@ pub mod simulate;
 pub mod study;
 pub mod train;
 pub mod train_regularization;
+pub mod train_selection;

@@ -1,6 +1,8 @@
 //! Argument groups several subcommands share: the plant FMU and its loop variables, the
 //! feedback settings, and the reference motion.
 
+use std::path::PathBuf;
+
 use pgnn_physics::ParameterError;
 use pgnn_physics::feedback::FeedbackSettings;
 use pgnn_physics::params::TS;
@@ -9,6 +11,56 @@ use pgnn_study::Motion;
 
 /// The controller FMU `cargo xtask fmu` writes.
 pub const DEFAULT_CONTROLLER: &str = "target/fmu/PgnnController.fmu";
+
+/// A plant FMU in closed loop with the controller FMU: `pgnn identify --plant` runs its
+/// experiment on it, `pgnn train --plant` its closed-loop selection.
+#[derive(Debug, clap::Args)]
+pub struct PlantArgs {
+    /// Your plant FMU (FMI 2.0 co-simulation), in closed loop with the controller FMU:
+    /// `identify` runs the experiment on it instead of the built-in plant in process;
+    /// `train` selects the restart that tracks best on it (each candidate that passes the
+    /// guard runs as the controller's feedforward on one back-and-forth motion of
+    /// --trajectory; the lowest MAE wins) instead of the best validation MSE.
+    #[arg(long)]
+    pub plant: Option<PathBuf>,
+    /// The controller FMU (with --plant).
+    #[arg(long, default_value = DEFAULT_CONTROLLER, requires = "plant")]
+    pub controller: PathBuf,
+    #[command(flatten)]
+    pub ports: PortArgs,
+    #[command(flatten)]
+    pub feedback: FeedbackArgs,
+    /// The identification reference (with --plant): nominal (the paper's), fast, slow, or
+    /// custom (--distance, --max-velocity, --max-acceleration, --max-jerk).
+    #[arg(long, default_value = "nominal", requires = "plant")]
+    pub trajectory: String,
+    #[command(flatten)]
+    pub limits: LimitArgs,
+}
+
+impl PlantArgs {
+    /// The reference motion --trajectory names.
+    pub fn motion(&self) -> Result<Motion, String> {
+        self.limits.motion(&self.trajectory)
+    }
+
+    /// Without --plant, refuses the options that set up the loop with one (`what`: what
+    /// the feedback options set).
+    pub fn refuse_loop_options(&self, what: &str) -> Result<(), String> {
+        let f = &self.feedback;
+        if f.mass.is_some() || f.fb_gain.is_some() || f.fb_bandwidth.is_some() {
+            return Err(format!(
+                "--mass, --fb-gain and --fb-bandwidth set {what}: they need --plant"
+            ));
+        }
+        if self.ports.input.is_some() || self.ports.output.is_some() {
+            return Err(
+                "--input and --output name the plant FMU's variables: they need --plant".into(),
+            );
+        }
+        Ok(())
+    }
+}
 
 /// The plant's force input and position output, when the defaults do not fit.
 #[derive(Debug, Clone, clap::Args)]

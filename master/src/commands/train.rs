@@ -1,6 +1,7 @@
 //! `pgnn train`: trains NNARX, PGNN-I or PGNN-II on identification data by trainlm with
 //! seeded restarts on all cores, selects with the guard, writes the model file; PGNN-II
-//! optionally regularized ([`super::train_regularization`]).
+//! optionally regularized ([`super::train_regularization`]) and selected by closed-loop
+//! tracking on a plant FMU ([`super::train_selection`]).
 
 use std::path::PathBuf;
 
@@ -8,12 +9,15 @@ use indicatif::{ProgressBar, ProgressStyle};
 use pgnn_models::FeedforwardModel;
 use pgnn_network::{Activation, Kind};
 use pgnn_physics::identification::{FitError, IoData, Split, try_fit_friction};
+use pgnn_physics::params::TS;
 use pgnn_study::io_csv;
 use pgnn_training::Regularization;
 use pgnn_training::dataset::check_data;
 use pgnn_training::train::{TrainConfig, Training, train};
 
+use super::options::PlantArgs;
 use super::train_regularization::{RegularizationArgs, describe, physics_layer};
+use super::train_selection::PlantSelection;
 
 /// Arguments of `pgnn train`.
 #[derive(Debug, clap::Args)]
@@ -54,6 +58,9 @@ pub struct Args {
     /// is a contraction (the paper's -u(t-1) has bound 1: this gives up that form).
     #[arg(long)]
     pub certify: bool,
+    /// Closed-loop selection on a plant FMU ([`super::train_selection`]).
+    #[command(flatten)]
+    pub plant: PlantArgs,
 }
 
 /// Parsed settings.
@@ -108,8 +115,9 @@ fn quantiles(mut v: Vec<f64>) -> (f64, f64, f64) {
     (v[0], v[v.len() / 2], v[v.len() - 1])
 }
 
-/// The summary printed after training.
-pub fn summary(t: &Training, config: &TrainConfig, verbose: bool) -> String {
+/// The summary printed after training; `by_validation` is the validation rule's restart
+/// (the guard's choice, which the closed-loop selection may have replaced).
+pub fn summary(t: &Training, config: &TrainConfig, by_validation: usize, verbose: bool) -> String {
     let mut s = describe(&config.regularization, t.lcurve.as_ref());
     if verbose {
         s += "restart  epochs  stop              train MSE   valid MSE    test MSE  guard\n";
@@ -152,10 +160,10 @@ pub fn summary(t: &Training, config: &TrainConfig, verbose: bool) -> String {
         t.rejected(),
         t.candidates.len()
     );
-    if t.selected != t.best_validation {
+    if by_validation != t.best_validation {
         s += &format!(
-            "; it changed the selection from restart {} to {}",
-            t.best_validation, t.selected
+            "; it changed the validation rule's choice from restart {} to {}",
+            t.best_validation, by_validation
         );
     } else if t.rejected() == t.candidates.len() {
         s += "; none passed, so the best validation MSE is kept (flagged in the model file)";
@@ -179,9 +187,19 @@ pub fn summary(t: &Training, config: &TrainConfig, verbose: bool) -> String {
 /// Runs the subcommand.
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let config = config(args)?;
+    // Before any training: a plant that cannot run is an error now, not after an hour.
+    let plant = PlantSelection::from_args(&args.plant)?;
     let data = io_csv::read(&args.data)?;
     // Before any fit: data no solver could converge on is an error, not a hang.
     check_data(&data).map_err(|e| format!("{}: {e}", args.data.display()))?;
+    if plant.is_some() && (data.ts - TS).abs() > 1e-9 * TS {
+        return Err(format!(
+            "{}: the data are sampled at {} s, but the closed-loop selection runs the controller FMU at {TS} s",
+            args.data.display(),
+            data.ts
+        )
+        .into());
+    }
     let lcurve_first = match config.regularization {
         pgnn_training::Regularization::Physics {
             lambda: pgnn_training::Lambda::Auto,
@@ -197,15 +215,27 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             .expect("valid template")
             .progress_chars("=> "),
     );
-    let work = || train_model(&data, &config, &|| bar.inc(1));
-    let (training, model) = match args.threads {
+    let name = format!("{}-n{}-{}", args.kind, args.neurons, args.activation);
+    let work = || -> Result<_, String> {
+        let (mut training, mut model) = train_model(&data, &config, &|| bar.inc(1))
+            .map_err(|e| format!("{}: {e}", args.data.display()))?;
+        let Some(plant) = &plant else {
+            return Ok((training, model, None));
+        };
+        bar.set_message(format!("{name}: closed-loop selection"));
+        let selection = plant
+            .apply(&name, &mut training, &config)
+            .map_err(|e| format!("closed-loop selection: {e}"))?;
+        model = training.model_file(&config);
+        Ok((training, model, Some(selection)))
+    };
+    let (training, model, selection) = match args.threads {
         Some(n) => rayon::ThreadPoolBuilder::new()
             .num_threads(n)
             .build()?
             .install(work),
         None => work(),
-    }
-    .map_err(|e| format!("{}: {e}", args.data.display()))?;
+    }?;
     bar.finish_and_clear();
     // JSON has no NaN: a non-finite loss would be written as null and never load again.
     let best = training.best();
@@ -230,7 +260,16 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         std::fs::write(path, curve.to_csv())
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
-    print!("{}", summary(&training, &config, args.verbose));
+    let by_validation = selection
+        .as_ref()
+        .map_or(training.selected, |s| s.by_validation);
+    print!(
+        "{}",
+        summary(&training, &config, by_validation, args.verbose)
+    );
+    if let (Some(plant), Some(selection)) = (&plant, &selection) {
+        print!("{}", plant.describe(selection, args.verbose));
+    }
     // SPEC 6c: whether the model's recursion on its own u(t-1) is proven stable.
     println!("certificate: {}", model.certificate().describe());
     println!("model -> {}", args.out.display());
