@@ -8,7 +8,7 @@ use common::mock::{self, Log};
 use pgnn_cosim::algorithm::{Algorithm, GaussSeidel, Jacobi, exchange_order};
 use pgnn_cosim::execution::{Execution, Experiment, ProgressHook};
 use pgnn_cosim::import::Status;
-use pgnn_cosim::observer::{CsvObserver, MemoryObserver};
+use pgnn_cosim::observer::{CsvObserver, MemoryObserver, RealColumns};
 use pgnn_cosim::system::System;
 use pgnn_cosim::{Error, Value};
 
@@ -36,6 +36,28 @@ fn run_memory(
     exec.observers.push(&mut memory);
     exec.run().unwrap();
     memory
+}
+
+#[test]
+fn real_columns_record_what_the_memory_observer_records() {
+    let log = Log::default();
+    let mut system = chain(&log);
+    let names = ["sink.u", "source.y", "gain.z", "source.y"];
+    let vars: Vec<_> = names.iter().map(|c| system.resolve(c).unwrap()).collect();
+    let mut memory = MemoryObserver::new(vars.clone(), 1);
+    // Room for fewer points than the run has: the columns grow.
+    let mut columns = RealColumns::new(&vars, 3);
+    let mut gs = GaussSeidel::new();
+    let mut exec = Execution::new(&mut system, &mut gs, TEN_STEPS);
+    exec.observers.push(&mut memory);
+    exec.observers.push(&mut columns);
+    exec.run().unwrap();
+    assert_eq!(columns.column(0).len(), 11);
+    let data = columns.into_columns();
+    for (i, column) in data.iter().enumerate() {
+        assert_eq!(*column, memory.real_column(i), "{}", names[i]);
+    }
+    assert_eq!(data[2][10], 2.0, "gain.z at t = 1");
 }
 
 const TEN_STEPS: Experiment = Experiment {

@@ -295,3 +295,75 @@ fn feedthrough_dependencies_come_from_the_model_structure() {
         ValueType::Integer
     );
 }
+
+#[test]
+fn opened_fmus_share_an_unchanged_file_and_open_a_changed_or_once_per_process_one_again() {
+    use pgnn_cosim::import::OpenedFmus;
+    use std::sync::Arc;
+
+    let dir = tempfile::tempdir().unwrap();
+    let path = common::first_order_fmu(dir.path());
+    let fmus = OpenedFmus::default();
+    let a = fmus.open(&path).unwrap();
+    let b = fmus.clone().open(&path).unwrap();
+    assert!(Arc::ptr_eq(&a, &b), "the same file is opened once");
+    assert_eq!(fmus.len(), 1);
+    // Two instances of the one opened FMU are independent.
+    let mut i1 = a.instantiate("one").unwrap();
+    let mut i2 = b.instantiate("two").unwrap();
+    for (i, u) in [(&mut i1, 1.0), (&mut i2, 3.0)] {
+        i.setup_experiment(0.0, None).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.exit_initialization_mode().unwrap();
+        i.set_real(&[0], &[u]).unwrap();
+        i.do_step(0.0, 0.5).unwrap();
+    }
+    let (mut x1, mut x2) = ([0.0], [0.0]);
+    i1.get_real(&[1], &mut x1).unwrap();
+    i2.get_real(&[1], &mut x2).unwrap();
+    let (x1, x2) = (x1[0], x2[0]);
+    assert!(x1 > 0.0 && (x2 / x1 - 3.0).abs() < 1e-12, "{x1} {x2}");
+
+    // The file written again with other content: opened again, and kept instead.
+    let xml = common::FIRST_ORDER_XML.replacen("hand-written", "hand-written again", 1);
+    common::pack(
+        &path,
+        Some(&xml),
+        Some((
+            "binaries/linux64/first_order.so",
+            common::first_order_binary(),
+        )),
+    );
+    let c = fmus.open(&path).unwrap();
+    assert!(!Arc::ptr_eq(&a, &c));
+    assert_eq!(
+        c.model_description().generation_tool.as_deref(),
+        Some("hand-written again")
+    );
+    assert!(Arc::ptr_eq(&c, &fmus.open(&path).unwrap()));
+    assert_eq!(fmus.len(), 1);
+
+    // An FMU that may be instantiated only once per process gets its own copy every time.
+    let once_xml = common::FIRST_ORDER_XML.replacen(
+        "<CoSimulation ",
+        "<CoSimulation canBeInstantiatedOnlyOncePerProcess=\"true\" ",
+        1,
+    );
+    let once = common::pack(
+        &dir.path().join("Once.fmu"),
+        Some(&once_xml),
+        Some((
+            "binaries/linux64/first_order.so",
+            common::first_order_binary(),
+        )),
+    );
+    let (x, y) = (fmus.open(&once).unwrap(), fmus.open(&once).unwrap());
+    assert!(!Arc::ptr_eq(&x, &y));
+    assert_eq!(fmus.len(), 1);
+
+    // A missing file is the open's error, and nothing is kept for it.
+    let missing = dir.path().join("missing.fmu");
+    let err = fmus.open(&missing).unwrap_err().to_string();
+    assert!(err.contains("missing.fmu"), "{err}");
+    assert_eq!(fmus.len(), 1);
+}

@@ -8,8 +8,8 @@ use std::path::{Path, PathBuf};
 use pgnn_cosim::Value;
 use pgnn_cosim::algorithm::GaussSeidel;
 use pgnn_cosim::execution::{Execution, Experiment};
-use pgnn_cosim::import::Fmu;
-use pgnn_cosim::observer::MemoryObserver;
+use pgnn_cosim::import::OpenedFmus;
+use pgnn_cosim::observer::RealColumns;
 use pgnn_cosim::system::System;
 use pgnn_physics::closed_loop::Trace;
 use pgnn_physics::params::TS;
@@ -20,7 +20,7 @@ use crate::motion::Motion;
 use crate::topology::LoopTopology;
 
 /// A plant FMU in the loop of [`LoopTopology`] with some controller FMU.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct PlantLoop {
     /// The plant FMU.
     pub plant: PathBuf,
@@ -28,6 +28,9 @@ pub struct PlantLoop {
     pub topology: LoopTopology,
     /// The communication step [s]: a whole number of the controller's samples.
     pub step: f64,
+    /// The FMUs opened by earlier runs (shared by clones): each run makes new instances
+    /// of them instead of unpacking and loading the files again.
+    pub fmus: OpenedFmus,
 }
 
 /// What one run records and how it is told apart from a diverging one.
@@ -57,6 +60,7 @@ impl PlantLoop {
             plant: plant.to_owned(),
             topology,
             step: TS,
+            fmus: OpenedFmus::default(),
         }
     }
 
@@ -72,8 +76,8 @@ impl PlantLoop {
 
     /// Runs plant + controller; returns the recorded columns (points 0..steps).
     pub fn run(&self, spec: &RunSpec<'_>) -> Result<Vec<Vec<f64>>, StudyError> {
-        let plant = Fmu::open(&self.plant)?;
-        let ctrl = Fmu::open(spec.controller)?;
+        let plant = self.fmus.open(&self.plant)?;
+        let ctrl = self.fmus.open(spec.controller)?;
         let mut system = System::new();
         system.add_slave(Box::new(plant.instantiate(LoopTopology::PLANT)?))?;
         system.add_slave(Box::new(ctrl.instantiate(LoopTopology::CONTROLLER)?))?;
@@ -93,7 +97,7 @@ impl PlantLoop {
             .collect::<Result<Vec<_>, pgnn_cosim::Error>>()?;
         let error = system.resolve(&LoopTopology::controller("e").to_string())?;
         let mut guard = DivergenceGuard::new(error, spec.bound);
-        let mut observer = MemoryObserver::new(cols, 1);
+        let mut observer = RealColumns::new(&cols, spec.steps as usize + 1);
         let mut algorithm = GaussSeidel::new();
         let experiment = Experiment {
             start: 0.0,
@@ -117,8 +121,14 @@ impl PlantLoop {
             });
         }
         result?;
-        Ok((0..spec.columns.len())
-            .map(|i| observer.real_column(i)[..spec.steps as usize].to_vec())
+        let steps = spec.steps as usize;
+        Ok(observer
+            .into_columns()
+            .into_iter()
+            .map(|mut c| {
+                c.truncate(steps);
+                c
+            })
             .collect())
     }
 

@@ -10,6 +10,7 @@ mod c_text;
 pub mod fmu;
 pub mod instance;
 mod logger;
+pub mod opened;
 mod slave_impl;
 pub(crate) use slave_impl::variables_of;
 
@@ -19,3 +20,4 @@ pub use fmi2_abi::{Fmi2Status, Fmi2StatusKind, Status};
 pub use fmu::{Fmu, InstantiateOptions, OpenOptions};
 pub use instance::{Fmu2Instance, InstanceState};
 pub use logger::{LogMessage, LogSink};
+pub use opened::OpenedFmus;

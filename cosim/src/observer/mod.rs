@@ -6,12 +6,15 @@
 //! [`CsvObserver`] writes fmpy-compatible CSV (first column `time`, then
 //! `component.variable` columns) with decimation; it writes whole rows only, periodically
 //! and on failure, so a failed run keeps every row recorded before the failure and a
-//! crashed one every row but those of the last [`FLUSH_INTERVAL`].
+//! crashed one every row but those of the last [`FLUSH_INTERVAL`]. [`MemoryObserver`]
+//! keeps rows of values in memory, [`RealColumns`] numeric columns.
 
 mod csv_observer;
 mod csv_text;
+mod real_columns;
 
 pub use csv_observer::{CsvObserver, FLUSH_INTERVAL};
+pub use real_columns::RealColumns;
 
 use crate::batch::Grouped;
 use crate::error::Result;
