@@ -17,6 +17,7 @@ fn sh(script: &str) -> HostCommand {
     HostCommand {
         program: "/bin/sh".into(),
         args: vec!["-c".into(), script.into()],
+        call_timeout: None,
     }
 }
 
@@ -63,6 +64,7 @@ fn a_host_that_is_not_one_is_reported_without_hanging() {
     let missing = HostCommand {
         program: dir.path().join("no-such-host"),
         args: vec![],
+        call_timeout: None,
     };
     let err = IsolatedSlave::start(
         Arc::clone(&unpacked),
@@ -77,4 +79,30 @@ fn a_host_that_is_not_one_is_reported_without_hanging() {
     assert!(folder.join("modelDescription.xml").is_file());
     drop(unpacked);
     assert!(!folder.exists());
+}
+
+#[test]
+fn a_host_that_does_not_answer_within_the_call_timeout_is_killed() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = common::first_order_fmu(dir.path());
+    let unpacked = Arc::new(UnpackedFmu::open_with(&fmu, &OpenOptions::default()).unwrap());
+    let file = fmu.file_name().unwrap().to_string_lossy().into_owned();
+    // A host that never greets: without a bound the proxy would wait for ever.
+    let host = sh("exec sleep 100").with_call_timeout(Some(Duration::from_millis(300)));
+    let start = Instant::now();
+    let err =
+        IsolatedSlave::start(unpacked, "lag", InstantiateOptions::default(), &host).unwrap_err();
+    let took = start.elapsed();
+    assert!(
+        took >= Duration::from_millis(300) && took < Duration::from_secs(10),
+        "{took:?}"
+    );
+    assert!(err.crashed(), "{err}");
+    assert_eq!(
+        err.to_string(),
+        format!(
+            "FMU `lag` ({file}) crashed in its startup: it did not return within the call \
+             timeout of 0.3 s, so its host process was killed by signal 9 (SIGKILL)"
+        )
+    );
 }

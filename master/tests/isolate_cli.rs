@@ -152,6 +152,43 @@ fn a_crashing_fmu_is_named_with_time_and_signal_and_the_csv_keeps_every_step() {
 }
 
 #[test]
+fn a_hanging_fmu_is_killed_after_the_call_timeout_and_the_csv_keeps_every_step() {
+    let dir = tempfile::tempdir().unwrap();
+    let ssp = crash_ssp(dir.path());
+    let tmp = tempfile::tempdir().unwrap();
+    let out = dir.path().join("hang.csv");
+    let mut args = crash_run(&ssp, &out, 4, true);
+    args.extend(["--call-timeout".into(), "0.5".into()]);
+    let start = std::time::Instant::now();
+    let o = run_in(tmp.path(), &args);
+    let took = start.elapsed();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(4), "{stderr}");
+    assert!(
+        took.as_secs_f64() < 20.0 && took.as_secs_f64() >= 0.5,
+        "{took:?}"
+    );
+    let message = "FMU `plant` (Crasher.fmu) crashed at t = 0.123 s in fmi2DoStep: it did not \
+                   return within the call timeout of 0.5 s, so its host process was killed by \
+                   signal 9 (SIGKILL)";
+    assert!(stderr.contains(message), "{message:?} missing in {stderr}");
+    assert!(
+        stderr.contains("hanging at t = 0.123 as crash_mode 4 asks"),
+        "{stderr}"
+    );
+    let partial = dir.path().join("hang.csv.partial");
+    let text = std::fs::read_to_string(&partial).unwrap();
+    assert_eq!(text.lines().count(), 1 + 124, "rows of t = 0 ..= 0.123");
+    assert_eq!(names(tmp.path()), Vec::<String>::new());
+    // --call-timeout bounds isolated FMUs only.
+    let mut in_process = crash_run(&ssp, &out, 0, false);
+    in_process.extend(["--call-timeout".into(), "1".into()]);
+    let o = run_in(tmp.path(), &in_process);
+    assert_eq!(o.status.code(), Some(2), "{o:?}");
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--isolate"));
+}
+
+#[test]
 fn without_isolate_a_crashing_fmu_kills_the_master() {
     let dir = tempfile::tempdir().unwrap();
     let ssp = crash_ssp(dir.path());
@@ -299,6 +336,7 @@ fn the_proxy_answers_call_by_call_as_the_in_process_instance() {
     let host = HostCommand {
         program: env!("CARGO_BIN_EXE_pgnn").into(),
         args: vec!["fmu-host".into()],
+        call_timeout: None,
     };
     let unpacked = Arc::new(UnpackedFmu::open_with(&fmu, &OpenOptions::default()).unwrap());
     let mut slaves: Vec<Box<dyn Slave>> = vec![

@@ -11,16 +11,19 @@
 //! whose results are the same bit for bit. When the child dies, a read gives end of file
 //! or a write a broken pipe; the proxy then reaps the child and fails with
 //! [`crate::Error::Crashed`], naming the instance, the FMU file, the time, the FMI function
-//! and the signal or exit status.
+//! and the signal or exit status. A call that does not return within the host command's
+//! `call_timeout` has its host killed by a watchdog thread and fails the same way.
 
 mod exit;
 mod host;
 pub mod protocol;
 mod proxy;
 mod unpacked;
+mod watchdog;
 
 use std::ffi::OsString;
 use std::path::PathBuf;
+use std::time::Duration;
 
 pub use exit::describe_exit;
 pub use host::{serve, serve_stdio};
@@ -33,6 +36,9 @@ pub use unpacked::UnpackedFmu;
 pub struct HostCommand {
     pub program: PathBuf,
     pub args: Vec<OsString>,
+    /// The longest one call to the FMU may take before its host is killed and the call
+    /// fails as a crash (`None`: no bound; a call that never returns then blocks the run).
+    pub call_timeout: Option<Duration>,
 }
 
 impl HostCommand {
@@ -41,6 +47,15 @@ impl HostCommand {
         Ok(HostCommand {
             program: std::env::current_exe()?,
             args: args.iter().map(OsString::from).collect(),
+            call_timeout: None,
         })
+    }
+
+    /// The same with the bound `limit` on one call ([`HostCommand::call_timeout`]).
+    pub fn with_call_timeout(self, limit: Option<Duration>) -> HostCommand {
+        HostCommand {
+            call_timeout: limit,
+            ..self
+        }
     }
 }

@@ -12,6 +12,7 @@ use super::HostCommand;
 use super::exit::describe_exit;
 use super::protocol::{FrameError, MAGIC, OutputRefs, Reply, Request, VERSION};
 use super::unpacked::UnpackedFmu;
+use super::watchdog::Watchdog;
 use crate::error::{Crash, Error, FmuLog, Result};
 use crate::import::{InstantiateOptions, LogSink};
 use crate::slave::{Slave, StepOutcome, VariableInfo};
@@ -120,6 +121,10 @@ pub struct IsolatedSlave {
     step_mode: bool,
     /// Sets sent whose answers are still to be read (before the next call's).
     pending: usize,
+    /// Kills the host when a call takes longer than the host command's `call_timeout`.
+    watchdog: Option<Watchdog>,
+    /// Whether the watchdog killed the host (the crash message says so).
+    timed_out: bool,
     // Last: removed only after Drop has reaped the host.
     unpacked: Arc<UnpackedFmu>,
 }
@@ -167,6 +172,17 @@ impl IsolatedSlave {
             let _ = child.wait();
             return Err(host_error("the host process has no pipes".into()));
         };
+        let watchdog = match host.call_timeout {
+            None => None,
+            Some(limit) => match Watchdog::new(child.id(), limit) {
+                Ok(w) => Some(w),
+                Err(e) => {
+                    let _ = child.kill();
+                    let _ = child.wait();
+                    return Err(host_error(format!("cannot start its watchdog thread: {e}")));
+                }
+            },
+        };
         let variables = unpacked.variables();
         let outputs = variables
             .iter()
@@ -212,6 +228,8 @@ impl IsolatedSlave {
             fetched: None,
             step_mode: false,
             pending: 0,
+            watchdog,
+            timed_out: false,
             unpacked,
         };
         slave.hello()?;
@@ -247,7 +265,12 @@ impl IsolatedSlave {
         let Some(pipes) = self.pipes.as_mut() else {
             return Err(self.crashed());
         };
-        match Reply::read(&mut pipes.from_host) {
+        if let Some(w) = &self.watchdog {
+            w.begin();
+        }
+        let greeting = Reply::read(&mut pipes.from_host);
+        self.watch_end();
+        match greeting {
             Ok(Reply::Hello { magic, version }) if magic == MAGIC && version == VERSION => Ok(()),
             Ok(Reply::Hello { magic, version }) if magic == MAGIC => Err(self.broken(
                 "its startup",
@@ -276,6 +299,9 @@ impl IsolatedSlave {
             return Err(self.crashed());
         };
         let mut failed_set = None;
+        if let Some(w) = &self.watchdog {
+            w.begin();
+        }
         let answer = request.write(&mut pipes.to_host).and_then(|()| {
             loop {
                 match Reply::read(&mut pipes.from_host)? {
@@ -293,6 +319,7 @@ impl IsolatedSlave {
                 }
             }
         });
+        self.watch_end();
         let time = match request {
             Request::DoStep { t, .. } => Some(*t),
             _ => self.time,
@@ -308,6 +335,13 @@ impl IsolatedSlave {
                 self.time = time;
                 Err(self.lost(request.function(), e, mark))
             }
+        }
+    }
+
+    /// The call ended; notes whether the watchdog killed the host during it.
+    fn watch_end(&mut self) {
+        if let Some(w) = &self.watchdog {
+            self.timed_out |= w.end();
         }
     }
 
@@ -402,7 +436,15 @@ impl IsolatedSlave {
         match error {
             FrameError::Io(_) => {
                 self.pipes = None;
-                let exit = self.reap(REAP_WITHIN);
+                let mut exit = self.reap(REAP_WITHIN);
+                if self.timed_out
+                    && let Some(w) = &self.watchdog
+                {
+                    exit = format!(
+                        "it did not return within the call timeout of {} s, so its host process was {exit}",
+                        w.limit().as_secs_f64()
+                    );
+                }
                 self.record(function, exit, mark)
             }
             FrameError::Malformed(why) => self.broken(function, why, mark),

@@ -148,6 +148,15 @@ impl LimitArgs {
     }
 }
 
+/// A duration in seconds for the command line: a number > 0 (below 1e9).
+pub fn positive_seconds(s: &str) -> Result<std::time::Duration, String> {
+    match s.parse::<f64>() {
+        Ok(x) if x > 0.0 && x.is_finite() && x < 1e9 => Ok(std::time::Duration::from_secs_f64(x)),
+        Ok(x) => Err(format!("{x} is not a number of seconds > 0")),
+        Err(e) => Err(e.to_string()),
+    }
+}
+
 /// Refuses a missing FMU with what to do about it.
 pub fn require_file(path: &std::path::Path, what: &str) -> Result<(), String> {
     if path.is_file() {

@@ -173,6 +173,12 @@ pub struct Args {
     /// the time and the signal, exit code 4, and the rows so far kept in `<out>.partial`.
     #[arg(long)]
     pub isolate: bool,
+    /// With --isolate: kill an FMU's host process when one FMI call (a step, a get, ...)
+    /// has not returned after this many seconds; the run then fails as for a crash (exit
+    /// code 4, the call and the time named, the rows so far kept). Without it, an FMU
+    /// that never returns blocks the run.
+    #[arg(long, value_name = "SECONDS", value_parser = super::options::positive_seconds, requires = "isolate")]
+    pub call_timeout: Option<Duration>,
 }
 
 /// The exit code of a run whose isolated FMU crashed (its host process died).
@@ -211,7 +217,8 @@ impl LateBar {
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let mut options = args.run.options()?;
     if args.isolate {
-        options.load.isolate = Some(HostCommand::current_exe(&["fmu-host"])?);
+        options.load.isolate =
+            Some(HostCommand::current_exe(&["fmu-host"])?.with_call_timeout(args.call_timeout));
     }
     let flag = interrupt_flag()?;
     options.interrupt = Some(Arc::clone(&flag));

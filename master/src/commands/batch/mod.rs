@@ -23,6 +23,7 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::Ordering;
 use std::time::{Duration, Instant};
 
+use super::options::positive_seconds;
 use super::simulate::{RunArgs, interrupt_flag};
 use child::summaries_dir;
 use pgnn_cosim::sets::{Set, read_sets};
@@ -78,14 +79,6 @@ pub struct Args {
     pub plot: plot::PlotArgs,
     #[command(flatten)]
     pub run: RunArgs,
-}
-
-fn positive_seconds(s: &str) -> Result<Duration, String> {
-    match s.parse::<f64>() {
-        Ok(x) if x > 0.0 && x.is_finite() && x < 1e9 => Ok(Duration::from_secs_f64(x)),
-        Ok(x) => Err(format!("{x} is not a number of seconds > 0")),
-        Err(e) => Err(e.to_string()),
-    }
 }
 
 /// The parts every mode but `--gather` needs.
