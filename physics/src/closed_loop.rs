@@ -94,6 +94,11 @@ impl Trace {
         let e = &self.e[range];
         e.iter().map(|x| x.abs()).sum::<f64>() / e.len() as f64
     }
+
+    /// The MAE of the whole trace in micrometres, the unit of the paper's Table III.
+    pub fn mae_um(&self) -> f64 {
+        self.mae(0..self.len()) * 1e6
+    }
 }
 
 /// A reference known in advance, as the feedforward needs `r[k+1]`; held at its first

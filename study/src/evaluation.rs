@@ -49,7 +49,7 @@ pub fn evaluate(
             progress.advance(Stage::Evaluation);
             let (trace, mae, note) = match run {
                 Ok(trace) => {
-                    let mae = trace.mae(0..trace.len()) * 1e6;
+                    let mae = trace.mae_um();
                     (trace, mae, None)
                 }
                 Err(e @ StudyError::Diverged { .. }) => (

@@ -53,7 +53,7 @@ pub trait Evaluator: Sync {
 /// errors.
 pub fn mae_or_diverged(run: Result<Trace, StudyError>) -> Result<f64, StudyError> {
     match run {
-        Ok(trace) => Ok(trace.mae(0..trace.len()) * 1e6),
+        Ok(trace) => Ok(trace.mae_um()),
         Err(StudyError::Diverged { .. }) => Ok(f64::INFINITY),
         Err(e) => Err(e),
     }

@@ -89,7 +89,7 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     println!("| trajectory | MAE [um] | max error [um] |\n|---|---:|---:|");
     for motion in &motions {
         let trace = plant_loop.track(&args.controller, motion)?;
-        let mae = trace.mae(0..trace.len()) * 1e6;
+        let mae = trace.mae_um();
         let max = trace.e.iter().map(|x| x.abs()).fold(0.0, f64::max) * 1e6;
         println!("| {} | {mae:.3} | {max:.3} |", motion.name());
         e.mae_um.insert(motion.name().into(), mae);

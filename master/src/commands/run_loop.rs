@@ -120,7 +120,7 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         "{} samples, feedforward {}, MAE {:.3} um -> {}",
         trace.len(),
         args.feedforward,
-        trace.mae(0..trace.len()) * 1e6,
+        trace.mae_um(),
         args.out.display()
     );
     Ok(())
