@@ -6,7 +6,7 @@ use pgnn_physics::feedback::FeedbackSettings;
 use pgnn_physics::identification::ExperimentConfig;
 use pgnn_physics::params::PlantParams;
 
-use crate::models::{NetworkConfig, extended_configs, paper_configs};
+use crate::models::{NetworkConfig, certified_configs, extended_configs, paper_configs};
 use crate::topology::LoopTopology;
 
 /// How, and on which plant, the study simulates its loops.
@@ -97,6 +97,18 @@ impl StudyConfig {
     pub fn extended(mut self) -> Self {
         self.extended = true;
         for c in extended_configs() {
+            if !self.configs.contains(&c) {
+                self.configs.push(c);
+            }
+        }
+        self
+    }
+
+    /// The same study with PGNN-I and PGNN-II also trained with the stability certificate
+    /// imposed (`pgnn1c-*`, `pgnn2c-*`, after the other configurations): what the
+    /// certificate costs in tracking, configuration by configuration.
+    pub fn certified(mut self) -> Self {
+        for c in certified_configs() {
             if !self.configs.contains(&c) {
                 self.configs.push(c);
             }

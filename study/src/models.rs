@@ -3,6 +3,7 @@
 
 use pgnn_models::FeedforwardModel;
 use pgnn_network::{Activation, Kind};
+use pgnn_training::certify::CERTIFY_MAX_LIPSCHITZ;
 use pgnn_training::regularization::{DEFAULT_BETA, Lambda, Regularization};
 
 /// A model of the study with its name.
@@ -27,6 +28,10 @@ pub enum Method {
     /// Orthogonal-projection PGNN (Kon et al. 2022): the network's output in the span of
     /// the physics regressor penalized; names `pgnn2o-...`.
     Orthogonal,
+    /// The paper's training with the stability certificate imposed (SPEC 6c, `pgnn train
+    /// --certify`): after every step the weights are projected onto a Lipschitz bound in
+    /// u(t-1) of at most 0.99; names `pgnn1c-...`, `pgnn2c-...`.
+    Certified,
 }
 
 impl Method {
@@ -34,7 +39,7 @@ impl Method {
     /// L-curve's corner; the orthogonal projection with the default beta.
     pub fn regularization(self) -> Regularization {
         match self {
-            Method::Plain => Regularization::None,
+            Method::Plain | Method::Certified => Regularization::None,
             Method::Regularized => Regularization::Physics {
                 lambda: Lambda::Auto,
             },
@@ -48,7 +53,13 @@ impl Method {
             Method::Plain => "",
             Method::Regularized => "r",
             Method::Orthogonal => "o",
+            Method::Certified => "c",
         }
+    }
+
+    /// The bound the training imposes on the Lipschitz constant in u(t-1), if any.
+    pub fn certify(self) -> Option<f64> {
+        (self == Method::Certified).then_some(CERTIFY_MAX_LIPSCHITZ)
     }
 }
 
@@ -78,41 +89,42 @@ impl NetworkConfig {
     }
 }
 
-/// The paper's twelve: NNARX, PGNN-I, PGNN-II for n = 2, 4 and ReLU, tanh.
-pub fn paper_configs() -> Vec<NetworkConfig> {
+/// Every `method` for every one of `kinds` (in that order), each for n = 2, 4 and ReLU,
+/// tanh: the study's grids.
+fn grid(methods: &[Method], kinds: &[Kind]) -> Vec<NetworkConfig> {
     let mut v = Vec::new();
-    for kind in Kind::ALL {
-        for hidden in [2, 4] {
-            for activation in [Activation::Relu, Activation::Tanh] {
-                v.push(NetworkConfig {
-                    kind,
-                    hidden,
-                    activation,
-                    method: Method::Plain,
-                });
+    for &method in methods {
+        for &kind in kinds {
+            for hidden in [2, 4] {
+                for activation in [Activation::Relu, Activation::Tanh] {
+                    v.push(NetworkConfig {
+                        kind,
+                        hidden,
+                        activation,
+                        method,
+                    });
+                }
             }
         }
     }
     v
 }
 
+/// The paper's twelve: NNARX, PGNN-I, PGNN-II for n = 2, 4 and ReLU, tanh.
+pub fn paper_configs() -> Vec<NetworkConfig> {
+    grid(&[Method::Plain], &Kind::ALL)
+}
+
 /// The extended study's further eight (issue 14): regularized and orthogonal-projection
 /// PGNN-II for n = 2, 4 and ReLU, tanh.
 pub fn extended_configs() -> Vec<NetworkConfig> {
-    let mut v = Vec::new();
-    for method in [Method::Regularized, Method::Orthogonal] {
-        for hidden in [2, 4] {
-            for activation in [Activation::Relu, Activation::Tanh] {
-                v.push(NetworkConfig {
-                    kind: Kind::Pgnn2,
-                    hidden,
-                    activation,
-                    method,
-                });
-            }
-        }
-    }
-    v
+    grid(&[Method::Regularized, Method::Orthogonal], &[Kind::Pgnn2])
+}
+
+/// The certified study's further eight (`--certify`): PGNN-I and PGNN-II trained with
+/// the stability certificate imposed, for n = 2, 4 and ReLU, tanh.
+pub fn certified_configs() -> Vec<NetworkConfig> {
+    grid(&[Method::Certified], &[Kind::Pgnn1, Kind::Pgnn2])
 }
 
 /// The baselines, in table order.
@@ -142,6 +154,8 @@ pub fn label(name: &str) -> String {
                 Some("pgnn2") => "PGNN-II",
                 Some("pgnn2r") => "regularized PGNN-II",
                 Some("pgnn2o") => "orthogonal PGNN-II",
+                Some("pgnn1c") => "certified PGNN-I",
+                Some("pgnn2c") => "certified PGNN-II",
                 _ => return other.into(),
             };
             let rest: Vec<&str> = parts.collect();

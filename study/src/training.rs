@@ -135,6 +135,7 @@ pub fn train_all(
         let cfg = TrainConfig {
             restarts,
             regularization: c.method.regularization(),
+            certify: c.method.certify(),
             ..TrainConfig::paper(c.kind, c.activation, c.hidden, seed)
         };
         let stage = Stage::Configuration(&name);

@@ -254,3 +254,66 @@ fn seeds_repeat_the_study_per_pair_and_the_first_pair_is_the_single_study() {
     // One configuration: no claims to count.
     assert!(summary.claims.is_empty());
 }
+
+#[test]
+fn certified_configurations_train_with_the_certificate_imposed_beside_the_plain_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let base = StudyConfig {
+        configs: vec![NetworkConfig {
+            kind: Kind::Pgnn2,
+            hidden: 2,
+            activation: Activation::Tanh,
+            method: Method::Plain,
+        }],
+        restarts: 2,
+        ..StudyConfig::paper(dir.path(), Simulation::InProcess(PlantParams::default()))
+    };
+    let config = base.clone().certified();
+    let names: Vec<String> = config.configs.iter().map(NetworkConfig::name).collect();
+    assert_eq!(names[0], "pgnn2-n2-tanh");
+    assert_eq!(
+        names[1..],
+        [
+            "pgnn1c-n2-relu",
+            "pgnn1c-n2-tanh",
+            "pgnn1c-n4-relu",
+            "pgnn1c-n4-tanh",
+            "pgnn2c-n2-relu",
+            "pgnn2c-n2-tanh",
+            "pgnn2c-n4-relu",
+            "pgnn2c-n4-tanh"
+        ]
+    );
+    assert_eq!(
+        config.clone().certified(),
+        config,
+        "adding them twice adds nothing"
+    );
+    let config = StudyConfig {
+        configs: vec![
+            base.configs[0],
+            NetworkConfig {
+                method: Method::Certified,
+                ..base.configs[0]
+            },
+        ],
+        ..base
+    };
+    let outcome = run(&config, &pgnn_study::Silent).unwrap();
+    let certified = FeedforwardModel::read(&dir.path().join("models/pgnn2c-n2-tanh.json")).unwrap();
+    let c = certified.certificate();
+    assert!(c.certified && c.lipschitz_u_prev <= 0.99 + 1e-12, "{c:?}");
+    // Both were trained from the same initial weights; the projection changed the result.
+    let plain = FeedforwardModel::read(&dir.path().join("models/pgnn2-n2-tanh.json")).unwrap();
+    assert_ne!(plain, certified);
+    let r = &outcome.results;
+    assert!(r.mae_um["pgnn2c-n2-tanh"].nominal < r.mae_um["friction"].nominal);
+    let report = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
+    assert!(
+        report.contains(&format!(
+            "| certified PGNN-II n2 tanh | {:.4} | yes |",
+            c.lipschitz_u_prev
+        )),
+        "{report}"
+    );
+}

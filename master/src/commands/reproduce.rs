@@ -36,6 +36,11 @@ pub struct Args {
     /// parameter drift and the stability certificates to the tables (beyond the paper).
     #[arg(long)]
     pub extended: bool,
+    /// Also train PGNN-I and PGNN-II with the stability certificate imposed (pgnn1c-*,
+    /// pgnn2c-*: after every trainlm step the weights are projected onto a Lipschitz bound
+    /// in u(t-1) of at most 0.99, SPEC 6c), beside the others (beyond the paper).
+    #[arg(long)]
+    pub certify: bool,
     /// Simulate in process instead of through the FMUs and the master.
     #[arg(long)]
     pub in_process: bool,
@@ -72,8 +77,13 @@ pub fn config(args: &Args) -> Result<StudyConfig, String> {
         quick: args.quick,
         ..StudyConfig::paper(&args.out, simulation)
     };
-    Ok(if args.extended {
+    let config = if args.extended {
         config.extended()
+    } else {
+        config
+    };
+    Ok(if args.certify {
+        config.certified()
     } else {
         config
     })

@@ -45,6 +45,11 @@ pub struct Args {
     /// parameter drift and the stability certificates to the tables (beyond the paper).
     #[arg(long)]
     pub extended: bool,
+    /// Also train PGNN-I and PGNN-II with the stability certificate imposed (pgnn1c-*,
+    /// pgnn2c-*: after every trainlm step the weights are projected onto a Lipschitz bound
+    /// in u(t-1) of at most 0.99, SPEC 6c), beside the others (beyond the paper).
+    #[arg(long)]
+    pub certify: bool,
     /// The controller FMU (from `cargo xtask fmu`).
     #[arg(long, default_value = DEFAULT_CONTROLLER)]
     pub controller: PathBuf,
@@ -79,6 +84,7 @@ pub fn config(args: &Args) -> Result<StudyConfig, Box<dyn std::error::Error>> {
     };
     let base = StudyConfig::plant(&args.out, simulation, feedback);
     let base = if args.extended { base.extended() } else { base };
+    let base = if args.certify { base.certified() } else { base };
     Ok(StudyConfig {
         experiment: ExperimentConfig {
             feedback,
