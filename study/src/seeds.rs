@@ -53,15 +53,19 @@ pub enum ClaimMethod {
     Regularized,
     /// Closed-loop selection, orthogonal-projection PGNN-II (`pgnn2o-*`).
     Orthogonal,
+    /// Closed-loop selection, PGNN-I and PGNN-II trained with the stability certificate
+    /// imposed (`pgnn1c-*`, `pgnn2c-*`).
+    Certified,
 }
 
 impl ClaimMethod {
     /// All methods, the paper's first.
-    pub const ALL: [ClaimMethod; 4] = [
+    pub const ALL: [ClaimMethod; 5] = [
         ClaimMethod::Validation,
         ClaimMethod::ClosedLoop,
         ClaimMethod::Regularized,
         ClaimMethod::Orthogonal,
+        ClaimMethod::Certified,
     ];
 
     /// For tables.
@@ -71,12 +75,25 @@ impl ClaimMethod {
             ClaimMethod::ClosedLoop => "closed-loop selection",
             ClaimMethod::Regularized => "closed-loop, regularized PGNN-II",
             ClaimMethod::Orthogonal => "closed-loop, orthogonal PGNN-II",
+            ClaimMethod::Certified => "closed-loop, certified PGNN-I and PGNN-II",
+        }
+    }
+
+    /// The configurations' name prefixes that stand in for the plain kinds, with the
+    /// kind each replaces (none for the selection rules).
+    fn stand_ins(self) -> &'static [(&'static str, &'static str)] {
+        match self {
+            ClaimMethod::Validation | ClaimMethod::ClosedLoop => &[],
+            ClaimMethod::Regularized => &[("pgnn2r-", "pgnn2")],
+            ClaimMethod::Orthogonal => &[("pgnn2o-", "pgnn2")],
+            ClaimMethod::Certified => &[("pgnn1c-", "pgnn1"), ("pgnn2c-", "pgnn2")],
         }
     }
 
     /// `results` as this method reads them (`None` when the run lacks the method's
     /// models): the validation rule's numbers in place of the tables' for every
-    /// configuration, or the `pgnn2r-*`/`pgnn2o-*` configurations in place of `pgnn2-*`.
+    /// configuration, or the `pgnn2r-*`/`pgnn2o-*` configurations in place of `pgnn2-*`,
+    /// or `pgnn1c-*`/`pgnn2c-*` in place of `pgnn1-*`/`pgnn2-*`.
     pub fn view(self, results: &StudyResults) -> Option<StudyResults> {
         let mut v = results.clone();
         match self {
@@ -90,30 +107,28 @@ impl ClaimMethod {
                     v.mse_n2.insert(name.clone(), sel.by_validation.test_mse_n2);
                 }
             }
-            ClaimMethod::Regularized | ClaimMethod::Orthogonal => {
-                let prefix = if self == ClaimMethod::Regularized {
-                    "pgnn2r-"
-                } else {
-                    "pgnn2o-"
-                };
-                let replacing: Vec<(String, String)> = results
-                    .mae_um
-                    .keys()
-                    .filter_map(|n| n.strip_prefix(prefix).map(|r| (n.clone(), r.to_owned())))
-                    .collect();
-                if replacing.is_empty() {
-                    return None;
-                }
-                // Only the method's PGNN-II remains, under the plain names.
-                let keep = |n: &String| !n.starts_with("pgnn2");
-                v.mae_um.retain(|n, _| keep(n));
-                v.mse_n2.retain(|n, _| keep(n));
-                v.selection.retain(|n, _| keep(n));
-                for (from, rest) in replacing {
-                    let to = format!("pgnn2-{rest}");
-                    v.mae_um.insert(to.clone(), results.mae_um[&from]);
-                    if let Some(m) = results.mse_n2.get(&from) {
-                        v.mse_n2.insert(to, *m);
+            ClaimMethod::Regularized | ClaimMethod::Orthogonal | ClaimMethod::Certified => {
+                for &(prefix, kind) in self.stand_ins() {
+                    let replacing: Vec<(String, String)> = results
+                        .mae_um
+                        .keys()
+                        .filter_map(|n| n.strip_prefix(prefix).map(|r| (n.clone(), r.to_owned())))
+                        .collect();
+                    if replacing.is_empty() {
+                        return None;
+                    }
+                    // Only the method's networks of this kind remain, under the plain
+                    // names.
+                    let keep = |n: &String| !n.starts_with(kind);
+                    v.mae_um.retain(|n, _| keep(n));
+                    v.mse_n2.retain(|n, _| keep(n));
+                    v.selection.retain(|n, _| keep(n));
+                    for (from, rest) in replacing {
+                        let to = format!("{kind}-{rest}");
+                        v.mae_um.insert(to.clone(), results.mae_um[&from]);
+                        if let Some(m) = results.mse_n2.get(&from) {
+                            v.mse_n2.insert(to, *m);
+                        }
                     }
                 }
             }

@@ -134,3 +134,47 @@ fn a_diverged_run_sorts_last_in_the_spread() {
     let s = Spread::of(vec![3.0, f64::INFINITY, 1.0, 2.0]);
     assert_eq!((s.min, s.median, s.max), (1.0, 2.0, f64::INFINITY));
 }
+
+#[test]
+fn the_certified_method_stands_in_for_both_pgnns_and_counts_its_own_claims() {
+    let mut r = study(15.0, Some(8.0));
+    assert_eq!(
+        ClaimMethod::Certified.view(&r),
+        None,
+        "no certified networks yet"
+    );
+    r.mae_um
+        .insert("pgnn1c-n2-tanh".into(), per(4.5, 10.0, 3.2));
+    assert_eq!(
+        ClaimMethod::Certified.view(&r),
+        None,
+        "a certified PGNN-I alone is not the method"
+    );
+    r.mae_um
+        .insert("pgnn2c-n2-tanh".into(), per(4.6, 11.0, 3.1));
+    r.mse_n2.insert("pgnn2c-n2-tanh".into(), 1.2);
+    let c = ClaimMethod::Certified.view(&r).unwrap();
+    assert_eq!(c.mae_um["pgnn1-n2-tanh"], per(4.5, 10.0, 3.2));
+    assert_eq!(c.mae_um["pgnn2-n2-tanh"], per(4.6, 11.0, 3.1));
+    assert_eq!(c.mse_n2["pgnn2-n2-tanh"], 1.2);
+    for gone in ["pgnn1c-n2-tanh", "pgnn2c-n2-tanh", "pgnn2r-n2-tanh"] {
+        assert!(!c.mae_um.contains_key(gone), "{gone}");
+    }
+    assert!(!c.selection.contains_key("pgnn1-n2-tanh"));
+    assert_eq!(c.mae_um["nnarx-n2-tanh"], r.mae_um["nnarx-n2-tanh"]);
+    // Both certified PGNNs beat the friction compensator (11.9 um) on fast, the plain ones
+    // (15 um) do not.
+    let seeds = SeedPair::sequence(
+        SeedPair {
+            identification: 0,
+            training: 1,
+        },
+        1,
+    );
+    let counts = robustness(&seeds, &[r]);
+    assert_eq!(
+        counts.all_claims["closed-loop, certified PGNN-I and PGNN-II"],
+        (1, 1)
+    );
+    assert_eq!(counts.all_claims["closed-loop selection"], (0, 1));
+}
