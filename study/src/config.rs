@@ -96,19 +96,19 @@ impl StudyConfig {
     /// PGNN-II configurations after the paper's.
     pub fn extended(mut self) -> Self {
         self.extended = true;
-        for c in extended_configs() {
-            if !self.configs.contains(&c) {
-                self.configs.push(c);
-            }
-        }
-        self
+        self.adding(extended_configs())
     }
 
     /// The same study with PGNN-I and PGNN-II also trained with the stability certificate
     /// imposed (`pgnn1c-*`, `pgnn2c-*`, after the other configurations): what the
     /// certificate costs in tracking, configuration by configuration.
-    pub fn certified(mut self) -> Self {
-        for c in certified_configs() {
+    pub fn certified(self) -> Self {
+        self.adding(certified_configs())
+    }
+
+    /// The same with those of `configs` it lacks after its own, in their order.
+    fn adding(mut self, configs: Vec<NetworkConfig>) -> Self {
+        for c in configs {
             if !self.configs.contains(&c) {
                 self.configs.push(c);
             }

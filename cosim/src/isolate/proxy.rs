@@ -123,8 +123,6 @@ pub struct IsolatedSlave {
     pending: usize,
     /// Kills the host when a call takes longer than the host command's `call_timeout`.
     watchdog: Option<Watchdog>,
-    /// Whether the watchdog killed the host (the crash message says so).
-    timed_out: bool,
     // Last: removed only after Drop has reaped the host.
     unpacked: Arc<UnpackedFmu>,
 }
@@ -229,7 +227,6 @@ impl IsolatedSlave {
             step_mode: false,
             pending: 0,
             watchdog,
-            timed_out: false,
             unpacked,
         };
         slave.hello()?;
@@ -269,7 +266,9 @@ impl IsolatedSlave {
             w.begin();
         }
         let greeting = Reply::read(&mut pipes.from_host);
-        self.watch_end();
+        if let Some(w) = &self.watchdog {
+            w.end();
+        }
         match greeting {
             Ok(Reply::Hello { magic, version }) if magic == MAGIC && version == VERSION => Ok(()),
             Ok(Reply::Hello { magic, version }) if magic == MAGIC => Err(self.broken(
@@ -319,7 +318,9 @@ impl IsolatedSlave {
                 }
             }
         });
-        self.watch_end();
+        if let Some(w) = &self.watchdog {
+            w.end();
+        }
         let time = match request {
             Request::DoStep { t, .. } => Some(*t),
             _ => self.time,
@@ -335,13 +336,6 @@ impl IsolatedSlave {
                 self.time = time;
                 Err(self.lost(request.function(), e, mark))
             }
-        }
-    }
-
-    /// The call ended; notes whether the watchdog killed the host during it.
-    fn watch_end(&mut self) {
-        if let Some(w) = &self.watchdog {
-            self.timed_out |= w.end();
         }
     }
 
@@ -437,9 +431,7 @@ impl IsolatedSlave {
             FrameError::Io(_) => {
                 self.pipes = None;
                 let mut exit = self.reap(REAP_WITHIN);
-                if self.timed_out
-                    && let Some(w) = &self.watchdog
-                {
+                if let Some(w) = self.watchdog.as_ref().filter(|w| w.fired()) {
                     exit = format!(
                         "it did not return within the call timeout of {} s, so its host process was {exit}",
                         w.limit().as_secs_f64()

@@ -75,11 +75,14 @@ impl Watchdog {
         self.lock().busy_since = Some(Instant::now());
     }
 
-    /// The call ended (answered or not); whether the watchdog killed the host during it.
-    pub fn end(&self) -> bool {
-        let mut s = self.lock();
-        s.busy_since = None;
-        s.fired
+    /// The call ended (answered or not).
+    pub fn end(&self) {
+        self.lock().busy_since = None;
+    }
+
+    /// Whether the watchdog killed the host.
+    pub fn fired(&self) -> bool {
+        self.lock().fired
     }
 
     fn lock(&self) -> std::sync::MutexGuard<'_, State> {

@@ -4,7 +4,7 @@
 //! identification reference (one back-and-forth motion, no dither), and the restart that
 //! tracks best is written; without `--plant` the validation MSE selects, as in the paper.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use pgnn_study::training::{ClosedLoopSelection, Selection, select};
 use pgnn_study::{CoSimulation, Motion, inspect_plant};
@@ -71,55 +71,49 @@ impl PlantSelection {
 
     /// What the selection chose, for the summary (`verbose`: every restart's MAE).
     pub fn describe(&self, selection: &Selection, verbose: bool) -> String {
-        describe(selection, &self.motion, &self.plant, verbose)
-    }
-}
-
-/// The summary lines of a closed-loop selection on `motion` of `plant` (`verbose`: one
-/// line per restart).
-pub fn describe(selection: &Selection, motion: &Motion, plant: &Path, verbose: bool) -> String {
-    let mae = |i: usize| match selection.nominal_mae_um.get(i).copied().flatten() {
-        Some(x) if x.is_finite() => format!("{x:.3} um"),
-        Some(_) => "diverged".into(),
-        None => "not run (rejected by the guard)".into(),
-    };
-    let ran = selection.nominal_mae_um.iter().flatten().count();
-    let diverged = selection
-        .nominal_mae_um
-        .iter()
-        .flatten()
-        .filter(|x| !x.is_finite())
-        .count();
-    let mut s = format!(
-        "closed-loop selection on the {} reference of {}: {ran} candidates run, {diverged} diverged\n",
-        motion.name(),
-        plant.display()
-    );
-    if verbose {
-        for i in 0..selection.nominal_mae_um.len() {
-            s += &format!("  restart {i:>4}: {}\n", mae(i));
+        let mae = |i: usize| match selection.nominal_mae_um.get(i).copied().flatten() {
+            Some(x) if x.is_finite() => format!("{x:.3} um"),
+            Some(_) => "diverged".into(),
+            None => "not run (rejected by the guard)".into(),
+        };
+        let ran = selection.nominal_mae_um.iter().flatten().count();
+        let diverged = selection
+            .nominal_mae_um
+            .iter()
+            .flatten()
+            .filter(|x| !x.is_finite())
+            .count();
+        let mut s = format!(
+            "closed-loop selection on the {} reference of {}: {ran} candidates run, {diverged} diverged\n",
+            self.motion.name(),
+            self.plant.display()
+        );
+        if verbose {
+            for i in 0..selection.nominal_mae_um.len() {
+                s += &format!("  restart {i:>4}: {}\n", mae(i));
+            }
         }
-    }
-    match selection.by_closed_loop {
-        Some(c) => {
-            s += &format!("  closed-loop rule: restart {c}, MAE {}\n", mae(c));
-            s += &format!(
-                "  validation rule:  restart {}, MAE {}{}\n",
-                selection.by_validation,
-                mae(selection.by_validation),
-                if c == selection.by_validation {
-                    " (the same)"
-                } else {
-                    ""
-                }
-            );
+        match selection.by_closed_loop {
+            Some(c) => {
+                s += &format!("  closed-loop rule: restart {c}, MAE {}\n", mae(c));
+                s += &format!(
+                    "  validation rule:  restart {}, MAE {}{}\n",
+                    selection.by_validation,
+                    mae(selection.by_validation),
+                    if c == selection.by_validation {
+                        " (the same)"
+                    } else {
+                        ""
+                    }
+                );
+            }
+            None => {
+                s += &format!(
+                    "  no candidate tracked without diverging: the validation rule's restart {} is kept\n",
+                    selection.by_validation
+                );
+            }
         }
-        None => {
-            s += &format!(
-                "  no candidate tracked without diverging: the validation rule's restart {} is kept\n",
-                selection.by_validation
-            );
-        }
+        s
     }
-    s
 }
