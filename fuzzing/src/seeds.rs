@@ -52,6 +52,8 @@ pub fn learned(kind: Kind, hidden: usize) -> FeedforwardModel {
         test_mse: 2.0,
         guard_passed: true,
         regularization: None,
+        compliance: None,
+        identification: None,
     };
     FeedforwardModel::learned(LearnedModel::new(network, record))
 }

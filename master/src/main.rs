@@ -24,7 +24,7 @@ enum Command {
     /// and write its input and output.
     Identify(commands::identify::Args),
     /// Train a learned feedforward (NNARX, PGNN-I, PGNN-II) on identification data.
-    Train(commands::train::Args),
+    Train(Box<commands::train::Args>),
     /// Put a model file into a controller FMU with feedback settings for your plant.
     Export(commands::export::Args),
     /// Measure a controller FMU on a plant FMU: tracking MAE and largest error.

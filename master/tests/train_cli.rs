@@ -280,3 +280,106 @@ fn bad_regularization_arguments_are_refused_clearly() {
         assert!(!stderr.contains("panicked"), "{stderr}");
     }
 }
+
+#[test]
+fn compliance_trains_on_the_declared_envelope_and_the_model_file_records_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let data = dir.path().join("ident.csv");
+    assert!(
+        pgnn(&["identify", "--out", data.to_str().unwrap()])
+            .status
+            .success()
+    );
+    let model = dir.path().join("x.json");
+    let stdout = train_pgnn2(
+        &data,
+        &model,
+        &[
+            "--compliance-envelope",
+            "0.1",
+            "--envelope-velocity",
+            "0.25",
+            "--envelope-acceleration",
+            "20",
+        ],
+    );
+    assert!(
+        stdout.contains(
+            "compliance: gamma_ZE 1e-1 on the envelope (|v| <= 0.25 m/s, |a| <= 20 m/s^2"
+        ),
+        "{stdout}"
+    );
+    let m = pgnn_models::FeedforwardModel::read(&model).unwrap();
+    let pgnn_models::FeedforwardModel::Pgnn2(learned) = m else {
+        panic!("a PGNN-II model")
+    };
+    let c = learned
+        .training
+        .compliance
+        .expect("the compliance is recorded");
+    assert_eq!((c.gamma_envelope, c.gamma_data), (0.1, 0.0));
+    assert_eq!((c.envelope_velocity, c.envelope_acceleration), (0.25, 20.0));
+    // The stroke defaults to the positions the data cover: min and max of y (the nominal
+    // 0 .. 0.05 m move, widened by the dither's excursions).
+    let ys: Vec<f64> = std::fs::read_to_string(&data)
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(2).unwrap().parse().unwrap())
+        .collect();
+    let min = ys.iter().copied().fold(f64::INFINITY, f64::min);
+    let max = ys.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    assert_eq!(c.envelope_position, [min, max]);
+    assert!(min < 0.0 && max > 0.05, "{min} .. {max}");
+
+    // Errors name what is missing or wrong.
+    let refused = |extra: &[&str], needle: &str| {
+        let mut args = vec!["train", "--kind", "pgnn2", "--restarts", "1", "--data"];
+        args.push(data.to_str().unwrap());
+        args.extend_from_slice(&["--out", model.to_str().unwrap()]);
+        args.extend_from_slice(extra);
+        let out = pgnn(&args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            !out.status.success() && stderr.contains(needle),
+            "{extra:?}: {stderr}"
+        );
+    };
+    refused(&["--compliance-envelope", "1"], "--envelope-velocity V");
+    refused(&["--envelope-velocity", "1"], "give one of those");
+    refused(
+        &[
+            "--compliance-envelope",
+            "-1",
+            "--envelope-velocity",
+            "1",
+            "--envelope-acceleration",
+            "2",
+        ],
+        "gamma_ZE must be a finite number >= 0",
+    );
+    refused(
+        &[
+            "--compliance-envelope",
+            "1",
+            "--envelope-velocity",
+            "0",
+            "--envelope-acceleration",
+            "2",
+        ],
+        "envelope velocity",
+    );
+    refused(
+        &[
+            "--compliance-data",
+            "1",
+            "--envelope-velocity",
+            "1",
+            "--envelope-acceleration",
+            "2",
+            "--regularization",
+            "orthogonal",
+        ],
+        "not with --regularization",
+    );
+}

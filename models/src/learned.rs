@@ -37,6 +37,34 @@ pub struct TrainingRecord {
     /// training, so that files of plain models stay as they were and older files load.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub regularization: Option<RegularizationRecord>,
+    /// The physics-compliance regularization it was trained with (docs "Off the training
+    /// motion"); absent when none, so that older files load and stay as they were.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub compliance: Option<ComplianceRecord>,
+    /// The identification data it was trained on, in words, when they were not the
+    /// paper's experiment (e.g. the envelope identification); informative.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub identification: Option<String>,
+}
+
+/// How a model was pulled towards the least-squares physics (PGNN-Toolbox's cost
+/// function): the weights of the two blocks and the envelope whose grid is the
+/// extrapolation set. Informative: inference does not use it.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ComplianceRecord {
+    /// `gamma_ZN`: compliance on the training points.
+    pub gamma_data: f64,
+    /// `gamma_ZE`: compliance on the envelope's grid.
+    pub gamma_envelope: f64,
+    /// The envelope's speed limit [m/s].
+    pub envelope_velocity: f64,
+    /// The envelope's acceleration limit [m/s^2].
+    pub envelope_acceleration: f64,
+    /// The envelope's stroke `[min, max]` [m].
+    pub envelope_position: [f64; 2],
+    /// Grid points per axis (position, velocity, acceleration).
+    pub grid_points_per_axis: usize,
 }
 
 /// How a regularized PGNN-II was trained: the method and its weight, as the model file
@@ -78,6 +106,8 @@ impl TrainingRecord {
             test_mse: 0.0,
             guard_passed: false,
             regularization: None,
+            compliance: None,
+            identification: None,
         }
     }
 }

@@ -19,7 +19,9 @@ mod learned;
 pub mod shipped;
 
 pub use certificate::Certificate;
-pub use learned::{LearnedModel, MAX_HIDDEN, RegularizationRecord, TrainingRecord};
+pub use learned::{
+    ComplianceRecord, LearnedModel, MAX_HIDDEN, RegularizationRecord, TrainingRecord,
+};
 
 /// The largest model file read (bytes): a learned model of [`MAX_HIDDEN`] neurons is
 /// below 1 MiB of JSON.

@@ -41,7 +41,7 @@ fn pgnn1(hidden: usize) -> FeedforwardModel {
         validation_mse: 1.5,
         test_mse: 2.0,
         guard_passed: true,
-        regularization: None,
+        ..TrainingRecord::set_by_hand()
     };
     FeedforwardModel::learned(LearnedModel::new(network, record))
 }

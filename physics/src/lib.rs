@@ -9,7 +9,8 @@
 //! - [`trajectory`]: third-order references and back-and-forth cycles;
 //! - [`feedforward`]: the recursive inverse-model feedforwards (eq. (7));
 //! - [`closed_loop`]: the sampled-data loop of Fig. 2;
-//! - [`identification`]: the dithered experiment and least-squares baselines.
+//! - [`identification`]: the dithered experiment and least-squares baselines;
+//! - [`envelope`]: the operating envelope the user declares (extrapolation grid, motions).
 //!
 //! # Ripple default
 //! The default plant has a force ripple of one harmonic, [`params::Ripple::DEFAULT_AMPLITUDE`]
@@ -21,6 +22,7 @@
 pub mod closed_loop;
 pub mod controller;
 pub mod dither;
+pub mod envelope;
 pub mod error;
 pub mod evaluation;
 pub mod feedback;

@@ -21,6 +21,11 @@ pub trait ExtraResiduals: Sync {
     /// `e(p)`.
     fn residuals(&self, p: &[f64]) -> DVector<f64>;
 
+    /// `e(p)'e(p)`; by default from [`Self::residuals`].
+    fn sum_of_squares(&self, p: &[f64]) -> f64 {
+        self.residuals(p).norm_squared()
+    }
+
     /// `e(p)` and its Jacobian (`len() x P`), together (they may share a pass over data).
     fn residuals_and_jacobian(&self, p: &[f64]) -> (DVector<f64>, DMatrix<f64>);
 
@@ -69,7 +74,7 @@ impl<E: ExtraResiduals> LeastSquaresProblem for Augmented<'_, E> {
     }
 
     fn sum_of_squares(&self, p: &[f64]) -> f64 {
-        self.data.sum_of_squares(p) + self.extra.residuals(p).norm_squared()
+        self.data.sum_of_squares(p) + self.extra.sum_of_squares(p)
     }
 
     fn normal_equations(&self, p: &[f64]) -> NormalEquations {

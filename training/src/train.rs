@@ -10,7 +10,9 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
+use crate::augmented::Augmented;
 use crate::certify::Certified;
+use crate::compliance::{Compliance, ComplianceResiduals, ComplianceSet};
 use crate::dataset::{Dataset, Normalized};
 use crate::guard::{self, GuardResult};
 use crate::init;
@@ -43,6 +45,10 @@ pub struct TrainConfig {
     /// `u(t-1)` of at most this (`pgnn train --certify`, [`crate::certify`]); `None` in
     /// the paper. The paper's training only (not with a regularization).
     pub certify: Option<f64>,
+    /// Pull the output towards the least-squares physics on the training points and on
+    /// the operating envelope's grid ([`crate::compliance`]); `None` in the paper. With
+    /// the paper's training only (not with a regularization).
+    pub compliance: Option<Compliance>,
 }
 
 impl TrainConfig {
@@ -58,6 +64,7 @@ impl TrainConfig {
             positive_mass: true,
             regularization: Regularization::None,
             certify: None,
+            compliance: None,
         }
     }
 }
@@ -123,6 +130,8 @@ impl Training {
             regularization: config
                 .regularization
                 .record(self.lcurve.as_ref().map(LCurve::lambda)),
+            compliance: config.compliance.map(|c| c.record()),
+            identification: None,
         };
         FeedforwardModel::learned(LearnedModel::new(best.network.clone(), record))
     }
@@ -313,9 +322,29 @@ pub fn train(
     if let Err(e) = config.regularization.validate(config.kind) {
         panic!("{e}");
     }
+    if let Some(c) = &config.compliance {
+        if let Err(e) = c.validate() {
+            panic!("{e}");
+        }
+        assert!(
+            config.regularization == Regularization::None,
+            "compliance goes with the paper's training only"
+        );
+    }
     let setup = Setup::new(data, split, config, friction);
-    let (candidates, lcurve) = match config.regularization {
-        Regularization::None => (plain(&setup, config, progress), None),
+    let (candidates, lcurve) = match (config.regularization, config.compliance) {
+        (Regularization::None, None) => (plain(&setup, config, progress), None),
+        (Regularization::None, Some(c)) => {
+            let set = ComplianceSet::new(
+                &c,
+                config.kind.feature_map(),
+                (&setup.sets.input_norm, &setup.sets.output_norm),
+                data,
+                split.train.clone(),
+                friction,
+            );
+            (compliant(&setup, config, &set, progress), None)
+        }
         _ => crate::regularized::train(&setup, config, progress),
     };
     let (selected, best_validation) = select(&candidates);
@@ -371,6 +400,49 @@ fn plain(setup: &Setup, config: &TrainConfig, progress: &(dyn Fn() + Sync)) -> V
                 None => config.solver.minimize(&problem, p0, Some(&mut validation)),
             };
             let train_mse = report.train_mse;
+            let candidate = setup.candidate(restart, report, train_mse);
+            progress();
+            candidate
+        })
+        .collect()
+}
+
+/// The restarts with the compliance residuals beside the data's ([`crate::compliance`]),
+/// certified as the plain ones when `config.certify` says so.
+fn compliant(
+    setup: &Setup,
+    config: &TrainConfig,
+    set: &ComplianceSet,
+    progress: &(dyn Fn() + Sync),
+) -> Vec<Candidate> {
+    (0..config.restarts)
+        .into_par_iter()
+        .with_max_len(1)
+        .map(|restart| {
+            let p0 = setup.initial_weights(config.seed, restart);
+            let problem = Augmented {
+                data: setup.problem(),
+                extra: ComplianceResiduals {
+                    net: &setup.template,
+                    set,
+                },
+            };
+            let mut validation = |p: &[f64]| setup.validation_mse(p);
+            let report = match config.certify {
+                Some(max_lipschitz) => {
+                    let certified = Certified {
+                        inner: &problem,
+                        net: &setup.template,
+                        max_lipschitz,
+                    };
+                    config
+                        .solver
+                        .minimize(&certified, p0, Some(&mut validation))
+                }
+                None => config.solver.minimize(&problem, p0, Some(&mut validation)),
+            };
+            let train_mse =
+                NetworkProblem::mse_on(&setup.template, &report.params, &setup.sets.train);
             let candidate = setup.candidate(restart, report, train_mse);
             progress();
             candidate

@@ -12,5 +12,6 @@ pub mod run_loop;
 pub mod simulate;
 pub mod study;
 pub mod train;
+pub mod train_compliance;
 pub mod train_regularization;
 pub mod train_selection;

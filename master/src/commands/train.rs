@@ -16,6 +16,7 @@ use pgnn_training::dataset::check_data;
 use pgnn_training::train::{TrainConfig, Training, train};
 
 use super::options::PlantArgs;
+use super::train_compliance::{self, ComplianceArgs};
 use super::train_regularization::{RegularizationArgs, describe, physics_layer};
 use super::train_selection::PlantSelection;
 
@@ -58,6 +59,10 @@ pub struct Args {
     /// is a contraction (the paper's -u(t-1) has bound 1: this gives up that form).
     #[arg(long)]
     pub certify: bool,
+    /// Physics compliance on the training points and the operating envelope
+    /// ([`super::train_compliance`]).
+    #[command(flatten)]
+    pub compliance: ComplianceArgs,
     /// Closed-loop selection on a plant FMU ([`super::train_selection`]).
     #[command(flatten)]
     pub plant: PlantArgs,
@@ -119,6 +124,9 @@ fn quantiles(mut v: Vec<f64>) -> (f64, f64, f64) {
 /// (the guard's choice, which the closed-loop selection may have replaced).
 pub fn summary(t: &Training, config: &TrainConfig, by_validation: usize, verbose: bool) -> String {
     let mut s = describe(&config.regularization, t.lcurve.as_ref());
+    if let Some(c) = &config.compliance {
+        s += &train_compliance::describe(c);
+    }
     if verbose {
         s += "restart  epochs  stop              train MSE   valid MSE    test MSE  guard\n";
         for c in &t.candidates {
@@ -186,12 +194,19 @@ pub fn summary(t: &Training, config: &TrainConfig, by_validation: usize, verbose
 
 /// Runs the subcommand.
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
-    let config = config(args)?;
+    let mut config = config(args)?;
     // Before any training: a plant that cannot run is an error now, not after an hour.
     let plant = PlantSelection::from_args(&args.plant)?;
     let data = io_csv::read(&args.data)?;
     // Before any fit: data no solver could converge on is an error, not a hang.
     check_data(&data).map_err(|e| format!("{}: {e}", args.data.display()))?;
+    config.compliance = args.compliance.compliance(&data)?;
+    if config.compliance.is_some() && config.regularization != Regularization::None {
+        return Err(
+            "--compliance-envelope / --compliance-data go with the paper's training, not with --regularization"
+                .into(),
+        );
+    }
     if plant.is_some() && (data.ts - TS).abs() > 1e-9 * TS {
         return Err(format!(
             "{}: the data are sampled at {} s, but the closed-loop selection runs the controller FMU at {TS} s",

@@ -1,0 +1,97 @@
+//! `pgnn train`'s physics-compliance options (docs "Off the training motion"):
+//! `--compliance-envelope G` (gamma_ZE, on the envelope's grid) and `--compliance-data G`
+//! (gamma_ZN, on the training points), with the operating envelope the user declares,
+//! `--envelope-velocity V --envelope-acceleration A [--envelope-position MIN,MAX]`.
+
+use pgnn_physics::envelope::Envelope;
+use pgnn_physics::identification::IoData;
+use pgnn_training::compliance::Compliance;
+
+/// The compliance options of `pgnn train`.
+#[derive(Debug, Default, clap::Args)]
+pub struct ComplianceArgs {
+    /// gamma_ZE: pull the output towards the friction compensator on a 20 x 20 x 20 grid
+    /// of states over the declared operating envelope (a number >= 0; 0, the default, is
+    /// off). Needs --envelope-velocity and --envelope-acceleration.
+    #[arg(long, allow_negative_numbers = true)]
+    pub compliance_envelope: Option<f64>,
+    /// gamma_ZN: the same pull on the training points (a number >= 0; default 0).
+    #[arg(long, allow_negative_numbers = true)]
+    pub compliance_data: Option<f64>,
+    /// The machine's speed limit [m/s]: the envelope's velocities span -V .. V.
+    #[arg(long)]
+    pub envelope_velocity: Option<f64>,
+    /// The machine's acceleration limit [m/s^2]: the envelope's accelerations span -A .. A.
+    #[arg(long)]
+    pub envelope_acceleration: Option<f64>,
+    /// The stroke `MIN,MAX` [m] (default: the positions the identification data cover).
+    #[arg(
+        long,
+        value_delimiter = ',',
+        num_args = 2,
+        allow_negative_numbers = true
+    )]
+    pub envelope_position: Option<Vec<f64>>,
+}
+
+impl ComplianceArgs {
+    /// The compliance asked for (`None` without a gamma > 0); the stroke from `data` when
+    /// `--envelope-position` is not given.
+    pub fn compliance(&self, data: &IoData) -> Result<Option<Compliance>, String> {
+        let gamma_envelope = self.compliance_envelope.unwrap_or(0.0);
+        let gamma_data = self.compliance_data.unwrap_or(0.0);
+        let any_envelope = self.envelope_velocity.is_some()
+            || self.envelope_acceleration.is_some()
+            || self.envelope_position.is_some();
+        if gamma_envelope == 0.0 && gamma_data == 0.0 {
+            if any_envelope {
+                return Err(
+                    "--envelope-* declare the grid of --compliance-envelope / --compliance-data; give one of those".into(),
+                );
+            }
+            return Ok(None);
+        }
+        let (Some(velocity), Some(acceleration)) =
+            (self.envelope_velocity, self.envelope_acceleration)
+        else {
+            return Err(
+                "--compliance-envelope and --compliance-data need the operating envelope: --envelope-velocity V --envelope-acceleration A (the machine's limits, not the data's)".into(),
+            );
+        };
+        let position = match self.envelope_position.as_deref() {
+            Some([lo, hi]) => [*lo, *hi],
+            _ => stroke(data),
+        };
+        let c = Compliance {
+            gamma_data,
+            gamma_envelope,
+            envelope: Envelope {
+                velocity,
+                acceleration,
+                position,
+            },
+        };
+        c.validate().map_err(|e| e.to_string())?;
+        Ok(Some(c))
+    }
+}
+
+/// The positions the data cover, `[min, max]` of `y`.
+fn stroke(data: &IoData) -> [f64; 2] {
+    let lo = data.y.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = data.y.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    [lo, hi]
+}
+
+/// What the summary says about the compliance.
+pub fn describe(c: &Compliance) -> String {
+    format!(
+        "compliance: gamma_ZE {:e} on the envelope (|v| <= {} m/s, |a| <= {} m/s^2, positions {} .. {} m), gamma_ZN {:e}\n",
+        c.gamma_envelope,
+        c.envelope.velocity,
+        c.envelope.acceleration,
+        c.envelope.position[0],
+        c.envelope.position[1],
+        c.gamma_data
+    )
+}
