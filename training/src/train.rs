@@ -17,7 +17,7 @@ use crate::dataset::{Dataset, Normalized};
 use crate::guard::{self, GuardResult};
 use crate::init;
 use crate::kernel::{ConstantBlock, Exec};
-use crate::lm::{Termination, TrainLm, TrainReport};
+use crate::lm::{LeastSquaresProblem, Termination, TrainLm, TrainReport, Validation};
 use crate::prepared::PreparedProblem;
 use crate::problem::{MassFloor, NetworkProblem};
 use crate::regularization::{LCurve, Regularization};
@@ -386,19 +386,7 @@ fn plain(setup: &Setup, config: &TrainConfig, progress: &(dyn Fn() + Sync)) -> V
             let mut validation = |p: &[f64]| {
                 NetworkProblem::mse_on_with(&setup.template, p, &setup.sets.validation, exec)
             };
-            let report = match config.certify {
-                Some(max_lipschitz) => {
-                    let certified = Certified {
-                        inner: &problem,
-                        net: &setup.template,
-                        max_lipschitz,
-                    };
-                    config
-                        .solver
-                        .minimize(&certified, p0, Some(&mut validation))
-                }
-                None => config.solver.minimize(&problem, p0, Some(&mut validation)),
-            };
+            let report = minimize(config, &setup.template, &problem, p0, &mut validation);
             let train_mse = report.train_mse;
             let candidate = setup.candidate(restart, report, train_mse);
             progress();
@@ -428,19 +416,7 @@ fn compliant(
                 },
             };
             let mut validation = |p: &[f64]| setup.validation_mse(p);
-            let report = match config.certify {
-                Some(max_lipschitz) => {
-                    let certified = Certified {
-                        inner: &problem,
-                        net: &setup.template,
-                        max_lipschitz,
-                    };
-                    config
-                        .solver
-                        .minimize(&certified, p0, Some(&mut validation))
-                }
-                None => config.solver.minimize(&problem, p0, Some(&mut validation)),
-            };
+            let report = minimize(config, &setup.template, &problem, p0, &mut validation);
             let train_mse =
                 NetworkProblem::mse_on(&setup.template, &report.params, &setup.sets.train);
             let candidate = setup.candidate(restart, report, train_mse);
@@ -448,4 +424,26 @@ fn compliant(
             candidate
         })
         .collect()
+}
+
+/// trainlm on `problem` from `p0` with validation stopping, the weights projected onto the
+/// stability certificate after every step when `config.certify` says so.
+fn minimize<P: LeastSquaresProblem>(
+    config: &TrainConfig,
+    net: &Network,
+    problem: &P,
+    p0: Vec<f64>,
+    validation: Validation<'_>,
+) -> TrainReport {
+    match config.certify {
+        Some(max_lipschitz) => {
+            let certified = Certified {
+                inner: problem,
+                net,
+                max_lipschitz,
+            };
+            config.solver.minimize(&certified, p0, Some(validation))
+        }
+        None => config.solver.minimize(problem, p0, Some(validation)),
+    }
 }

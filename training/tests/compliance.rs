@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{augmented, one_cycle, pgnn2};
+use common::{augmented, check_problem, one_cycle, pgnn2};
 use pgnn_network::{Activation, Kind, Network};
 use pgnn_physics::envelope::{Envelope, window_at};
 use pgnn_physics::feedforward::InverseModel;
@@ -64,30 +64,8 @@ fn the_residuals_jacobian_and_normal_equations_agree_with_finite_differences() {
     let problem = augmented(&net, &norm, extra);
 
     let p = &params;
-    let j = problem.jacobian(p);
-    let r = problem.residuals(p);
-    assert_eq!(r.len(), 150 + 150 + 8000);
-    for k in 0..p.len() {
-        let h = 1e-6;
-        let (mut a, mut b) = (p.clone(), p.clone());
-        a[k] += h;
-        b[k] -= h;
-        let fd = (problem.residuals(&a) - problem.residuals(&b)) / (2.0 * h);
-        for i in 0..r.len() {
-            assert!(
-                (fd[i] - j[(i, k)]).abs() < 1e-6 * (1.0 + fd[i].abs()),
-                "J[{i},{k}]: analytic {} vs finite differences {}",
-                j[(i, k)],
-                fd[i]
-            );
-        }
-    }
-    let ne = problem.normal_equations(p);
-    let (jtj, jtr) = (j.tr_mul(&j), j.tr_mul(&r));
-    assert!((&ne.jtj - &jtj).amax() < 1e-10 * jtj.amax());
-    assert!((&ne.jtr - &jtr).amax() < 1e-10 * (1.0 + jtr.amax()));
-    assert!((ne.sse - r.norm_squared()).abs() < 1e-10 * r.norm_squared());
-    assert!((problem.sum_of_squares(p) - r.norm_squared()).abs() < 1e-10 * r.norm_squared());
+    assert_eq!(problem.residuals(p).len(), 150 + 150 + 8000);
+    check_problem(&problem, p);
     assert!(
         (extra.sum_of_squares(p) - extra.residuals(p).norm_squared()).abs()
             < 1e-10 * extra.residuals(p).norm_squared()

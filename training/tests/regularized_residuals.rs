@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{augmented, one_cycle, pgnn2};
+use common::{augmented, check_problem, one_cycle, pgnn2};
 use nalgebra::{DMatrix, DVector};
 use pgnn_network::{Kind, Network};
 use pgnn_physics::identification::{Split, fit_friction};
@@ -35,38 +35,6 @@ fn setup(samples: usize) -> (Network, Normalized) {
 
 fn row(data: &Normalized, t: usize) -> Vec<f64> {
     data.columns.iter().map(|c| c[t]).collect()
-}
-
-/// Central differences of every residual against the analytic Jacobian, and the problem's
-/// normal equations against `J'J`, `J'r`, `r'r` of its dense Jacobian and residuals.
-fn check_problem(problem: &dyn LeastSquaresProblem, p: &[f64]) {
-    let j = problem.jacobian(p);
-    let r = problem.residuals(p);
-    assert_eq!(
-        (j.nrows(), r.len()),
-        (problem.num_residuals(), problem.num_residuals())
-    );
-    for k in 0..p.len() {
-        let h = 1e-6;
-        let (mut a, mut b) = (p.to_vec(), p.to_vec());
-        a[k] += h;
-        b[k] -= h;
-        let fd = (problem.residuals(&a) - problem.residuals(&b)) / (2.0 * h);
-        for i in 0..r.len() {
-            assert!(
-                (fd[i] - j[(i, k)]).abs() < 1e-7 * (1.0 + fd[i].abs()),
-                "J[{i},{k}]: analytic {} vs finite differences {}",
-                j[(i, k)],
-                fd[i]
-            );
-        }
-    }
-    let ne = problem.normal_equations(p);
-    let (jtj, jtr) = (j.tr_mul(&j), j.tr_mul(&r));
-    assert!((&ne.jtj - &jtj).amax() < 1e-10 * jtj.amax());
-    assert!((&ne.jtr - &jtr).amax() < 1e-10 * (1.0 + jtr.amax()));
-    assert!((ne.sse - r.norm_squared()).abs() < 1e-10 * r.norm_squared());
-    assert!((problem.sum_of_squares(p) - r.norm_squared()).abs() < 1e-10 * r.norm_squared());
 }
 
 #[test]

@@ -7,6 +7,7 @@ use pgnn_physics::identification::{ExperimentConfig, IoData, run_experiment};
 use pgnn_physics::params::{PlantParams, TS};
 use pgnn_training::augmented::Augmented;
 use pgnn_training::dataset::Normalized;
+use pgnn_training::lm::LeastSquaresProblem;
 use pgnn_training::problem::NetworkProblem;
 
 /// One nominal cycle of the identification experiment with dither seed `seed`.
@@ -41,4 +42,36 @@ pub fn augmented<'a, E>(net: &'a Network, data: &'a Normalized, extra: E) -> Aug
         },
         extra,
     }
+}
+
+/// Central differences of every residual against the analytic Jacobian, and the problem's
+/// normal equations against `J'J`, `J'r`, `r'r` of its dense Jacobian and residuals.
+pub fn check_problem(problem: &dyn LeastSquaresProblem, p: &[f64]) {
+    let j = problem.jacobian(p);
+    let r = problem.residuals(p);
+    assert_eq!(
+        (j.nrows(), r.len()),
+        (problem.num_residuals(), problem.num_residuals())
+    );
+    for k in 0..p.len() {
+        let h = 1e-6;
+        let (mut a, mut b) = (p.to_vec(), p.to_vec());
+        a[k] += h;
+        b[k] -= h;
+        let fd = (problem.residuals(&a) - problem.residuals(&b)) / (2.0 * h);
+        for i in 0..r.len() {
+            assert!(
+                (fd[i] - j[(i, k)]).abs() < 1e-7 * (1.0 + fd[i].abs()),
+                "J[{i},{k}]: analytic {} vs finite differences {}",
+                j[(i, k)],
+                fd[i]
+            );
+        }
+    }
+    let ne = problem.normal_equations(p);
+    let (jtj, jtr) = (j.tr_mul(&j), j.tr_mul(&r));
+    assert!((&ne.jtj - &jtj).amax() < 1e-10 * jtj.amax());
+    assert!((&ne.jtr - &jtr).amax() < 1e-10 * (1.0 + jtr.amax()));
+    assert!((ne.sse - r.norm_squared()).abs() < 1e-10 * r.norm_squared());
+    assert!((problem.sum_of_squares(p) - r.norm_squared()).abs() < 1e-10 * r.norm_squared());
 }
