@@ -113,6 +113,19 @@ fn bad_train_arguments_are_refused_clearly() {
 
 /// `pgnn train --kind pgnn2 --restarts 1` on `data` into `model` with `extra` arguments;
 /// asserts success and returns what it printed.
+/// A temporary folder with `pgnn identify`'s data in `ident.csv`.
+fn identified() -> (tempfile::TempDir, std::path::PathBuf) {
+    let dir = tempfile::tempdir().unwrap();
+    let data = dir.path().join("ident.csv");
+    let out = pgnn(&["identify", "--out", data.to_str().unwrap()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    (dir, data)
+}
+
 fn train_pgnn2(data: &std::path::Path, model: &std::path::Path, extra: &[&str]) -> String {
     let mut args = vec!["train", "--kind", "pgnn2", "--restarts", "1"];
     args.extend_from_slice(extra);
@@ -133,13 +146,7 @@ fn train_pgnn2(data: &std::path::Path, model: &std::path::Path, extra: &[&str]) 
 
 #[test]
 fn regularized_pgnn2_trains_and_prints_the_l_curve() {
-    let dir = tempfile::tempdir().unwrap();
-    let data = dir.path().join("ident.csv");
-    assert!(
-        pgnn(&["identify", "--out", data.to_str().unwrap()])
-            .status
-            .success()
-    );
+    let (dir, data) = identified();
     let model = dir.path().join("r.json");
     let curve = dir.path().join("lcurve.csv");
     let stdout = train_pgnn2(
@@ -283,13 +290,7 @@ fn bad_regularization_arguments_are_refused_clearly() {
 
 #[test]
 fn compliance_trains_on_the_declared_envelope_and_the_model_file_records_it() {
-    let dir = tempfile::tempdir().unwrap();
-    let data = dir.path().join("ident.csv");
-    assert!(
-        pgnn(&["identify", "--out", data.to_str().unwrap()])
-            .status
-            .success()
-    );
+    let (dir, data) = identified();
     let model = dir.path().join("x.json");
     let stdout = train_pgnn2(
         &data,

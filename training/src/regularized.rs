@@ -94,9 +94,7 @@ fn physics(
             let p0 = optimized_init(&problem, setup.initial_weights(config.seed, restart));
             let mut validation = |p: &[f64]| setup.validation_mse(p);
             let report = solver.minimize(&problem, p0, Some(&mut validation));
-            let train_mse =
-                NetworkProblem::mse_on(&setup.template, &report.params, &setup.sets.train);
-            let candidate = setup.candidate(restart, report, train_mse);
+            let candidate = setup.augmented_candidate(restart, report);
             progress();
             candidate
         })
@@ -156,9 +154,7 @@ fn orthogonal(
             let p0 = setup.initial_weights(config.seed, restart);
             let mut validation = |p: &[f64]| setup.validation_mse(p);
             let report = config.solver.minimize(&problem, p0, Some(&mut validation));
-            let train_mse =
-                NetworkProblem::mse_on(&setup.template, &report.params, &setup.sets.train);
-            let candidate = setup.candidate(restart, report, train_mse);
+            let candidate = setup.augmented_candidate(restart, report);
             progress();
             candidate
         })

@@ -259,6 +259,13 @@ impl Setup {
         NetworkProblem::mse_on(&self.template, p, &self.sets.validation)
     }
 
+    /// The candidate of a trainlm run on the data residuals with extra residuals beside
+    /// them: its training MSE is the data's alone, not the augmented cost trainlm reports.
+    pub(crate) fn augmented_candidate(&self, restart: usize, report: TrainReport) -> Candidate {
+        let train_mse = NetworkProblem::mse_on(&self.template, &report.params, &self.sets.train);
+        self.candidate(restart, report, train_mse)
+    }
+
     /// The candidate of a finished trainlm run; `train_mse` in normalized units.
     pub(crate) fn candidate(
         &self,
@@ -417,9 +424,7 @@ fn compliant(
             };
             let mut validation = |p: &[f64]| setup.validation_mse(p);
             let report = minimize(config, &setup.template, &problem, p0, &mut validation);
-            let train_mse =
-                NetworkProblem::mse_on(&setup.template, &report.params, &setup.sets.train);
-            let candidate = setup.candidate(restart, report, train_mse);
+            let candidate = setup.augmented_candidate(restart, report);
             progress();
             candidate
         })

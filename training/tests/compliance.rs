@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{augmented, check_problem, one_cycle, pgnn2};
+use common::{assert_recorded_train_mse_is_the_data_s, augmented, check_problem, one_cycle, pgnn2};
 use pgnn_network::{Activation, Kind, Network};
 use pgnn_physics::envelope::{Envelope, window_at};
 use pgnn_physics::feedforward::InverseModel;
@@ -162,13 +162,7 @@ fn an_envelope_weight_makes_the_network_follow_the_physics_outside_the_data() {
         "compliant {dev_strong} N vs plain {dev_plain} N"
     );
     // The recorded training MSE is the data's alone, and the file records the settings.
-    let b = t.best();
-    let direct = data.mse(&b.network, split.train.clone());
-    assert!(
-        (direct - b.train_mse).abs() < 1e-9 * direct,
-        "{direct} vs {}",
-        b.train_mse
-    );
+    assert_recorded_train_mse_is_the_data_s(&data, &split, t.best());
     let json = t.model_file(&strong).to_json();
     assert!(
         json.contains("\"gamma_envelope\": 1.0") && json.contains("\"envelope_velocity\": 0.25"),

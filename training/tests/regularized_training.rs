@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{augmented, one_cycle, pgnn2};
+use common::{assert_recorded_train_mse_is_the_data_s, augmented, one_cycle, pgnn2};
 use nalgebra::{DMatrix, DVector};
 use pgnn_network::{Activation, Kind, Network};
 use pgnn_physics::identification::{Split, fit_friction};
@@ -231,13 +231,7 @@ fn regularized_and_orthogonal_trainings_give_selected_models_that_record_the_met
         );
     }
     // The recorded training MSE is the data's alone (not the regularized cost).
-    let b = t.best();
-    let direct = data.mse(&b.network, split.train.clone());
-    assert!(
-        (direct - b.train_mse).abs() < 1e-9 * direct,
-        "{direct} vs {}",
-        b.train_mse
-    );
+    assert_recorded_train_mse_is_the_data_s(&data, &split, t.best());
     let json = t.model_file(&strong).to_json();
     assert!(
         json.contains("\"method\": \"physics\"") && json.contains("\"l_curve\": false"),

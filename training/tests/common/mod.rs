@@ -75,3 +75,18 @@ pub fn check_problem(problem: &dyn LeastSquaresProblem, p: &[f64]) {
     assert!((ne.sse - r.norm_squared()).abs() < 1e-10 * r.norm_squared());
     assert!((problem.sum_of_squares(p) - r.norm_squared()).abs() < 1e-10 * r.norm_squared());
 }
+
+/// The training MSE recorded for `c` is the data's alone (measured again on the training
+/// block of `data`), not the augmented cost trainlm minimized.
+pub fn assert_recorded_train_mse_is_the_data_s(
+    data: &IoData,
+    split: &pgnn_physics::identification::Split,
+    c: &pgnn_training::train::Candidate,
+) {
+    let direct = data.mse(&c.network, split.train.clone());
+    assert!(
+        (direct - c.train_mse).abs() < 1e-9 * direct,
+        "{direct} vs {}",
+        c.train_mse
+    );
+}
