@@ -122,6 +122,36 @@ impl InputTable {
         Ok(InputTable { times, columns })
     }
 
+    /// A table of one Real column `name` held between its rows (not interpolated): the
+    /// value at a communication point is exactly the row's whose time is that point. For a
+    /// signal computed in the program rather than read from a file (the study's envelope
+    /// reference); `times` must increase and match `values` in length.
+    pub fn held_real(name: &str, times: Vec<f64>, values: Vec<f64>) -> Result<Self> {
+        let bad = |problem: String| Error::InputCsv {
+            path: PathBuf::from(format!("<{name} signal>")),
+            problem,
+        };
+        if times.is_empty() || times.len() != values.len() {
+            return Err(bad(format!(
+                "{} times for {} values",
+                times.len(),
+                values.len()
+            )));
+        }
+        if let Some(i) = (1..times.len()).find(|&i| !(times[i] > times[i - 1])) {
+            return Err(bad(format!("time does not increase at row {i}")));
+        }
+        Ok(InputTable {
+            times,
+            columns: vec![Column {
+                name: name.to_owned(),
+                value_type: ValueType::Real,
+                continuous: false,
+                values: values.into_iter().map(Value::Real).collect(),
+            }],
+        })
+    }
+
     /// The input names, in column order.
     pub fn names(&self) -> impl Iterator<Item = &str> {
         self.columns.iter().map(|c| c.name.as_str())

@@ -39,6 +39,11 @@ pub struct ExperimentConfig {
     /// limits differ from the paper's); `None` runs the preset.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub custom: Option<MotionLimits>,
+    /// Identification over the operating envelope: each cycle runs these back-and-forth
+    /// motions one after the other ([`crate::envelope::Envelope::motions`]) instead of
+    /// `preset` or `custom`; empty for the paper's experiment.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub motions: Vec<MotionLimits>,
 }
 
 impl ExperimentConfig {
@@ -53,7 +58,46 @@ impl ExperimentConfig {
             ts: TS,
             feedback: FeedbackSettings::PAPER,
             custom: None,
+            motions: Vec::new(),
         }
+    }
+
+    /// The experiment over the envelope's identification motions: `cycles` rounds of
+    /// `motions`, the paper's dither, feedback and sample time.
+    pub fn envelope(seed: u64, motions: Vec<MotionLimits>, cycles: u64) -> Self {
+        Self {
+            cycles,
+            motions,
+            ..Self::paper(seed)
+        }
+    }
+
+    /// The back-and-forth motions of one cycle: the envelope's, else the custom motion or
+    /// the preset.
+    pub fn cycle_motions(&self) -> Result<Vec<BackAndForth>, ParameterError> {
+        if self.motions.is_empty() {
+            return Ok(vec![self.cycle()?]);
+        }
+        self.motions
+            .iter()
+            .map(|l| BackAndForth::with_limits(*l, self.ts))
+            .collect()
+    }
+
+    /// The sampled reference of the whole experiment. Every motion starts and ends at rest
+    /// at 0, so the motions join without a jump.
+    pub fn reference(&self) -> Result<Reference, ParameterError> {
+        if self.motions.is_empty() {
+            return Ok(Reference::cycles(self.cycle()?, self.cycles));
+        }
+        let motions = self.cycle_motions()?;
+        let mut r = Vec::new();
+        for _ in 0..self.cycles {
+            for m in &motions {
+                r.extend(m.positions(1));
+            }
+        }
+        Ok(Reference::new(r))
     }
 
     /// One back-and-forth cycle of the reference: the custom motion if set, else the preset.
@@ -66,12 +110,25 @@ impl ExperimentConfig {
 
     /// Samples of the experiment: `cycles` back-and-forth cycles of the reference.
     pub fn samples(&self) -> Result<u64, ParameterError> {
-        Ok(self.cycles * self.cycle()?.cycle_samples())
+        let cycle: u64 = self
+            .cycle_motions()?
+            .iter()
+            .map(BackAndForth::cycle_samples)
+            .sum();
+        Ok(self.cycles * cycle)
     }
 
     /// The reference's name in words: the preset's (`nominal`), or `custom (0.1 m, 0.2 m/s,
     /// 5 m/s^2, 1000 m/s^3)`.
     pub fn reference_name(&self) -> String {
+        if !self.motions.is_empty() {
+            let v: Vec<String> = self
+                .motions
+                .iter()
+                .map(|l| format!("{} m/s {} m/s^2", l.velocity, l.acceleration))
+                .collect();
+            return format!("envelope motions ({})", v.join("; "));
+        }
         match &self.custom {
             Some(l) => format!(
                 "custom ({} m, {} m/s, {} m/s^2, {} m/s^3)",
@@ -89,6 +146,15 @@ impl ExperimentConfig {
     /// The settings in words, for reports: "4 nominal back-and-forth cycles, feedback only,
     /// 80 N dither held 0.01 s".
     pub fn describe(&self) -> String {
+        if !self.motions.is_empty() {
+            return format!(
+                "{} rounds of the {} back-and-forth, feedback only, {} N dither held {} s",
+                self.cycles,
+                self.reference_name(),
+                self.dither.std_dev,
+                self.dither_hold_time()
+            );
+        }
         format!(
             "{} {} back-and-forth cycles, feedback only, {} N dither held {} s",
             self.cycles,
@@ -153,8 +219,7 @@ pub fn run_experiment(
     plant: &PlantParams,
     config: &ExperimentConfig,
 ) -> Result<IoData, ParameterError> {
-    let cycle = config.cycle()?;
-    let reference = Reference::new(cycle.positions(config.cycles));
+    let reference = config.reference()?;
     let n = reference.len();
     let plant = Plant::new(
         plant.clone(),
@@ -615,5 +680,41 @@ mod tests {
             ..c
         };
         assert_eq!(bad.samples().unwrap_err().name, "jerk");
+    }
+
+    #[test]
+    fn the_envelope_experiment_runs_its_motions_in_rounds() {
+        let env = crate::envelope::Envelope {
+            velocity: 0.25,
+            acceleration: 20.0,
+            position: [0.0, 0.05],
+        };
+        let motions = env.motions(2, 1000.0);
+        let c = ExperimentConfig::envelope(3, motions.clone(), 2);
+        let per_round: u64 = motions
+            .iter()
+            .map(|l| BackAndForth::with_limits(*l, TS).unwrap().cycle_samples())
+            .sum();
+        assert_eq!(c.samples(), Ok(2 * per_round));
+        assert_eq!(
+            c.describe(),
+            "2 rounds of the envelope motions (0.25 m/s 20 m/s^2; 0.125 m/s 10 m/s^2) back-and-forth, feedback only, 80 N dither held 0.01 s"
+        );
+        let r = c.reference().unwrap();
+        assert_eq!(r.len() as u64, 2 * per_round);
+        // The second motion starts where the first ends, at rest at 0.
+        let first = BackAndForth::with_limits(motions[0], TS)
+            .unwrap()
+            .cycle_samples() as i64;
+        assert_eq!((r.at(first - 1), r.at(first)), (0.0, 0.0));
+        assert!(r.at(first + 2000) > 0.0);
+        let data = run_experiment(&PlantParams::default(), &c).unwrap();
+        assert_eq!(data.u.len() as u64, 2 * per_round);
+        // The paper's experiment has no motions and keeps its reference.
+        assert!(ExperimentConfig::paper(0).motions.is_empty());
+        assert_eq!(
+            ExperimentConfig::paper(0).reference().unwrap().len(),
+            4 * 39_340
+        );
     }
 }

@@ -43,11 +43,13 @@ pub fn best_of_any_size(r: &StudyResults, kind: &str) -> Option<String> {
 /// Checks the four claims of the issue on `r`, with the paper's reading of "PGNN-I",
 /// "PGNN-II" and "NNARX".
 pub fn check(r: &StudyResults) -> Vec<Claim> {
-    match (
-        best_of(r, "pgnn1"),
-        best_of(r, "pgnn2"),
-        best_of(r, "nnarx"),
-    ) {
+    check_kinds(r, "pgnn1", "pgnn2")
+}
+
+/// The same claims with the configurations named `<pgnn1>-n2-*` and `<pgnn2>-n2-*` as
+/// "PGNN-I" and "PGNN-II" (`pgnn1x`, `pgnn2x` for the x rows).
+pub fn check_kinds(r: &StudyResults, pgnn1: &str, pgnn2: &str) -> Vec<Claim> {
+    match (best_of(r, pgnn1), best_of(r, pgnn2), best_of(r, "nnarx")) {
         (Some(p1), Some(p2), Some(nnarx)) => check_with(r, &p1, &p2, &nnarx),
         _ => Vec::new(),
     }

@@ -6,7 +6,10 @@ use pgnn_physics::feedback::FeedbackSettings;
 use pgnn_physics::identification::ExperimentConfig;
 use pgnn_physics::params::PlantParams;
 
-use crate::models::{NetworkConfig, certified_configs, extended_configs, paper_configs};
+use crate::extrapolation::Extrapolation;
+use crate::models::{
+    NetworkConfig, certified_configs, extended_configs, extrapolation_configs, paper_configs,
+};
 use crate::topology::LoopTopology;
 
 /// How, and on which plant, the study simulates its loops.
@@ -66,6 +69,9 @@ pub struct StudyConfig {
     /// PGNN-II configurations beside the paper's twelve, and the report's drift and
     /// certificate tables.
     pub extended: bool,
+    /// The x rows (docs/extrapolation.md): identified over this envelope, trained with
+    /// physics compliance on its grid, beside the others; `None` without them.
+    pub extrapolation: Option<Extrapolation>,
 }
 
 impl StudyConfig {
@@ -89,6 +95,7 @@ impl StudyConfig {
             quick: false,
             paper_plant: true,
             extended: false,
+            extrapolation: None,
         }
     }
 
@@ -104,6 +111,13 @@ impl StudyConfig {
     /// certificate costs in tracking, configuration by configuration.
     pub fn certified(self) -> Self {
         self.adding(certified_configs())
+    }
+
+    /// The same study with the x rows (`pgnn1x-*`, `pgnn2x-*`, and the baselines `mass-x`,
+    /// `friction-x`) identified and trained as `x` says, after the other configurations.
+    pub fn with_extrapolation(mut self, x: Extrapolation) -> Self {
+        self.extrapolation = Some(x);
+        self.adding(extrapolation_configs())
     }
 
     /// The same with those of `configs` it lacks after its own, in their order.

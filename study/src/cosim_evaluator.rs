@@ -114,7 +114,32 @@ impl CoSimulation {
         };
         let motion = Motion::of(config);
         let mut start = vec![("feedforward", Value::String("none".into()))];
-        start.extend(motion.controller_start());
+        // The envelope's motions in sequence are no trajectory of the controller's own:
+        // the master feeds them one sample ahead to its input `r_next`.
+        let envelope = !config.motions.is_empty();
+        let ahead: Option<Vec<f64>> = if envelope {
+            if per_step != 1.0 {
+                return Err(StudyError::Setting(format!(
+                    "the envelope identification feeds the controller its reference sample by sample, so the communication step must be its sample time {TS} s, not {step} s"
+                )));
+            }
+            let r = config.reference()?;
+            let n = config.samples()? as i64;
+            start.push(("trajectory", Value::String("external".into())));
+            Some((0..=n).map(|k| r.at(k + 1)).collect())
+        } else {
+            start.extend(motion.controller_start());
+            None
+        };
+        let distance = if envelope {
+            config
+                .motions
+                .iter()
+                .map(|m| m.distance)
+                .fold(0.0, f64::max)
+        } else {
+            motion.distance()
+        };
         start.extend([
             (
                 "cycles",
@@ -140,8 +165,9 @@ impl CoSimulation {
             start: &start,
             columns: &columns,
             steps: samples / per_step as u64,
-            bound: PlantLoop::bound(motion.distance()),
+            bound: PlantLoop::bound(distance),
             feedback_only: true,
+            reference_ahead: ahead.as_deref(),
         };
         let mut cols = self.plant_loop.run(&spec)?;
         let r = cols.pop().expect("three columns");

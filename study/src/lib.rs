@@ -35,6 +35,7 @@ pub mod drift;
 pub mod error;
 pub mod evaluation;
 pub mod evaluator;
+pub mod extrapolation;
 pub mod figures;
 pub mod io_csv;
 pub mod models;

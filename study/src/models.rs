@@ -32,6 +32,10 @@ pub enum Method {
     /// --certify`): after every step the weights are projected onto a Lipschitz bound in
     /// u(t-1) of at most 0.99; names `pgnn1c-...`, `pgnn2c-...`.
     Certified,
+    /// Trained off the training motion (docs/extrapolation.md): on the envelope
+    /// identification, with physics compliance on the envelope's grid, selected by
+    /// closed-loop tracking over the envelope's motions; names `pgnn1x-...`, `pgnn2x-...`.
+    Extrapolation,
 }
 
 impl Method {
@@ -39,7 +43,7 @@ impl Method {
     /// L-curve's corner; the orthogonal projection with the default beta.
     pub fn regularization(self) -> Regularization {
         match self {
-            Method::Plain | Method::Certified => Regularization::None,
+            Method::Plain | Method::Certified | Method::Extrapolation => Regularization::None,
             Method::Regularized => Regularization::Physics {
                 lambda: Lambda::Auto,
             },
@@ -54,6 +58,7 @@ impl Method {
             Method::Regularized => "r",
             Method::Orthogonal => "o",
             Method::Certified => "c",
+            Method::Extrapolation => "x",
         }
     }
 
@@ -127,13 +132,25 @@ pub fn certified_configs() -> Vec<NetworkConfig> {
     grid(&[Method::Certified], &[Kind::Pgnn1, Kind::Pgnn2])
 }
 
+/// The extrapolation study's further eight (`--extrapolation`): PGNN-I and PGNN-II trained
+/// for the motions off the training motion, for n = 2, 4 and ReLU, tanh.
+pub fn extrapolation_configs() -> Vec<NetworkConfig> {
+    grid(&[Method::Extrapolation], &[Kind::Pgnn1, Kind::Pgnn2])
+}
+
+/// The baselines fitted on the envelope identification, after [`BASELINES`] when the
+/// study has x rows.
+pub const BASELINES_X: [&str; 2] = ["mass-x", "friction-x"];
+
 /// The baselines, in table order.
 pub const BASELINES: [&str; 4] = ["none", "mass", "friction", "ideal"];
 
 /// Every model name of the study in table order: the baselines, then `configs`.
 pub fn table_order(configs: &[NetworkConfig]) -> Vec<String> {
+    let x = configs.iter().any(|c| c.method == Method::Extrapolation);
     BASELINES
         .iter()
+        .chain(BASELINES_X.iter().filter(|_| x))
         .map(|s| s.to_string())
         .chain(configs.iter().map(NetworkConfig::name))
         .collect()
@@ -146,6 +163,8 @@ pub fn label(name: &str) -> String {
         "mass" => "mass-acceleration".into(),
         "friction" => "friction compensator".into(),
         "ideal" => "ideal (true friction, beyond the paper)".into(),
+        "mass-x" => "mass-acceleration (envelope data)".into(),
+        "friction-x" => "friction compensator (envelope data)".into(),
         other => {
             let mut parts = other.split('-');
             let kind = match parts.next() {
@@ -156,6 +175,8 @@ pub fn label(name: &str) -> String {
                 Some("pgnn2o") => "orthogonal PGNN-II",
                 Some("pgnn1c") => "certified PGNN-I",
                 Some("pgnn2c") => "certified PGNN-II",
+                Some("pgnn1x") => "envelope PGNN-I",
+                Some("pgnn2x") => "envelope PGNN-II",
                 _ => return other.into(),
             };
             let rest: Vec<&str> = parts.collect();

@@ -9,6 +9,7 @@ use pgnn_cosim::Value;
 use pgnn_cosim::algorithm::GaussSeidel;
 use pgnn_cosim::execution::{Execution, Experiment};
 use pgnn_cosim::import::OpenedFmus;
+use pgnn_cosim::input::{InputTable, SignalSource};
 use pgnn_cosim::observer::RealColumns;
 use pgnn_cosim::system::System;
 use pgnn_physics::closed_loop::Trace;
@@ -50,7 +51,14 @@ pub struct RunSpec<'a> {
     /// Whether the controller runs without feedforward (a divergence is then the
     /// feedback's, which the error says).
     pub feedback_only: bool,
+    /// A reference from outside the controller (its `trajectory` must then be
+    /// `external`): `r(t_k + ts)` for each communication point `t_k`, fed to its input
+    /// `r_next` by a signal source; `None` for the controller's own trajectory.
+    pub reference_ahead: Option<&'a [f64]>,
 }
+
+/// The name of the signal source of [`RunSpec::reference_ahead`] in the system.
+pub const REFERENCE_SOURCE: &str = "reference";
 
 impl PlantLoop {
     /// The plant `plant` with loop variables `topology`, stepped at the controller's
@@ -82,6 +90,15 @@ impl PlantLoop {
         system.add_slave(Box::new(plant.instantiate(LoopTopology::PLANT)?))?;
         system.add_slave(Box::new(ctrl.instantiate(LoopTopology::CONTROLLER)?))?;
         self.topology.connect(&mut system)?;
+        if let Some(r) = spec.reference_ahead {
+            let times = (0..r.len()).map(|k| k as f64 * self.step).collect();
+            let table = InputTable::held_real("r_next", times, r.to_vec())?;
+            system.add_slave(Box::new(SignalSource::new(REFERENCE_SOURCE, table)))?;
+            system.connect(
+                &format!("{REFERENCE_SOURCE}.r_next"),
+                &LoopTopology::controller("r_next").to_string(),
+            )?;
+        }
         let cols = spec
             .columns
             .iter()
@@ -170,6 +187,7 @@ impl PlantLoop {
             steps,
             bound: Self::bound(motion.distance()),
             feedback_only: false,
+            reference_ahead: None,
         };
         let mut c = self.run(&spec)?.into_iter();
         let mut next = || c.next().expect("six columns");

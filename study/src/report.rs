@@ -59,6 +59,10 @@ pub struct ReportInput<'a> {
     pub claims: &'a [Claim],
     /// The claims with the best configuration of each kind over both sizes.
     pub claims_any_size: &'a [Claim],
+    /// The claims with the x rows in place of the plain PGNNs (empty without them).
+    pub claims_extrapolation: &'a [Claim],
+    /// The envelope identification of the x rows, in words (`None` without them).
+    pub extrapolation: Option<String>,
     /// Per configuration.
     pub training: &'a [TrainingSummary],
     /// (part, seconds).
@@ -178,6 +182,22 @@ pub fn render(r: &ReportInput<'_>) -> String {
          reference (the training reference) extrapolates worse to the fast one, whose velocities are four times those \
          of the training data: the paper's own observation that n = 4 overfits.\n"
     );
+    if !r.claims_extrapolation.is_empty() {
+        let _ = writeln!(
+            s,
+            "\n### Off the training motion: the x rows\n\nThe same claims with the envelope PGNNs (`pgnn1x-*`, \
+             `pgnn2x-*`: {}, physics compliance on the envelope's grid, closed-loop selection over the envelope's \
+             motions; docs/extrapolation.md) in place of the plain ones, against both mass-acceleration \
+             feedforwards and both friction compensators (the paper's data's and the envelope data's; in the \
+             numbers below, \"mass\" and \"friction\" are per reference the better of the two):\n",
+            r.extrapolation
+                .as_deref()
+                .unwrap_or("envelope identification")
+        );
+        for c in r.claims_extrapolation {
+            line(&mut s, c);
+        }
+    }
     selection_rules(&mut s, r.results);
     certificates(&mut s, r.certificates, r.order);
     beyond_the_paper(&mut s, r.results);

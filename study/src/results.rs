@@ -31,6 +31,15 @@ impl PerReference {
             _ => self.slow,
         }
     }
+
+    /// Per reference the smaller MAE of `self` and `other`.
+    pub fn better_of(&self, other: &PerReference) -> PerReference {
+        PerReference {
+            nominal: self.nominal.min(other.nominal),
+            fast: self.fast.min(other.fast),
+            slow: self.slow.min(other.slow),
+        }
+    }
 }
 
 /// One selection rule's choice for one configuration and how that model then does.

@@ -7,7 +7,9 @@ use std::time::{Duration, Instant};
 
 use pgnn_models::{Certificate, FeedforwardModel};
 use pgnn_physics::closed_loop::Trace;
-use pgnn_physics::feedforward::{IdealFeedforward, NoFeedforward};
+use pgnn_physics::feedforward::{
+    FrictionCompensator, IdealFeedforward, MassFeedforward, NoFeedforward,
+};
 use pgnn_physics::identification::{IoData, Split, try_fit_friction, try_fit_mass};
 use pgnn_physics::params::TS;
 
@@ -18,8 +20,10 @@ use crate::drift::drift;
 use crate::error::StudyError;
 use crate::evaluation::evaluate;
 use crate::evaluator::{Evaluator, InProcess};
+use crate::extrapolation::{Extrapolation, is_x};
 use crate::figures::{Figure, write_figures, write_lcurves};
 use crate::io_csv;
+use crate::models::{Method, NetworkConfig};
 use crate::models::{NamedModel, table_order};
 use crate::motion::Motion;
 use crate::progress::Progress;
@@ -27,7 +31,7 @@ use crate::report::{self, ReportInput, TrainingSummary};
 use crate::results::StudyResults;
 use crate::results::{PerReference, RuleChoice, SelectionResult};
 use crate::tables::{table_ii, table_iii};
-use crate::training::{ClosedLoopSelection, Selection, train_all};
+use crate::training::{ClosedLoopSelection, Selection, Trained, train_all};
 
 /// What a study run found and wrote.
 #[derive(Debug, Clone)]
@@ -40,6 +44,8 @@ pub struct StudyOutcome {
     pub claims: Vec<Claim>,
     /// The claims with the best configuration of each kind over both sizes.
     pub claims_any_size: Vec<Claim>,
+    /// The claims with the x rows in place of the plain PGNNs (empty without them).
+    pub claims_extrapolation: Vec<Claim>,
     /// Training statistics per configuration.
     pub training: Vec<TrainingSummary>,
     /// Wall time per part [s], ending with the total.
@@ -106,26 +112,48 @@ pub fn run_with(
     let mass = try_fit_mass(&data, split.train.clone())?;
     let friction = try_fit_friction(&data, split.train.clone())?;
 
+    let (paper_configs, x_configs): (Vec<NetworkConfig>, Vec<NetworkConfig>) = config
+        .configs
+        .iter()
+        .partition(|c| c.method != Method::Extrapolation);
     let part = format!(
         "training and closed-loop selection ({} configurations)",
-        config.configs.len()
+        paper_configs.len()
     );
+    let motions = [Motion::of(&config.experiment)];
     let selection = ClosedLoopSelection {
         evaluator,
-        motion: Motion::of(&config.experiment),
+        motions: &motions,
     };
-    let trained = time(&mut timings, &part, || {
+    let mut trained = time(&mut timings, &part, || {
         train_all(
             &data,
             &split,
             &friction,
-            &config.configs,
+            &paper_configs,
             config.restarts,
             config.train_seed,
             Some(selection),
+            None,
             progress,
         )
     })?;
+    // The x rows: their own identification over the envelope, baselines and training.
+    let x = match &config.extrapolation {
+        Some(x) if !x_configs.is_empty() => Some(time(
+            &mut timings,
+            &format!(
+                "envelope identification, training and selection ({} configurations)",
+                x_configs.len()
+            ),
+            || extrapolation_rows(config, x, &x_configs, evaluator, progress),
+        )?),
+        _ => None,
+    };
+    if let Some(x) = &x {
+        io_csv::write(&out.join("identification-x.csv"), &x.data)?;
+        trained.append(x.trained.clone());
+    }
     let training = trained.summaries;
     let lcurves = trained.lcurves;
     let mut models = vec![
@@ -141,6 +169,10 @@ pub fn run_with(
                 ts: TS,
             }),
         ));
+    }
+    if let Some(x) = &x {
+        models.push(named("mass-x", FeedforwardModel::Mass(x.mass)));
+        models.push(named("friction-x", FeedforwardModel::Friction(x.friction)));
     }
     models.extend(trained.models);
     write_models(&out.join("models"), &models)?;
@@ -160,6 +192,16 @@ pub fn run_with(
     let validation_mae = evaluation.mae.split_off(models.len());
     evaluation.nominal.truncate(models.len());
     let mut results = results(&data, &split, &models, &evaluation.mae);
+    // The x rows' one-step test MSE is on the test block of the data they were fitted on.
+    let test_mse = |name: &str, model: &FeedforwardModel| match &x {
+        Some(x) if is_x(name) => x.data.mse(model, x.split.test.clone()),
+        _ => data.mse(model, split.test.clone()),
+    };
+    for m in models.iter().filter(|m| is_x(&m.name)) {
+        results
+            .mse_n2
+            .insert(m.name.clone(), test_mse(&m.name, &m.model));
+    }
     results.lcurves = lcurves.iter().cloned().collect();
     let certificates: BTreeMap<String, Certificate> = models
         .iter()
@@ -174,7 +216,7 @@ pub fn run_with(
         &results,
         &by_validation,
         &validation_mae,
-        |m| data.mse(m, split.test.clone()),
+        test_mse,
     );
     let traces = evaluation.nominal;
     let path = out.join("results.json");
@@ -199,6 +241,7 @@ pub fn run_with(
     let order = table_order(&config.configs);
     let claims = claims::check(&results);
     let claims_any_size = claims::check_any_size(&results);
+    let claims_extrapolation = crate::extrapolation::claims(&results);
     let text = report::render(&ReportInput {
         evaluator: evaluator.describe(),
         restarts: config.restarts,
@@ -211,6 +254,11 @@ pub fn run_with(
         order: &order,
         claims: &claims,
         claims_any_size: &claims_any_size,
+        claims_extrapolation: &claims_extrapolation,
+        extrapolation: config
+            .extrapolation
+            .filter(|_| x.is_some())
+            .map(|e| e.experiment(&config.experiment).describe()),
         training: &training,
         timings: &timings,
         figures: &figures,
@@ -223,11 +271,61 @@ pub fn run_with(
         order,
         claims,
         claims_any_size,
+        claims_extrapolation,
         training,
         timings,
         figures,
         warnings,
         wall_time: total.elapsed(),
+    })
+}
+
+/// What the x rows were identified on and trained to.
+struct XRows {
+    data: IoData,
+    split: Split,
+    mass: MassFeedforward,
+    friction: FrictionCompensator,
+    trained: Trained,
+}
+
+/// The envelope identification of `x` beside the study's experiment, its least-squares
+/// baselines, and the x configurations trained on it with the envelope's compliance and
+/// selected by closed-loop tracking over the envelope's motions.
+fn extrapolation_rows(
+    config: &StudyConfig,
+    x: &Extrapolation,
+    configs: &[NetworkConfig],
+    evaluator: &dyn Evaluator,
+    progress: &dyn Progress,
+) -> Result<XRows, StudyError> {
+    let experiment = x.experiment(&config.experiment);
+    let data = evaluator.identify(&experiment)?;
+    let split = Split::paper(data.usable());
+    let mass = try_fit_mass(&data, split.train.clone())?;
+    let friction = try_fit_friction(&data, split.train.clone())?;
+    let motions = Extrapolation::selection_motions(&experiment);
+    let selection = ClosedLoopSelection {
+        evaluator,
+        motions: &motions,
+    };
+    let trained = train_all(
+        &data,
+        &split,
+        &friction,
+        configs,
+        config.restarts,
+        config.train_seed,
+        Some(selection),
+        Some(x.compliance()),
+        progress,
+    )?;
+    Ok(XRows {
+        data,
+        split,
+        mass,
+        friction,
+        trained,
     })
 }
 
@@ -254,7 +352,7 @@ fn selection_results(
     results: &StudyResults,
     by_validation: &[NamedModel],
     validation_mae: &[PerReference],
-    test_mse: impl Fn(&FeedforwardModel) -> f64,
+    test_mse: impl Fn(&str, &FeedforwardModel) -> f64,
 ) -> BTreeMap<String, SelectionResult> {
     selections
         .iter()
@@ -272,7 +370,7 @@ fn selection_results(
                 Some(i) => RuleChoice {
                     restart: s.by_validation,
                     nominal_selection_mae_um: s.nominal_mae_um[s.by_validation],
-                    test_mse_n2: test_mse(&by_validation[i].model),
+                    test_mse_n2: test_mse(&s.name, &by_validation[i].model),
                     mae_um: validation_mae[i],
                 },
                 None => RuleChoice {

@@ -56,16 +56,21 @@ pub enum ClaimMethod {
     /// Closed-loop selection, PGNN-I and PGNN-II trained with the stability certificate
     /// imposed (`pgnn1c-*`, `pgnn2c-*`).
     Certified,
+    /// The x rows (`pgnn1x-*`, `pgnn2x-*`: envelope identification, physics compliance),
+    /// checked against both mass-acceleration and both friction compensators (the paper's
+    /// and the envelope data's): per reference the better of each pair stands in for it.
+    Extrapolation,
 }
 
 impl ClaimMethod {
     /// All methods, the paper's first.
-    pub const ALL: [ClaimMethod; 5] = [
+    pub const ALL: [ClaimMethod; 6] = [
         ClaimMethod::Validation,
         ClaimMethod::ClosedLoop,
         ClaimMethod::Regularized,
         ClaimMethod::Orthogonal,
         ClaimMethod::Certified,
+        ClaimMethod::Extrapolation,
     ];
 
     /// For tables.
@@ -76,6 +81,7 @@ impl ClaimMethod {
             ClaimMethod::Regularized => "closed-loop, regularized PGNN-II",
             ClaimMethod::Orthogonal => "closed-loop, orthogonal PGNN-II",
             ClaimMethod::Certified => "closed-loop, certified PGNN-I and PGNN-II",
+            ClaimMethod::Extrapolation => "envelope PGNN-I and PGNN-II (x rows)",
         }
     }
 
@@ -87,6 +93,7 @@ impl ClaimMethod {
             ClaimMethod::Regularized => &[("pgnn2r-", "pgnn2")],
             ClaimMethod::Orthogonal => &[("pgnn2o-", "pgnn2")],
             ClaimMethod::Certified => &[("pgnn1c-", "pgnn1"), ("pgnn2c-", "pgnn2")],
+            ClaimMethod::Extrapolation => &[("pgnn1x-", "pgnn1"), ("pgnn2x-", "pgnn2")],
         }
     }
 
@@ -107,7 +114,10 @@ impl ClaimMethod {
                     v.mse_n2.insert(name.clone(), sel.by_validation.test_mse_n2);
                 }
             }
-            ClaimMethod::Regularized | ClaimMethod::Orthogonal | ClaimMethod::Certified => {
+            ClaimMethod::Regularized
+            | ClaimMethod::Orthogonal
+            | ClaimMethod::Certified
+            | ClaimMethod::Extrapolation => {
                 for &(prefix, kind) in self.stand_ins() {
                     let replacing: Vec<(String, String)> = results
                         .mae_um
@@ -129,6 +139,13 @@ impl ClaimMethod {
                         if let Some(m) = results.mse_n2.get(&from) {
                             v.mse_n2.insert(to, *m);
                         }
+                    }
+                }
+                if self == ClaimMethod::Extrapolation {
+                    // Against both baselines of each kind: per reference the better one.
+                    let b = crate::extrapolation::with_better_baselines(results)?;
+                    for name in ["mass", "friction"] {
+                        v.mae_um.insert(name.into(), b.mae_um[name]);
                     }
                 }
             }

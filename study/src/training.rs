@@ -12,6 +12,7 @@
 
 use pgnn_physics::feedforward::FrictionCompensator;
 use pgnn_physics::identification::{IoData, Split};
+use pgnn_training::compliance::Compliance;
 use pgnn_training::regularization::LCurve;
 use pgnn_training::train::{TrainConfig, Training, train};
 use rayon::prelude::*;
@@ -47,20 +48,21 @@ impl SelectionRule {
 }
 
 /// The closed-loop selection's plant: the evaluator that runs the candidates and the
-/// identification reference they run on.
+/// identification references they run on.
 #[derive(Clone, Copy)]
 pub struct ClosedLoopSelection<'a> {
     /// Runs the candidates.
     pub evaluator: &'a dyn Evaluator,
-    /// The identification reference (one back-and-forth motion of it).
-    pub motion: Motion,
+    /// The identification references (one back-and-forth motion of each; the score is the
+    /// mean of their MAEs): the paper's nominal motion, or the envelope's motions.
+    pub motions: &'a [Motion],
 }
 
 impl std::fmt::Debug for ClosedLoopSelection<'_> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("ClosedLoopSelection")
             .field("evaluator", &self.evaluator.describe())
-            .field("motion", &self.motion)
+            .field("motions", &self.motions)
             .finish()
     }
 }
@@ -113,10 +115,22 @@ pub struct Trained {
     pub lcurves: Vec<(String, LCurve)>,
 }
 
+impl Trained {
+    /// Adds `other`'s configurations after these.
+    pub fn append(&mut self, other: Trained) {
+        self.models.extend(other.models);
+        self.by_validation.extend(other.by_validation);
+        self.summaries.extend(other.summaries);
+        self.selections.extend(other.selections);
+        self.lcurves.extend(other.lcurves);
+    }
+}
+
 /// Trains each of `configs` with `restarts` restarts from initial weights of `seed`, on the
 /// `split` of `data` with the friction compensator `friction` identified on its training
 /// block (the PGNNs' physics layers start from it), and selects one restart of each: by
 /// closed-loop tracking when `closed_loop` gives a plant, else by validation MSE.
+/// `compliance` (the x rows') applies to every configuration.
 #[allow(clippy::too_many_arguments)]
 pub fn train_all(
     data: &IoData,
@@ -126,6 +140,7 @@ pub fn train_all(
     restarts: usize,
     seed: u64,
     closed_loop: Option<ClosedLoopSelection<'_>>,
+    compliance: Option<Compliance>,
     progress: &dyn Progress,
 ) -> Result<Trained, StudyError> {
     progress.start(Stage::Training, configs.len() as u64);
@@ -136,6 +151,7 @@ pub fn train_all(
             restarts,
             regularization: c.method.regularization(),
             certify: c.method.certify(),
+            compliance,
             ..TrainConfig::paper(c.kind, c.activation, c.hidden, seed)
         };
         let stage = Stage::Configuration(&name);
@@ -200,9 +216,13 @@ pub fn select(
                 return Ok(None);
             }
             let model = t.model_file_of(cfg, c.restart);
-            cl.evaluator
-                .score(&format!("{name}-r{}", c.restart), &model, &cl.motion)
-                .map(Some)
+            let mut sum = 0.0;
+            for m in cl.motions {
+                sum += cl
+                    .evaluator
+                    .score(&format!("{name}-r{}", c.restart), &model, m)?;
+            }
+            Ok(Some(sum / cl.motions.len().max(1) as f64))
         })
         .collect::<Result<_, StudyError>>()?;
     Ok(Selection {

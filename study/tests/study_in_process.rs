@@ -317,3 +317,96 @@ fn certified_configurations_train_with_the_certificate_imposed_beside_the_plain_
         "{report}"
     );
 }
+
+#[test]
+fn x_rows_are_identified_over_the_envelope_and_trained_with_its_compliance() {
+    use pgnn_study::extrapolation::Extrapolation;
+    let dir = tempfile::tempdir().unwrap();
+    let pgnn2 = NetworkConfig {
+        kind: Kind::Pgnn2,
+        hidden: 2,
+        activation: Activation::Relu,
+        method: Method::Plain,
+    };
+    let x = Extrapolation {
+        levels: 2,
+        rounds: 1,
+        ..Extrapolation::paper()
+    };
+    let config = StudyConfig {
+        configs: vec![pgnn2],
+        restarts: 1,
+        ..StudyConfig::paper(dir.path(), Simulation::InProcess(PlantParams::default()))
+    }
+    .with_extrapolation(x);
+    assert_eq!(config.configs.len(), 9);
+    // One network of each kind the claims read, to keep the test short.
+    let of = |kind: Kind, method: Method| NetworkConfig {
+        kind,
+        method,
+        ..pgnn2
+    };
+    let config = StudyConfig {
+        configs: vec![
+            of(Kind::Nnarx, Method::Plain),
+            pgnn2,
+            of(Kind::Pgnn1, Method::Extrapolation),
+            of(Kind::Pgnn2, Method::Extrapolation),
+        ],
+        ..config
+    };
+    let outcome = run(&config, &pgnn_study::Silent).unwrap();
+    assert_eq!(
+        outcome.order,
+        [
+            "none",
+            "mass",
+            "friction",
+            "ideal",
+            "mass-x",
+            "friction-x",
+            "nnarx-n2-relu",
+            "pgnn2-n2-relu",
+            "pgnn1x-n2-relu",
+            "pgnn2x-n2-relu"
+        ]
+    );
+    // The envelope data: one round of its two motions, written beside the paper's.
+    let expected = x.experiment(&config.experiment);
+    let data =
+        pgnn_physics::identification::run_experiment(&PlantParams::default(), &expected).unwrap();
+    let written = pgnn_study::io_csv::read(&dir.path().join("identification-x.csv")).unwrap();
+    assert_eq!(written.u, data.u);
+    // Its baselines are fitted on it, not on the paper's data.
+    let split = pgnn_physics::identification::Split::paper(data.usable());
+    let friction_x = pgnn_physics::identification::fit_friction(&data, split.train.clone());
+    let file = FeedforwardModel::read(&dir.path().join("models/friction-x.json")).unwrap();
+    assert_eq!(file, FeedforwardModel::Friction(friction_x));
+    // The x model records its compliance and was trained on the envelope data.
+    let m = FeedforwardModel::read(&dir.path().join("models/pgnn2x-n2-relu.json")).unwrap();
+    let FeedforwardModel::Pgnn2(learned) = m else {
+        panic!("a PGNN-II")
+    };
+    let c = learned.training.compliance.expect("recorded");
+    assert_eq!((c.gamma_envelope, c.envelope_velocity), (0.1, 0.25));
+    assert_eq!(
+        learned.training.data_hash,
+        pgnn_training::train::data_hash(&data)
+    );
+    // Its claims are read beside the paper's, and the report shows them.
+    assert_eq!(outcome.claims_extrapolation.len(), 4);
+    let report = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
+    assert!(
+        report.contains("### Off the training motion: the x rows"),
+        "{report}"
+    );
+    assert!(
+        report.contains("1 rounds of the envelope motions (0.25 m/s 20 m/s^2; 0.125 m/s 10 m/s^2)")
+    );
+    let r = &outcome.results;
+    assert!(r.mae_um["pgnn2x-n2-relu"].fast.is_finite());
+    assert_eq!(
+        r.mse_n2["friction-x"],
+        data.mse(&friction_x, split.test.clone())
+    );
+}

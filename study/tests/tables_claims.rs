@@ -158,3 +158,64 @@ fn a_diverged_run_is_diverged_in_table_iii_null_in_json_and_loses_every_claim() 
     // A diverged NNARX does not change the verdicts: it is worse than everything.
     assert_eq!(check(&r), check(&results()));
 }
+
+/// [`results`] with x rows: envelope baselines and envelope PGNNs.
+fn results_with_x(friction_x_fast: f64) -> StudyResults {
+    let mut r = results();
+    let x = [
+        ("mass-x", per(238.5, 1056.5, 51.1)),
+        ("friction-x", per(9.7, friction_x_fast, 4.1)),
+        ("pgnn1x-n2-relu", per(4.2, 3.8, 3.3)),
+        ("pgnn1x-n2-tanh", per(4.5, 5.6, 3.5)),
+        ("pgnn2x-n2-relu", per(4.1, 4.7, 3.3)),
+        ("pgnn2x-n2-tanh", per(4.8, 6.7, 4.1)),
+    ];
+    for (name, m) in x {
+        r.mae_um.insert(name.into(), m);
+        r.mse_n2.insert(name.into(), 1.0 + m.nominal);
+    }
+    r
+}
+
+#[test]
+fn the_x_rows_claims_take_the_envelope_pgnns_and_the_better_of_both_baselines() {
+    use pgnn_study::extrapolation::{claims, with_better_baselines};
+    use pgnn_study::seeds::ClaimMethod;
+    // "PGNN-I" and "PGNN-II" are the x rows' best n = 2 on the nominal reference.
+    let r = results_with_x(8.0);
+    let b = with_better_baselines(&r).unwrap();
+    // Per reference the better of friction (9.5, 11.9, 4.3) and friction-x (9.7, 8.0, 4.1).
+    assert_eq!(b.mae_um["friction"], per(9.5, 8.0, 4.1));
+    assert_eq!(b.mae_um["mass"], per(238.0, 1056.0, 51.0));
+    let c = claims(&r);
+    assert_eq!(c.len(), 4);
+    assert!(c.iter().all(|c| c.holds), "{c:#?}");
+    assert!(c[0].detail.contains("pgnn1x-n2-relu") && c[0].detail.contains("pgnn2x-n2-relu"));
+    assert!(
+        c[2].detail.contains("fast: friction 8.000"),
+        "{}",
+        c[2].detail
+    );
+    // A friction-x that tracks the fast reference better than pgnn2x-n2-relu's 4.7 um
+    // (though worse than pgnn1x's 3.8) breaks the claim, although both beat the paper's
+    // friction compensator.
+    let c = claims(&results_with_x(4.5));
+    assert!(!c[2].holds, "{}", c[2].detail);
+    assert!(c[0].holds && c[1].holds && c[3].holds);
+    // The seeds' reading gives the same verdicts.
+    let v = ClaimMethod::Extrapolation
+        .view(&results_with_x(4.5))
+        .unwrap();
+    let seeds: Vec<bool> = check(&v).iter().map(|c| c.holds).collect();
+    assert_eq!(seeds, [true, true, false, true]);
+    // Without x rows there is nothing to read.
+    assert!(claims(&results()).is_empty());
+    assert!(ClaimMethod::Extrapolation.view(&results()).is_none());
+    // Their names, labels and table order.
+    let order = table_order(&pgnn_study::models::extrapolation_configs());
+    assert_eq!(&order[4..6], ["mass-x", "friction-x"]);
+    assert_eq!(order[6], "pgnn1x-n2-relu");
+    assert_eq!(label("pgnn2x-n4-tanh"), "envelope PGNN-II n4 tanh");
+    assert_eq!(label("friction-x"), "friction compensator (envelope data)");
+    assert_eq!(table_order(&paper_configs()).len(), 16);
+}

@@ -7,6 +7,7 @@ use std::path::PathBuf;
 
 use pgnn_physics::identification::ExperimentConfig;
 use pgnn_physics::params::PlantParams;
+use pgnn_study::extrapolation::Extrapolation;
 use pgnn_study::{Simulation, StudyConfig};
 
 /// Arguments of `pgnn reproduce`.
@@ -41,6 +42,12 @@ pub struct Args {
     /// in u(t-1) of at most 0.99, SPEC 6c), beside the others (beyond the paper).
     #[arg(long)]
     pub certify: bool,
+    /// Add the x rows (pgnn1x-*, pgnn2x-*, mass-x, friction-x; beyond the paper): identified
+    /// over the envelope the study declares for the paper's motor (0.25 m/s, 20 m/s^2, the
+    /// 0.05 m stroke) and trained with physics compliance on its grid; their claims beside
+    /// the paper's (docs/extrapolation.md).
+    #[arg(long)]
+    pub extrapolation: bool,
     /// Simulate in process instead of through the FMUs and the master.
     #[arg(long)]
     pub in_process: bool,
@@ -82,8 +89,13 @@ pub fn config(args: &Args) -> Result<StudyConfig, String> {
     } else {
         config
     };
-    Ok(if args.certify {
+    let config = if args.certify {
         config.certified()
+    } else {
+        config
+    };
+    Ok(if args.extrapolation {
+        config.with_extrapolation(Extrapolation::paper())
     } else {
         config
     })

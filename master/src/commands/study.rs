@@ -6,8 +6,10 @@
 
 use std::path::PathBuf;
 
+use pgnn_physics::envelope::Envelope;
 use pgnn_physics::identification::ExperimentConfig;
 use pgnn_study::claims::Claim;
+use pgnn_study::extrapolation::Extrapolation;
 use pgnn_study::seeds::{SeedPair, render, run_seeds};
 use pgnn_study::{Simulation, StudyConfig, StudyOutcome, inspect_plant};
 
@@ -50,6 +52,26 @@ pub struct Args {
     /// in u(t-1) of at most 0.99, SPEC 6c), beside the others (beyond the paper).
     #[arg(long)]
     pub certify: bool,
+    /// Add the x rows (pgnn1x-*, pgnn2x-*, mass-x, friction-x): identified over the
+    /// operating envelope (--envelope-velocity, --envelope-acceleration, optionally
+    /// --envelope-position; default the identification motion's stroke) and trained with
+    /// physics compliance on its grid (docs/extrapolation.md).
+    #[arg(long)]
+    pub extrapolation: bool,
+    /// The machine's speed limit [m/s], with --extrapolation.
+    #[arg(long)]
+    pub envelope_velocity: Option<f64>,
+    /// The machine's acceleration limit [m/s^2], with --extrapolation.
+    #[arg(long)]
+    pub envelope_acceleration: Option<f64>,
+    /// The stroke `MIN,MAX` [m], with --extrapolation.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        num_args = 2,
+        allow_negative_numbers = true
+    )]
+    pub envelope_position: Option<Vec<f64>>,
     /// The controller FMU (from `cargo xtask fmu`).
     #[arg(long, default_value = DEFAULT_CONTROLLER)]
     pub controller: PathBuf,
@@ -85,11 +107,16 @@ pub fn config(args: &Args) -> Result<StudyConfig, Box<dyn std::error::Error>> {
     let base = StudyConfig::plant(&args.out, simulation, feedback);
     let base = if args.extended { base.extended() } else { base };
     let base = if args.certify { base.certified() } else { base };
+    let experiment = ExperimentConfig {
+        feedback,
+        ..ExperimentConfig::paper(args.seed)
+    };
+    let base = match envelope(args, &experiment)? {
+        Some(e) => base.with_extrapolation(Extrapolation::with_envelope(e)),
+        None => base,
+    };
     Ok(StudyConfig {
-        experiment: ExperimentConfig {
-            feedback,
-            ..ExperimentConfig::paper(args.seed)
-        },
+        experiment,
         restarts: restarts(args.restarts, args.quick),
         train_seed: args.train_seed,
         quick: args.quick,
@@ -97,6 +124,38 @@ pub fn config(args: &Args) -> Result<StudyConfig, Box<dyn std::error::Error>> {
         ideal: ports.true_params,
         ..base
     })
+}
+
+/// The envelope `--extrapolation` declares (`None` without it); the stroke defaults to
+/// the identification motion's, `0 .. distance`.
+fn envelope(
+    args: &Args,
+    experiment: &ExperimentConfig,
+) -> Result<Option<Envelope>, Box<dyn std::error::Error>> {
+    let given = args.envelope_velocity.is_some()
+        || args.envelope_acceleration.is_some()
+        || args.envelope_position.is_some();
+    if !args.extrapolation {
+        if given {
+            return Err("--envelope-* go with --extrapolation".into());
+        }
+        return Ok(None);
+    }
+    let (Some(velocity), Some(acceleration)) = (args.envelope_velocity, args.envelope_acceleration)
+    else {
+        return Err("--extrapolation needs the machine's operating envelope: --envelope-velocity V --envelope-acceleration A (its limits, not the data's)".into());
+    };
+    let position = match args.envelope_position.as_deref() {
+        Some([lo, hi]) => [*lo, *hi],
+        _ => [0.0, experiment.cycle()?.motion().distance()],
+    };
+    let e = Envelope {
+        velocity,
+        acceleration,
+        position,
+    };
+    e.validate()?;
+    Ok(Some(e))
 }
 
 /// Runs the study `config` with progress bars, then prints Tables II and III and the
@@ -169,6 +228,12 @@ fn print(outcome: &StudyOutcome, config: &StudyConfig) {
     print_claims(&outcome.claims, true);
     println!("Stricter reading (best nominal configuration of each kind over n = 2 and 4):");
     print_claims(&outcome.claims_any_size, false);
+    if !outcome.claims_extrapolation.is_empty() {
+        println!(
+            "With the x rows (envelope identification and physics compliance; against both friction compensators):"
+        );
+        print_claims(&outcome.claims_extrapolation, true);
+    }
     println!(
         "\nwall time {:.1} s; report, results, models and figures in {}",
         outcome.wall_time.as_secs_f64(),

@@ -62,7 +62,7 @@ impl PlantSelection {
     ) -> Result<Selection, Box<dyn std::error::Error>> {
         let cl = ClosedLoopSelection {
             evaluator: &self.sim,
-            motion: self.motion,
+            motions: std::slice::from_ref(&self.motion),
         };
         let selection = select(name, training, config, Some(cl))?;
         training.selected = selection.selected();
