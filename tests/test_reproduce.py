@@ -94,7 +94,7 @@ def test_the_run_writes_report_models_fmus_and_figures(runs):
     assert not list((d / "fmus" / "candidates").glob("*.json")), "candidates' model files are removed"
     assert (d / "models" / "pgnn2-n2-tanh.json").exists()
     assert (d / "fmus" / "PgnnController-pgnn2-n2-tanh.fmu").exists()
-    for fig in ("feedforward_nominal.png", "tracking_errors_nominal.png", "nnarx_constant_velocity.png"):
+    for fig in ("feedforward_nominal.png", "tracking_errors_nominal.png", "tracking_errors.png", "nnarx_constant_velocity.png"):
         assert (d / fig).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", fig
 
 

@@ -13,9 +13,10 @@ use crate::models::NamedModel;
 use crate::progress::{Progress, Stage};
 use crate::results::PerReference;
 
-/// One closed-loop run: model index, reference, MAE [um], the trace if nominal, and why it
-/// was stopped if it diverged.
-type Run = (usize, Preset, f64, Option<Trace>, Option<String>);
+/// One closed-loop run: model index, reference, MAE [um], the trace if nominal, the
+/// tracking error (empty if it diverged), and why it was stopped if it diverged. Only the
+/// error of the other references is kept: their traces are up to four times as long.
+type Run = (usize, Preset, f64, Option<Trace>, Vec<f64>, Option<String>);
 
 /// What the closed-loop runs gave, in model order.
 #[derive(Debug, Clone, Default)]
@@ -24,6 +25,9 @@ pub struct Evaluation {
     pub mae: Vec<PerReference>,
     /// The nominal traces (empty for a run that diverged).
     pub nominal: Vec<Trace>,
+    /// The tracking errors `e` [m] on the references of `Preset::ALL`, in that order
+    /// (empty for a run that diverged).
+    pub errors: Vec<[Vec<f64>; 3]>,
     /// One line per diverged run: the model, the reference, and the error.
     pub diverged: Vec<String>,
 }
@@ -63,7 +67,8 @@ pub fn evaluate(
                 ),
                 Err(e) => return Err(e),
             };
-            Ok((i, p, mae, (p == Preset::Nominal).then_some(trace), note))
+            let e = trace.e.clone();
+            Ok((i, p, mae, (p == Preset::Nominal).then_some(trace), e, note))
         })
         .collect();
     progress.finish(Stage::Evaluation);
@@ -76,15 +81,18 @@ pub fn evaluate(
         models.len()
     ];
     let mut nominal: Vec<Option<Trace>> = vec![None; models.len()];
+    let mut errors: Vec<[Vec<f64>; 3]> = vec![Default::default(); models.len()];
     let mut diverged = Vec::new();
     for run in runs {
-        let (i, p, m, trace, note) = run?;
+        let (i, p, m, trace, e, note) = run?;
         diverged.extend(note);
         match p {
             Preset::Nominal => mae[i].nominal = m,
             Preset::Fast => mae[i].fast = m,
             Preset::Slow => mae[i].slow = m,
         }
+        let k = Preset::ALL.iter().position(|&q| q == p).expect("a preset");
+        errors[i][k] = e;
         if let Some(t) = trace {
             nominal[i] = Some(t);
         }
@@ -95,6 +103,7 @@ pub fn evaluate(
             .into_iter()
             .map(|t| t.expect("every model ran nominal"))
             .collect(),
+        errors,
         diverged,
     })
 }

@@ -5,6 +5,7 @@
 use std::path::Path;
 
 use pgnn_physics::closed_loop::Trace;
+use pgnn_physics::trajectory::Preset;
 
 use crate::claims;
 use crate::models::{NamedModel, label};
@@ -104,6 +105,72 @@ pub fn write_figures(
         figs.push(("nnarx_constant_velocity.png".into(), "NNARX feedforward at constant velocity beside the friction compensator (paper Fig. 3): at constant velocity the force must have the sign of the velocity.".into()));
     }
     Ok(figs)
+}
+
+/// `tracking_errors.png`: the tracking error on each of the three references (one panel
+/// each) of the friction compensators and the best n = 2 PGNN of each kind, the x rows'
+/// included: the models the claims compare, at their own scale (mass-acceleration's and
+/// NNARX's errors, hundreds of times larger, are left out). `errors[i]` are model `i`'s
+/// errors [m] on `Preset::ALL`, sampled at `ts`; a diverged run (empty) is left out.
+pub fn write_tracking_errors(
+    dir: &Path,
+    models: &[NamedModel],
+    errors: &[[Vec<f64>; 3]],
+    results: &StudyResults,
+    ts: f64,
+) -> Result<Figure, String> {
+    let idx = |name: &str| models.iter().position(|m| m.name == name);
+    let mut shown: Vec<usize> = ["friction", "friction-x"]
+        .iter()
+        .filter_map(|n| idx(n))
+        .collect();
+    for kind in ["pgnn1", "pgnn2", "pgnn1x", "pgnn2x"] {
+        if let Some(i) = claims::best_of(results, kind).and_then(|b| idx(&b)) {
+            shown.push(i);
+        }
+    }
+    let labels: Vec<String> = shown.iter().map(|&i| label(&models[i].name)).collect();
+    let mut data: Vec<Vec<(Vec<f64>, Vec<f64>)>> = Vec::new();
+    for k in 0..Preset::ALL.len() {
+        data.push(
+            shown
+                .iter()
+                .map(|&i| {
+                    let e = &errors[i][k];
+                    let t = (0..e.len()).map(|n| n as f64 * ts).collect();
+                    (t, e.iter().map(|x| x * 1e6).collect())
+                })
+                .collect(),
+        );
+    }
+    let y_labels: Vec<String> = Preset::ALL
+        .iter()
+        .map(|p| format!("e [um], {}", p.name()))
+        .collect();
+    let panels: Vec<(&str, Vec<Series<'_>>)> = y_labels
+        .iter()
+        .zip(&data)
+        .map(|(y, per_model)| {
+            let series = labels
+                .iter()
+                .zip(per_model)
+                .filter(|(_, (t, _))| !t.is_empty())
+                .map(|(n, (t, e))| (n.as_str(), &t[..], &e[..]))
+                .collect();
+            (y.as_str(), series)
+        })
+        .collect();
+    let file = "tracking_errors.png";
+    plot::panels(
+        &dir.join(file),
+        "Tracking error of the friction compensators and the PGNNs on the three references",
+        "time [s]",
+        &panels,
+    )?;
+    Ok((
+        file.into(),
+        "Tracking errors on the nominal, fast and slow references of the friction compensator(s) and the best n = 2 PGNN of each kind (the claims' models), at their own scale.".into(),
+    ))
 }
 
 /// The L-curve of each regularized configuration (data fit against regularization over

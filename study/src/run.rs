@@ -21,7 +21,7 @@ use crate::error::StudyError;
 use crate::evaluation::evaluate;
 use crate::evaluator::{Evaluator, InProcess};
 use crate::extrapolation::{Extrapolation, is_x};
-use crate::figures::{Figure, write_figures, write_lcurves};
+use crate::figures::{Figure, write_figures, write_lcurves, write_tracking_errors};
 use crate::io_csv;
 use crate::models::{Method, NetworkConfig};
 use crate::models::{NamedModel, table_order};
@@ -191,6 +191,7 @@ pub fn run_with(
     })?;
     let validation_mae = evaluation.mae.split_off(models.len());
     evaluation.nominal.truncate(models.len());
+    evaluation.errors.truncate(models.len());
     let mut results = results(&data, &split, &models, &evaluation.mae);
     // The x rows' one-step test MSE is on the test block of the data they were fitted on.
     let test_mse = |name: &str, model: &FeedforwardModel| match &x {
@@ -230,6 +231,10 @@ pub fn run_with(
         .collect();
     let figures = time(&mut timings, "figures", || {
         let mut f = figures_or_warning(out, &models, &traces, &results, &mut warnings);
+        match write_tracking_errors(out, &models, &evaluation.errors, &results, TS) {
+            Ok(more) => f.push(more),
+            Err(e) => warnings.push(e),
+        }
         match write_lcurves(out, &lcurves) {
             Ok(more) => f.extend(more),
             Err(e) => warnings.push(e),

@@ -405,6 +405,18 @@ fn x_rows_are_identified_over_the_envelope_and_trained_with_its_compliance() {
     );
     let r = &outcome.results;
     assert!(r.mae_um["pgnn2x-n2-relu"].fast.is_finite());
+    // The figure of the three references at the scale of the claims' models.
+    if outcome.warnings.is_empty() {
+        assert!(
+            outcome
+                .figures
+                .iter()
+                .any(|(f, _)| f == "tracking_errors.png"),
+            "{:?}",
+            outcome.figures
+        );
+        assert!(dir.path().join("tracking_errors.png").exists());
+    }
     assert_eq!(
         r.mse_n2["friction-x"],
         data.mse(&friction_x, split.test.clone())
