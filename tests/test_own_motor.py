@@ -24,6 +24,7 @@ import pytest
 from cosim_tools import NOMINAL_CYCLE, build_motor8, fmpy_plant_loop, read_csv
 
 FEEDBACK = ["--mass", "8", "--fb-bandwidth", "20"]
+ENVELOPE = ["--extrapolation", "--envelope-velocity", "0.25", "--envelope-acceleration", "20"]
 GAIN = 8 * (2 * math.pi * 20) ** 2 / 3  # N/m
 TIMEOUT = 120  # s: every refusal comes in seconds; a hang fails the test
 
@@ -72,9 +73,10 @@ def chain(pgnn, fmus, motor8, tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def study(pgnn, fmus, motor8, tmp_path_factory):
-    """`pgnn study --quick` on Motor8, once for every test that needs it."""
+    """`pgnn study --quick --extrapolation` on Motor8 (its envelope declared as 0.25 m/s and
+    20 m/s^2), once for every test that needs it."""
     d = tmp_path_factory.mktemp("study")
-    stdout = run(pgnn, "study", "--plant", motor8, *FEEDBACK, "--quick", "--out", d).stdout
+    stdout = run(pgnn, "study", "--plant", motor8, *FEEDBACK, "--quick", *ENVELOPE, "--out", d).stdout
     return d, stdout, json.loads((d / "results.json").read_text())
 
 
@@ -217,8 +219,8 @@ def test_train_refuses_plant_options_without_a_plant_and_data_of_another_sample_
 
 def test_the_study_writes_what_reproduce_writes_without_the_ideal_feedforward(study):
     d, stdout, results = study
-    configs = [f"{k}-n{n}-{a}" for k in ("nnarx", "pgnn1", "pgnn2") for n in (2, 4) for a in ("relu", "tanh")]
-    models = ["none", "mass", "friction", *configs]
+    configs = [f"{k}-n{n}-{a}" for k in ("nnarx", "pgnn1", "pgnn2", "pgnn1x", "pgnn2x") for n in (2, 4) for a in ("relu", "tanh")]
+    models = ["none", "mass", "friction", "mass-x", "friction-x", *configs]
     assert sorted(results["mae_um"]) == sorted(models)
     assert sorted(results["mse_n2"]) == sorted(models)
     for m in models:
@@ -247,6 +249,17 @@ def test_pgnn2_beats_the_friction_compensator_on_the_nominal_reference(study, ch
     assert chain["eval"]["mae_um"]["nominal"] < 0.9 * mae["friction"]["nominal"]
     # And the friction compensator beats no feedforward by far.
     assert mae["friction"]["nominal"] < 0.5 * mae["none"]["nominal"]
+
+
+def test_the_x_rows_beat_both_friction_compensators_on_all_three_references(study):
+    _, stdout, results = study
+    mae = results["mae_um"]
+    for kind in ("pgnn1x", "pgnn2x"):
+        best = min((n for n in mae if n.startswith(f"{kind}-n2-")), key=lambda n: mae[n]["nominal"])
+        for ref in ("nominal", "fast", "slow"):
+            for friction in ("friction", "friction-x"):
+                assert mae[best][ref] < mae[friction][ref], (best, ref, friction, mae[best], mae[friction])
+    assert "With the x rows" in stdout
 
 
 def test_pgnn_evaluate_of_a_study_fmu_gives_its_results_json_entry(pgnn, study, motor8, tmp_path):
