@@ -156,6 +156,14 @@ impl FeedforwardModel {
         }
     }
 
+    /// The learned model, to amend its training record (`None` for the baselines).
+    pub fn learned_mut(&mut self) -> Option<&mut LearnedModel> {
+        match self {
+            Self::Nnarx(m) | Self::Pgnn1(m) | Self::Pgnn2(m) => Some(m),
+            _ => None,
+        }
+    }
+
     /// The network of a learned model.
     pub fn network(&self) -> Option<&Network> {
         match self {

@@ -18,12 +18,38 @@ use crate::results::StudyResults;
 pub struct Extrapolation {
     /// The operating envelope: the identification motions' limits and the compliance grid.
     pub envelope: Envelope,
-    /// Identification motions per round, `V / 2^k` with `A / 2^k` (k = 0 .. levels - 1).
+    /// Identification motions per round, `V / 2^k` with `A / 2^k` (k = 0 .. levels - 1);
+    /// 0 keeps the paper's identification (compliance alone, for comparison).
     pub levels: u32,
     /// Rounds of the motions.
     pub rounds: u64,
     /// `gamma_ZE` of the compliance on the envelope's grid.
-    pub gamma_envelope: f64,
+    pub gamma: Gamma,
+}
+
+/// How `gamma_ZE` is chosen.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Gamma {
+    /// This value.
+    Fixed(f64),
+    /// Per configuration, each of [`GAMMAS`] trained, and the one whose selected restart
+    /// tracks the envelope's motions best in closed loop (the selection's own score) kept.
+    ClosedLoop,
+}
+
+/// The `gamma_ZE` values [`Gamma::ClosedLoop`] chooses among: one decade either side of
+/// 0.1, where the grid's mean square counts a tenth of the data's (larger values let the
+/// grid dominate the first epochs, docs/extrapolation.md).
+pub const GAMMAS: [f64; 3] = [0.01, 0.1, 1.0];
+
+impl Gamma {
+    /// The values to train with.
+    pub fn values(self) -> Vec<f64> {
+        match self {
+            Gamma::Fixed(g) => vec![g],
+            Gamma::ClosedLoop => GAMMAS.to_vec(),
+        }
+    }
 }
 
 impl Extrapolation {
@@ -49,13 +75,16 @@ impl Extrapolation {
             envelope,
             levels: 4,
             rounds: 2,
-            gamma_envelope: 0.1,
+            gamma: Gamma::Fixed(0.1),
         }
     }
 
     /// The envelope identification experiment beside `paper` (its seed, dither, feedback,
     /// sample time, and the jerk of its reference).
     pub fn experiment(&self, paper: &ExperimentConfig) -> ExperimentConfig {
+        if self.levels == 0 {
+            return paper.clone();
+        }
         let jerk = paper
             .custom
             .map_or(Preset::Nominal.limits().jerk, |l| l.jerk);
@@ -67,11 +96,11 @@ impl Extrapolation {
         }
     }
 
-    /// The compliance the x rows are trained with.
-    pub fn compliance(&self) -> Compliance {
+    /// The compliance the x rows are trained with at `gamma_ZE = gamma`.
+    pub fn compliance(&self, gamma: f64) -> Compliance {
         Compliance {
             gamma_data: 0.0,
-            gamma_envelope: self.gamma_envelope,
+            gamma_envelope: gamma,
             envelope: self.envelope,
         }
     }

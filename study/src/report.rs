@@ -197,6 +197,7 @@ pub fn render(r: &ReportInput<'_>) -> String {
         for c in r.claims_extrapolation {
             line(&mut s, c);
         }
+        gamma_choices(&mut s, r.results);
     }
     selection_rules(&mut s, r.results);
     certificates(&mut s, r.certificates, r.order);
@@ -262,8 +263,8 @@ fn selection_rules(s: &mut String, results: &StudyResults) {
         "## Selection rules\n\n\
          Per configuration, the restart each rule selects among the candidates passing the guard, and how that model \
          then tracks. The closed-loop rule runs each candidate in closed loop on the identification reference (nominal, \
-         no dither) and keeps the lowest MAE; it never sees the fast and slow references. The tables above show the \
-         rule marked in force.\n\n\
+         no dither; for the x rows each of the envelope's motions, scored by the mean MAE) and keeps the lowest MAE; it \
+         never sees the fast and slow references. The tables above show the rule marked in force.\n\n\
          | configuration | rule | restart | test MSE [N^2] | nominal [um] | fast [um] | slow [um] |\n\
          |---|---|---:|---:|---:|---:|---:|"
     );
@@ -377,4 +378,45 @@ fn beyond_the_paper(s: &mut String, results: &StudyResults) {
         }
         let _ = writeln!(s);
     }
+}
+
+/// The x rows' `gamma_ZE`: the value trained with, and with several values the selected
+/// restart's closed-loop score over the envelope's motions at each.
+fn gamma_choices(s: &mut String, results: &StudyResults) {
+    if results.gamma.is_empty() {
+        return;
+    }
+    let gammas = &results.gamma.values().next().expect("not empty").gammas;
+    let _ = write!(
+        s,
+        "\nPhysics compliance of the x rows, `gamma_ZE`{}:\n\n| configuration | gamma_ZE |",
+        if gammas.len() > 1 {
+            " (the value whose selected restart tracks the envelope's motions best; score = mean MAE over them)"
+        } else {
+            ""
+        }
+    );
+    for g in gammas.iter().filter(|_| gammas.len() > 1) {
+        let _ = write!(s, " score at {g} [um] |");
+    }
+    let _ = write!(s, "\n|---|---:|");
+    for _ in gammas.iter().filter(|_| gammas.len() > 1) {
+        let _ = write!(s, "---:|");
+    }
+    let _ = writeln!(s);
+    for (name, c) in &results.gamma {
+        let _ = write!(s, "| {} | {} |", label(name), c.chosen);
+        for score in c.scores_um.iter().filter(|_| gammas.len() > 1) {
+            match score {
+                Some(x) => {
+                    let _ = write!(s, " {x:.3} |");
+                }
+                None => {
+                    let _ = write!(s, " - |");
+                }
+            }
+        }
+        let _ = writeln!(s);
+    }
+    let _ = writeln!(s);
 }

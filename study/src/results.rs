@@ -89,4 +89,19 @@ pub struct StudyResults {
     /// ones (extended study).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub drift: Option<Drift>,
+    /// Per x configuration, the `gamma_ZE` values trained and chosen (`--extrapolation`).
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    pub gamma: BTreeMap<String, GammaChoice>,
+}
+
+/// How an x configuration's `gamma_ZE` was chosen: the closed-loop score over the
+/// envelope's motions of the restart selected at each value, and the value kept.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GammaChoice {
+    /// The values trained.
+    pub gammas: Vec<f64>,
+    /// The selected restart's closed-loop score [um] at each (`None`: no restart scored).
+    pub scores_um: Vec<Option<f64>>,
+    /// The value kept.
+    pub chosen: f64,
 }

@@ -29,9 +29,9 @@ use crate::motion::Motion;
 use crate::progress::Progress;
 use crate::report::{self, ReportInput, TrainingSummary};
 use crate::results::StudyResults;
-use crate::results::{PerReference, RuleChoice, SelectionResult};
+use crate::results::{GammaChoice, PerReference, RuleChoice, SelectionResult};
 use crate::tables::{table_ii, table_iii};
-use crate::training::{ClosedLoopSelection, Selection, Trained, train_all};
+use crate::training::{ClosedLoopSelection, Selection, Trained, lowest, train_all};
 
 /// What a study run found and wrote.
 #[derive(Debug, Clone)]
@@ -204,6 +204,9 @@ pub fn run_with(
             .insert(m.name.clone(), test_mse(&m.name, &m.model));
     }
     results.lcurves = lcurves.iter().cloned().collect();
+    if let Some(x) = &x {
+        results.gamma = x.gamma.clone();
+    }
     let certificates: BTreeMap<String, Certificate> = models
         .iter()
         .map(|m| (m.name.clone(), m.model.certificate()))
@@ -292,6 +295,7 @@ struct XRows {
     mass: MassFeedforward,
     friction: FrictionCompensator,
     trained: Trained,
+    gamma: BTreeMap<String, GammaChoice>,
 }
 
 /// The envelope identification of `x` beside the study's experiment, its least-squares
@@ -314,23 +318,53 @@ fn extrapolation_rows(
         evaluator,
         motions: &motions,
     };
-    let trained = train_all(
-        &data,
-        &split,
-        &friction,
-        configs,
-        config.restarts,
-        config.train_seed,
-        Some(selection),
-        Some(x.compliance()),
-        progress,
-    )?;
+    // One training of every configuration per gamma; per configuration the gamma whose
+    // selected restart scores best (the first on a tie, or without any score).
+    let gammas = x.gamma.values();
+    let per_gamma = gammas
+        .iter()
+        .map(|&g| {
+            train_all(
+                &data,
+                &split,
+                &friction,
+                configs,
+                config.restarts,
+                config.train_seed,
+                Some(selection),
+                Some(x.compliance(g)),
+                progress,
+            )
+        })
+        .collect::<Result<Vec<Trained>, StudyError>>()?;
+    let mut trained = Trained::default();
+    let mut choices = BTreeMap::new();
+    for (i, c) in configs.iter().enumerate() {
+        let scores: Vec<Option<f64>> = per_gamma.iter().map(|t| t.selected_score(i)).collect();
+        let k = lowest(&scores).unwrap_or(0);
+        trained.append(per_gamma[k].configuration(i));
+        choices.insert(
+            c.name(),
+            GammaChoice {
+                gammas: gammas.clone(),
+                scores_um: scores,
+                chosen: gammas[k],
+            },
+        );
+    }
+    // The model files say what they were identified on (their data hash is of these data).
+    for m in trained.models.iter_mut().chain(&mut trained.by_validation) {
+        if let Some(learned) = m.model.learned_mut() {
+            learned.training.identification = Some(experiment.describe());
+        }
+    }
     Ok(XRows {
         data,
         split,
         mass,
         friction,
         trained,
+        gamma: choices,
     })
 }
 

@@ -116,6 +116,35 @@ pub struct Trained {
 }
 
 impl Trained {
+    /// Configuration `i` alone (its model, its validation rule's model if the rules
+    /// differ, summary, selection and L-curve).
+    pub fn configuration(&self, i: usize) -> Trained {
+        let name = &self.models[i].name;
+        Trained {
+            models: vec![self.models[i].clone()],
+            by_validation: self
+                .by_validation
+                .iter()
+                .filter(|m| &m.name == name)
+                .cloned()
+                .collect(),
+            summaries: vec![self.summaries[i].clone()],
+            selections: vec![self.selections[i].clone()],
+            lcurves: self
+                .lcurves
+                .iter()
+                .filter(|(n, _)| n == name)
+                .cloned()
+                .collect(),
+        }
+    }
+
+    /// The closed-loop score of configuration `i`'s selected restart (`None` without one).
+    pub fn selected_score(&self, i: usize) -> Option<f64> {
+        let s = &self.selections[i];
+        s.nominal_mae_um.get(s.selected()).copied().flatten()
+    }
+
     /// Adds `other`'s configurations after these.
     pub fn append(&mut self, other: Trained) {
         self.models.extend(other.models);

@@ -422,3 +422,60 @@ fn x_rows_are_identified_over_the_envelope_and_trained_with_its_compliance() {
         data.mse(&friction_x, split.test.clone())
     );
 }
+
+#[test]
+fn the_closed_loop_gamma_rule_keeps_the_value_whose_selected_restart_scores_best() {
+    use pgnn_study::extrapolation::{Extrapolation, GAMMAS, Gamma};
+    let dir = tempfile::tempdir().unwrap();
+    let x = Extrapolation {
+        levels: 2,
+        rounds: 1,
+        gamma: Gamma::ClosedLoop,
+        ..Extrapolation::paper()
+    };
+    let pgnn2x = NetworkConfig {
+        kind: Kind::Pgnn2,
+        hidden: 2,
+        activation: Activation::Tanh,
+        method: Method::Extrapolation,
+    };
+    let config = StudyConfig {
+        configs: vec![pgnn2x],
+        restarts: 2,
+        extrapolation: Some(x),
+        ..StudyConfig::paper(dir.path(), Simulation::InProcess(PlantParams::default()))
+    };
+    let outcome = run(&config, &pgnn_study::Silent).unwrap();
+    let choice = &outcome.results.gamma["pgnn2x-n2-tanh"];
+    assert_eq!(choice.gammas, GAMMAS);
+    // A gamma none of whose restarts passed the guard has no score and cannot be chosen.
+    let best = choice
+        .scores_um
+        .iter()
+        .flatten()
+        .copied()
+        .fold(f64::INFINITY, f64::min);
+    assert!(best.is_finite(), "{choice:?}");
+    let k = choice
+        .scores_um
+        .iter()
+        .position(|&s| s == Some(best))
+        .unwrap();
+    assert_eq!(choice.chosen, GAMMAS[k], "{choice:?}");
+    // The model in the tables is the chosen gamma's, and its file says so.
+    let sel = &outcome.results.selection["pgnn2x-n2-tanh"];
+    assert_eq!(
+        sel.by_closed_loop.unwrap().nominal_selection_mae_um,
+        Some(best)
+    );
+    let m = FeedforwardModel::read(&dir.path().join("models/pgnn2x-n2-tanh.json")).unwrap();
+    let FeedforwardModel::Pgnn2(learned) = m else {
+        panic!("a PGNN-II")
+    };
+    assert_eq!(
+        learned.training.compliance.unwrap().gamma_envelope,
+        choice.chosen
+    );
+    let json = std::fs::read_to_string(dir.path().join("results.json")).unwrap();
+    assert!(json.contains("\"gamma\""), "{json}");
+}

@@ -48,6 +48,16 @@ pub struct Args {
     /// the paper's (docs/extrapolation.md).
     #[arg(long)]
     pub extrapolation: bool,
+    /// With --extrapolation: gamma_ZE of the x rows' physics compliance, a number >= 0 (0:
+    /// envelope identification alone) or `auto` (per configuration the best of 0.01, 0.1
+    /// and 1 by the closed-loop score over the envelope's motions).
+    #[arg(long, default_value = "0.1")]
+    pub compliance_envelope: String,
+    /// With --extrapolation: identification motions per round (0.25 m/s halved per
+    /// level); 0 keeps the paper's identification, so the x rows differ from the plain
+    /// ones by the compliance alone (for comparison).
+    #[arg(long, default_value_t = 4)]
+    pub envelope_levels: u32,
     /// Simulate in process instead of through the FMUs and the master.
     #[arg(long)]
     pub in_process: bool,
@@ -95,7 +105,11 @@ pub fn config(args: &Args) -> Result<StudyConfig, String> {
         config
     };
     Ok(if args.extrapolation {
-        config.with_extrapolation(Extrapolation::paper())
+        config.with_extrapolation(Extrapolation {
+            gamma: super::study::gamma(&args.compliance_envelope)?,
+            levels: args.envelope_levels,
+            ..Extrapolation::paper()
+        })
     } else {
         config
     })

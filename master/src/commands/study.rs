@@ -9,7 +9,7 @@ use std::path::PathBuf;
 use pgnn_physics::envelope::Envelope;
 use pgnn_physics::identification::ExperimentConfig;
 use pgnn_study::claims::Claim;
-use pgnn_study::extrapolation::Extrapolation;
+use pgnn_study::extrapolation::{Extrapolation, Gamma};
 use pgnn_study::seeds::{SeedPair, render, run_seeds};
 use pgnn_study::{Simulation, StudyConfig, StudyOutcome, inspect_plant};
 
@@ -58,6 +58,11 @@ pub struct Args {
     /// physics compliance on its grid (docs/extrapolation.md).
     #[arg(long)]
     pub extrapolation: bool,
+    /// With --extrapolation: gamma_ZE of the x rows' physics compliance, a number >= 0 (0:
+    /// envelope identification alone) or `auto` (per configuration the best of 0.01, 0.1
+    /// and 1 by the closed-loop score over the envelope's motions).
+    #[arg(long, default_value = "0.1")]
+    pub compliance_envelope: String,
     /// The machine's speed limit [m/s], with --extrapolation.
     #[arg(long)]
     pub envelope_velocity: Option<f64>,
@@ -112,7 +117,10 @@ pub fn config(args: &Args) -> Result<StudyConfig, Box<dyn std::error::Error>> {
         ..ExperimentConfig::paper(args.seed)
     };
     let base = match envelope(args, &experiment)? {
-        Some(e) => base.with_extrapolation(Extrapolation::with_envelope(e)),
+        Some(e) => base.with_extrapolation(Extrapolation {
+            gamma: gamma(&args.compliance_envelope)?,
+            ..Extrapolation::with_envelope(e)
+        }),
         None => base,
     };
     Ok(StudyConfig {
@@ -124,6 +132,19 @@ pub fn config(args: &Args) -> Result<StudyConfig, Box<dyn std::error::Error>> {
         ideal: ports.true_params,
         ..base
     })
+}
+
+/// `--compliance-envelope`: a gamma_ZE >= 0, or `auto`.
+pub fn gamma(text: &str) -> Result<Gamma, String> {
+    if text == "auto" {
+        return Ok(Gamma::ClosedLoop);
+    }
+    match text.parse::<f64>() {
+        Ok(g) if g >= 0.0 && g.is_finite() => Ok(Gamma::Fixed(g)),
+        _ => Err(format!(
+            "invalid --compliance-envelope `{text}`: expected a number >= 0 or `auto`"
+        )),
+    }
 }
 
 /// The envelope `--extrapolation` declares (`None` without it); the stroke defaults to
