@@ -53,6 +53,7 @@ pub fn learned(kind: Kind, hidden: usize) -> FeedforwardModel {
         guard_passed: true,
         regularization: None,
         compliance: None,
+        pair_penalty: None,
         identification: None,
     };
     FeedforwardModel::learned(LearnedModel::new(network, record))

@@ -346,6 +346,36 @@ fn compliance_trains_on_the_declared_envelope_and_the_model_file_records_it() {
             "{extra:?}: {stderr}"
         );
     };
+    // The pair penalty, alone: printed and recorded; PGNN-II only.
+    let stdout = train_pgnn2(&data, &model, &["--pair-penalty", "1000"]);
+    assert!(stdout.contains("pair penalty: kappa 1e3"), "{stdout}");
+    assert!(
+        std::fs::read_to_string(&model)
+            .unwrap()
+            .contains("\"pair_penalty\": 1000.0")
+    );
+    let out = pgnn(&[
+        "train",
+        "--kind",
+        "pgnn1",
+        "--restarts",
+        "1",
+        "--pair-penalty",
+        "1",
+        "--data",
+        data.to_str().unwrap(),
+        "--out",
+        model.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && stderr.contains("needs the physics layer of PGNN-II"),
+        "{stderr}"
+    );
+    refused(
+        &["--pair-penalty", "-1"],
+        "--pair-penalty must be a finite number >= 0",
+    );
     refused(&["--compliance-envelope", "1"], "--envelope-velocity V");
     refused(&["--envelope-velocity", "1"], "give one of those");
     refused(

@@ -41,6 +41,10 @@ pub struct TrainingRecord {
     /// motion"); absent when none, so that older files load and stay as they were.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub compliance: Option<ComplianceRecord>,
+    /// The weight `kappa` of the penalty on the collinear pairs' weight differences it was
+    /// trained with (PGNN-II); absent when none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pair_penalty: Option<f64>,
     /// The identification data it was trained on, in words, when they were not the
     /// paper's experiment (e.g. the envelope identification); informative.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -107,6 +111,7 @@ impl TrainingRecord {
             guard_passed: false,
             regularization: None,
             compliance: None,
+            pair_penalty: None,
             identification: None,
         }
     }

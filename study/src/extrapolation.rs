@@ -25,6 +25,8 @@ pub struct Extrapolation {
     pub rounds: u64,
     /// `gamma_ZE` of the compliance on the envelope's grid.
     pub gamma: Gamma,
+    /// `kappa` of the pair penalty on PGNN-II's physics layer (`None`: off).
+    pub pair_penalty: Option<f64>,
 }
 
 /// How `gamma_ZE` is chosen.
@@ -76,6 +78,7 @@ impl Extrapolation {
             levels: 4,
             rounds: 2,
             gamma: Gamma::Fixed(0.1),
+            pair_penalty: None,
         }
     }
 

@@ -31,7 +31,7 @@ use crate::report::{self, ReportInput, TrainingSummary};
 use crate::results::StudyResults;
 use crate::results::{GammaChoice, PerReference, RuleChoice, SelectionResult};
 use crate::tables::{table_ii, table_iii};
-use crate::training::{ClosedLoopSelection, Selection, Trained, lowest, train_all};
+use crate::training::{Additions, ClosedLoopSelection, Selection, Trained, lowest, train_all};
 
 /// What a study run found and wrote.
 #[derive(Debug, Clone)]
@@ -134,7 +134,7 @@ pub fn run_with(
             config.restarts,
             config.train_seed,
             Some(selection),
-            None,
+            Additions::default(),
             progress,
         )
     })?;
@@ -332,7 +332,10 @@ fn extrapolation_rows(
                 config.restarts,
                 config.train_seed,
                 Some(selection),
-                Some(x.compliance(g)),
+                Additions {
+                    compliance: Some(x.compliance(g)),
+                    pair_penalty: x.pair_penalty,
+                },
                 progress,
             )
         })

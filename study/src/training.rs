@@ -47,6 +47,16 @@ impl SelectionRule {
     }
 }
 
+/// What the x rows add to the paper's training of every configuration: physics
+/// compliance, and for PGNN-II the pair penalty.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Additions {
+    /// The compliance residuals.
+    pub compliance: Option<Compliance>,
+    /// `kappa` of the pair penalty (PGNN-II only; ignored for the other kinds).
+    pub pair_penalty: Option<f64>,
+}
+
 /// The closed-loop selection's plant: the evaluator that runs the candidates and the
 /// identification references they run on.
 #[derive(Clone, Copy)]
@@ -159,7 +169,7 @@ impl Trained {
 /// `split` of `data` with the friction compensator `friction` identified on its training
 /// block (the PGNNs' physics layers start from it), and selects one restart of each: by
 /// closed-loop tracking when `closed_loop` gives a plant, else by validation MSE.
-/// `compliance` (the x rows') applies to every configuration.
+/// `additions` (the x rows') apply to every configuration.
 #[allow(clippy::too_many_arguments)]
 pub fn train_all(
     data: &IoData,
@@ -169,7 +179,7 @@ pub fn train_all(
     restarts: usize,
     seed: u64,
     closed_loop: Option<ClosedLoopSelection<'_>>,
-    compliance: Option<Compliance>,
+    additions: Additions,
     progress: &dyn Progress,
 ) -> Result<Trained, StudyError> {
     progress.start(Stage::Training, configs.len() as u64);
@@ -180,7 +190,10 @@ pub fn train_all(
             restarts,
             regularization: c.method.regularization(),
             certify: c.method.certify(),
-            compliance,
+            compliance: additions.compliance,
+            pair_penalty: additions
+                .pair_penalty
+                .filter(|_| c.kind.has_physics_layer()),
             ..TrainConfig::paper(c.kind, c.activation, c.hidden, seed)
         };
         let stage = Stage::Configuration(&name);

@@ -90,3 +90,74 @@ impl<E: ExtraResiduals> LeastSquaresProblem for Augmented<'_, E> {
         self.data.project(p);
     }
 }
+
+/// Two sets of extra residuals, one after the other.
+impl<A: ExtraResiduals, B: ExtraResiduals> ExtraResiduals for (A, B) {
+    fn len(&self) -> usize {
+        self.0.len() + self.1.len()
+    }
+
+    fn residuals(&self, p: &[f64]) -> DVector<f64> {
+        let (a, b) = (self.0.residuals(p), self.1.residuals(p));
+        DVector::from_iterator(a.len() + b.len(), a.iter().chain(b.iter()).copied())
+    }
+
+    fn sum_of_squares(&self, p: &[f64]) -> f64 {
+        self.0.sum_of_squares(p) + self.1.sum_of_squares(p)
+    }
+
+    fn residuals_and_jacobian(&self, p: &[f64]) -> (DVector<f64>, DMatrix<f64>) {
+        let ((ea, ja), (eb, jb)) = (
+            self.0.residuals_and_jacobian(p),
+            self.1.residuals_and_jacobian(p),
+        );
+        let mut j = DMatrix::zeros(ja.nrows() + jb.nrows(), p.len());
+        j.rows_mut(0, ja.nrows()).copy_from(&ja);
+        j.rows_mut(ja.nrows(), jb.nrows()).copy_from(&jb);
+        let e = DVector::from_iterator(ea.len() + eb.len(), ea.iter().chain(eb.iter()).copied());
+        (e, j)
+    }
+
+    fn normal_equations(&self, p: &[f64]) -> NormalEquations {
+        let mut a = self.0.normal_equations(p);
+        let b = self.1.normal_equations(p);
+        a.jtj += b.jtj;
+        a.jtr += b.jtr;
+        a.sse += b.sse;
+        a
+    }
+}
+
+/// No residuals where a penalty is not asked for.
+impl<A: ExtraResiduals> ExtraResiduals for Option<A> {
+    fn len(&self) -> usize {
+        self.as_ref().map_or(0, A::len)
+    }
+
+    fn residuals(&self, p: &[f64]) -> DVector<f64> {
+        self.as_ref()
+            .map_or_else(|| DVector::zeros(0), |a| a.residuals(p))
+    }
+
+    fn sum_of_squares(&self, p: &[f64]) -> f64 {
+        self.as_ref().map_or(0.0, |a| a.sum_of_squares(p))
+    }
+
+    fn residuals_and_jacobian(&self, p: &[f64]) -> (DVector<f64>, DMatrix<f64>) {
+        self.as_ref().map_or_else(
+            || (DVector::zeros(0), DMatrix::zeros(0, p.len())),
+            |a| a.residuals_and_jacobian(p),
+        )
+    }
+
+    fn normal_equations(&self, p: &[f64]) -> NormalEquations {
+        match self {
+            Some(a) => a.normal_equations(p),
+            None => NormalEquations {
+                jtj: DMatrix::zeros(p.len(), p.len()),
+                jtr: DVector::zeros(p.len()),
+                sse: 0.0,
+            },
+        }
+    }
+}

@@ -15,6 +15,7 @@ pub mod kernel;
 pub mod lcurve;
 pub mod lm;
 pub mod orthogonal;
+pub mod pair_penalty;
 pub mod physics_penalty;
 pub mod prepared;
 pub mod problem;

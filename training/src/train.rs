@@ -18,6 +18,7 @@ use crate::guard::{self, GuardResult};
 use crate::init;
 use crate::kernel::{ConstantBlock, Exec};
 use crate::lm::{LeastSquaresProblem, Termination, TrainLm, TrainReport, Validation};
+use crate::pair_penalty::PairPenalty;
 use crate::prepared::PreparedProblem;
 use crate::problem::{MassFloor, NetworkProblem};
 use crate::regularization::{LCurve, Regularization};
@@ -49,6 +50,10 @@ pub struct TrainConfig {
     /// the operating envelope's grid ([`crate::compliance`]); `None` in the paper. With
     /// the paper's training only (not with a regularization).
     pub compliance: Option<Compliance>,
+    /// PGNN-II: the weight `kappa` of the penalty on the differences of the collinear pairs'
+    /// physical weights ([`crate::pair_penalty`]); `None` in the paper. With the paper's
+    /// training only.
+    pub pair_penalty: Option<f64>,
 }
 
 impl TrainConfig {
@@ -65,6 +70,7 @@ impl TrainConfig {
             regularization: Regularization::None,
             certify: None,
             compliance: None,
+            pair_penalty: None,
         }
     }
 }
@@ -131,6 +137,7 @@ impl Training {
                 .regularization
                 .record(self.lcurve.as_ref().map(LCurve::lambda)),
             compliance: config.compliance.map(|c| c.record()),
+            pair_penalty: config.pair_penalty,
             identification: None,
         };
         FeedforwardModel::learned(LearnedModel::new(best.network.clone(), record))
@@ -329,29 +336,37 @@ pub fn train(
     if let Err(e) = config.regularization.validate(config.kind) {
         panic!("{e}");
     }
-    if let Some(c) = &config.compliance {
-        if let Err(e) = c.validate() {
-            panic!("{e}");
-        }
+    if let Some(Err(e)) = config.compliance.map(|c| c.validate()) {
+        panic!("{e}");
+    }
+    if let Some(kappa) = config.pair_penalty {
         assert!(
-            config.regularization == Regularization::None,
-            "compliance goes with the paper's training only"
+            kappa >= 0.0 && kappa.is_finite() && config.kind.has_physics_layer(),
+            "the pair penalty needs PGNN-II and a finite kappa >= 0, got {kappa} for {}",
+            config.kind.name()
         );
     }
+    let extra = config.compliance.is_some() || config.pair_penalty.is_some();
+    assert!(
+        !extra || config.regularization == Regularization::None,
+        "compliance and the pair penalty go with the paper's training only"
+    );
     let setup = Setup::new(data, split, config, friction);
-    let (candidates, lcurve) = match (config.regularization, config.compliance) {
-        (Regularization::None, None) => (plain(&setup, config, progress), None),
-        (Regularization::None, Some(c)) => {
-            let set = ComplianceSet::new(
-                &c,
-                config.kind.feature_map(),
-                (&setup.sets.input_norm, &setup.sets.output_norm),
-                data,
-                split.train.clone(),
-                friction,
-            );
-            (compliant(&setup, config, &set, progress), None)
+    let (candidates, lcurve) = match config.regularization {
+        Regularization::None if extra => {
+            let set = config.compliance.map(|c| {
+                ComplianceSet::new(
+                    &c,
+                    config.kind.feature_map(),
+                    (&setup.sets.input_norm, &setup.sets.output_norm),
+                    data,
+                    split.train.clone(),
+                    friction,
+                )
+            });
+            (augmented(&setup, config, set.as_ref(), progress), None)
         }
+        Regularization::None => (plain(&setup, config, progress), None),
         _ => crate::regularized::train(&setup, config, progress),
     };
     let (selected, best_validation) = select(&candidates);
@@ -402,12 +417,13 @@ fn plain(setup: &Setup, config: &TrainConfig, progress: &(dyn Fn() + Sync)) -> V
         .collect()
 }
 
-/// The restarts with the compliance residuals beside the data's ([`crate::compliance`]),
+/// The restarts with extra residuals beside the data's: the compliance ([`crate::compliance`])
+/// on `set`, the pair penalty ([`crate::pair_penalty`]) when `config.pair_penalty` says so;
 /// certified as the plain ones when `config.certify` says so.
-fn compliant(
+fn augmented(
     setup: &Setup,
     config: &TrainConfig,
-    set: &ComplianceSet,
+    set: Option<&ComplianceSet>,
     progress: &(dyn Fn() + Sync),
 ) -> Vec<Candidate> {
     (0..config.restarts)
@@ -415,12 +431,16 @@ fn compliant(
         .with_max_len(1)
         .map(|restart| {
             let p0 = setup.initial_weights(config.seed, restart);
+            let compliance = set.map(|set| ComplianceResiduals {
+                net: &setup.template,
+                set,
+            });
+            let pairs = config
+                .pair_penalty
+                .map(|kappa| PairPenalty::new(&setup.template, kappa, setup.sets.train.len()));
             let problem = Augmented {
                 data: setup.problem(),
-                extra: ComplianceResiduals {
-                    net: &setup.template,
-                    set,
-                },
+                extra: (compliance, pairs),
             };
             let mut validation = |p: &[f64]| setup.validation_mse(p);
             let report = minimize(config, &setup.template, &problem, p0, &mut validation);

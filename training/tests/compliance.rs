@@ -170,3 +170,85 @@ fn an_envelope_weight_makes_the_network_follow_the_physics_outside_the_data() {
     );
     assert!(!plain.model_file(&base).to_json().contains("compliance"));
 }
+
+#[test]
+fn the_pair_penalty_s_jacobian_is_exact_and_a_large_weight_equalizes_the_pairs() {
+    use pgnn_training::pair_penalty::{PAIRS, PairPenalty};
+    let data = one_cycle(0);
+    let split = Split::paper(data.usable());
+    let friction = fit_friction(&data, split.train.clone());
+    let train_range = split.train.start..split.train.start + 100;
+    let ds = Dataset::from_io(&data, Kind::Pgnn2.feature_map(), train_range.clone());
+    let (input, output) = ds.ranges();
+    let norm = ds.normalized(&input, &output);
+    let l = Kind::Pgnn2.layout(2);
+    let params: Vec<f64> = (0..l.len()).map(|i| (i as f64 * 0.37).sin()).collect();
+    let net = pgnn2(input.clone(), output.clone(), params.clone());
+    let set = ComplianceSet::new(
+        &compliance(0.0, 0.2),
+        Kind::Pgnn2.feature_map(),
+        (&input, &output),
+        &data,
+        train_range,
+        &friction,
+    );
+    // The pair residuals are the physical weights' differences on the first input's scale.
+    let pairs = PairPenalty::new(&net, 0.5, 100);
+    let e = pairs.residuals(&params);
+    let theta = net.physical_weights().unwrap();
+    for (k, &(a, b)) in PAIRS.iter().enumerate() {
+        let expected =
+            (0.5f64 * 100.0).sqrt() * (theta[a] - theta[b]) * input.gain(a) / output.gain(0);
+        assert!(
+            (e[k] - expected).abs() < 1e-9 * (1.0 + expected.abs()),
+            "{k}: {} vs {expected}",
+            e[k]
+        );
+    }
+    // With the compliance beside it (the tuple of extras) and alone in an Option.
+    let extra = (
+        Some(ComplianceResiduals {
+            net: &net,
+            set: &set,
+        }),
+        Some(pairs.clone()),
+    );
+    check_problem(&augmented(&net, &norm, extra), &params);
+    let none: (Option<ComplianceResiduals<'_>>, Option<PairPenalty<'_>>) = (None, None);
+    assert_eq!(none.len(), 0);
+    check_problem(
+        &augmented(&net, &norm, (None::<PairPenalty<'_>>, Some(pairs))),
+        &params,
+    );
+
+    // Trained with a large kappa, each pair's physical weights are (nearly) one weight.
+    let base = TrainConfig {
+        restarts: 2,
+        ..TrainConfig::paper(Kind::Pgnn2, Activation::Tanh, 2, 1)
+    };
+    let spread = |t: &pgnn_training::train::Training| {
+        let w = t.best().network.physical_weights().unwrap();
+        PAIRS
+            .iter()
+            .map(|&(a, b)| (w[a] - w[b]).abs() / (1.0 + w[a].abs().max(w[b].abs())))
+            .fold(0.0, f64::max)
+    };
+    let plain = train(&data, &split, &base, &friction, &|| {});
+    let paired = TrainConfig {
+        pair_penalty: Some(1e3),
+        ..base
+    };
+    let t = train(&data, &split, &paired, &friction, &|| {});
+    assert!(
+        spread(&t) < 1e-3,
+        "paired {} vs plain {}",
+        spread(&t),
+        spread(&plain)
+    );
+    assert!(spread(&plain) > 10.0 * spread(&t));
+    assert!(
+        t.model_file(&paired)
+            .to_json()
+            .contains("\"pair_penalty\": 1000.0")
+    );
+}

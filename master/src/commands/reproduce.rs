@@ -58,6 +58,11 @@ pub struct Args {
     /// ones by the compliance alone (for comparison).
     #[arg(long, default_value_t = 4)]
     pub envelope_levels: u32,
+    /// With --extrapolation: also penalize the differences of the collinear pairs'
+    /// physical weights in the x rows' PGNN-II physics layer with weight KAPPA (off by
+    /// default; docs/extrapolation.md).
+    #[arg(long, value_name = "KAPPA")]
+    pub pair_penalty: Option<f64>,
     /// Simulate in process instead of through the FMUs and the master.
     #[arg(long)]
     pub in_process: bool,
@@ -104,10 +109,18 @@ pub fn config(args: &Args) -> Result<StudyConfig, String> {
     } else {
         config
     };
+    if let Some(k) = args.pair_penalty {
+        if !(args.extrapolation && k >= 0.0 && k.is_finite()) {
+            return Err(format!(
+                "--pair-penalty takes a finite number >= 0 (got {k}) and goes with --extrapolation"
+            ));
+        }
+    }
     Ok(if args.extrapolation {
         config.with_extrapolation(Extrapolation {
             gamma: super::study::gamma(&args.compliance_envelope)?,
             levels: args.envelope_levels,
+            pair_penalty: args.pair_penalty,
             ..Extrapolation::paper()
         })
     } else {

@@ -127,6 +127,9 @@ pub fn summary(t: &Training, config: &TrainConfig, by_validation: usize, verbose
     if let Some(c) = &config.compliance {
         s += &train_compliance::describe(c);
     }
+    if let Some(k) = config.pair_penalty {
+        s += &train_compliance::describe_pairs(k);
+    }
     if verbose {
         s += "restart  epochs  stop              train MSE   valid MSE    test MSE  guard\n";
         for c in &t.candidates {
@@ -201,9 +204,12 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     // Before any fit: data no solver could converge on is an error, not a hang.
     check_data(&data).map_err(|e| format!("{}: {e}", args.data.display()))?;
     config.compliance = args.compliance.compliance(&data)?;
-    if config.compliance.is_some() && config.regularization != Regularization::None {
+    config.pair_penalty = args.compliance.pair_penalty_for(config.kind)?;
+    if (config.compliance.is_some() || config.pair_penalty.is_some())
+        && config.regularization != Regularization::None
+    {
         return Err(
-            "--compliance-envelope / --compliance-data go with the paper's training, not with --regularization"
+            "--compliance-envelope / --compliance-data / --pair-penalty go with the paper's training, not with --regularization"
                 .into(),
         );
     }

@@ -32,6 +32,10 @@ pub struct ComplianceArgs {
         allow_negative_numbers = true
     )]
     pub envelope_position: Option<Vec<f64>>,
+    /// PGNN-II: penalize the differences of the collinear pairs' physical weights (r(t),
+    /// r(t-1); dr(t), dr(t-1); sign dr(t), sign dr(t-1)) with weight KAPPA >= 0.
+    #[arg(long, value_name = "KAPPA", allow_negative_numbers = true)]
+    pub pair_penalty: Option<f64>,
 }
 
 impl ComplianceArgs {
@@ -76,11 +80,37 @@ impl ComplianceArgs {
     }
 }
 
+impl ComplianceArgs {
+    /// `--pair-penalty`, checked against `kind`.
+    pub fn pair_penalty_for(&self, kind: pgnn_network::Kind) -> Result<Option<f64>, String> {
+        let Some(k) = self.pair_penalty else {
+            return Ok(None);
+        };
+        if !(k >= 0.0 && k.is_finite()) {
+            return Err(format!(
+                "--pair-penalty must be a finite number >= 0, got {k}"
+            ));
+        }
+        if !kind.has_physics_layer() {
+            return Err(format!(
+                "--pair-penalty needs the physics layer of PGNN-II (--kind pgnn2), not {}",
+                kind.name()
+            ));
+        }
+        Ok(Some(k))
+    }
+}
+
 /// The positions the data cover, `[min, max]` of `y`.
 fn stroke(data: &IoData) -> [f64; 2] {
     let lo = data.y.iter().copied().fold(f64::INFINITY, f64::min);
     let hi = data.y.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     [lo, hi]
+}
+
+/// What the summary says about the pair penalty.
+pub fn describe_pairs(kappa: f64) -> String {
+    format!("pair penalty: kappa {kappa:e} on the collinear pairs' weight differences\n")
 }
 
 /// What the summary says about the compliance.
