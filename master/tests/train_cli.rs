@@ -377,7 +377,10 @@ fn compliance_trains_on_the_declared_envelope_and_the_model_file_records_it() {
         "--pair-penalty must be a finite number >= 0",
     );
     refused(&["--compliance-envelope", "1"], "--envelope-velocity V");
-    refused(&["--envelope-velocity", "1"], "give one of those");
+    refused(
+        &["--envelope-velocity", "1"],
+        "--envelope-* declare the envelope of --compliance-envelope / --compliance-data, which is not given",
+    );
     refused(
         &[
             "--compliance-envelope",

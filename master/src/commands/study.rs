@@ -6,7 +6,6 @@
 
 use std::path::PathBuf;
 
-use pgnn_physics::envelope::Envelope;
 use pgnn_physics::identification::ExperimentConfig;
 use pgnn_study::claims::Claim;
 use pgnn_study::extrapolation::{Extrapolation, Gamma};
@@ -15,6 +14,7 @@ use pgnn_study::{Simulation, StudyConfig, StudyOutcome, inspect_plant};
 
 use super::bars::Bars;
 use super::options::{DEFAULT_CONTROLLER, FeedbackArgs, PortArgs, require_file};
+use super::train_compliance::EnvelopeArgs;
 
 /// Arguments of `pgnn study`.
 #[derive(Debug, clap::Args)]
@@ -63,20 +63,9 @@ pub struct Args {
     /// and 1 by the closed-loop score over the envelope's motions).
     #[arg(long, default_value = "0.1")]
     pub compliance_envelope: String,
-    /// The machine's speed limit [m/s], with --extrapolation.
-    #[arg(long)]
-    pub envelope_velocity: Option<f64>,
-    /// The machine's acceleration limit [m/s^2], with --extrapolation.
-    #[arg(long)]
-    pub envelope_acceleration: Option<f64>,
-    /// The stroke `MIN,MAX` [m], with --extrapolation.
-    #[arg(
-        long,
-        value_delimiter = ',',
-        num_args = 2,
-        allow_negative_numbers = true
-    )]
-    pub envelope_position: Option<Vec<f64>>,
+    /// With --extrapolation: the operating envelope.
+    #[command(flatten)]
+    pub envelope: EnvelopeArgs,
     /// The controller FMU (from `cargo xtask fmu`).
     #[arg(long, default_value = DEFAULT_CONTROLLER)]
     pub controller: PathBuf,
@@ -116,7 +105,11 @@ pub fn config(args: &Args) -> Result<StudyConfig, Box<dyn std::error::Error>> {
         feedback,
         ..ExperimentConfig::paper(args.seed)
     };
-    let base = match envelope(args, &experiment)? {
+    let distance = experiment.cycle()?.motion().distance();
+    let base = match args
+        .envelope
+        .envelope(args.extrapolation, "--extrapolation", || [0.0, distance])?
+    {
         Some(e) => base.with_extrapolation(Extrapolation {
             gamma: gamma(&args.compliance_envelope)?,
             ..Extrapolation::with_envelope(e)
@@ -145,38 +138,6 @@ pub fn gamma(text: &str) -> Result<Gamma, String> {
             "invalid --compliance-envelope `{text}`: expected a number >= 0 or `auto`"
         )),
     }
-}
-
-/// The envelope `--extrapolation` declares (`None` without it); the stroke defaults to
-/// the identification motion's, `0 .. distance`.
-fn envelope(
-    args: &Args,
-    experiment: &ExperimentConfig,
-) -> Result<Option<Envelope>, Box<dyn std::error::Error>> {
-    let given = args.envelope_velocity.is_some()
-        || args.envelope_acceleration.is_some()
-        || args.envelope_position.is_some();
-    if !args.extrapolation {
-        if given {
-            return Err("--envelope-* go with --extrapolation".into());
-        }
-        return Ok(None);
-    }
-    let (Some(velocity), Some(acceleration)) = (args.envelope_velocity, args.envelope_acceleration)
-    else {
-        return Err("--extrapolation needs the machine's operating envelope: --envelope-velocity V --envelope-acceleration A (its limits, not the data's)".into());
-    };
-    let position = match args.envelope_position.as_deref() {
-        Some([lo, hi]) => [*lo, *hi],
-        _ => [0.0, experiment.cycle()?.motion().distance()],
-    };
-    let e = Envelope {
-        velocity,
-        acceleration,
-        position,
-    };
-    e.validate()?;
-    Ok(Some(e))
 }
 
 /// Runs the study `config` with progress bars, then prints Tables II and III and the

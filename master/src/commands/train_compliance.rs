@@ -7,6 +7,68 @@ use pgnn_physics::envelope::Envelope;
 use pgnn_physics::identification::IoData;
 use pgnn_training::compliance::Compliance;
 
+/// The operating envelope the user declares (`pgnn train`'s compliance, `pgnn study
+/// --extrapolation`): the machine's limits, never the data's.
+#[derive(Debug, Default, clap::Args)]
+pub struct EnvelopeArgs {
+    /// The machine's speed limit [m/s]: the envelope's velocities span -V .. V.
+    #[arg(long)]
+    pub envelope_velocity: Option<f64>,
+    /// The machine's acceleration limit [m/s^2]: the envelope's accelerations span -A .. A.
+    #[arg(long)]
+    pub envelope_acceleration: Option<f64>,
+    /// The stroke `MIN,MAX` [m] (default: `pgnn train` the positions the identification
+    /// data cover, `pgnn study` the identification motion's `0 .. distance`).
+    #[arg(
+        long,
+        value_delimiter = ',',
+        num_args = 2,
+        allow_negative_numbers = true
+    )]
+    pub envelope_position: Option<Vec<f64>>,
+}
+
+impl EnvelopeArgs {
+    /// The envelope when `used` (`None` otherwise, and an error if any `--envelope-*` was
+    /// given then); `user` names the options that need it, `stroke` the default stroke.
+    pub fn envelope(
+        &self,
+        used: bool,
+        user: &str,
+        stroke: impl FnOnce() -> [f64; 2],
+    ) -> Result<Option<Envelope>, String> {
+        let given = self.envelope_velocity.is_some()
+            || self.envelope_acceleration.is_some()
+            || self.envelope_position.is_some();
+        if !used {
+            if given {
+                return Err(format!(
+                    "--envelope-* declare the envelope of {user}, which is not given"
+                ));
+            }
+            return Ok(None);
+        }
+        let (Some(velocity), Some(acceleration)) =
+            (self.envelope_velocity, self.envelope_acceleration)
+        else {
+            return Err(format!(
+                "{user} requires the operating envelope: --envelope-velocity V --envelope-acceleration A (the machine's limits, not the data's)"
+            ));
+        };
+        let position = match self.envelope_position.as_deref() {
+            Some([lo, hi]) => [*lo, *hi],
+            _ => stroke(),
+        };
+        let e = Envelope {
+            velocity,
+            acceleration,
+            position,
+        };
+        e.validate().map_err(|e| e.to_string())?;
+        Ok(Some(e))
+    }
+}
+
 /// The compliance options of `pgnn train`.
 #[derive(Debug, Default, clap::Args)]
 pub struct ComplianceArgs {
@@ -18,20 +80,9 @@ pub struct ComplianceArgs {
     /// gamma_ZN: the same pull on the training points (a number >= 0; default 0).
     #[arg(long, allow_negative_numbers = true)]
     pub compliance_data: Option<f64>,
-    /// The machine's speed limit [m/s]: the envelope's velocities span -V .. V.
-    #[arg(long)]
-    pub envelope_velocity: Option<f64>,
-    /// The machine's acceleration limit [m/s^2]: the envelope's accelerations span -A .. A.
-    #[arg(long)]
-    pub envelope_acceleration: Option<f64>,
-    /// The stroke `MIN,MAX` [m] (default: the positions the identification data cover).
-    #[arg(
-        long,
-        value_delimiter = ',',
-        num_args = 2,
-        allow_negative_numbers = true
-    )]
-    pub envelope_position: Option<Vec<f64>>,
+    /// The operating envelope whose grid the compliance uses.
+    #[command(flatten)]
+    pub envelope: EnvelopeArgs,
     /// PGNN-II: penalize the differences of the collinear pairs' physical weights (r(t),
     /// r(t-1); dr(t), dr(t-1); sign dr(t), sign dr(t-1)) with weight KAPPA >= 0.
     #[arg(long, value_name = "KAPPA", allow_negative_numbers = true)]
@@ -44,36 +95,19 @@ impl ComplianceArgs {
     pub fn compliance(&self, data: &IoData) -> Result<Option<Compliance>, String> {
         let gamma_envelope = self.compliance_envelope.unwrap_or(0.0);
         let gamma_data = self.compliance_data.unwrap_or(0.0);
-        let any_envelope = self.envelope_velocity.is_some()
-            || self.envelope_acceleration.is_some()
-            || self.envelope_position.is_some();
-        if gamma_envelope == 0.0 && gamma_data == 0.0 {
-            if any_envelope {
-                return Err(
-                    "--envelope-* declare the grid of --compliance-envelope / --compliance-data; give one of those".into(),
-                );
-            }
-            return Ok(None);
-        }
-        let (Some(velocity), Some(acceleration)) =
-            (self.envelope_velocity, self.envelope_acceleration)
+        let off = gamma_envelope == 0.0 && gamma_data == 0.0;
+        let Some(envelope) =
+            self.envelope
+                .envelope(!off, "--compliance-envelope / --compliance-data", || {
+                    stroke(data)
+                })?
         else {
-            return Err(
-                "--compliance-envelope and --compliance-data need the operating envelope: --envelope-velocity V --envelope-acceleration A (the machine's limits, not the data's)".into(),
-            );
-        };
-        let position = match self.envelope_position.as_deref() {
-            Some([lo, hi]) => [*lo, *hi],
-            _ => stroke(data),
+            return Ok(None);
         };
         let c = Compliance {
             gamma_data,
             gamma_envelope,
-            envelope: Envelope {
-                velocity,
-                acceleration,
-                position,
-            },
+            envelope,
         };
         c.validate().map_err(|e| e.to_string())?;
         Ok(Some(c))
