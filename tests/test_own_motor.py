@@ -355,3 +355,14 @@ def test_a_model_of_another_sample_time_is_refused_at_export_and_at_evaluate(pgn
         pgnn, "evaluate", "--plant", motor8, "--controller", fmu,
         expected="the model it ships (resources/feedforward.json) was made for ts = 0.0002 s, but the controller",
     )
+
+
+def test_the_study_s_extrapolation_needs_the_machine_s_envelope(pgnn, fmus, motor8, tmp_path):
+    refused(pgnn, "study", "--plant", motor8, "--extrapolation", "--out", tmp_path / "s",
+            expected="--extrapolation requires the operating envelope: --envelope-velocity V --envelope-acceleration A")
+    refused(pgnn, "study", "--plant", motor8, "--envelope-velocity", "0.2", "--out", tmp_path / "s",
+            expected="--envelope-* declare the envelope of --extrapolation, which is not given")
+    refused(pgnn, "study", "--plant", motor8, *ENVELOPE[:-1], "0", "--out", tmp_path / "s",
+            expected="invalid parameter `envelope acceleration` = 0: must be finite and > 0")
+    refused(pgnn, "study", "--plant", motor8, *ENVELOPE, "--compliance-envelope", "-1", "--out", tmp_path / "s",
+            expected="invalid --compliance-envelope `-1`: expected a number >= 0 or `auto`")
