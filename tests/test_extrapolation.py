@@ -15,7 +15,8 @@ def x_runs(pgnn, fmus, tmp_path_factory):
     plant, _ = fmus
     base = tmp_path_factory.mktemp("extrapolation")
     cosim, in_process = base / "fmus", base / "in-process"
-    common = ["reproduce", "--restarts", "1", "--extrapolation"]
+    # gamma_ZE fixed at 0.1 (one training per configuration; `auto`, the default, trains three).
+    common = ["reproduce", "--restarts", "1", "--extrapolation", "--compliance-envelope", "0.1"]
     subprocess.run([str(pgnn), *common, "--out", str(cosim), "--fmu-dir", str(plant.parent)], check=True)
     subprocess.run([str(pgnn), *common, "--in-process", "--out", str(in_process)], check=True)
     return cosim, in_process

@@ -25,6 +25,8 @@ from cosim_tools import NOMINAL_CYCLE, build_motor8, fmpy_plant_loop, read_csv
 
 FEEDBACK = ["--mass", "8", "--fb-bandwidth", "20"]
 ENVELOPE = ["--extrapolation", "--envelope-velocity", "0.25", "--envelope-acceleration", "20"]
+# gamma_ZE fixed at 0.1 in the tests: one training per x configuration (`auto` trains three).
+GAMMA = ["--compliance-envelope", "0.1"]
 GAIN = 8 * (2 * math.pi * 20) ** 2 / 3  # N/m
 TIMEOUT = 120  # s: every refusal comes in seconds; a hang fails the test
 
@@ -74,9 +76,9 @@ def chain(pgnn, fmus, motor8, tmp_path_factory):
 @pytest.fixture(scope="module")
 def study(pgnn, fmus, motor8, tmp_path_factory):
     """`pgnn study --quick --extrapolation` on Motor8 (its envelope declared as 0.25 m/s and
-    20 m/s^2), once for every test that needs it."""
+    20 m/s^2, gamma_ZE 0.1), once for every test that needs it."""
     d = tmp_path_factory.mktemp("study")
-    stdout = run(pgnn, "study", "--plant", motor8, *FEEDBACK, "--quick", *ENVELOPE, "--out", d).stdout
+    stdout = run(pgnn, "study", "--plant", motor8, *FEEDBACK, "--quick", *ENVELOPE, *GAMMA, "--out", d).stdout
     return d, stdout, json.loads((d / "results.json").read_text())
 
 

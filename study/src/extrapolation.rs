@@ -66,7 +66,8 @@ impl Extrapolation {
     };
 
     /// The study's settings for the paper's motor: its envelope, four speed levels (0.25
-    /// down to 0.03125 m/s), two rounds (1.5 times the paper's samples), `gamma_ZE` 0.1.
+    /// down to 0.03125 m/s), two rounds (1.5 times the paper's samples), `gamma_ZE` chosen
+    /// per configuration by the closed-loop score (docs/extrapolation.md, "Measured").
     pub fn paper() -> Self {
         Self::with_envelope(Self::PAPER_ENVELOPE)
     }
@@ -77,7 +78,7 @@ impl Extrapolation {
             envelope,
             levels: 4,
             rounds: 2,
-            gamma: Gamma::Fixed(0.1),
+            gamma: Gamma::ClosedLoop,
             pair_penalty: None,
         }
     }

@@ -331,6 +331,7 @@ fn x_rows_are_identified_over_the_envelope_and_trained_with_its_compliance() {
     let x = Extrapolation {
         levels: 2,
         rounds: 1,
+        gamma: pgnn_study::extrapolation::Gamma::Fixed(0.1),
         ..Extrapolation::paper()
     };
     let config = StudyConfig {

@@ -59,9 +59,9 @@ pub struct Args {
     #[arg(long)]
     pub extrapolation: bool,
     /// With --extrapolation: gamma_ZE of the x rows' physics compliance, a number >= 0 (0:
-    /// envelope identification alone) or `auto` (per configuration the best of 0.01, 0.1
-    /// and 1 by the closed-loop score over the envelope's motions).
-    #[arg(long, default_value = "0.1", allow_negative_numbers = true)]
+    /// envelope identification alone) or `auto`, the default (per configuration the best of
+    /// 0.01, 0.1 and 1 by the closed-loop score over the envelope's motions).
+    #[arg(long, default_value = "auto", allow_negative_numbers = true)]
     pub compliance_envelope: String,
     /// With --extrapolation: the operating envelope.
     #[command(flatten)]
