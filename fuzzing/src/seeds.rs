@@ -17,10 +17,8 @@ use pgnn_network::{Activation, Kind, MinMax, Network};
 use pgnn_physics::identification::IoData;
 use pgnn_physics::params::TS;
 
+pub use crate::targets::fmu_state::GUID_PLACEHOLDER;
 use crate::targets::fmu_state::{self, Setup};
-
-/// What the state seeds hold where the FMU's GUID goes.
-pub const GUID_PLACEHOLDER: &str = "{fuzz-guid}";
 
 /// A small learned model of `kind` with deterministic weights.
 pub fn learned(kind: Kind, hidden: usize) -> FeedforwardModel {
@@ -77,7 +75,7 @@ pub fn all(scratch: &Path) -> Vec<(&'static str, String, Vec<u8>)> {
         fmu_export::model_description_xml::<PgnnController>().into(),
     );
 
-    let ssd = pgnn_study::ssp::clm_loop_ssd(1.0).to_xml().unwrap();
+    let ssd = pgnn_plant_loop::ssp::clm_loop_ssd(1.0).to_xml().unwrap();
     add("ssd", "ClmLoop.ssd", ssd.into());
 
     let mut models = pgnn_models::default_baselines();
@@ -177,14 +175,14 @@ pub fn all(scratch: &Path) -> Vec<(&'static str, String, Vec<u8>)> {
         y: (0..n).map(|k| 1e-4 * k as f64 * k as f64).collect(),
     };
     let path = scratch.join("identification.csv");
-    pgnn_study::io_csv::write(&path, &data).unwrap();
+    pgnn_plant_loop::io_csv::write(&path, &data).unwrap();
     add(
         "training_csv",
         "identification.csv",
         std::fs::read(&path).unwrap(),
     );
     let r: Vec<f64> = (0..n).map(|k| 1e-5 * k as f64).collect();
-    pgnn_study::io_csv::write_with_reference(&path, &data, &r).unwrap();
+    pgnn_plant_loop::io_csv::write_with_reference(&path, &data, &r).unwrap();
     add(
         "training_csv",
         "with_reference.csv",

@@ -48,7 +48,7 @@ fn every_seed_is_accepted_by_its_parser() {
         );
     }
     for (name, text) in texts("training_csv") {
-        let data = pgnn_study::io_csv::parse(text.as_bytes(), Path::new(&name)).unwrap();
+        let data = pgnn_plant_loop::io_csv::parse(text.as_bytes(), Path::new(&name)).unwrap();
         assert_eq!((data.u.len(), data.ts), (40, 1e-4), "{name}");
     }
     for (name, text) in texts("input_csv") {

@@ -10,7 +10,7 @@ use crate::extrapolation::Extrapolation;
 use crate::models::{
     NetworkConfig, certified_configs, extended_configs, extrapolation_configs, paper_configs,
 };
-use crate::topology::LoopTopology;
+use pgnn_plant_loop::topology::LoopTopology;
 
 /// How, and on which plant, the study simulates its loops.
 #[derive(Debug, Clone, PartialEq)]

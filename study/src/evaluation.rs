@@ -7,8 +7,9 @@ use pgnn_physics::closed_loop::Trace;
 use pgnn_physics::trajectory::Preset;
 use rayon::prelude::*;
 
+use pgnn_plant_loop::{Evaluator, LoopError};
+
 use crate::error::StudyError;
-use crate::evaluator::Evaluator;
 use crate::models::NamedModel;
 use crate::progress::{Progress, Stage};
 use crate::results::PerReference;
@@ -46,7 +47,7 @@ pub fn evaluate(
     let jobs: Vec<(usize, Preset)> = (0..models.len())
         .flat_map(|i| Preset::ALL.map(|p| (i, p)))
         .collect();
-    let runs: Vec<Result<Run, StudyError>> = jobs
+    let runs: Vec<Result<Run, LoopError>> = jobs
         .par_iter()
         .map(|&(i, p)| {
             let run = evaluator.track(&models[i].name, &models[i].model, p);
@@ -56,7 +57,7 @@ pub fn evaluate(
                     let mae = trace.mae_um();
                     (trace, mae, None)
                 }
-                Err(e @ StudyError::Diverged { .. }) => (
+                Err(e @ LoopError::Diverged { .. }) => (
                     Trace::default(),
                     f64::INFINITY,
                     Some(format!(

@@ -10,8 +10,8 @@ use pgnn_physics::trajectory::Preset;
 use pgnn_training::compliance::Compliance;
 
 use crate::claims::Claim;
-use crate::motion::Motion;
 use crate::results::StudyResults;
+use pgnn_plant_loop::motion::Motion;
 
 /// How the x rows are identified and trained.
 #[derive(Debug, Clone, Copy, PartialEq)]

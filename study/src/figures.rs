@@ -9,8 +9,8 @@ use pgnn_physics::trajectory::Preset;
 
 use crate::claims;
 use crate::models::{NamedModel, label};
-use crate::plot::{self, Series};
 use crate::results::StudyResults;
+use pgnn_plant_loop::plot::{self, Series};
 
 /// A figure written: file name (in the output folder) and caption.
 pub type Figure = (String, String);

@@ -4,10 +4,10 @@
 //! in closed loop on the three references, Tables II and III, the claims, the report,
 //! the figures and `results.json`.
 //!
-//! The study does not know how a loop is simulated: an [`Evaluator`] runs the
+//! The study does not know how a loop is simulated: an [`Evaluator`](pgnn_plant_loop::Evaluator) runs the
 //! identification experiment and the tracking runs, either through a plant FMU and the
-//! controller FMU co-simulated by the pgnn master ([`CoSimulation`], connected as
-//! [`LoopTopology`] says) or in process ([`InProcess`]). [`StudyConfig`] names the plant,
+//! controller FMU co-simulated by the pgnn master ([`CoSimulation`](pgnn_plant_loop::CoSimulation), connected as
+//! [`LoopTopology`](pgnn_plant_loop::LoopTopology) says) or in process ([`InProcess`](pgnn_plant_loop::InProcess)). [`StudyConfig`] names the plant,
 //! the experiment and the training settings; [`run`] does the rest and reports progress
 //! through a [`Progress`].
 //!
@@ -28,38 +28,21 @@
 
 pub mod claims;
 pub mod config;
-pub mod controller_fmu;
-pub mod cosim_evaluator;
-pub mod divergence;
 pub mod drift;
 pub mod error;
 pub mod evaluation;
-pub mod evaluator;
 pub mod extrapolation;
 pub mod figures;
-pub mod io_csv;
 pub mod models;
-pub mod motion;
-pub mod plant_fmu;
-pub mod plant_loop;
-pub mod plot;
 pub mod progress;
 pub mod report;
 pub mod results;
 pub mod run;
 pub mod seeds;
-pub mod ssp;
 pub mod tables;
-pub mod topology;
 pub mod training;
 
 pub use config::{Simulation, StudyConfig};
-pub use cosim_evaluator::CoSimulation;
-pub use error::{DIVERGENCE_STROKES, StudyError};
-pub use evaluator::{Evaluator, InProcess};
-pub use motion::Motion;
-pub use plant_fmu::{PlantError, PlantPorts, inspect_plant};
-pub use plant_loop::{PlantLoop, RunSpec};
+pub use error::StudyError;
 pub use progress::{Progress, Silent, Stage};
 pub use run::{StudyOutcome, run, run_with};
-pub use topology::LoopTopology;

@@ -11,28 +11,7 @@ use crate::claims::Claim;
 use crate::models::{BASELINES, label};
 use crate::results::StudyResults;
 use crate::tables::{table_ii, table_iii};
-use crate::training::SelectionRule;
-
-/// Training statistics of one configuration.
-#[derive(Debug, Clone, PartialEq)]
-pub struct TrainingSummary {
-    /// Configuration name.
-    pub name: String,
-    /// Restarts.
-    pub restarts: usize,
-    /// Median validation MSE over restarts [N^2].
-    pub median_validation: f64,
-    /// Best validation MSE [N^2].
-    pub best_validation: f64,
-    /// Test MSE of the selected model [N^2].
-    pub selected_test: f64,
-    /// Candidates the guard rejected.
-    pub rejected: usize,
-    /// Whether the guard changed the selection.
-    pub guard_changed: bool,
-    /// Total epochs.
-    pub epochs: usize,
-}
+use crate::training::{SelectionRule, TrainingSummary};
 
 /// Everything the report shows.
 #[derive(Debug)]

@@ -15,23 +15,25 @@ use pgnn_physics::params::TS;
 
 use crate::claims::{self, Claim};
 use crate::config::{Simulation, StudyConfig};
-use crate::cosim_evaluator::CoSimulation;
 use crate::drift::drift;
 use crate::error::StudyError;
 use crate::evaluation::evaluate;
-use crate::evaluator::{Evaluator, InProcess};
 use crate::extrapolation::{Extrapolation, is_x};
 use crate::figures::{Figure, write_figures, write_lcurves, write_tracking_errors};
-use crate::io_csv;
 use crate::models::{Method, NetworkConfig};
 use crate::models::{NamedModel, table_order};
-use crate::motion::Motion;
 use crate::progress::Progress;
-use crate::report::{self, ReportInput, TrainingSummary};
+use crate::report::{self, ReportInput};
 use crate::results::StudyResults;
 use crate::results::{GammaChoice, PerReference, RuleChoice, SelectionResult};
 use crate::tables::{table_ii, table_iii};
-use crate::training::{Additions, ClosedLoopSelection, Selection, Trained, lowest, train_all};
+use crate::training::{
+    Additions, ClosedLoopSelection, Selection, Trained, TrainingSummary, lowest, train_all,
+};
+use pgnn_plant_loop::cosim_evaluator::CoSimulation;
+use pgnn_plant_loop::evaluator::{Evaluator, InProcess};
+use pgnn_plant_loop::io_csv;
+use pgnn_plant_loop::motion::Motion;
 
 /// What a study run found and wrote.
 #[derive(Debug, Clone)]

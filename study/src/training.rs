@@ -19,11 +19,31 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::error::StudyError;
-use crate::evaluator::Evaluator;
 use crate::models::{NamedModel, NetworkConfig};
-use crate::motion::Motion;
 use crate::progress::{Progress, Stage};
-use crate::report::TrainingSummary;
+use pgnn_plant_loop::evaluator::Evaluator;
+use pgnn_plant_loop::motion::Motion;
+
+/// Training statistics of one configuration.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrainingSummary {
+    /// Configuration name.
+    pub name: String,
+    /// Restarts.
+    pub restarts: usize,
+    /// Median validation MSE over restarts [N^2].
+    pub median_validation: f64,
+    /// Best validation MSE [N^2].
+    pub best_validation: f64,
+    /// Test MSE of the selected model [N^2].
+    pub selected_test: f64,
+    /// Candidates the guard rejected.
+    pub rejected: usize,
+    /// Whether the guard changed the selection.
+    pub guard_changed: bool,
+    /// Total epochs.
+    pub epochs: usize,
+}
 
 /// Which rule selects the restart of a configuration.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]

@@ -122,7 +122,7 @@ fn one_configuration_in_process_writes_everything_and_reports_progress() {
         "{report}"
     );
     assert!(report.contains("| pgnn2-n2-tanh | 1 |"), "{report}");
-    let data = pgnn_study::io_csv::read(&dir.path().join("identification.csv")).unwrap();
+    let data = pgnn_plant_loop::io_csv::read(&dir.path().join("identification.csv")).unwrap();
     assert_eq!(
         data.u.len() as u64,
         ExperimentConfig::paper(0).samples().unwrap()
@@ -376,7 +376,7 @@ fn x_rows_are_identified_over_the_envelope_and_trained_with_its_compliance() {
     let expected = x.experiment(&config.experiment);
     let data =
         pgnn_physics::identification::run_experiment(&PlantParams::default(), &expected).unwrap();
-    let written = pgnn_study::io_csv::read(&dir.path().join("identification-x.csv")).unwrap();
+    let written = pgnn_plant_loop::io_csv::read(&dir.path().join("identification-x.csv")).unwrap();
     assert_eq!(written.u, data.u);
     // Its baselines are fitted on it, not on the paper's data.
     let split = pgnn_physics::identification::Split::paper(data.usable());

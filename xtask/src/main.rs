@@ -77,7 +77,7 @@ fn fmu(root: &Path, targets: &[Target]) -> Result<(), String> {
         let controller = package::controller(&set.controller, &dir)?;
         // The motor loop as a standard SSP system: one nominal back-and-forth motion.
         let ssp = dir.join("ClmLoop.ssp");
-        pgnn_study::ssp::write_clm_loop_ssp(&ssp, &plant, &controller, NOMINAL_CYCLE_DURATION)
+        pgnn_plant_loop::ssp::write_clm_loop_ssp(&ssp, &plant, &controller, NOMINAL_CYCLE_DURATION)
             .map_err(|e| format!("cannot write {}: {e}", ssp.display()))?;
         for path in [plant, controller, ssp] {
             println!("wrote {}", path.display());

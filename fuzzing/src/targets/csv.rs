@@ -1,6 +1,6 @@
 //! The CSV readers: the fmpy-style input CSV of `pgnn simulate --input`
 //! (`pgnn_cosim::input::InputTable`, against the controller's inputs), the
-//! identification data of `pgnn train --data` (`pgnn_study::io_csv`) and the parameter
+//! identification data of `pgnn train --data` (`pgnn_plant_loop::io_csv`) and the parameter
 //! sets of `pgnn batch --sets` (`pgnn_cosim::sets`).
 
 use std::path::Path;
@@ -38,7 +38,7 @@ pub fn input_csv(data: &[u8]) {
 
 /// Parses identification data (`time,u,y`).
 pub fn training_csv(data: &[u8]) {
-    let _ = pgnn_study::io_csv::parse(data, Path::new("identification.csv"));
+    let _ = pgnn_plant_loop::io_csv::parse(data, Path::new("identification.csv"));
 }
 
 /// Parses a sets file; the sets that parse must keep the promises the batch relies on:

@@ -29,9 +29,12 @@ pub fn controller_state(data: &[u8]) {
     restore::<PgnnController>(data);
 }
 
-/// The input with [`crate::seeds::GUID_PLACEHOLDER`] replaced by the GUID of this build.
+/// What the state seeds hold where the FMU's GUID goes.
+pub const GUID_PLACEHOLDER: &str = "{fuzz-guid}";
+
+/// The input with [`GUID_PLACEHOLDER`] replaced by the GUID of this build.
 fn with_guid<M: Model>(data: &[u8]) -> Vec<u8> {
-    let placeholder = crate::seeds::GUID_PLACEHOLDER.as_bytes();
+    let placeholder = GUID_PLACEHOLDER.as_bytes();
     let guid = fmu_export::guid::<M>();
     match data
         .windows(placeholder.len())
@@ -200,7 +203,7 @@ pub enum Setup {
 }
 
 /// The serialized state of an instance of `M` prepared by `setup`, with
-/// [`crate::seeds::GUID_PLACEHOLDER`] for the GUID and no resources folder (`scratch`
+/// [`GUID_PLACEHOLDER`] for the GUID and no resources folder (`scratch`
 /// serves as one while the state is taken).
 pub fn take<M: Model>(setup: &Setup, scratch: &std::path::Path) -> Vec<u8> {
     let dir = scratch.to_str().unwrap();
@@ -284,7 +287,7 @@ pub fn take<M: Model>(setup: &Setup, scratch: &std::path::Path) -> Vec<u8> {
         let guid = fmu_export::guid::<M>();
         let dir_json = format!("\"resources\":\"{dir}\"");
         assert!(text.contains(&guid));
-        text.replacen(&guid, crate::seeds::GUID_PLACEHOLDER, 1)
+        text.replacen(&guid, GUID_PLACEHOLDER, 1)
             .replacen(&dir_json, "\"resources\":null", 1)
             .into_bytes()
     }

@@ -5,8 +5,8 @@
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-use pgnn_study::controller_fmu::shipped;
-use pgnn_study::{PlantLoop, inspect_plant};
+use pgnn_plant_loop::controller_fmu::shipped;
+use pgnn_plant_loop::{PlantLoop, inspect_plant};
 use serde::Serialize;
 
 use super::options::{LimitArgs, PortArgs, require_file};

@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 
 use pgnn_models::FeedforwardModel;
-use pgnn_study::controller_fmu::{export_controller, read_template};
+use pgnn_plant_loop::controller_fmu::{export_controller, read_template};
 
 use super::options::{DEFAULT_CONTROLLER, FeedbackArgs, require_file};
 

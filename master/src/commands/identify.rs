@@ -11,8 +11,8 @@ use std::path::PathBuf;
 use pgnn_physics::dither::DitherConfig;
 use pgnn_physics::identification::{ExperimentConfig, run_experiment};
 use pgnn_physics::params::{PlantParams, Ripple, TS};
-use pgnn_study::io_csv;
-use pgnn_study::{CoSimulation, Motion, inspect_plant};
+use pgnn_plant_loop::io_csv;
+use pgnn_plant_loop::{CoSimulation, Motion, inspect_plant};
 
 use super::options::{PlantArgs, require_file};
 

@@ -7,7 +7,7 @@ use pgnn_physics::ParameterError;
 use pgnn_physics::feedback::FeedbackSettings;
 use pgnn_physics::params::TS;
 use pgnn_physics::trajectory::{MotionLimits, Preset};
-use pgnn_study::Motion;
+use pgnn_plant_loop::Motion;
 
 /// The controller FMU `cargo xtask fmu` writes.
 pub const DEFAULT_CONTROLLER: &str = "target/fmu/PgnnController.fmu";

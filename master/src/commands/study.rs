@@ -7,10 +7,11 @@
 use std::path::PathBuf;
 
 use pgnn_physics::identification::ExperimentConfig;
+use pgnn_plant_loop::inspect_plant;
 use pgnn_study::claims::Claim;
 use pgnn_study::extrapolation::{Extrapolation, Gamma};
 use pgnn_study::seeds::{SeedPair, render, run_seeds};
-use pgnn_study::{Simulation, StudyConfig, StudyOutcome, inspect_plant};
+use pgnn_study::{Simulation, StudyConfig, StudyOutcome};
 
 use super::bars::Bars;
 use super::options::{DEFAULT_CONTROLLER, FeedbackArgs, PortArgs, require_file};

@@ -10,7 +10,7 @@ use pgnn_models::FeedforwardModel;
 use pgnn_network::{Activation, Kind};
 use pgnn_physics::identification::{FitError, IoData, Split, try_fit_friction};
 use pgnn_physics::params::TS;
-use pgnn_study::io_csv;
+use pgnn_plant_loop::io_csv;
 use pgnn_training::Regularization;
 use pgnn_training::dataset::check_data;
 use pgnn_training::train::{TrainConfig, Training, train};

@@ -6,8 +6,8 @@
 
 use std::path::PathBuf;
 
+use pgnn_plant_loop::{CoSimulation, Motion, inspect_plant};
 use pgnn_study::training::{ClosedLoopSelection, Selection, select};
-use pgnn_study::{CoSimulation, Motion, inspect_plant};
 use pgnn_training::train::{TrainConfig, Training};
 
 use super::options::{PlantArgs, require_file};

@@ -168,7 +168,7 @@ fn err(e: impl std::fmt::Display) -> String {
 
 /// Draws the heat map into `out`.
 pub fn draw(grid: &Grid, args: &PlotArgs, out: &Path) -> Result<(), String> {
-    pgnn_study::plot::init_font()?;
+    pgnn_plant_loop::plot::init_font()?;
     let colour_of = |v: f64| if args.log_color { v.log10() } else { v };
     let (lo, hi) = grid
         .cells
@@ -342,7 +342,7 @@ mod tests {
         // The crashed set has no cell.
         assert_eq!(grid.cells.len(), 3);
         let png = dir.path().join("map.png");
-        if pgnn_study::plot::init_font().is_ok() {
+        if pgnn_plant_loop::plot::init_font().is_ok() {
             draw(&grid, &args, &png).unwrap();
             let bytes = std::fs::read(&png).unwrap();
             assert!(bytes.starts_with(b"\x89PNG"), "not a PNG");

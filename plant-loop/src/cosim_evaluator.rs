@@ -14,7 +14,7 @@ use pgnn_physics::params::TS;
 use pgnn_physics::trajectory::Preset;
 
 use crate::controller_fmu::{export_controller, read_template};
-use crate::error::StudyError;
+use crate::error::LoopError;
 use crate::evaluator::{Evaluator, mae_or_diverged};
 use crate::motion::Motion;
 use crate::plant_loop::{PlantLoop, RunSpec};
@@ -41,7 +41,7 @@ impl CoSimulation {
         controller: &Path,
         topology: LoopTopology,
         fmu_dir: &Path,
-    ) -> Result<Self, StudyError> {
+    ) -> Result<Self, LoopError> {
         Ok(Self {
             fmu_dir: Some(fmu_dir.to_owned()),
             ..Self::identification(plant, controller, topology)?
@@ -54,7 +54,7 @@ impl CoSimulation {
         plant: &Path,
         controller: &Path,
         topology: LoopTopology,
-    ) -> Result<Self, StudyError> {
+    ) -> Result<Self, LoopError> {
         Ok(Self {
             plant_loop: PlantLoop::new(plant, topology),
             controller: controller.to_owned(),
@@ -79,9 +79,9 @@ impl CoSimulation {
     }
 
     /// The controller FMU of model `name` (written by `prepare`).
-    pub fn fmu_path(&self, name: &str) -> Result<PathBuf, StudyError> {
+    pub fn fmu_path(&self, name: &str) -> Result<PathBuf, LoopError> {
         let dir = self.fmu_dir.as_ref().ok_or_else(|| {
-            StudyError::Setting("this co-simulation runs the identification only".into())
+            LoopError::Setting("this co-simulation runs the identification only".into())
         })?;
         Ok(dir.join(format!("PgnnController-{name}.fmu")))
     }
@@ -91,9 +91,9 @@ impl CoSimulation {
     pub fn identify_with_reference(
         &self,
         config: &ExperimentConfig,
-    ) -> Result<(IoData, Vec<f64>), StudyError> {
+    ) -> Result<(IoData, Vec<f64>), LoopError> {
         if config.ts != TS {
-            return Err(StudyError::Setting(format!(
+            return Err(LoopError::Setting(format!(
                 "the controller FMU samples at {TS} s, the experiment at {} s",
                 config.ts
             )));
@@ -101,13 +101,13 @@ impl CoSimulation {
         let step = self.plant_loop.step;
         let per_step = (step / TS).round();
         if !(per_step >= 1.0 && (step - per_step * TS).abs() <= 1e-9 * TS) {
-            return Err(StudyError::Setting(format!(
+            return Err(LoopError::Setting(format!(
                 "the communication step {step} s is not a whole number of the controller's samples of {TS} s"
             )));
         }
         let integer = |name: &str, value: u64| {
             i32::try_from(value).map_err(|_| {
-                StudyError::Setting(format!(
+                LoopError::Setting(format!(
                     "the {name} {value} does not fit the controller FMU's Integer parameter"
                 ))
             })
@@ -119,7 +119,7 @@ impl CoSimulation {
         let envelope = !config.motions.is_empty();
         let ahead: Option<Vec<f64>> = if envelope {
             if per_step != 1.0 {
-                return Err(StudyError::Setting(format!(
+                return Err(LoopError::Setting(format!(
                     "the envelope identification feeds the controller its reference sample by sample, so the communication step must be its sample time {TS} s, not {step} s"
                 )));
             }
@@ -185,11 +185,11 @@ impl Evaluator for CoSimulation {
         )
     }
 
-    fn identify(&self, config: &ExperimentConfig) -> Result<IoData, StudyError> {
+    fn identify(&self, config: &ExperimentConfig) -> Result<IoData, LoopError> {
         Ok(self.identify_with_reference(config)?.0)
     }
 
-    fn prepare(&self, name: &str, model: &FeedforwardModel) -> Result<(), StudyError> {
+    fn prepare(&self, name: &str, model: &FeedforwardModel) -> Result<(), LoopError> {
         export_controller(&self.template, model, &self.feedback, &self.fmu_path(name)?)?;
         Ok(())
     }
@@ -199,7 +199,7 @@ impl Evaluator for CoSimulation {
         name: &str,
         _model: &FeedforwardModel,
         preset: Preset,
-    ) -> Result<Trace, StudyError> {
+    ) -> Result<Trace, LoopError> {
         self.plant_loop
             .track(&self.fmu_path(name)?, &Motion::Preset(preset))
     }
@@ -212,14 +212,14 @@ impl Evaluator for CoSimulation {
         name: &str,
         model: &FeedforwardModel,
         motion: &Motion,
-    ) -> Result<f64, StudyError> {
+    ) -> Result<f64, LoopError> {
         let dir = self.fmu_path(name)?.with_file_name("candidates");
-        std::fs::create_dir_all(&dir).map_err(StudyError::file(&dir))?;
+        std::fs::create_dir_all(&dir).map_err(LoopError::file(&dir))?;
         let file = dir.join(format!("{name}.json"));
-        model.write(&file).map_err(StudyError::file(&file))?;
+        model.write(&file).map_err(LoopError::file(&file))?;
         // The controller resolves a relative model_file against its own working
         // directory, which is the host's: give it the absolute path.
-        let absolute = std::path::absolute(&file).map_err(StudyError::file(&file))?;
+        let absolute = std::path::absolute(&file).map_err(LoopError::file(&file))?;
         let settings = [
             ("feedforward", Value::String(model.kind().into())),
             (

@@ -5,7 +5,7 @@ use pgnn_cosim::Value;
 use pgnn_physics::identification::ExperimentConfig;
 use pgnn_physics::trajectory::{BackAndForth, MotionLimits, Preset};
 
-use crate::error::StudyError;
+use crate::error::LoopError;
 
 /// A reference of the controller FMU's internal trajectory.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -41,7 +41,7 @@ impl Motion {
     }
 
     /// One back-and-forth cycle sampled at `ts`.
-    pub fn cycle(&self, ts: f64) -> Result<BackAndForth, StudyError> {
+    pub fn cycle(&self, ts: f64) -> Result<BackAndForth, LoopError> {
         Ok(match self {
             Motion::Preset(p) => BackAndForth::preset(*p, ts),
             Motion::Custom(l) => BackAndForth::with_limits(*l, ts)?,

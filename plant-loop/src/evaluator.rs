@@ -9,7 +9,7 @@ use pgnn_physics::params::{PlantParams, TS};
 use pgnn_physics::plant::Plant;
 use pgnn_physics::trajectory::{BackAndForth, Preset};
 
-use crate::error::StudyError;
+use crate::error::LoopError;
 use crate::motion::Motion;
 use crate::plant_loop::PlantLoop;
 
@@ -20,11 +20,11 @@ pub trait Evaluator: Sync {
 
     /// The identification experiment: the closed loop with feedback only and the dither of
     /// `config` on the plant input; returns the sampled plant input and output.
-    fn identify(&self, config: &ExperimentConfig) -> Result<IoData, StudyError>;
+    fn identify(&self, config: &ExperimentConfig) -> Result<IoData, LoopError>;
 
     /// Makes whatever `track` needs for the model `name` (e.g. its controller FMU). Called
     /// once per model, before any `track` of it; the tracking runs may then go in parallel.
-    fn prepare(&self, _name: &str, _model: &FeedforwardModel) -> Result<(), StudyError> {
+    fn prepare(&self, _name: &str, _model: &FeedforwardModel) -> Result<(), LoopError> {
         Ok(())
     }
 
@@ -35,7 +35,7 @@ pub trait Evaluator: Sync {
         name: &str,
         model: &FeedforwardModel,
         preset: Preset,
-    ) -> Result<Trace, StudyError>;
+    ) -> Result<Trace, LoopError>;
 
     /// The closed-loop selection's score of a candidate `model` (named `name` in files
     /// and messages, no `prepare` needed): its tracking MAE [um] over one
@@ -46,15 +46,15 @@ pub trait Evaluator: Sync {
         name: &str,
         model: &FeedforwardModel,
         motion: &Motion,
-    ) -> Result<f64, StudyError>;
+    ) -> Result<f64, LoopError>;
 }
 
 /// The MAE [um] of a finished run, infinite for one that diverged; other errors stay
 /// errors.
-pub fn mae_or_diverged(run: Result<Trace, StudyError>) -> Result<f64, StudyError> {
+pub fn mae_or_diverged(run: Result<Trace, LoopError>) -> Result<f64, LoopError> {
     match run {
         Ok(trace) => Ok(trace.mae_um()),
-        Err(StudyError::Diverged { .. }) => Ok(f64::INFINITY),
+        Err(LoopError::Diverged { .. }) => Ok(f64::INFINITY),
         Err(e) => Err(e),
     }
 }
@@ -74,7 +74,7 @@ impl Evaluator for InProcess {
         "the in-process closed loop (pgnn-physics, no FMI)".into()
     }
 
-    fn identify(&self, config: &ExperimentConfig) -> Result<IoData, StudyError> {
+    fn identify(&self, config: &ExperimentConfig) -> Result<IoData, LoopError> {
         Ok(run_experiment(&self.plant, config)?)
     }
 
@@ -83,7 +83,7 @@ impl Evaluator for InProcess {
         _name: &str,
         model: &FeedforwardModel,
         preset: Preset,
-    ) -> Result<Trace, StudyError> {
+    ) -> Result<Trace, LoopError> {
         self.run(model, BackAndForth::preset(preset, TS))
     }
 
@@ -92,7 +92,7 @@ impl Evaluator for InProcess {
         _name: &str,
         model: &FeedforwardModel,
         motion: &Motion,
-    ) -> Result<f64, StudyError> {
+    ) -> Result<f64, LoopError> {
         let trace = self.run(model, motion.cycle(TS)?)?;
         // The co-simulation stops a run whose error leaves the divergence bound; here the
         // run goes on, so the same bound is applied to the finished trace.
@@ -105,7 +105,7 @@ impl Evaluator for InProcess {
 }
 
 impl InProcess {
-    fn run(&self, model: &FeedforwardModel, cycle: BackAndForth) -> Result<Trace, StudyError> {
+    fn run(&self, model: &FeedforwardModel, cycle: BackAndForth) -> Result<Trace, LoopError> {
         let reference = Reference::new(cycle.positions(1));
         let n = reference.len();
         let plant = Plant::nominal(self.plant.clone())?;

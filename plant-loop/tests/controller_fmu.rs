@@ -11,8 +11,8 @@ use pgnn_models::shipped::{ControllerDefaults, DEFAULTS_FILE, derived_guid};
 use pgnn_models::{DEFAULT_FILE, FeedforwardModel};
 use pgnn_physics::feedback::FeedbackSettings;
 use pgnn_physics::feedforward::{FrictionCompensator, MassFeedforward};
-use pgnn_study::StudyError;
-use pgnn_study::controller_fmu::{
+use pgnn_plant_loop::LoopError;
+use pgnn_plant_loop::controller_fmu::{
     export_controller, exported_contents, read_template, real_start, shipped,
 };
 
@@ -147,7 +147,7 @@ fn a_model_of_another_sample_time_and_unusable_feedback_are_refused() {
     let t = packaged();
     let slow = FeedforwardModel::Mass(MassFeedforward { m: 8.0, ts: 2e-4 });
     let err = exported_contents(&t, &slow, &MOTOR8).unwrap_err();
-    assert!(matches!(err, StudyError::SampleTime { .. }), "{err}");
+    assert!(matches!(err, LoopError::SampleTime { .. }), "{err}");
     assert_eq!(
         err.to_string(),
         "the model was made for ts = 0.0002 s, but the controller PgnnController samples at ts = 0.0001 s; \
@@ -170,7 +170,7 @@ fn templates_that_are_not_the_packaged_controller_are_refused() {
         let path = dir.path().join("T.fmu");
         write_fmu(&path, contents).unwrap();
         let err = read_template(&path).unwrap_err();
-        assert!(matches!(err, StudyError::Setting(_)), "{err}");
+        assert!(matches!(err, LoopError::Setting(_)), "{err}");
         assert!(err.to_string().contains(why), "{err}");
     };
     refused(&template(Vec::new()), "no resources/feedforward.json");

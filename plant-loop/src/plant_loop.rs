@@ -16,7 +16,7 @@ use pgnn_physics::closed_loop::Trace;
 use pgnn_physics::params::TS;
 
 use crate::divergence::DivergenceGuard;
-use crate::error::{DIVERGENCE_STROKES, StudyError};
+use crate::error::{DIVERGENCE_STROKES, LoopError};
 use crate::motion::Motion;
 use crate::topology::LoopTopology;
 
@@ -45,7 +45,7 @@ pub struct RunSpec<'a> {
     pub columns: &'a [String],
     /// Communication steps; points 0..steps are returned.
     pub steps: u64,
-    /// The run stops with [`StudyError::Diverged`] when the controller's `|e|` exceeds
+    /// The run stops with [`LoopError::Diverged`] when the controller's `|e|` exceeds
     /// this [m].
     pub bound: f64,
     /// Whether the controller runs without feedforward (a divergence is then the
@@ -83,7 +83,7 @@ impl PlantLoop {
     }
 
     /// Runs plant + controller; returns the recorded columns (points 0..steps).
-    pub fn run(&self, spec: &RunSpec<'_>) -> Result<Vec<Vec<f64>>, StudyError> {
+    pub fn run(&self, spec: &RunSpec<'_>) -> Result<Vec<Vec<f64>>, LoopError> {
         let plant = self.fmus.open(&self.plant)?;
         let ctrl = self.fmus.open(spec.controller)?;
         let mut system = System::new();
@@ -127,7 +127,7 @@ impl PlantLoop {
         exec.observers.push(&mut guard);
         let result = exec.run();
         if let Some(c) = guard.crossing() {
-            return Err(StudyError::Diverged {
+            return Err(LoopError::Diverged {
                 plant: self.plant_name(),
                 controller: file_name(spec.controller),
                 // The communication point without the decimal noise of n*h.
@@ -152,7 +152,7 @@ impl PlantLoop {
     /// One back-and-forth motion of `motion` with the controller FMU `controller` running
     /// the feedforward it ships (`feedforward = "default"`), no dither: the study's
     /// tracking run.
-    pub fn track(&self, controller: &Path, motion: &Motion) -> Result<Trace, StudyError> {
+    pub fn track(&self, controller: &Path, motion: &Motion) -> Result<Trace, LoopError> {
         let feedforward = [("feedforward", Value::String("default".into()))];
         self.track_with(controller, motion, &feedforward)
     }
@@ -166,7 +166,7 @@ impl PlantLoop {
         controller: &Path,
         motion: &Motion,
         settings: &[(&str, Value)],
-    ) -> Result<Trace, StudyError> {
+    ) -> Result<Trace, LoopError> {
         let steps = motion.cycle(self.step)?.cycle_samples();
         let mut start = settings.to_vec();
         start.extend(motion.controller_start());

@@ -7,17 +7,17 @@ use std::path::Path;
 
 use pgnn_physics::identification::IoData;
 
-use crate::error::StudyError;
+use crate::error::LoopError;
 
 /// Writes `data` to `path` as `time,u,y`.
-pub fn write(path: &Path, data: &IoData) -> Result<(), StudyError> {
+pub fn write(path: &Path, data: &IoData) -> Result<(), LoopError> {
     write_columns(path, data, None)
 }
 
 /// Writes `data` and the reference `r` (one value per sample) to `path` as `time,u,y,r`.
-pub fn write_with_reference(path: &Path, data: &IoData, r: &[f64]) -> Result<(), StudyError> {
+pub fn write_with_reference(path: &Path, data: &IoData, r: &[f64]) -> Result<(), LoopError> {
     if r.len() != data.u.len() {
-        return Err(StudyError::Data {
+        return Err(LoopError::Data {
             path: path.to_owned(),
             problem: format!("{} reference samples for {} samples", r.len(), data.u.len()),
         });
@@ -25,8 +25,8 @@ pub fn write_with_reference(path: &Path, data: &IoData, r: &[f64]) -> Result<(),
     write_columns(path, data, Some(r))
 }
 
-fn write_columns(path: &Path, data: &IoData, r: Option<&[f64]>) -> Result<(), StudyError> {
-    let csv_error = |source| StudyError::Csv {
+fn write_columns(path: &Path, data: &IoData, r: Option<&[f64]>) -> Result<(), LoopError> {
+    let csv_error = |source| LoopError::Csv {
         path: path.to_owned(),
         source,
     };
@@ -48,7 +48,7 @@ fn write_columns(path: &Path, data: &IoData, r: Option<&[f64]>) -> Result<(), St
         }
         w.write_record(&row).map_err(csv_error)?;
     }
-    w.flush().map_err(StudyError::file(path))?;
+    w.flush().map_err(LoopError::file(path))?;
     Ok(())
 }
 
@@ -63,28 +63,28 @@ pub const MAX_DATA_FILE_BYTES: u64 = 256 << 20;
 /// Reads a `time,u,y` file; the sample time is taken from the time column. Only a regular
 /// file of at most [`MAX_DATA_FILE_BYTES`] is read (a FIFO or a device is refused before
 /// it could block or stream forever).
-pub fn read(path: &Path) -> Result<IoData, StudyError> {
+pub fn read(path: &Path) -> Result<IoData, LoopError> {
     let bytes = untrusted_input::read_regular(path, MAX_DATA_FILE_BYTES).map_err(|e| match e {
         // No flag raises this cap (the text-size limit the error would name is another).
-        untrusted_input::Error::Limit { what, value, .. } => StudyError::Data {
+        untrusted_input::Error::Limit { what, value, .. } => LoopError::Data {
             path: path.to_owned(),
             problem: format!(
                 "{what}, more than the {} a data file may hold",
                 untrusted_input::format_size(value)
             ),
         },
-        other => StudyError::Read(other),
+        other => LoopError::Read(other),
     })?;
     parse(&bytes, path)
 }
 
 /// Parses the bytes of a `time,u,y` file (`path` names it in errors).
-pub fn parse(bytes: &[u8], path: &Path) -> Result<IoData, StudyError> {
-    let csv_error = |source| StudyError::Csv {
+pub fn parse(bytes: &[u8], path: &Path) -> Result<IoData, LoopError> {
+    let csv_error = |source| LoopError::Csv {
         path: path.to_owned(),
         source,
     };
-    let data_error = |problem: String| StudyError::Data {
+    let data_error = |problem: String| LoopError::Data {
         path: path.to_owned(),
         problem,
     };

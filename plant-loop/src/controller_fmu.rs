@@ -18,7 +18,7 @@ use pgnn_models::FeedforwardModel;
 use pgnn_models::shipped::{ControllerDefaults, DEFAULTS_FILE, derived_guid};
 use pgnn_physics::feedback::FeedbackSettings;
 
-use crate::error::StudyError;
+use crate::error::LoopError;
 
 /// The model name of the controller FMU.
 const CONTROLLER_MODEL: &str = "PgnnController";
@@ -26,10 +26,10 @@ const CONTROLLER_MODEL: &str = "PgnnController";
 /// The parts of the controller FMU `template` (`PgnnController.fmu` from `cargo xtask
 /// fmu`), refused when it is not one: another model, no shipped feedforward, or itself an
 /// export (its GUID is no longer the binary's, so nothing can be derived from it).
-pub fn read_template(template: &Path) -> Result<FmuContents, StudyError> {
+pub fn read_template(template: &Path) -> Result<FmuContents, LoopError> {
     let contents = read_fmu(template)?;
     let refuse = |why: String| {
-        Err(StudyError::Setting(format!(
+        Err(LoopError::Setting(format!(
             "{}: {why}; export from the PgnnController.fmu that `cargo xtask fmu` writes to target/fmu",
             template.display()
         )))
@@ -66,7 +66,7 @@ pub fn real_start(md: &ModelDescription, name: &str) -> Option<f64> {
         })
 }
 
-fn set_real_start(md: &mut ModelDescription, name: &str, value: f64) -> Result<(), StudyError> {
+fn set_real_start(md: &mut ModelDescription, name: &str, value: f64) -> Result<(), LoopError> {
     let var = md
         .model_variables
         .variables
@@ -77,16 +77,16 @@ fn set_real_start(md: &mut ModelDescription, name: &str, value: f64) -> Result<(
             r.start = Some(value);
             Ok(())
         }
-        _ => Err(StudyError::Setting(format!(
+        _ => Err(LoopError::Setting(format!(
             "the controller FMU has no Real parameter {name}"
         ))),
     }
 }
 
 /// The controller's sample time: the start of its `ts` parameter.
-pub fn controller_ts(md: &ModelDescription) -> Result<f64, StudyError> {
+pub fn controller_ts(md: &ModelDescription) -> Result<f64, LoopError> {
     real_start(md, "ts").ok_or_else(|| {
-        StudyError::Setting("the controller FMU declares no Real parameter ts".into())
+        LoopError::Setting("the controller FMU declares no Real parameter ts".into())
     })
 }
 
@@ -97,10 +97,10 @@ pub fn check_sample_time(
     what: &str,
     controller: &str,
     controller_ts: f64,
-) -> Result<(), StudyError> {
+) -> Result<(), LoopError> {
     match model.ts() {
         Some(model_ts) if (model_ts - controller_ts).abs() > 1e-12 * controller_ts => {
-            Err(StudyError::SampleTime {
+            Err(LoopError::SampleTime {
                 what: what.to_owned(),
                 model_ts,
                 controller: controller.to_owned(),
@@ -121,7 +121,7 @@ pub fn exported_contents(
     template: &FmuContents,
     model: &FeedforwardModel,
     feedback: &FeedbackSettings,
-) -> Result<FmuContents, StudyError> {
+) -> Result<FmuContents, LoopError> {
     let builtin = template.model_description.guid.clone();
     let ts = controller_ts(&template.model_description)?;
     check_sample_time(model, "the model", CONTROLLER_MODEL, ts)?;
@@ -165,7 +165,7 @@ pub fn export_controller(
     model: &FeedforwardModel,
     feedback: &FeedbackSettings,
     out: &Path,
-) -> Result<FmuContents, StudyError> {
+) -> Result<FmuContents, LoopError> {
     let contents = exported_contents(template, model, feedback)?;
     write_fmu(out, &contents)?;
     Ok(contents)
@@ -185,20 +185,20 @@ pub struct ShippedController {
 
 /// Reads what the controller FMU `path` ships, refusing a shipped model whose sample time
 /// differs from the controller's.
-pub fn shipped(path: &Path) -> Result<ShippedController, StudyError> {
+pub fn shipped(path: &Path) -> Result<ShippedController, LoopError> {
     let contents = read_fmu(path)?;
     let name = path.display().to_string();
     let md = &contents.model_description;
     let ts = controller_ts(md)?;
     let resource = pgnn_models::DEFAULT_FILE;
     let bytes = contents.resource(resource).ok_or_else(|| {
-        StudyError::Setting(format!(
+        LoopError::Setting(format!(
             "{name}: no resources/{resource}: not a PgnnController FMU"
         ))
     })?;
     let text = String::from_utf8_lossy(bytes);
     let model: FeedforwardModel = serde_json::from_str(&text)
-        .map_err(|e| StudyError::Setting(format!("{name}: malformed resources/{resource}: {e}")))?;
+        .map_err(|e| LoopError::Setting(format!("{name}: malformed resources/{resource}: {e}")))?;
     check_sample_time(
         &model,
         &format!("the model it ships (resources/{resource})"),
@@ -212,7 +212,7 @@ pub fn shipped(path: &Path) -> Result<ShippedController, StudyError> {
     let feedback = match contents.resource(DEFAULTS_FILE) {
         Some(bytes) => {
             let d = ControllerDefaults::from_json(bytes).map_err(|e| {
-                StudyError::Setting(format!("{name}: malformed resources/{DEFAULTS_FILE}: {e}"))
+                LoopError::Setting(format!("{name}: malformed resources/{DEFAULTS_FILE}: {e}"))
             })?;
             FeedbackSettings {
                 gain: d.fb_gain,

@@ -1,8 +1,8 @@
 //! The identification CSV: written and read back bit for bit, bad files refused by row.
 
 use pgnn_physics::identification::IoData;
-use pgnn_study::StudyError;
-use pgnn_study::io_csv::{read, write, write_with_reference};
+use pgnn_plant_loop::LoopError;
+use pgnn_plant_loop::io_csv::{read, write, write_with_reference};
 
 #[test]
 fn data_read_back_is_the_same_bit_for_bit() {
@@ -43,7 +43,7 @@ fn bad_files_are_refused_with_the_row_or_column() {
     for (text, expected) in &cases {
         std::fs::write(&path, text).unwrap();
         let err = read(&path).unwrap_err();
-        assert!(matches!(err, StudyError::Data { .. }), "{err}");
+        assert!(matches!(err, LoopError::Data { .. }), "{err}");
         assert!(err.to_string().contains(expected), "{expected}: {err}");
         assert!(err.to_string().contains("bad.csv"), "{err}");
     }

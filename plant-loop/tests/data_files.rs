@@ -5,7 +5,7 @@
 use std::path::Path;
 use std::time::{Duration, Instant};
 
-use pgnn_study::io_csv::{self, MAX_DATA_FILE_BYTES};
+use pgnn_plant_loop::io_csv::{self, MAX_DATA_FILE_BYTES};
 
 #[test]
 fn a_fifo_or_a_huge_data_file_is_refused_before_it_is_read() {

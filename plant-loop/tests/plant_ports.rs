@@ -7,7 +7,7 @@ use model_description::{
     Variability, VariableType,
 };
 use pgnn_physics::params::PlantParams;
-use pgnn_study::{LoopTopology, PlantError, plant_fmu::ports};
+use pgnn_plant_loop::{LoopTopology, PlantError, plant_fmu::ports};
 
 fn real(name: &str, causality: Causality, start: Option<f64>) -> ScalarVariable {
     ScalarVariable {

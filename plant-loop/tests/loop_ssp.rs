@@ -5,8 +5,8 @@ use std::io::Read;
 use std::path::Path;
 
 use pgnn_cosim::ssp::parse_ssd;
-use pgnn_study::LoopTopology;
-use pgnn_study::ssp::{clm_loop_ssd, loop_ssd, write_clm_loop_ssp};
+use pgnn_plant_loop::LoopTopology;
+use pgnn_plant_loop::ssp::{clm_loop_ssd, loop_ssd, write_clm_loop_ssp};
 
 #[test]
 fn the_clm_loop_ssd_round_trips_and_says_what_xtask_needs() {

@@ -16,7 +16,7 @@ use model_description::{Causality, ModelDescription, ScalarVariable, VariableTyp
 use pgnn_cosim::import::Fmu;
 use pgnn_physics::params::{FrictionParams, PlantParams, Ripple, RippleHarmonic};
 
-use crate::error::StudyError;
+use crate::error::LoopError;
 use crate::topology::LoopTopology;
 
 /// Why a plant FMU does not fit the loop. Each message names the FMU and lists the
@@ -99,7 +99,7 @@ pub fn inspect_plant(
     path: &Path,
     input: Option<&str>,
     output: Option<&str>,
-) -> Result<PlantPorts, StudyError> {
+) -> Result<PlantPorts, LoopError> {
     let fmu = Fmu::open(path)?;
     let name = path.file_name().map_or_else(
         || path.display().to_string(),
