@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The benchmarks of issue 13 in one run, printed as one table of figures beside their
+# The benchmarks in one run, printed as one table of figures beside their
 # targets (tests/bench_table.py). Timing only: never part of scripts/test.sh, which
 # only checks that the benches build. Options: --reproduce (also time `pgnn reproduce`,
 # minutes), --cycles N, --repeats N.

@@ -1,6 +1,6 @@
 """Benchmark (not a test): steps per second of our master on ClmLoop.ssp against the
 in-process closed loop, the fmpy FMU2Slave loop and ecos, all in this one run, printed as
-ratios with the issue's targets marked met or missed, each ratio between runs that do the
+ratios with the benchmark table's targets marked met or missed, each ratio between runs that do the
 same work (same steps, same recording).
 
     .venv/bin/python tests/bench_masters.py [--cycles 10] [--repeats 5] [--no-cargo-bench]

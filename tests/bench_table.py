@@ -1,4 +1,4 @@
-"""Benchmark runner (not a test): runs the benchmarks of issue 13 and prints, from this one
+"""Benchmark runner (not a test): runs the benchmarks and prints, from this one
 run, every figure of its table beside its anchor as a ratio with "met" or "missed".
 
     bash scripts/bench.sh [--reproduce] [--cycles 10] [--repeats 5]

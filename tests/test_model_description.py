@@ -1,4 +1,4 @@
-"""The FMUs as GUI tools and FMI checkers see them (issue 11, item 4 and its Show):
+"""The FMUs as GUI tools and FMI checkers see them:
 Enumerations with TypeDefinitions that the master and fmpy accept by item, bounds that
 agree with what the FMUs accept, one DefaultExperiment, units and display units, the
 generation date, copyright and license, no empty folders in any archive, and the

@@ -182,7 +182,7 @@ def test_the_exported_fmu_in_an_fmpy_loop_with_motor8_tracks_as_pgnn_evaluate_sa
 
 
 def test_train_with_the_plant_selects_the_restart_that_tracks_best_as_evaluate_measures_it(pgnn, chain, motor8, tmp_path):
-    """`pgnn train --plant` (issue 14): the same training as the chain's, each candidate
+    """`pgnn train --plant`: the same training as the chain's, each candidate
     run in closed loop with Motor8 on the nominal reference; the lowest MAE is written,
     and the MAEs it printed are what `pgnn evaluate` measures of the exported models."""
     model, fmu, ev = tmp_path / "cl.json", tmp_path / "cl.fmu", tmp_path / "cl-eval.json"

@@ -1,4 +1,4 @@
-"""`pgnn batch --slurm` on a real single-node Slurm cluster (issue 15).
+"""`pgnn batch --slurm` on a real single-node Slurm cluster.
 
 The test starts its own cluster: Debian's munged, slurmctld and slurmd (scripts/setup.sh
 installs slurm-wlm and munge), as child processes of the test (no systemd), with the

@@ -1,4 +1,4 @@
-//! Fuzzing of everything that parses input from others (issue 12, item 5): one target per
+//! Fuzzing of everything that parses input from others: one target per
 //! parser ([`targets`]), each a plain `fn(&[u8])` that panics only on a bug (a panic of the
 //! parser, or one the FMI layer caught and logged), called as in production (the same
 //! functions, the same caps).

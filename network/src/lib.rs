@@ -4,7 +4,7 @@
 //! PGNN-II a parallel linear physics-guided layer on the same inputs.
 //!
 //! This crate holds inference and the analytic gradient with respect to every weight
-//! (what training needs), the bound on the recursion's gain through `u(t-1)` (SPEC 6c)
+//! (what training needs), the bound on the recursion's gain through `u(t-1)` (after Bolderman et al. 2023)
 //! and PGNN-II's physics layer in physical units; the training itself is `pgnn-training`.
 
 mod activation;

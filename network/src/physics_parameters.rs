@@ -3,7 +3,7 @@
 //! `+ fc sign(dr(t)) + fc1 sign(dr(t-1)) + bias`. Started at the friction compensator
 //! (eq. (9): `[m, -1, 0, 0, fv, fv, fc, fc]`, bias 0), then trained with the network:
 //! how far these move from the plant's true values is the parameter drift the later
-//! work of the same group is about (issue 14, item 5).
+//! work of the same group is about.
 
 use serde::{Deserialize, Serialize};
 

@@ -1,5 +1,5 @@
 //! How strongly the recursive feedforward feeds its own output back: the range of
-//! `du(t)/du(t-1)` and the Lipschitz bound in `u(t-1)` (SPEC 6c, after Bolderman et al.
+//! `du(t)/du(t-1)` and the Lipschitz bound in `u(t-1)` (after Bolderman et al.
 //! 2023, arXiv 2301.08568).
 //!
 //! In use the network runs on its own previous output, `u(t) = g(u(t-1), w(t))` with `w`
@@ -35,7 +35,7 @@ impl Network {
         (theta_u, c, scale)
     }
 
-    /// The range of `du(t)/du(t-1)` over all activation slopes in `[0, 1]` (SPEC 6c).
+    /// The range of `du(t)/du(t-1)` over all activation slopes in `[0, 1]` (after Bolderman et al. 2023).
     pub fn u_prev_slope_range(&self) -> SlopeRange {
         self.u_prev_slope_range_with(&self.params)
     }
@@ -56,7 +56,7 @@ impl Network {
 
     /// A sufficient Lipschitz constant of the model in `u(t-1)`, in physical units:
     /// `max(|lower|, |upper|)` of [`Self::u_prev_slope_range`]. Below 1 the recursion is
-    /// a contraction (SPEC 6c); above, nothing is proven either way.
+    /// a contraction (after Bolderman et al. 2023); above, nothing is proven either way.
     pub fn u_prev_lipschitz_bound(&self) -> f64 {
         self.u_prev_lipschitz_bound_with(&self.params)
     }

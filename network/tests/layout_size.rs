@@ -1,4 +1,4 @@
-//! The parameter count of a layout with checked arithmetic (issue 12): a size read from a
+//! The parameter count of a layout with checked arithmetic (docs/hostile_input.md): a size read from a
 //! file whose count overflows is `None` (saturated in `len`), never a wrapped small number,
 //! and a network of such a size is refused by name.
 

@@ -1,4 +1,4 @@
-//! The recursion's gain through `u(t-1)` (SPEC 6c): the slope range and the Lipschitz
+//! The recursion's gain through `u(t-1)` (after Bolderman et al. 2023): the slope range and the Lipschitz
 //! bound hold every finite-difference slope over many random inputs, are attained where
 //! the activations can reach their extreme slopes together, and are never looser than
 //! `|theta_u| + sum |c_i|`; PGNN-II's physics layer read back in physical units.

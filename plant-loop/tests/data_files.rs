@@ -1,5 +1,5 @@
 //! The identification data `pgnn train --data` reads is a file from someone else
-//! (issue 12): a FIFO is refused without blocking, a file past
+//! (docs/hostile_input.md): a FIFO is refused without blocking, a file past
 //! `io_csv::MAX_DATA_FILE_BYTES` before it is read, and bytes are parsed as the file is.
 
 use std::path::Path;

@@ -65,7 +65,7 @@ pub struct StudyConfig {
     /// Whether the plant is the paper's motor (`ClmPlant`): the report then compares with
     /// the paper's numbers and lists the deviations from its set-up.
     pub paper_plant: bool,
-    /// Whether this is the extended study (issue 14): the regularized and orthogonal
+    /// Whether this is the extended study: the regularized and orthogonal
     /// PGNN-II configurations beside the paper's twelve, and the report's drift and
     /// certificate tables.
     pub extended: bool,
@@ -99,7 +99,7 @@ impl StudyConfig {
         }
     }
 
-    /// The same study extended (issue 14) with the regularized and orthogonal-projection
+    /// The same study extended with the regularized and orthogonal-projection
     /// PGNN-II configurations after the paper's.
     pub fn extended(mut self) -> Self {
         self.extended = true;

@@ -1,4 +1,4 @@
-//! Parameter drift of PGNN-II (issue 14, item 5): the physics layer starts at the
+//! Parameter drift of PGNN-II: the physics layer starts at the
 //! least-squares friction compensator and is trained together with the network, so its
 //! mass and friction weights may drift from physical values. Our plant's true values are
 //! known (Table I), which no real motor offers: this table puts each PGNN-II's `m, fv, fc`

@@ -16,7 +16,7 @@ pub struct NamedModel {
 }
 
 /// How a configuration is trained: the paper's trainlm on the MSE, or one of the same
-/// group's later methods (SPEC 6a, 6b), PGNN-II only.
+/// group's later methods (Bolderman et al. 2022, Kon et al. 2022), PGNN-II only.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Method {
     /// The paper's: trainlm on the MSE.
@@ -28,7 +28,7 @@ pub enum Method {
     /// Orthogonal-projection PGNN (Kon et al. 2022): the network's output in the span of
     /// the physics regressor penalized; names `pgnn2o-...`.
     Orthogonal,
-    /// The paper's training with the stability certificate imposed (SPEC 6c, `pgnn train
+    /// The paper's training with the stability certificate imposed (after Bolderman et al. 2023, `pgnn train
     /// --certify`): after every step the weights are projected onto a Lipschitz bound in
     /// u(t-1) of at most 0.99; names `pgnn1c-...`, `pgnn2c-...`.
     Certified,
@@ -120,7 +120,7 @@ pub fn paper_configs() -> Vec<NetworkConfig> {
     grid(&[Method::Plain], &Kind::ALL)
 }
 
-/// The extended study's further eight (issue 14): regularized and orthogonal-projection
+/// The extended study's further eight: regularized and orthogonal-projection
 /// PGNN-II for n = 2, 4 and ReLU, tanh.
 pub fn extended_configs() -> Vec<NetworkConfig> {
     grid(&[Method::Regularized, Method::Orthogonal], &[Kind::Pgnn2])

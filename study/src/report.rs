@@ -48,7 +48,7 @@ pub struct ReportInput<'a> {
     pub timings: &'a [(String, f64)],
     /// Figure file names with captions.
     pub figures: &'a [(String, String)],
-    /// Every model's stability certificate (SPEC 6c).
+    /// Every model's stability certificate (after Bolderman et al. 2023).
     pub certificates: &'a BTreeMap<String, Certificate>,
 }
 
@@ -305,7 +305,7 @@ fn certificates(s: &mut String, certificates: &BTreeMap<String, Certificate>, or
 
 \
          Every feedforward runs on its own output, u(t) = g(u(t-1), r). A Lipschitz constant L < 1 of g in u(t-1) \
-         (a sufficient bound from the weights, SPEC 6c) makes the recursion a contraction, hence input-to-state \
+         (a sufficient bound from the weights, after Bolderman et al. 2023) makes the recursion a contraction, hence input-to-state \
          stable; L >= 1 proves nothing either way. The paper's form has -u(t-1) (L = 1 for mass, friction and ideal: \
          marginally stable). **{certified} of the {} selected networks are certified.**\n\n\
          | model | L in u(t-1) | certified |\n|---|---:|---|",

@@ -1,4 +1,4 @@
-//! Robustness over seeds (issue 14): the study repeated for `K` pairs of identification
+//! Robustness over seeds: the study repeated for `K` pairs of identification
 //! (dither) and training (initial weights) seeds, and per claim and per method on how many
 //! pairs it holds, with the spread of the MAEs. One seed pair shows one draw; the paper's
 //! claims are about methods, which only many draws can show.

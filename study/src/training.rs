@@ -1,7 +1,7 @@
 //! Training every network configuration of the study on the identification data, and
 //! the selection of one restart per configuration.
 //!
-//! Two selection rules (issue 14, SPEC 6): the paper's, the best validation MSE among the
+//! Two selection rules (after the same group's later papers): the paper's, the best validation MSE among the
 //! candidates that pass the guard ([`pgnn_training::guard`]), and the closed-loop rule,
 //! the guard's candidates run as feedforward in closed loop on the identification
 //! reference (the nominal motion, no dither), the lowest tracking MAE selected. Validation
