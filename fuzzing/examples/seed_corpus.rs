@@ -1,4 +1,4 @@
-//! Writes the seeds of [`pgnn_fuzzing::seeds::all`] into `fuzz/corpus/<target>/` (files
+//! Writes the seeds of [`pgnn_fuzzing::seeds::all`] into `fuzzing/fuzz/corpus/<target>/` (files
 //! already there, e.g. hand-written seeds and what libFuzzer found, are kept).
 
 fn main() {

@@ -3,11 +3,11 @@
 //! parser, or one the FMI layer caught and logged), called as in production (the same
 //! functions, the same caps).
 //!
-//! Two drivers run the same targets over the corpus kept in `fuzz/corpus/<target>/`:
+//! Two drivers run the same targets over the corpus kept in `fuzzing/fuzz/corpus/<target>/`:
 //! - [`run`]: a deterministic mutation runner on stable Rust, run by this crate's tests
 //!   (`cargo test --release -p pgnn-fuzzing`: every seed, then `PGNN_FUZZ_RUNS` mutants per
 //!   target, 20000 by default), so CI fuzzes with the toolchain it has;
-//! - the cargo-fuzz crate in `fuzz/` (libFuzzer, coverage-guided, nightly), for longer runs:
+//! - the cargo-fuzz crate in `fuzzing/fuzz/` (libFuzzer, coverage-guided, nightly), for longer runs:
 //!   `cargo +nightly fuzz run <target>` from the repository root.
 
 pub mod mutate;

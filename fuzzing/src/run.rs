@@ -47,7 +47,7 @@ impl std::fmt::Display for Report {
     }
 }
 
-/// The corpus of `target`: the files of `fuzz/corpus/<target>/` in name order.
+/// The corpus of `target`: the files of `fuzzing/fuzz/corpus/<target>/` in name order.
 pub fn corpus(target: &str) -> Vec<(PathBuf, Vec<u8>)> {
     let dir = corpus_dir().join(target);
     let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
@@ -65,10 +65,10 @@ pub fn corpus(target: &str) -> Vec<(PathBuf, Vec<u8>)> {
         .collect()
 }
 
-/// `fuzz/corpus` of the repository.
+/// `fuzzing/fuzz/corpus`: the corpus of the cargo-fuzz crate inside this one, where
+/// `cargo fuzz` looks for it.
 pub fn corpus_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("..")
         .join("fuzz")
         .join("corpus")
 }

@@ -2,7 +2,7 @@
 //! modelDescription.xml files, the ClmLoop SSD, model files of every kind, serialized FMU
 //! states of both FMUs taken from running instances, and CSVs as the tools write them.
 //! `cargo run --release -p pgnn-fuzzing --example seed_corpus` writes them into
-//! `fuzz/corpus/`; libFuzzer adds what it finds to the same folders.
+//! `fuzzing/fuzz/corpus/`; libFuzzer adds what it finds to the same folders.
 //!
 //! FMU states carry the FMU's GUID, which changes with the variable table; the seeds hold
 //! [`GUID_PLACEHOLDER`] instead, which the state targets replace by the build's GUID, so
