@@ -1,6 +1,6 @@
 """The tree checks its own form: every workspace crate depends only on the crates its row of
-the README's crate table allows ("may depend on"; dev-dependencies also on "its tests may
-also use"), so an import that runs back up the floors fails here."""
+the crate table of docs/architecture.md allows ("may depend on"; dev-dependencies also on
+"its tests may also use"), so an import that runs back up the floors fails here."""
 
 import json
 import re
@@ -9,10 +9,10 @@ import subprocess
 from conftest import ROOT
 
 
-def _readme_table():
-    """{crate folder: (allowed, allowed in tests)} from the README's crate table."""
+def _crate_table():
+    """{crate folder: (allowed, allowed in tests)} from the crate table of docs/architecture.md."""
     rows = {}
-    text = (ROOT / "README.md").read_text()
+    text = (ROOT / "docs" / "architecture.md").read_text()
     table = text[text.index("| crate | holds | may depend on |"):]
     for line in table.splitlines()[2:]:
         if not line.startswith("|"):
@@ -64,10 +64,10 @@ def _allowed_folders(names, table):
 
 
 def test_every_crate_is_in_the_table():
-    table = _readme_table()
+    table = _crate_table()
     crates = _workspace()
     missing = sorted(set(crates) - set(table))
-    assert not missing, f"crates missing from the README's crate table: {missing}"
+    assert not missing, f"crates missing from the crate table of docs/architecture.md: {missing}"
 
 
 def _violations(table, crates):
@@ -87,15 +87,15 @@ def _violations(table, crates):
 
 
 def test_dependencies_follow_the_table():
-    violations = _violations(_readme_table(), _workspace())
-    assert not violations, "dependencies the README's crate table does not allow:\n" + "\n".join(
+    violations = _violations(_crate_table(), _workspace())
+    assert not violations, "dependencies the crate table of docs/architecture.md does not allow:\n" + "\n".join(
         violations)
 
 
 def test_the_check_catches_an_import_up_the_floors():
     """An invented physics -> study dependency and a testkit -> fmu-plant dev-dependency
     are both reported; the real tree's allowed edges are not."""
-    table = _readme_table()
+    table = _crate_table()
     crates = _workspace()
     pkg, deps = crates["physics"]
     crates["physics"] = (pkg, {**deps, "study": {"normal"}})
