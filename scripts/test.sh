@@ -8,6 +8,8 @@ bash scripts/setup.sh
 # The tree's form: formatted, and clippy-clean with warnings as errors.
 cargo fmt --all --check
 cargo clippy --workspace --all-targets --release -- -D warnings
+# The API documentation builds without a warning (broken intra-doc links and the like).
+RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps
 cargo test --workspace --release
 # Benchmarks are not tests: only that they build (scripts/bench.sh times them).
 cargo test --workspace --release --benches --no-run

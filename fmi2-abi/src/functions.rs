@@ -1,7 +1,7 @@
 //! The 34 functions of FMI 2.0 co-simulation (the common ones and the co-simulation ones),
 //! each as a function-pointer type and a symbol name, from one table.
 //!
-//! The table is the macro [`fmi2_function_table!`]: each row gives the loader's field name,
+//! The table is the macro `fmi2_function_table!`: each row gives the loader's field name,
 //! whether an importer needs the function for a plain co-simulation run (`required`) or
 //! only for a capability (`optional`), the type name, the C symbol and the signature of
 //! `fmi2FunctionTypes.h`. It hands the rows to another macro, so the types and symbols here

@@ -213,7 +213,7 @@ fn replace_number(rng: &mut Rng, data: &mut Vec<u8>) {
     data.splice(rng.pick(&found).clone(), value.iter().copied());
 }
 
-/// Every input that replaces one number of `seed` by one of [`NUMBERS`]: each field of a
+/// Every input that replaces one number of `seed` by one of `NUMBERS`: each field of a
 /// state, attribute of a description, cell of a CSV at each edge value, in order.
 pub fn edge_values(seed: &[u8]) -> impl Iterator<Item = Vec<u8>> + '_ {
     numbers(seed).into_iter().flat_map(move |range| {

@@ -1,4 +1,9 @@
 //! `pgnn`: the command-line front of the toolkit.
+//!
+//! The doc comments of the commands' arguments are their `--help` text (clap), not API
+//! documentation: units in brackets (`[s]`, `[um]`) and placeholders (`<seed>`) are meant
+//! literally there, so rustdoc's link and HTML checks do not apply to this binary.
+#![allow(rustdoc::broken_intra_doc_links, rustdoc::invalid_html_tags)]
 
 use std::process::ExitCode;
 

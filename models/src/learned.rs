@@ -65,7 +65,7 @@ pub struct ComplianceRecord {
     pub envelope_velocity: f64,
     /// The envelope's acceleration limit [m/s^2].
     pub envelope_acceleration: f64,
-    /// The envelope's stroke `[min, max]` [m].
+    /// The envelope's stroke `[min, max]` \[m\].
     pub envelope_position: [f64; 2],
     /// Grid points per axis (position, velocity, acceleration).
     pub grid_points_per_axis: usize,

@@ -25,7 +25,7 @@ pub const DEFAULTS_FILE: &str = "defaults.json";
 pub struct ControllerDefaults {
     /// Feedback gain [N/m] (`fb_gain`).
     pub fb_gain: f64,
-    /// Feedback bandwidth [Hz] (`fb_bandwidth`).
+    /// Feedback bandwidth \[Hz\] (`fb_bandwidth`).
     pub fb_bandwidth: f64,
 }
 

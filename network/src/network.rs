@@ -113,7 +113,7 @@ pub struct Network {
     pub input_norm: MinMax,
     /// Output normalization (one channel).
     pub output_norm: MinMax,
-    /// Sample time the features are computed with [s].
+    /// Sample time the features are computed with \[s\].
     pub ts: f64,
     /// All weights, in [`Layout`] order, in normalized coordinates.
     pub params: Vec<f64>,
@@ -248,7 +248,7 @@ impl Network {
         out
     }
 
-    /// The force for raw features `x` [N].
+    /// The force for raw features `x` \[N\].
     #[inline]
     pub fn force_of(&self, x: &Features) -> f64 {
         let xn = self.normalize(x);

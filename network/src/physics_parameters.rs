@@ -13,7 +13,7 @@ use crate::network::Network;
 /// The physics layer's weights in physical units, by the input they multiply.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct PhysicsParameters {
-    /// On `ddr(t)`: the mass [kg].
+    /// On `ddr(t)`: the mass \[kg\].
     pub m: f64,
     /// On `u(t-1)` (the friction compensator's -1).
     pub u_prev: f64,
@@ -25,11 +25,11 @@ pub struct PhysicsParameters {
     pub fv: f64,
     /// On `dr(t-1)`: viscous friction [N/(m/s)].
     pub fv_prev: f64,
-    /// On `sign(dr(t))`: Coulomb friction [N].
+    /// On `sign(dr(t))`: Coulomb friction \[N\].
     pub fc: f64,
-    /// On `sign(dr(t-1))`: Coulomb friction [N].
+    /// On `sign(dr(t-1))`: Coulomb friction \[N\].
     pub fc_prev: f64,
-    /// The constant of the linear part [N]: the output bias with the normalization's
+    /// The constant of the linear part \[N\]: the output bias with the normalization's
     /// offsets folded in, so that `u = sum_i w_i x_i + bias + (hidden neurons' part)`
     /// where the hidden part is `output gain * sum_j W2_j h_j` (no offset of its own).
     pub bias: f64,

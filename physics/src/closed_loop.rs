@@ -18,40 +18,40 @@ use crate::trajectory::BackAndForth;
 /// What happened at one sample.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct LoopSample {
-    /// Time `k*Ts` [s].
+    /// Time `k*Ts` \[s\].
     pub t: f64,
-    /// Reference `r[k]` [m].
+    /// Reference `r[k]` \[m\].
     pub r: f64,
-    /// Measured position `y[k]` [m].
+    /// Measured position `y[k]` \[m\].
     pub y: f64,
-    /// Tracking error `e[k] = r[k] - y[k]` [m].
+    /// Tracking error `e[k] = r[k] - y[k]` \[m\].
     pub e: f64,
-    /// Feedforward force [N].
+    /// Feedforward force \[N\].
     pub u_ff: f64,
-    /// Feedback force [N].
+    /// Feedback force \[N\].
     pub u_fb: f64,
-    /// Dither [N].
+    /// Dither \[N\].
     pub dither: f64,
-    /// Total force applied to the plant over the sample [N].
+    /// Total force applied to the plant over the sample \[N\].
     pub u: f64,
 }
 
 /// Recorded signals of a run, one entry per sample.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Trace {
-    /// Time [s].
+    /// Time \[s\].
     pub t: Vec<f64>,
-    /// Reference [m].
+    /// Reference \[m\].
     pub r: Vec<f64>,
-    /// Measured position [m].
+    /// Measured position \[m\].
     pub y: Vec<f64>,
-    /// Tracking error [m].
+    /// Tracking error \[m\].
     pub e: Vec<f64>,
-    /// Feedforward [N].
+    /// Feedforward \[N\].
     pub u_ff: Vec<f64>,
-    /// Feedback [N].
+    /// Feedback \[N\].
     pub u_fb: Vec<f64>,
-    /// Total plant input [N].
+    /// Total plant input \[N\].
     pub u: Vec<f64>,
 }
 
@@ -89,7 +89,7 @@ impl Trace {
         self.t.is_empty()
     }
 
-    /// Mean absolute tracking error over samples `range` [m].
+    /// Mean absolute tracking error over samples `range` \[m\].
     pub fn mae(&self, range: std::ops::Range<usize>) -> f64 {
         let e = &self.e[range];
         e.iter().map(|x| x.abs()).sum::<f64>() / e.len() as f64
@@ -202,7 +202,7 @@ impl<M: InverseModel> ClosedLoop<M> {
         self
     }
 
-    /// Saturates the total force at `+/- limit` [N].
+    /// Saturates the total force at `+/- limit` \[N\].
     pub fn with_force_limit(mut self, limit: f64) -> Self {
         self.controller = self.controller.with_force_limit(limit);
         self

@@ -18,15 +18,15 @@ use crate::feedforward::{InverseModel, RecursiveFeedforward, Window};
 /// The controller's signals at one sample.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct ControllerOutput {
-    /// Tracking error `e = r - y` [m].
+    /// Tracking error `e = r - y` \[m\].
     pub e: f64,
-    /// Feedback force [N].
+    /// Feedback force \[N\].
     pub u_fb: f64,
-    /// Feedforward force [N].
+    /// Feedforward force \[N\].
     pub u_ff: f64,
-    /// Dither [N].
+    /// Dither \[N\].
     pub dither: f64,
-    /// Total force, saturated at the force limit [N].
+    /// Total force, saturated at the force limit \[N\].
     pub u: f64,
 }
 
@@ -56,7 +56,7 @@ impl<M: InverseModel> Controller<M> {
         self
     }
 
-    /// Saturates the total force at `+/- limit` [N].
+    /// Saturates the total force at `+/- limit` \[N\].
     pub fn with_force_limit(mut self, limit: f64) -> Self {
         self.force_limit = limit;
         self

@@ -12,7 +12,7 @@ use crate::error::{ParameterError, non_negative};
 /// Dither settings.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct DitherConfig {
-    /// Standard deviation [N] (the paper: 80 N).
+    /// Standard deviation \[N\] (the paper: 80 N).
     pub std_dev: f64,
     /// Samples each value is held (the paper: 100, i.e. 0.01 s at Ts = 1e-4 s).
     pub hold_samples: u32,
@@ -71,7 +71,7 @@ impl Dither {
         (1..=self.hold).contains(&self.left) && self.value.is_finite()
     }
 
-    /// The dither of the current sample [N].
+    /// The dither of the current sample \[N\].
     #[inline]
     pub fn value(&self) -> f64 {
         self.value

@@ -25,7 +25,7 @@ pub struct Envelope {
     pub velocity: f64,
     /// Largest acceleration the machine runs [m/s^2].
     pub acceleration: f64,
-    /// Positions of the stroke, `[min, max]` [m].
+    /// Positions of the stroke, `[min, max]` \[m\].
     pub position: [f64; 2],
 }
 

@@ -30,7 +30,7 @@ pub fn track<M: InverseModel>(
 }
 
 /// Mean absolute tracking error over one back-and-forth motion of `preset` with the
-/// paper's feedback [m].
+/// paper's feedback \[m\].
 pub fn tracking_mae<M: InverseModel>(
     plant: &PlantParams,
     model: M,

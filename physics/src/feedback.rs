@@ -12,7 +12,7 @@
 //! lead and low-pass ([`SERIES`]): about 5 Hz crossover, 38 degrees phase margin.
 //!
 //! # Any mover
-//! [`FeedbackSettings`] holds the gain [N/m] and the bandwidth `fb` [Hz]; the corner
+//! [`FeedbackSettings`] holds the gain \[N/m\] and the bandwidth `fb` \[Hz\]; the corner
 //! frequencies follow the same rule from `fb`, so the controller has the same shape
 //! at every bandwidth. For a mass `m`, [`gain_for_mass`] puts the
 //! crossover at `fb`: at `wc = 2 pi fb`, the geometric mean of the lead's zero and pole,
@@ -33,7 +33,7 @@ use crate::error::{ParameterError, positive};
 
 /// Gain of eq. (3) [N/m].
 pub const GAIN: f64 = 6600.0;
-/// Bandwidth the corner frequencies of eq. (3) are placed for [Hz].
+/// Bandwidth the corner frequencies of eq. (3) are placed for \[Hz\].
 pub const BANDWIDTH: f64 = 5.0;
 
 /// The low-pass corner `6 fb` may be at most this fraction of the Nyquist frequency
@@ -45,7 +45,7 @@ pub const BANDWIDTH: f64 = 5.0;
 /// `wc ts / 2 = pi/120`, takes 1.5 degrees of phase margin at the crossover.
 pub const MAX_LOW_PASS_IN_NYQUIST: f64 = 0.1;
 
-/// The gain [N/m] that puts the crossover of the loop on a mass `m` [kg] at `fb` [Hz]:
+/// The gain \[N/m\] that puts the crossover of the loop on a mass `m` \[kg\] at `fb` \[Hz\]:
 /// `m (2 pi fb)^2 / 3` (6566 for 19.96 kg at 5 Hz; see the module docs for the 3).
 pub fn gain_for_mass(m: f64, fb: f64) -> f64 {
     let wc = TAU * fb;
@@ -70,7 +70,7 @@ pub struct Corners {
 pub struct FeedbackSettings {
     /// Gain `K` [N/m] (the controller FMU's `fb_gain`).
     pub gain: f64,
-    /// Bandwidth `fb` [Hz] the corner frequencies are placed for (`fb_bandwidth`).
+    /// Bandwidth `fb` \[Hz\] the corner frequencies are placed for (`fb_bandwidth`).
     pub bandwidth: f64,
 }
 
@@ -87,7 +87,7 @@ impl FeedbackSettings {
         bandwidth: BANDWIDTH,
     };
 
-    /// The gain of [`gain_for_mass`] for a mover of `mass` [kg] at `bandwidth` [Hz].
+    /// The gain of [`gain_for_mass`] for a mover of `mass` \[kg\] at `bandwidth` \[Hz\].
     pub fn for_mass(mass: f64, bandwidth: f64) -> Result<Self, ParameterError> {
         positive("mass", mass)?;
         positive("fb_bandwidth", bandwidth)?;

@@ -75,7 +75,7 @@ impl Window {
 
 /// An inverse model `u(t) = f(window(t), u(t-1))` (eq. (5)).
 pub trait InverseModel: Send + Sync {
-    /// The force at time `t` [N].
+    /// The force at time `t` \[N\].
     fn force(&self, w: &Window, u_prev: f64) -> f64;
 }
 
@@ -92,9 +92,9 @@ impl InverseModel for NoFeedforward {
 /// Mass-acceleration feedforward, eq. (8): `u(t) = -u(t-1) + m ddr(t)`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct MassFeedforward {
-    /// Estimated mass [kg].
+    /// Estimated mass \[kg\].
     pub m: f64,
-    /// Sample time [s].
+    /// Sample time \[s\].
     pub ts: f64,
 }
 
@@ -109,13 +109,13 @@ impl InverseModel for MassFeedforward {
 /// `u(t) = -u(t-1) + m ddr(t) + fv (dr(t) + dr(t-1)) + fc (sign dr(t) + sign dr(t-1))`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct FrictionCompensator {
-    /// Estimated mass [kg].
+    /// Estimated mass \[kg\].
     pub m: f64,
     /// Estimated viscous friction [N/(m/s)].
     pub fv: f64,
-    /// Estimated Coulomb friction [N].
+    /// Estimated Coulomb friction \[N\].
     pub fc: f64,
-    /// Sample time [s].
+    /// Sample time \[s\].
     pub ts: f64,
 }
 
@@ -133,7 +133,7 @@ impl InverseModel for FrictionCompensator {
 pub struct IdealFeedforward {
     /// The plant whose friction and mass are inverted (its ripple is ignored).
     pub plant: PlantParams,
-    /// Sample time [s].
+    /// Sample time \[s\].
     pub ts: f64,
 }
 

@@ -30,7 +30,7 @@ pub struct ExperimentConfig {
     pub cycles: u64,
     /// Dither on the plant input.
     pub dither: DitherConfig,
-    /// Sample time [s].
+    /// Sample time \[s\].
     pub ts: f64,
     /// Feedback gain and bandwidth (the paper: 6600 N/m, 5 Hz).
     #[serde(default)]
@@ -138,7 +138,7 @@ impl ExperimentConfig {
         }
     }
 
-    /// How long each dither value is held [s] (the controller FMU's `dither_hold`).
+    /// How long each dither value is held \[s\] (the controller FMU's `dither_hold`).
     pub fn dither_hold_time(&self) -> f64 {
         f64::from(self.dither.hold_samples) * self.ts
     }
@@ -168,11 +168,11 @@ impl ExperimentConfig {
 /// Sampled input and output of an experiment.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct IoData {
-    /// Sample time [s].
+    /// Sample time \[s\].
     pub ts: f64,
-    /// Plant input `u(t)` [N] (feedback plus dither).
+    /// Plant input `u(t)` \[N\] (feedback plus dither).
     pub u: Vec<f64>,
-    /// Measured position `y(t)` [m].
+    /// Measured position `y(t)` \[m\].
     pub y: Vec<f64>,
 }
 

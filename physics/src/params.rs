@@ -11,15 +11,15 @@ pub const TS: f64 = 1e-4;
 /// `F = fv*dy + fc*sign(dy) + (fs - fc)*sign(dy)*exp(-(dy/vs)^2) + c1*sin(omega*y)`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct FrictionParams {
-    /// Coulomb friction `fc` [N].
+    /// Coulomb friction `fc` \[N\].
     pub fc: f64,
     /// Viscous friction `fv` [N/(m/s)].
     pub fv: f64,
-    /// Static (Stribeck peak) friction `fs` [N]; the break-away force at rest.
+    /// Static (Stribeck peak) friction `fs` \[N\]; the break-away force at rest.
     pub fs: f64,
     /// Stribeck velocity `vs` [m/s].
     pub vs: f64,
-    /// Amplitude of the position-dependent sinusoid `c1` [N].
+    /// Amplitude of the position-dependent sinusoid `c1` \[N\].
     pub c1: f64,
     /// Spatial frequency of the sinusoid `omega` [rad/m].
     pub omega: f64,
@@ -60,9 +60,9 @@ impl FrictionParams {
 pub struct RippleHarmonic {
     /// Order of the harmonic of the magnet pitch (1 = fundamental).
     pub harmonic: u32,
-    /// Amplitude [N].
+    /// Amplitude \[N\].
     pub amplitude: f64,
-    /// Phase [rad].
+    /// Phase \[rad\].
     pub phase: f64,
 }
 
@@ -74,16 +74,16 @@ pub struct RippleHarmonic {
 /// exactly.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Ripple {
-    /// Magnet pitch `tau` [m]: the period of the ripple in position.
+    /// Magnet pitch `tau` \[m\]: the period of the ripple in position.
     pub period: f64,
     /// The Fourier terms.
     pub harmonics: Vec<RippleHarmonic>,
 }
 
 impl Ripple {
-    /// Default magnet pitch [m], of the order of industrial coreless linear motors.
+    /// Default magnet pitch \[m\], of the order of industrial coreless linear motors.
     pub const DEFAULT_PERIOD: f64 = 0.03;
-    /// Default amplitude of the fundamental [N]; see the crate docs for why.
+    /// Default amplitude of the fundamental \[N\]; see the crate docs for why.
     pub const DEFAULT_AMPLITUDE: f64 = 0.05;
 
     /// No ripple: the plant is exactly eq. (1).
@@ -111,7 +111,7 @@ impl Ripple {
         }
     }
 
-    /// Ripple force at position `y` [N].
+    /// Ripple force at position `y` \[N\].
     pub fn force(&self, y: f64) -> f64 {
         let k0 = std::f64::consts::TAU / self.period;
         self.harmonics
@@ -120,7 +120,7 @@ impl Ripple {
             .sum()
     }
 
-    /// Sum of the amplitudes: a bound on |F_rip| [N].
+    /// Sum of the amplitudes: a bound on |F_rip| \[N\].
     pub fn bound(&self) -> f64 {
         self.harmonics.iter().map(|h| h.amplitude.abs()).sum()
     }
@@ -142,7 +142,7 @@ impl Ripple {
 /// All constants of the coreless linear motor: `m*ddy = u - F_fric(dy, y) - F_rip(y)`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PlantParams {
-    /// Moving mass `m` [kg].
+    /// Moving mass `m` \[kg\].
     pub mass: f64,
     /// Friction of eq. (2).
     pub friction: FrictionParams,
@@ -160,7 +160,7 @@ impl PlantParams {
         }
     }
 
-    /// Table I with a fundamental ripple of the given amplitude [N].
+    /// Table I with a fundamental ripple of the given amplitude \[N\].
     pub fn with_ripple_amplitude(amplitude: f64) -> Self {
         Self {
             ripple: Ripple::fundamental(amplitude),
@@ -186,7 +186,7 @@ impl PlantParams {
     }
 
     /// Forces that depend on position only, acting also at rest: the sinusoid of
-    /// eq. (2) plus the ripple [N].
+    /// eq. (2) plus the ripple \[N\].
     pub fn position_force(&self, y: f64) -> f64 {
         self.friction.c1 * (self.friction.omega * y).sin() + self.ripple.force(y)
     }

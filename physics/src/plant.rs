@@ -80,7 +80,7 @@ impl Default for IntegratorConfig {
 /// Position and velocity of the mover.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct PlantState {
-    /// Position `y` [m].
+    /// Position `y` \[m\].
     pub y: f64,
     /// Velocity `dy` [m/s]; exactly 0.0 means at rest (sticking is decided there).
     pub v: f64,
@@ -141,7 +141,7 @@ impl Plant {
         &self.params
     }
 
-    /// The sample time [s].
+    /// The sample time \[s\].
     pub fn ts(&self) -> f64 {
         self.ts
     }
@@ -151,7 +151,7 @@ impl Plant {
         self.state
     }
 
-    /// Current position [m].
+    /// Current position \[m\].
     pub fn y(&self) -> f64 {
         self.state.y
     }
@@ -162,7 +162,7 @@ impl Plant {
         self.dir = sign(state.v);
     }
 
-    /// Advances one sample with the force `u` held [N].
+    /// Advances one sample with the force `u` held \[N\].
     #[inline]
     pub fn step(&mut self, u: f64) {
         self.advance_sample(u, self.ts);

@@ -75,13 +75,13 @@ impl PositionForce {
         this
     }
 
-    /// Upper bound of the total position-dependent force [N].
+    /// Upper bound of the total position-dependent force \[N\].
     pub fn bound(&self) -> f64 {
         self.bound
     }
 
     /// Moves the base point to `y` (one `sin_cos` per term) when the phase drift from
-    /// the current base exceeds [`REBASE_PHASE`]; otherwise keeps it.
+    /// the current base exceeds `REBASE_PHASE`; otherwise keeps it.
     #[inline]
     pub fn rebase(&mut self, y: f64) {
         if ((y - self.base_y).abs() * self.max_wavenumber) < REBASE_PHASE {
@@ -93,7 +93,7 @@ impl PositionForce {
         }
     }
 
-    /// Force at `y`, near the base point [N].
+    /// Force at `y`, near the base point \[N\].
     #[inline]
     pub fn force(&self, y: f64) -> f64 {
         let dy = y - self.base_y;

@@ -13,7 +13,7 @@ use crate::error::{ParameterError, positive};
 /// Limits of a point-to-point move.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct MotionLimits {
-    /// Distance of the move `p` [m].
+    /// Distance of the move `p` \[m\].
     pub distance: f64,
     /// Maximum velocity [m/s].
     pub velocity: f64,
@@ -89,7 +89,7 @@ impl MotionLimits {
 /// Kinematic state on the reference.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Kinematics {
-    /// Position [m].
+    /// Position \[m\].
     pub p: f64,
     /// Velocity [m/s].
     pub v: f64,
@@ -183,7 +183,7 @@ impl PointToPoint {
         })
     }
 
-    /// Segment durations t1, t2, t3 [s].
+    /// Segment durations t1, t2, t3 \[s\].
     pub fn durations(&self) -> [f64; 3] {
         self.samples.map(|n| n as f64 * self.ts)
     }
@@ -203,12 +203,12 @@ impl PointToPoint {
         4 * self.samples[0] + 2 * self.samples[1] + self.samples[2]
     }
 
-    /// Distance [m].
+    /// Distance \[m\].
     pub fn distance(&self) -> f64 {
         self.distance
     }
 
-    /// Kinematics at time `t` [s] after the start; exactly the end point after the move.
+    /// Kinematics at time `t` \[s\] after the start; exactly the end point after the move.
     pub fn at(&self, t: f64) -> Kinematics {
         if t <= 0.0 {
             return Kinematics::default();
@@ -243,7 +243,7 @@ fn propagate(k: Kinematics, dt: f64) -> Kinematics {
     }
 }
 
-/// Duration [s] of one back-and-forth cycle of the nominal reference at `TS` (39 340
+/// Duration \[s\] of one back-and-forth cycle of the nominal reference at `TS` (39 340
 /// samples): the default experiment of the controller FMU and of `ClmLoop.ssp`. A named
 /// constant because an FMU's default experiment is a `const`; a test checks it against
 /// [`BackAndForth::preset`]`(Preset::Nominal, TS)`.

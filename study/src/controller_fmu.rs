@@ -176,7 +176,7 @@ pub fn export_controller(
 pub struct ShippedController {
     /// The model of `resources/feedforward.json`.
     pub model: FeedforwardModel,
-    /// The start of its `ts` parameter [s].
+    /// The start of its `ts` parameter \[s\].
     pub ts: f64,
     /// The feedback its start values give (`resources/defaults.json` over the
     /// modelDescription's starts).

@@ -71,7 +71,7 @@ impl CoSimulation {
         self
     }
 
-    /// The same with communication step `step` [s] (a whole number of the controller's
+    /// The same with communication step `step` \[s\] (a whole number of the controller's
     /// samples; default `TS`).
     pub fn with_step(mut self, step: f64) -> Self {
         self.plant_loop.step = step;

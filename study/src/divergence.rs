@@ -10,9 +10,9 @@ use pgnn_cosim::system::VarRef;
 /// Where the error first left the bound.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Crossing {
-    /// Communication point time [s].
+    /// Communication point time \[s\].
     pub time: f64,
-    /// `|e|` there [m] (NaN if it was not a number).
+    /// `|e|` there \[m\] (NaN if it was not a number).
     pub error: f64,
 }
 
@@ -25,7 +25,7 @@ pub struct DivergenceGuard {
 }
 
 impl DivergenceGuard {
-    /// Watches the variable `error` (the controller's `e`) against `bound` [m].
+    /// Watches the variable `error` (the controller's `e`) against `bound` \[m\].
     pub fn new(error: VarRef, bound: f64) -> Self {
         Self {
             error,

@@ -23,11 +23,11 @@ use crate::models::{NamedModel, label};
 /// Mass and friction in physical units.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct MassFriction {
-    /// Mass [kg].
+    /// Mass \[kg\].
     pub m: f64,
     /// Viscous friction [N/(m/s)].
     pub fv: f64,
-    /// Coulomb friction [N].
+    /// Coulomb friction \[N\].
     pub fc: f64,
 }
 

@@ -73,11 +73,11 @@ pub enum StudyError {
         plant: String,
         /// The controller FMU's file name.
         controller: String,
-        /// When the bound was crossed [s].
+        /// When the bound was crossed \[s\].
         time: f64,
-        /// `|e|` there [m] (NaN if it was not a number).
+        /// `|e|` there \[m\] (NaN if it was not a number).
         error: f64,
-        /// The bound [m].
+        /// The bound \[m\].
         bound: f64,
         /// Whether the controller ran without feedforward (then the feedback diverges).
         feedback_only: bool,
@@ -90,11 +90,11 @@ pub enum StudyError {
     SampleTime {
         /// The model (file or FMU resource).
         what: String,
-        /// The model's sample time [s].
+        /// The model's sample time \[s\].
         model_ts: f64,
         /// The controller FMU.
         controller: String,
-        /// The controller's sample time [s].
+        /// The controller's sample time \[s\].
         controller_ts: f64,
     },
 }

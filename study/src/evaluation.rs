@@ -21,11 +21,11 @@ type Run = (usize, Preset, f64, Option<Trace>, Vec<f64>, Option<String>);
 /// What the closed-loop runs gave, in model order.
 #[derive(Debug, Clone, Default)]
 pub struct Evaluation {
-    /// MAE [um] per reference (infinite for a run that diverged).
+    /// MAE \[um\] per reference (infinite for a run that diverged).
     pub mae: Vec<PerReference>,
     /// The nominal traces (empty for a run that diverged).
     pub nominal: Vec<Trace>,
-    /// The tracking errors `e` [m] on the references of `Preset::ALL`, in that order
+    /// The tracking errors `e` \[m\] on the references of `Preset::ALL`, in that order
     /// (empty for a run that diverged).
     pub errors: Vec<[Vec<f64>; 3]>,
     /// One line per diverged run: the model, the reference, and the error.

@@ -38,7 +38,7 @@ pub trait Evaluator: Sync {
     ) -> Result<Trace, StudyError>;
 
     /// The closed-loop selection's score of a candidate `model` (named `name` in files
-    /// and messages, no `prepare` needed): its tracking MAE [um] over one
+    /// and messages, no `prepare` needed): its tracking MAE \[um\] over one
     /// back-and-forth motion of `motion`, the identification reference, no dither;
     /// infinite when the run diverges.
     fn score(
@@ -49,7 +49,7 @@ pub trait Evaluator: Sync {
     ) -> Result<f64, StudyError>;
 }
 
-/// The MAE [um] of a finished run, infinite for one that diverged; other errors stay
+/// The MAE \[um\] of a finished run, infinite for one that diverged; other errors stay
 /// errors.
 pub fn mae_or_diverged(run: Result<Trace, StudyError>) -> Result<f64, StudyError> {
     match run {

@@ -111,7 +111,7 @@ pub fn write_figures(
 /// each) of the friction compensators and the best n = 2 PGNN of each kind, the x rows'
 /// included: the models the claims compare, at their own scale (mass-acceleration's and
 /// NNARX's errors, hundreds of times larger, are left out). `errors[i]` are model `i`'s
-/// errors [m] on `Preset::ALL`, sampled at `ts`; a diverged run (empty) is left out.
+/// errors \[m\] on `Preset::ALL`, sampled at `ts`; a diverged run (empty) is left out.
 pub fn write_tracking_errors(
     dir: &Path,
     models: &[NamedModel],

@@ -8,7 +8,7 @@
 //! identification experiment and the tracking runs, either through a plant FMU and the
 //! controller FMU co-simulated by the pgnn master ([`CoSimulation`], connected as
 //! [`LoopTopology`] says) or in process ([`InProcess`]). [`StudyConfig`] names the plant,
-//! the experiment and the training settings; [`run`] does the rest and reports progress
+//! the experiment and the training settings; [`run()`] does the rest and reports progress
 //! through a [`Progress`].
 //!
 //! ```no_run

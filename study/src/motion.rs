@@ -32,7 +32,7 @@ impl Motion {
         }
     }
 
-    /// The stroke of one move [m].
+    /// The stroke of one move \[m\].
     pub fn distance(&self) -> f64 {
         match self {
             Motion::Preset(p) => p.limits().distance,

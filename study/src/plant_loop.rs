@@ -27,7 +27,7 @@ pub struct PlantLoop {
     pub plant: PathBuf,
     /// Its force input and position output.
     pub topology: LoopTopology,
-    /// The communication step [s]: a whole number of the controller's samples.
+    /// The communication step \[s\]: a whole number of the controller's samples.
     pub step: f64,
     /// The FMUs opened by earlier runs (shared by clones): each run makes new instances
     /// of them instead of unpacking and loading the files again.
@@ -46,7 +46,7 @@ pub struct RunSpec<'a> {
     /// Communication steps; points 0..steps are returned.
     pub steps: u64,
     /// The run stops with [`StudyError::Diverged`] when the controller's `|e|` exceeds
-    /// this [m].
+    /// this \[m\].
     pub bound: f64,
     /// Whether the controller runs without feedforward (a divergence is then the
     /// feedback's, which the error says).
@@ -77,7 +77,7 @@ impl PlantLoop {
         file_name(&self.plant)
     }
 
-    /// The divergence bound of a reference of stroke `distance` [m].
+    /// The divergence bound of a reference of stroke `distance` \[m\].
     pub fn bound(distance: f64) -> f64 {
         DIVERGENCE_STROKES * distance
     }

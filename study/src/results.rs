@@ -11,7 +11,7 @@ use crate::drift::Drift;
 
 use crate::training::SelectionRule;
 
-/// MAE per reference [um].
+/// MAE per reference \[um\].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct PerReference {
     /// Nominal reference.
@@ -47,12 +47,12 @@ impl PerReference {
 pub struct RuleChoice {
     /// The restart selected.
     pub restart: usize,
-    /// Its closed-loop MAE on the identification reference [um], what the closed-loop
+    /// Its closed-loop MAE on the identification reference \[um\], what the closed-loop
     /// rule compares (`None`: not run, e.g. rejected by the guard).
     pub nominal_selection_mae_um: Option<f64>,
     /// Its one-step test MSE [N^2].
     pub test_mse_n2: f64,
-    /// Its tracking MAE [um] on the three references.
+    /// Its tracking MAE \[um\] on the three references.
     pub mae_um: PerReference,
 }
 
@@ -74,7 +74,7 @@ pub struct SelectionResult {
 pub struct StudyResults {
     /// One-step test MSE [N^2] per model (`ideal` has none: it is not identified).
     pub mse_n2: BTreeMap<String, f64>,
-    /// Tracking MAE [um] per model and reference.
+    /// Tracking MAE \[um\] per model and reference.
     pub mae_um: BTreeMap<String, PerReference>,
     /// Per network configuration, what each selection rule chose.
     #[serde(skip_serializing_if = "BTreeMap::is_empty")]
@@ -100,7 +100,7 @@ pub struct StudyResults {
 pub struct GammaChoice {
     /// The values trained.
     pub gammas: Vec<f64>,
-    /// The selected restart's closed-loop score [um] at each (`None`: no restart scored).
+    /// The selected restart's closed-loop score \[um\] at each (`None`: no restart scored).
     pub scores_um: Vec<Option<f64>>,
     /// The value kept.
     pub chosen: f64,

@@ -48,7 +48,7 @@ pub struct StudyOutcome {
     pub claims_extrapolation: Vec<Claim>,
     /// Training statistics per configuration.
     pub training: Vec<TrainingSummary>,
-    /// Wall time per part [s], ending with the total.
+    /// Wall time per part \[s\], ending with the total.
     pub timings: Vec<(String, f64)>,
     /// The figures written, with captions.
     pub figures: Vec<Figure>,

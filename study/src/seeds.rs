@@ -199,7 +199,7 @@ pub struct Robustness {
     pub claims: Vec<ClaimCount>,
     /// Per method, on how many pairs all four claims hold.
     pub all_claims: BTreeMap<String, (usize, usize)>,
-    /// Per model and reference, the MAE spread [um].
+    /// Per model and reference, the MAE spread \[um\].
     pub mae_um: BTreeMap<String, BTreeMap<String, Spread>>,
 }
 

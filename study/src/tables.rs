@@ -17,7 +17,7 @@ pub fn table_ii(r: &StudyResults, order: &[String]) -> String {
     s
 }
 
-/// Table III: MAE [um] per model and reference; per reference the best value is marked
+/// Table III: MAE \[um\] per model and reference; per reference the best value is marked
 /// **bold** and the second best _italic_ (the paper's green and orange), among the models
 /// of the paper (the ideal feedforward, beyond the paper, is not ranked).
 pub fn table_iii(r: &StudyResults, order: &[String]) -> String {

@@ -42,9 +42,9 @@ pub struct LoopComponent<'a> {
 /// controller's input and the controller's output drives the plant's input.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct LoopTopology {
-    /// The plant's force input [N] (`ClmPlant`: `u`).
+    /// The plant's force input \[N\] (`ClmPlant`: `u`).
     pub plant_input: String,
-    /// The plant's position output [m] (`ClmPlant`: `y`).
+    /// The plant's position output \[m\] (`ClmPlant`: `y`).
     pub plant_output: String,
 }
 

@@ -89,7 +89,7 @@ pub struct Selection {
     /// The restart the closed-loop rule selects (`None`: no plant, or no candidate passed
     /// the guard and ran without diverging).
     pub by_closed_loop: Option<usize>,
-    /// Closed-loop MAE [um] on the identification reference per restart (`None` for a
+    /// Closed-loop MAE \[um\] on the identification reference per restart (`None` for a
     /// candidate the guard rejected or that was not run; infinite for one that diverged).
     pub nominal_mae_um: Vec<Option<f64>>,
 }

@@ -79,7 +79,7 @@ pub struct Dataset {
     pub map: FeatureMap,
     /// Feature columns, each as long as `target`.
     pub columns: Vec<Vec<f64>>,
-    /// Target force `u(t)` [N].
+    /// Target force `u(t)` \[N\].
     pub target: Vec<f64>,
 }
 

@@ -24,9 +24,9 @@ pub const RECURSION_BOUND_FACTOR: f64 = 3.0;
 /// What the guard found for one candidate.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct GuardResult {
-    /// Largest `|u_ff|` over the nominal cycle [N].
+    /// Largest `|u_ff|` over the nominal cycle \[N\].
     pub max_force: f64,
-    /// Largest net force `|u(t) + u(t-1)|/2` at standstill [N].
+    /// Largest net force `|u(t) + u(t-1)|/2` at standstill \[N\].
     pub max_rest_force: f64,
     /// Bounded recursion.
     pub bounded: bool,

@@ -29,7 +29,7 @@ const CAPACITY: usize = 256;
 /// it to the master at once, so that what an FMU logs just before it crashes is not lost.
 pub type Tee = Box<dyn Fn(&LogMessage) + Send + Sync>;
 
-/// The messages of one instance, newest last, at most [`CAPACITY`].
+/// The messages of one instance, newest last, at most `CAPACITY`.
 #[derive(Default)]
 pub struct LogSink {
     messages: Mutex<VecDeque<LogMessage>>,

@@ -2,7 +2,7 @@
 //! the fmi2 functions, and drive instances through a typed, safe API.
 //!
 //! The C types, the function table and the variadic-logger shim are `fmi2-abi`'s; the
-//! `unsafe` code of this crate is here: [`logger`] (the callback the shim forwards to),
+//! `unsafe` code of this crate is here: `logger` (the callback the shim forwards to),
 //! [`fmu`] (loading the binary) and [`instance`] (the calls).
 
 mod binary;

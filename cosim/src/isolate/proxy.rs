@@ -543,7 +543,7 @@ impl IsolatedSlave {
 
 impl Drop for IsolatedSlave {
     /// Closes the host's stdin: it terminates and frees the instance and exits; it is
-    /// killed if it takes longer than [`END_WITHIN`]. Then the unpacked folder goes.
+    /// killed if it takes longer than `END_WITHIN`. Then the unpacked folder goes.
     fn drop(&mut self) {
         self.pipes = None;
         let _ = self.reap(END_WITHIN);

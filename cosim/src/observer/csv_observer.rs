@@ -30,7 +30,7 @@ const FAST_ROWS: Duration = Duration::from_millis(1);
 /// CSV recording of chosen variables at every `decimation`-th communication point.
 ///
 /// The columns are read in one get call per slave and type ([`Grouped`]) and formatted
-/// into `pending` (shortest round-trip reals, [`super::csv_text`]), which goes to the
+/// into `pending` (shortest round-trip reals, `csv_text`), which goes to the
 /// writer in one `write_all` at a row boundary, at least every [`FLUSH_INTERVAL`]: a
 /// process that dies (a crashing FMU, a kill) leaves a file of whole rows, short of at
 /// most the last interval, never a torn row.

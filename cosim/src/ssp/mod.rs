@@ -2,11 +2,11 @@
 //! `SystemStructure.ssd` and the FMUs under `resources/`).
 //!
 //! - [`model`]: the serde types, read prefix-agnostically and written with the standard's
-//!   `ssd:`/`ssc:`/`ssv:` prefixes, so what [`write`] produces is what [`read`] reads.
+//!   `ssd:`/`ssc:`/`ssv:` prefixes, so what [`mod@write`] produces is what [`read`] reads.
 //! - [`validate`]: connections checked against the declared components and connectors.
-//! - [`load`]: opens the FMUs, instantiates the components, connects them and gathers the
+//! - [`mod@load`]: opens the FMUs, instantiates the components, connects them and gathers the
 //!   parameter bindings into a runnable [`crate::system::System`].
-//! - [`write`]: writes `.ssd` text and packs `.ssp` archives.
+//! - [`mod@write`]: writes `.ssd` text and packs `.ssp` archives.
 
 pub mod load;
 pub mod model;

@@ -90,7 +90,7 @@ pub unsafe fn get_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FmuState
 }
 
 /// `fmi2SetFMUstate`: also the way out of the Error state. The state is checked again
-/// ([`SavedState::check`]) and refused, instance unchanged, if it does not hold together.
+/// (`SavedState::check`) and refused, instance unchanged, if it does not hold together.
 ///
 /// # Safety
 /// See the module contract of [`crate::api`]; `state` is one this model returned.
@@ -197,7 +197,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
 }
 
 /// `fmi2DeSerializeFMUstate`: rejects bytes that do not parse, carry another GUID or fail
-/// [`SavedState::check`].
+/// `SavedState::check`.
 ///
 /// # Safety
 /// See the module contract of [`crate::api`]; `bytes` holds `size` bytes.

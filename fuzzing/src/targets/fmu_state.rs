@@ -97,7 +97,7 @@ impl<M: Model> Drop for Fuzzed<M> {
     }
 }
 
-/// Deserializes `data` (after [`with_guid`]) into a fresh instance of `M`; whether it was
+/// Deserializes `data` (after `with_guid`) into a fresh instance of `M`; whether it was
 /// accepted. An accepted state is restored and exercised.
 pub fn accepts<M: Model>(data: &[u8]) -> bool {
     let data = with_guid::<M>(data);

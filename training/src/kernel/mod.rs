@@ -1,6 +1,6 @@
 //! Block kernels over the training data: the network's output, residuals and Jacobian for
 //! a block of samples at a time, and the symmetric rank-`B` update of one triangle of
-//! `J'J` (with `J'r`) on each block ([`syrk`]). Never forms `J` (110,000 x 49 doubles);
+//! `J'J` (with `J'r`) on each block (`syrk`). Never forms `J` (110,000 x 49 doubles);
 //! everything of a block stays in L1/L2.
 //!
 //! Runtime dispatch: on x86-64 with AVX-512 (or AVX2 and FMA) the same generic code is
