@@ -1,5 +1,5 @@
 """Every link of the docs resolves: the links between the pages of docs/ (the mdBook) and from
-README.md into docs/, to files and to `#anchors` (the heading ids GitHub and mdBook give), and
+README.md and examples/README.md into docs/, to files and to `#anchors` (the heading ids GitHub and mdBook give), and
 every page of docs/ is in the book's SUMMARY.md. Pure Python, no network: links to other sites
 are not followed."""
 
@@ -16,8 +16,8 @@ FENCE = re.compile(r"^\s{0,3}(```|~~~)")
 
 
 def pages():
-    """README.md and every Markdown page of docs/ (not the built book)."""
-    return [ROOT / "README.md"] + sorted(DOCS.rglob("*.md"))
+    """README.md, examples/README.md and every Markdown page of docs/ (not the built book)."""
+    return [ROOT / "README.md", ROOT / "examples" / "README.md"] + sorted(DOCS.rglob("*.md"))
 
 
 def prose(text):
