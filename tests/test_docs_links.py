@@ -4,7 +4,11 @@ every page of docs/ is in the book's SUMMARY.md. Pure Python, no network: links 
 are not followed."""
 
 import re
+import shutil
+import subprocess
 from pathlib import Path
+
+import pytest
 
 from conftest import ROOT
 
@@ -126,6 +130,23 @@ def test_the_check_catches_broken_links(tmp_path):
         "a.md:8: #nowhere (no heading with this id in a.md)",
         "a.md:8: missing.png (no such file)",
     ]
+
+
+def _mdbook():
+    """An mdbook binary, if one is installed (on PATH or in .venv); the tests do not install it."""
+    venv = ROOT / ".venv" / "bin" / "mdbook"
+    return str(venv) if venv.exists() else shutil.which("mdbook")
+
+
+@pytest.mark.skipif(_mdbook() is None, reason="no mdbook installed (cargo install mdbook --locked)")
+def test_the_book_builds_without_a_warning(tmp_path):
+    run = subprocess.run([_mdbook(), "build", str(DOCS), "--dest-dir", str(tmp_path / "book")],
+                         capture_output=True, text=True)
+    log = run.stdout + run.stderr
+    assert run.returncode == 0, log
+    assert not re.search(r"\b(WARN|ERROR)\b", log), log
+    built = {p.stem for p in (tmp_path / "book").glob("*.html")}
+    assert {p.stem for p in DOCS.glob("*.md")} - {"SUMMARY"} <= built
 
 
 def test_heading_ids_are_those_of_github_and_mdbook():
