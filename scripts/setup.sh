@@ -1,36 +1,57 @@
 #!/usr/bin/env bash
-# Installs what the project needs on a fresh Debian machine that has the Rust
-# toolchain and Python 3: Debian packages (when missing), the rustup targets of the
-# cross-built FMU binaries, and a Python virtual environment in .venv with the test and
-# build tools of tests/requirements.txt.
-# Idempotent: a second run installs nothing.
+# Installs what the project needs on a fresh Debian machine that has the Rust toolchain
+# and Python 3, for one of three purposes:
+#
+#   bash scripts/setup.sh --main    the main job (scripts/main.sh): a C compiler for the
+#                                   linker and the figures' font; nothing else
+#   bash scripts/setup.sh --cross   the main job with FMUs for every platform
+#                                   (scripts/main.sh --platforms all): also the cross
+#                                   toolchains and .venv with cargo-zigbuild and ziglang
+#   bash scripts/setup.sh           all tests (scripts/test.sh): also Wine, qemu-user,
+#                                   valgrind, Slurm and munge, rustfmt and clippy, and .venv
+#                                   with the test tools of tests/requirements.txt
+#
+# Debian packages are installed only when what they provide is missing, so a second run
+# installs nothing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+purpose=${1:---tests}
+case "$purpose" in
+    --main | --cross | --tests) ;;
+    *) echo "usage: bash scripts/setup.sh [--main | --cross | --tests]" >&2; exit 2 ;;
+esac
 
-# Debian packages, each only when what it provides is missing.
+# The main job's Debian packages.
 need=()
-if ! python3 -c 'import ensurepip, venv' 2>/dev/null; then need+=(python3-venv); fi
-command -v valgrind >/dev/null || need+=(valgrind)
 command -v cc >/dev/null || need+=(gcc)
 [ -e /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf ] || need+=(fonts-dejavu-core)
-# libcosimpy's native library links oneTBB.
-{ ldconfig -p 2>/dev/null || /sbin/ldconfig -p 2>/dev/null; } | grep -q 'libtbb\.so\.12' || need+=(libtbb12)
 # The FMU binaries for other platforms (xtask's cross-build, tests/test_platforms.py):
-# MinGW-w64 builds win64 and Wine runs it; the aarch64 cross compiler and C library build
-# aarch64 and qemu-user runs it; objdump reads the glibc symbol versions. Installed without
-# recommends (Wine's pull in a desktop's worth of fonts and media libraries).
+# MinGW-w64 builds win64 and the aarch64 cross compiler and C library build the aarch64
+# test harness; objdump reads the glibc symbol versions. Installed without recommends.
 cross=()
-command -v x86_64-w64-mingw32-gcc >/dev/null || cross+=(mingw-w64)
-[ -x /usr/lib/wine/wine64 ] || command -v wine64 >/dev/null || cross+=(wine64 wine)
-command -v qemu-aarch64 >/dev/null || cross+=(qemu-user)
-command -v aarch64-linux-gnu-gcc >/dev/null || cross+=(gcc-aarch64-linux-gnu)
-[ -e /usr/aarch64-linux-gnu/lib/libc.so.6 ] || cross+=(libc6-dev-arm64-cross)
-command -v objdump >/dev/null || cross+=(binutils)
-# A single-node Slurm cluster for tests/test_slurm.py (the test starts munged, slurmctld and
-# slurmd itself, as its own processes; the packages' services are not started, see below).
+venv=no
+if [ "$purpose" != --main ]; then
+    venv=yes
+    if ! python3 -c 'import ensurepip, venv' 2>/dev/null; then need+=(python3-venv); fi
+    command -v x86_64-w64-mingw32-gcc >/dev/null || cross+=(mingw-w64)
+    command -v aarch64-linux-gnu-gcc >/dev/null || cross+=(gcc-aarch64-linux-gnu)
+    [ -e /usr/aarch64-linux-gnu/lib/libc.so.6 ] || cross+=(libc6-dev-arm64-cross)
+    command -v objdump >/dev/null || cross+=(binutils)
+fi
+# What only the tests use: Wine runs the win64 binaries and qemu-user the aarch64 ones
+# (Wine's recommends pull in a desktop's worth of fonts and media libraries, so none);
+# valgrind checks the FMUs' memory; libcosimpy's native library links oneTBB; a single-node
+# Slurm cluster for tests/test_slurm.py (the test starts munged, slurmctld and slurmd
+# itself, as its own processes; the packages' services are not started, see below).
 slurm=()
-command -v slurmctld >/dev/null && command -v slurmd >/dev/null && command -v sbatch >/dev/null || slurm+=(slurm-wlm)
-command -v munged >/dev/null || slurm+=(munge)
+if [ "$purpose" = --tests ]; then
+    command -v valgrind >/dev/null || need+=(valgrind)
+    { ldconfig -p 2>/dev/null || /sbin/ldconfig -p 2>/dev/null; } | grep -q 'libtbb\.so\.12' || need+=(libtbb12)
+    [ -x /usr/lib/wine/wine64 ] || command -v wine64 >/dev/null || cross+=(wine64 wine)
+    command -v qemu-aarch64 >/dev/null || cross+=(qemu-user)
+    command -v slurmctld >/dev/null && command -v slurmd >/dev/null && command -v sbatch >/dev/null || slurm+=(slurm-wlm)
+    command -v munged >/dev/null || slurm+=(munge)
+fi
 if [ ${#need[@]} -gt 0 ] || [ ${#cross[@]} -gt 0 ] || [ ${#slurm[@]} -gt 0 ]; then
     SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
     $SUDO apt-get update -qq
@@ -59,25 +80,32 @@ if [ ${#need[@]} -gt 0 ] || [ ${#cross[@]} -gt 0 ] || [ ${#slurm[@]} -gt 0 ]; th
     fi
 fi
 
-# rustfmt and clippy for the form checks of scripts/test.sh (rustup's default profile has
-# them; a minimal profile does not).
 if command -v rustup >/dev/null; then
-    for c in rustfmt clippy; do
-        rustup component list --installed 2>/dev/null | grep -q "^$c" || rustup component add "$c"
-    done
+    # rustfmt and clippy for the form checks of scripts/test.sh (rustup's default profile
+    # has them; a minimal profile does not).
+    if [ "$purpose" = --tests ]; then
+        for c in rustfmt clippy; do
+            rustup component list --installed 2>/dev/null | grep -q "^$c" || rustup component add "$c"
+        done
+    fi
+    # The Rust standard libraries of the cross-built platforms (win64, aarch64).
+    if [ "$purpose" != --main ]; then
+        for t in x86_64-pc-windows-gnu aarch64-unknown-linux-gnu; do
+            rustup target list --installed 2>/dev/null | grep -qx "$t" || rustup target add "$t"
+        done
+    fi
 fi
 
-# The Rust standard libraries of the cross-built platforms (win64, aarch64).
-if command -v rustup >/dev/null; then
-    for t in x86_64-pc-windows-gnu aarch64-unknown-linux-gnu; do
-        rustup target list --installed 2>/dev/null | grep -qx "$t" || rustup target add "$t"
-    done
-fi
-
-# Python virtual environment with fmpy and the other test tools, and cargo-zigbuild with
-# ziglang (the linux64 binaries linked against glibc 2.28).
+[ "$venv" = yes ] || exit 0
+# Python virtual environment: cargo-zigbuild with ziglang (the linux64 and aarch64 binaries
+# linked against glibc 2.28) and, for the tests, fmpy and the other test tools.
 if [ ! -x .venv/bin/python ]; then
     python3 -m venv .venv
+fi
+if [ "$purpose" = --cross ]; then
+    grep -E '^(cargo-zigbuild|ziglang)==' tests/requirements.txt > .venv/cross-requirements.txt
+    .venv/bin/python -m pip install -q -r .venv/cross-requirements.txt
+    exit 0
 fi
 stamp=.venv/.requirements.sha
 want=$(sha256sum tests/requirements.txt | cut -d' ' -f1)

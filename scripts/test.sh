@@ -1,22 +1,41 @@
 #!/usr/bin/env bash
 # All tests: installs what they need, then the Rust workspace tests (release build:
 # the convergence and closed-loop tests integrate millions of samples) and the
-# Python tests that check the FMUs in independent FMI tools.
+# Python tests that check the FMUs in independent FMI tools. Each phase's time is
+# printed at the end (and kept in target/test-timings.txt), with pytest's slowest tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
+timings=$(mktemp)
+started=$(date +%s)
+report() {
+    echo "test.sh: time per phase [s]"
+    cat "$timings"
+    echo "  $(( $(date +%s) - started ))  in all"
+    mkdir -p target && cp "$timings" target/test-timings.txt
+}
+trap report EXIT
+# Runs a phase and notes its time.
+phase() {
+    local s
+    s=$(date +%s)
+    "$@"
+    printf '  %4d  %s\n' "$(( $(date +%s) - s ))" "$*" >> "$timings"
+}
+phase bash scripts/setup.sh
 # The tree's form: formatted, and clippy-clean with warnings as errors.
-cargo fmt --all --check
-cargo clippy --workspace --all-targets --release -- -D warnings
-# The API documentation builds without a warning (broken intra-doc links and the like).
-RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps
-cargo test --workspace --release
-# Benchmarks are not tests: only that they build (scripts/bench.sh times them).
-cargo test --workspace --release --benches --no-run
+phase cargo fmt --all --check
+phase cargo clippy --workspace --all-targets --release -- -D warnings
+# The API documentation builds without a warning (broken intra-doc links and the like);
+# --release reuses the dependencies clippy just checked.
+phase env RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --release
+# Benchmarks are not tests: only that they build (scripts/bench.sh times them); built with
+# the tests, in one cargo command.
+phase cargo test --workspace --release --all-targets --no-run
+phase cargo test --workspace --release
 if compgen -G "tests/test_*.py" >/dev/null; then
     # Every platform, so that tests/test_platforms.py runs the win64 DLLs under Wine and
     # the aarch64 libraries under qemu-user.
-    cargo xtask fmu --platforms linux64,win64,aarch64
-    cargo build --release -p pgnn-master
-    .venv/bin/python -m pytest -q tests
+    phase cargo xtask fmu --platforms linux64,win64,aarch64
+    phase cargo build --release -p pgnn-master
+    phase .venv/bin/python -m pytest -q --durations=15 tests
 fi

@@ -5,6 +5,12 @@
 //! | `linux64` | `x86_64-unknown-linux-gnu`, glibc 2.28 | `cargo zigbuild` | `binaries/linux64` |
 //! | `win64` | `x86_64-pc-windows-gnu` | `cargo build`, Debian's MinGW-w64 gcc as linker | `binaries/win64` |
 //! | `aarch64` | `aarch64-unknown-linux-gnu`, glibc 2.28 | `cargo zigbuild` | `binaries/linux64` of separate FMUs |
+//! | `native` | this machine's, its own glibc | `cargo build` | this machine's folder |
+//!
+//! `native` is for FMUs used on the machine that builds them (the main job's study): a
+//! plain release build into `target/release`, so it shares the compiled dependencies with
+//! the `pgnn` binary and needs neither zig nor a rustup target; the archives it makes need
+//! the build machine's glibc or newer, so they are not the ones to hand on.
 //!
 //! Both Linux libraries are linked by zig against glibc 2.28 (RHEL 8), so that they need
 //! no newer glibc symbol than 2.28 whatever the build machine's glibc (2.36 here: a plain
@@ -31,8 +37,14 @@ use fmu_package::Platform;
 /// What cannot be built, and how to get what is missing.
 #[derive(Debug, thiserror::Error)]
 pub enum CrossError {
-    #[error("unknown platform \"{0}\"; expected a comma-separated list of linux64, win64, aarch64")]
+    #[error(
+        "unknown platform \"{0}\"; expected a comma-separated list of linux64, win64, aarch64, or native"
+    )]
     UnknownPlatform(String),
+    #[error(
+        "native cannot be combined with {0}: both would put a library into the same FMU folder"
+    )]
+    NativeCombined(&'static str),
     #[error("no platform to build on this machine; pass --platforms")]
     NoHostPlatform,
     #[error(
@@ -62,6 +74,8 @@ pub enum CrossError {
 /// A platform the FMUs are built for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Target {
+    /// This machine's platform, built without cross tools against its own C library.
+    Native,
     /// x86-64 Linux, glibc 2.28 or later.
     Linux64,
     /// x86-64 Windows 10 and later (Rust's std imports `ProcessPrng` from Windows 10's
@@ -71,16 +85,25 @@ pub enum Target {
     Aarch64,
 }
 
+/// This machine's target triple, as the build script saw it.
+const HOST_TRIPLE: &str = env!("XTASK_HOST_TRIPLE");
+
 /// The glibc the Linux libraries are linked against (RHEL 8's).
 pub const GLIBC: &str = "2.28";
 
 impl Target {
     /// Every target, in the order they are built.
-    pub const ALL: [Target; 3] = [Target::Linux64, Target::Win64, Target::Aarch64];
+    pub const ALL: [Target; 4] = [
+        Target::Native,
+        Target::Linux64,
+        Target::Win64,
+        Target::Aarch64,
+    ];
 
     /// The name `--platforms` takes.
     pub fn name(self) -> &'static str {
         match self {
+            Target::Native => "native",
             Target::Linux64 => "linux64",
             Target::Win64 => "win64",
             Target::Aarch64 => "aarch64",
@@ -101,6 +124,11 @@ impl Target {
             }
         }
         targets.sort();
+        if targets.contains(&Target::Native) {
+            if let Some(other) = targets.iter().find(|&&t| t != Target::Native) {
+                return Err(CrossError::NativeCombined(other.name()));
+            }
+        }
         Ok(targets)
     }
 
@@ -114,9 +142,10 @@ impl Target {
         }
     }
 
-    /// The Rust target triple.
+    /// The Rust target triple (for `native`, this machine's).
     pub fn rust_target(self) -> &'static str {
         match self {
+            Target::Native => HOST_TRIPLE,
             Target::Linux64 => "x86_64-unknown-linux-gnu",
             Target::Win64 => "x86_64-pc-windows-gnu",
             Target::Aarch64 => "aarch64-unknown-linux-gnu",
@@ -128,6 +157,8 @@ impl Target {
         match self {
             Target::Linux64 | Target::Aarch64 => Platform::Linux64,
             Target::Win64 => Platform::Win64,
+            Target::Native if cfg!(windows) => Platform::Win64,
+            Target::Native => Platform::Linux64,
         }
     }
 
@@ -135,14 +166,17 @@ impl Target {
     /// linux64 and win64 side by side.
     pub fn fmu_subfolder(self) -> Option<&'static str> {
         match self {
-            Target::Linux64 | Target::Win64 => None,
+            Target::Native | Target::Linux64 | Target::Win64 => None,
             Target::Aarch64 => Some("aarch64"),
         }
     }
 
     /// Where cargo puts the release cdylibs of this target under `target_dir`.
     pub fn release_dir(self, target_dir: &Path) -> PathBuf {
-        target_dir.join(self.rust_target()).join("release")
+        match self {
+            Target::Native => target_dir.join("release"),
+            _ => target_dir.join(self.rust_target()).join("release"),
+        }
     }
 }
 
@@ -161,11 +195,16 @@ pub fn build(
     target: Target,
     cdylibs: &[Cdylib],
 ) -> Result<Vec<PathBuf>, CrossError> {
-    require_rust_target(target)?;
+    if target != Target::Native {
+        require_rust_target(target)?;
+    }
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let mut cmd = Command::new(cargo);
     cmd.current_dir(root).env("CARGO_TARGET_DIR", target_dir);
     match target {
+        Target::Native => {
+            cmd.args(["build", "--release"]);
+        }
         Target::Linux64 | Target::Aarch64 => {
             // cargo-zigbuild runs zig as `python3 -m ziglang`: the venv's python first.
             let venv_bin = require_zigbuild(root)?;
@@ -303,15 +342,29 @@ mod tests {
     fn platform_lists_parse_in_build_order_without_repeats() {
         assert_eq!(
             Target::parse_list("aarch64,linux64,win64,linux64").unwrap(),
-            Target::ALL
+            [Target::Linux64, Target::Win64, Target::Aarch64]
         );
         assert_eq!(Target::parse_list(" win64 ").unwrap(), [Target::Win64]);
         let err = Target::parse_list("linux64,darwin64").unwrap_err();
         assert_eq!(
             err.to_string(),
-            "unknown platform \"darwin64\"; expected a comma-separated list of linux64, win64, aarch64"
+            "unknown platform \"darwin64\"; expected a comma-separated list of linux64, win64, aarch64, or native"
         );
         assert!(Target::parse_list("").is_err());
+    }
+
+    #[test]
+    fn native_is_built_alone_into_the_release_folder_for_this_machine() {
+        assert_eq!(Target::parse_list("native").unwrap(), [Target::Native]);
+        let err = Target::parse_list("native,aarch64").unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "native cannot be combined with aarch64: both would put a library into the same FMU folder"
+        );
+        let native = Target::Native;
+        assert_eq!(native.release_dir(Path::new("t")), Path::new("t/release"));
+        assert_eq!(native.fmu_subfolder(), None);
+        assert_eq!(native.platform(), Target::host().unwrap().platform());
     }
 
     #[test]
