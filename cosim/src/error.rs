@@ -4,13 +4,16 @@
 use std::fmt;
 use std::path::PathBuf;
 
+use serde::{Deserialize, Serialize};
+
 use crate::import::{LogMessage, Status};
 
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 
 /// What an FMU logged before a failing call, shown after the error so the user sees the
 /// FMU's own reason.
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(transparent)]
 pub struct FmuLog(pub Vec<LogMessage>);
 
 impl fmt::Display for FmuLog {
@@ -79,36 +82,13 @@ pub enum Error {
         #[source]
         source: libloading::Error,
     },
-    #[error("FMU instance '{instance}': fmi2Instantiate failed (returned NULL){log}")]
-    Instantiate { instance: String, log: FmuLog },
-    #[error("FMU instance '{instance}': {function} returned {status}{log}")]
-    Fmi {
-        instance: String,
-        function: String,
-        status: Status,
-        log: FmuLog,
-    },
-    /// The FMU returned a number outside `fmi2Status`: it broke the ABI, so the instance is
-    /// treated as after fmi2Fatal.
-    #[error(
-        "FMU instance '{instance}': {function} returned {value}, which is not an fmi2Status{log}"
-    )]
-    UnknownStatus {
-        instance: String,
-        function: String,
-        value: std::ffi::c_int,
-        log: FmuLog,
-    },
+    /// What an FMU instance's own call failed with.
+    #[error(transparent)]
+    Instance(#[from] InstanceError),
     #[error(
         "FMU instance '{instance}' did not complete the step (fmi2Discard) and has not terminated: {reason}"
     )]
     Discarded { instance: String, reason: String },
-    #[error("FMU instance '{instance}': {function} called in state {state}")]
-    CallSequence {
-        instance: String,
-        function: String,
-        state: String,
-    },
     #[error("FMU instance '{instance}': {why}")]
     Usage { instance: String, why: String },
     #[error("{component} has no variable \"{variable}\"")]
@@ -178,6 +158,57 @@ pub enum Error {
     },
 }
 
+/// How a call to an FMU instance failed: what the importer returns and what the host
+/// process of an isolated instance sends back, the same value either way (serializable for
+/// that), so an isolated run fails with the in-process error.
+#[derive(Debug, Clone, PartialEq, thiserror::Error, Serialize, Deserialize)]
+pub enum InstanceError {
+    #[error("FMU instance '{instance}': fmi2Instantiate failed (returned NULL){log}")]
+    Instantiate { instance: String, log: FmuLog },
+    #[error("FMU instance '{instance}': {function} returned {status}{log}")]
+    Fmi {
+        instance: String,
+        function: String,
+        #[serde(with = "status_code")]
+        status: Status,
+        log: FmuLog,
+    },
+    /// The FMU returned a number outside `fmi2Status`: it broke the ABI, so the instance is
+    /// treated as after fmi2Fatal.
+    #[error(
+        "FMU instance '{instance}': {function} returned {value}, which is not an fmi2Status{log}"
+    )]
+    UnknownStatus {
+        instance: String,
+        function: String,
+        value: std::ffi::c_int,
+        log: FmuLog,
+    },
+    /// A call the FMI 2.0 state machine does not allow now, refused before the FMU sees it.
+    #[error("FMU instance '{instance}': {function} called in state {state}")]
+    CallSequence {
+        instance: String,
+        function: String,
+        state: String,
+    },
+}
+
+/// [`Status`] as its C number on the wire (`fmi2-abi` knows nothing of serde).
+mod status_code {
+    use fmi2_abi::{Fmi2Status, Status};
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(status: &Status, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_i32(Fmi2Status::from(*status).0)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Status, D::Error> {
+        let raw = i32::deserialize(d)?;
+        Status::try_from(Fmi2Status(raw))
+            .map_err(|_| serde::de::Error::custom(format!("{raw} is not an fmi2Status")))
+    }
+}
+
 /// The host process of an isolated FMU died (or broke the protocol) during a call:
 /// "FMU `plant` (Motor8.fmu) crashed at t = 0.123 s in fmi2DoStep: killed by signal 11
 /// (SIGSEGV)", then what the FMU logged during that call.
@@ -230,10 +261,10 @@ impl Error {
     }
 
     /// The fmi2Status of a failed FMI call, looking through the run context (`None` also
-    /// for [`Error::UnknownStatus`], a number that is no status).
+    /// for [`InstanceError::UnknownStatus`], a number that is no status).
     pub fn status(&self) -> Option<Status> {
         match self {
-            Error::Fmi { status, .. } => Some(*status),
+            Error::Instance(InstanceError::Fmi { status, .. }) => Some(*status),
             Error::Discarded { .. } => Some(Status::Discard),
             Error::Run { source, .. } | Error::Partial { source, .. } => source.status(),
             _ => None,

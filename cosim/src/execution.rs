@@ -1,5 +1,6 @@
-//! The run loop: set up, apply start values, initialize, exchange/observe/step until the
-//! stop time (or until a slave says it has terminated), terminate.
+//! The run loop: tell the slaves what will be read, set up, apply start values,
+//! initialize, exchange/observe/step until the stop time (or until a slave says it has
+//! terminated), terminate.
 //!
 //! Communication points are t_n = start + n*h, computed from n each time and never
 //! accumulated, so after a million steps the time is still exactly start + n*h.
@@ -198,6 +199,11 @@ impl<'a> Execution<'a> {
     fn run_inner(&mut self, wall: Instant) -> Result<(u64, Option<EndedBy>)> {
         let steps = self.experiment.steps()?;
         self.algorithm.prepare(self.system)?;
+        let mut reads = self.algorithm.reads(self.system);
+        for o in &self.observers {
+            reads.extend(o.reads());
+        }
+        self.system.expose_for_getting(&reads)?;
         let start = self.experiment.start;
         let stop = self.experiment.stop;
         for slave in self.system.slaves_mut() {

@@ -10,7 +10,8 @@
 //! - [`ssp`]: reads and writes SSP 1.0 system structure files (`.ssd`, `.ssp`).
 //! - [`algorithm`]: Gauss-Seidel (ordered by declared direct feedthrough) and Jacobi, fixed
 //!   communication step.
-//! - [`batch`]: variables of one slave and type read or set in one call (plans, recording).
+//! - [`buffer`]: value buffers: variables of one slave and type read or set in one call
+//!   (plans, recording, the isolation protocol).
 //! - [`observer`]: CSV recording with decimation, whole rows only.
 //! - [`result_file`]: the result CSV written beside its target, renamed into place at the end.
 //! - [`execution`]: the run loop, start values, progress and summary.
@@ -20,7 +21,7 @@
 //!   CSV ([`input`]).
 
 pub mod algorithm;
-pub mod batch;
+pub mod buffer;
 pub mod error;
 pub mod execution;
 pub mod import;
@@ -37,9 +38,9 @@ pub mod system;
 mod unzip;
 pub mod value;
 
-pub use error::{Crash, Error, FmuLog, Result};
+pub use error::{Crash, Error, FmuLog, InstanceError, Result};
 pub use model_description::{Causality, Variability};
-pub use slave::{Slave, StepOutcome, VariableInfo};
+pub use slave::{Slave, StepOutcome, ValueRef, VariableInfo};
 /// The archive and input policy the master applies (its limits are the CLI's flags).
 pub use untrusted_input;
 pub use value::{Value, ValueType};

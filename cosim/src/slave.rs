@@ -6,6 +6,9 @@ use model_description::{Causality, Variability};
 use crate::error::Result;
 use crate::value::{Value, ValueType};
 
+/// A variable as the get and set functions name it: its type and value reference.
+pub type ValueRef = (ValueType, u32);
+
 /// One variable a slave exposes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct VariableInfo {
@@ -104,7 +107,7 @@ impl VariableInfo {
 /// state or with another step: [`StepOutcome::Discarded`]) or says it cannot go further
 /// (`fmi2GetBooleanStatus(fmi2Terminated)`: [`StepOutcome::Terminated`]). fmi2Error and
 /// fmi2Fatal are errors, not outcomes.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum StepOutcome {
     /// The slave is at t + h.
     Completed,
@@ -133,6 +136,17 @@ pub trait Slave: Send {
     /// Steps from `t` by `h`; an `Err` is a failure of the slave (fmi2Error, fmi2Fatal).
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome>;
     fn terminate(&mut self) -> Result<()>;
+
+    /// The variables the run will read with the get functions, called before
+    /// `setup_experiment` with all that the algorithm (the connections' sources) and the
+    /// observers (the recorded variables) read of this slave. A slave whose gets cost a
+    /// round trip to another process fetches these with each step instead (libcosim's
+    /// `expose_for_getting`); an in-process one has nothing to do. Reading a variable that
+    /// was not exposed still works.
+    fn expose_for_getting(&mut self, variables: &[ValueRef]) -> Result<()> {
+        let _ = variables;
+        Ok(())
+    }
 
     fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()>;
     fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<()>;

@@ -10,7 +10,7 @@ use std::fmt;
 use model_description::Causality;
 
 use crate::error::{Error, Result};
-use crate::slave::{Slave, VariableInfo};
+use crate::slave::{Slave, ValueRef, VariableInfo};
 use crate::value::{Value, ValueType};
 
 /// A resolved variable: which slave, which value reference, and its `component.variable`
@@ -21,6 +21,13 @@ pub struct VarRef {
     pub value_reference: u32,
     pub value_type: ValueType,
     pub name: String,
+}
+
+impl VarRef {
+    /// The slave index and the variable as the get functions name it.
+    pub fn value_ref(&self) -> (usize, ValueRef) {
+        (self.slave, (self.value_type, self.value_reference))
+    }
 }
 
 impl fmt::Display for VarRef {
@@ -98,6 +105,21 @@ impl System {
 
     pub fn connections(&self) -> &[Connection] {
         &self.connections
+    }
+
+    /// Tells each slave which of its variables `reads` (slave index and variable) holds,
+    /// each once ([`Slave::expose_for_getting`]).
+    pub fn expose_for_getting(&mut self, reads: &[(usize, ValueRef)]) -> Result<()> {
+        for (i, slave) in self.slaves.iter_mut().enumerate() {
+            let mut refs: Vec<ValueRef> = Vec::new();
+            for (_, r) in reads.iter().filter(|(s, _)| *s == i) {
+                if !refs.contains(r) {
+                    refs.push(*r);
+                }
+            }
+            slave.expose_for_getting(&refs)?;
+        }
+        Ok(())
     }
 
     /// Resolves `component.variable`.

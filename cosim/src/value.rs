@@ -6,7 +6,7 @@ use crate::error::{Error, Result};
 
 /// The `fmi2Get*`/`fmi2Set*` family of a variable. Enumerations travel as `Integer`, as the
 /// standard says.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 pub enum ValueType {
     Real,
     Integer,

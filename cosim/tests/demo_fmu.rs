@@ -144,7 +144,10 @@ fn boolean_status_says_whether_the_fmu_terminated_itself() {
     let mut inst = fmu.instantiate("discarding").unwrap();
     let err = inst.boolean_status(Fmi2StatusKind::TERMINATED).unwrap_err();
     assert!(
-        matches!(err, pgnn_cosim::Error::CallSequence { .. }),
+        matches!(
+            err,
+            pgnn_cosim::Error::Instance(pgnn_cosim::InstanceError::CallSequence { .. })
+        ),
         "{err}"
     );
     inst.set_real(&[fmu_demo::VR_K, fmu_demo::VR_U], &[1e300, 1e300])
@@ -206,7 +209,10 @@ fn after_an_error_only_reads_reach_the_fmu() {
         inst.terminate().unwrap_err(),
     ] {
         assert!(
-            matches!(err, pgnn_cosim::Error::CallSequence { .. }),
+            matches!(
+                err,
+                pgnn_cosim::Error::Instance(pgnn_cosim::InstanceError::CallSequence { .. })
+            ),
             "{err}"
         );
     }

@@ -3,7 +3,7 @@
 mod common;
 
 use pgnn_cosim::import::{Fmu, InstanceState, Status};
-use pgnn_cosim::{Error, Slave, ValueType};
+use pgnn_cosim::{Error, InstanceError, Slave, ValueType};
 
 #[test]
 fn runs_the_c_fmu_alone_and_matches_the_analytic_solution() {
@@ -125,7 +125,10 @@ fn a_failing_step_carries_status_function_time_and_the_fmu_message() {
     assert_eq!(inst.state(), InstanceState::Error);
     // After fmi2Error only free (and gets) are legal: a step is refused by the master.
     let again = inst.do_step(0.25, 0.125).unwrap_err();
-    assert!(matches!(again, Error::CallSequence { .. }), "{again}");
+    assert!(
+        matches!(again, Error::Instance(InstanceError::CallSequence { .. })),
+        "{again}"
+    );
 }
 
 #[test]
@@ -155,7 +158,10 @@ fn a_guid_mismatch_is_reported_with_the_fmus_own_message() {
     let fmu = Fmu::open(&path).unwrap();
     let err = fmu.instantiate("plant").unwrap_err();
     let msg = err.to_string();
-    assert!(matches!(err, Error::Instantiate { .. }), "{msg}");
+    assert!(
+        matches!(err, Error::Instance(InstanceError::Instantiate { .. })),
+        "{msg}"
+    );
     // The shim formatted the printf-style message: %s arguments and an escaped %%.
     assert!(
         msg.contains(

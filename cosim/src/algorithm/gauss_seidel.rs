@@ -9,19 +9,14 @@ use crate::system::System;
 /// See the [module documentation](super).
 #[derive(Debug, Default)]
 pub struct GaussSeidel {
-    order: Vec<usize>,
-    /// The connections in that order, in stages that read one slave's outputs at once.
+    /// The connections in feedthrough order, in stages that read one slave's outputs at
+    /// once.
     plan: Vec<Stage>,
 }
 
 impl GaussSeidel {
     pub fn new() -> Self {
         Self::default()
-    }
-
-    /// The planned connection order (after `prepare`).
-    pub fn order(&self) -> &[usize] {
-        &self.order
     }
 }
 
@@ -31,8 +26,8 @@ impl Algorithm for GaussSeidel {
     }
 
     fn prepare(&mut self, system: &System) -> Result<()> {
-        self.order = exchange_order(system)?;
-        self.plan = gauss_seidel_stages(system, &self.order);
+        let order = exchange_order(system)?;
+        self.plan = gauss_seidel_stages(system, &order);
         Ok(())
     }
 

@@ -23,7 +23,7 @@ pub use jacobi::Jacobi;
 pub use order::exchange_order;
 
 use crate::error::{Error, Result};
-use crate::slave::StepOutcome;
+use crate::slave::{StepOutcome, ValueRef};
 use crate::system::System;
 
 /// What the execution asks of an algorithm at each communication point.
@@ -33,6 +33,15 @@ pub trait Algorithm: Send {
     fn prepare(&mut self, system: &System) -> Result<()>;
     /// Sets every connected input for the current communication point.
     fn exchange(&mut self, system: &mut System) -> Result<()>;
+    /// What `exchange` reads (slave index and variable), exposed to the slaves before the
+    /// run ([`crate::Slave::expose_for_getting`]): every connection's source.
+    fn reads(&self, system: &System) -> Vec<(usize, ValueRef)> {
+        system
+            .connections()
+            .iter()
+            .map(|c| c.source.value_ref())
+            .collect()
+    }
     /// Steps every slave from `t` by `h`, and says whether all of them completed the step.
     fn step(&mut self, system: &mut System, t: f64, h: f64) -> Result<SystemStep>;
 }
@@ -83,15 +92,6 @@ pub enum AlgorithmKind {
     #[default]
     GaussSeidel,
     Jacobi,
-}
-
-impl AlgorithmKind {
-    pub fn build(self) -> Box<dyn Algorithm> {
-        match self {
-            AlgorithmKind::GaussSeidel => Box::new(GaussSeidel::new()),
-            AlgorithmKind::Jacobi => Box::new(Jacobi::new()),
-        }
-    }
 }
 
 impl FromStr for AlgorithmKind {

@@ -5,11 +5,11 @@
 
 use std::ops::Range;
 
-use crate::batch::Batch;
+use crate::buffer::Buffer;
 use crate::error::Result;
 use crate::system::{Connection, System};
 
-/// Where a stage's values go: values `range` of the stage's batch to `vrs` of `slave`.
+/// Where a stage's values go: values `range` of the stage's buffer to `vrs` of `slave`.
 #[derive(Debug, Clone, PartialEq)]
 struct Target {
     slave: usize,
@@ -20,7 +20,7 @@ struct Target {
 /// Connections from outputs of one slave, of one type, read together.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Stage {
-    source: Batch,
+    source: Buffer,
     targets: Vec<Target>,
 }
 
@@ -48,7 +48,7 @@ impl Stage {
         }
         let first = connections[0];
         Stage {
-            source: Batch::new(first.source.slave, first.source.value_type, vrs),
+            source: Buffer::new(first.source.slave, first.source.value_type, vrs),
             targets,
         }
     }

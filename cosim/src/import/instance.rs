@@ -14,7 +14,7 @@ use fmi2_abi::{
 use super::c_text::string_from;
 use super::fmu::{InstantiateOptions, Loaded};
 use super::logger::{LogMessage, LogSink, callbacks};
-use crate::error::{Error, FmuLog, Result};
+use crate::error::{Error, FmuLog, InstanceError, Result};
 use crate::value::ValueType;
 
 /// Where an instance is in the FMI 2.0 co-simulation state machine, as far as the master
@@ -102,10 +102,10 @@ impl Fmu2Instance {
             )
         };
         let Some(component) = NonNull::new(component) else {
-            return Err(Error::Instantiate {
+            return Err(Error::Instance(InstanceError::Instantiate {
                 instance: name.to_owned(),
                 log: FmuLog(sink.messages()),
-            });
+            }));
         };
         let variables = super::slave_impl::variables_of(&loaded.description);
         Ok(Fmu2Instance {
@@ -146,11 +146,11 @@ impl Fmu2Instance {
         if legal.contains(&self.state) {
             Ok(())
         } else {
-            Err(Error::CallSequence {
+            Err(Error::Instance(InstanceError::CallSequence {
                 instance: self.name.clone(),
                 function: function.to_owned(),
                 state: self.state.to_string(),
-            })
+            }))
         }
     }
 
@@ -172,12 +172,12 @@ impl Fmu2Instance {
             Ok(status) => status,
             Err(UnknownStatus(value)) => {
                 self.state = InstanceState::Fatal;
-                return Err(Error::UnknownStatus {
+                return Err(Error::Instance(InstanceError::UnknownStatus {
                     instance: self.name.clone(),
                     function: function(self),
                     value,
                     log: FmuLog(self.sink.since(mark)),
-                });
+                }));
             }
         };
         match status {
@@ -197,12 +197,12 @@ impl Fmu2Instance {
                     Status::Fatal => self.state = InstanceState::Fatal,
                     _ => {}
                 }
-                Err(Error::Fmi {
+                Err(Error::Instance(InstanceError::Fmi {
                     instance: self.name.clone(),
                     function: function(self),
                     status,
                     log: FmuLog(self.sink.since(mark)),
-                })
+                }))
             }
         }
     }
@@ -302,51 +302,15 @@ impl Fmu2Instance {
         Ok(())
     }
 
-    /// `fmi2Reset`: back to the Instantiated state.
-    pub fn reset(&mut self) -> Result<()> {
-        self.require(
-            "fmi2Reset",
-            &[
-                InstanceState::Instantiated,
-                InstanceState::InitializationMode,
-                InstanceState::StepMode,
-                InstanceState::Terminated,
-                InstanceState::Error,
-            ],
-        )?;
-        let mark = self.sink.mark();
-        // SAFETY: a live component of this library, not in the Fatal state.
-        let raw = unsafe { (self.loaded.functions.reset)(self.raw()) };
-        self.check(|_| "fmi2Reset".into(), mark, raw)?;
-        self.state = InstanceState::Instantiated;
-        Ok(())
-    }
-
-    /// `fmi2SetDebugLogging(on)` for all categories.
-    pub fn set_debug_logging(&mut self, on: bool) -> Result<()> {
-        self.require_alive("fmi2SetDebugLogging")?;
-        let mark = self.sink.mark();
-        // SAFETY: a live component; zero categories with a NULL array means "all".
-        let raw = unsafe {
-            (self.loaded.functions.set_debug_logging)(
-                self.raw(),
-                fmi2_boolean(on),
-                0,
-                std::ptr::null(),
-            )
-        };
-        self.check(|_| format!("fmi2SetDebugLogging({on})"), mark, raw)
-    }
-
-    /// For the calls legal in every state but Fatal: gets (the FMU itself refuses those
-    /// it cannot answer yet) and fmi2SetDebugLogging.
+    /// For the calls legal in every state but Fatal: the gets (the FMU itself refuses
+    /// those it cannot answer yet).
     fn require_alive(&self, function: &str) -> Result<()> {
         if self.state == InstanceState::Fatal {
-            return Err(Error::CallSequence {
+            return Err(Error::Instance(InstanceError::CallSequence {
                 instance: self.name.clone(),
                 function: function.to_owned(),
                 state: self.state.to_string(),
-            });
+            }));
         }
         Ok(())
     }

@@ -12,13 +12,28 @@ use fmi2_abi::{Fmi2Status, Fmi2String, ShimCallbacks, Status};
 use super::c_text::string_from;
 
 /// One message an FMU sent to the logger.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct LogMessage {
     pub instance: String,
     /// As the FMU passed it: a number outside the enumeration is kept (and shown) as is.
+    #[serde(with = "raw_status")]
     pub status: Fmi2Status,
     pub category: String,
     pub message: String,
+}
+
+/// [`Fmi2Status`] as its number on the wire, whatever the number.
+mod raw_status {
+    use fmi2_abi::Fmi2Status;
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(status: &Fmi2Status, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_i32(status.0)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Fmi2Status, D::Error> {
+        i32::deserialize(d).map(Fmi2Status)
+    }
 }
 
 /// How many messages a sink keeps: enough to explain a failure, bounded so that an FMU

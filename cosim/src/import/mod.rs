@@ -14,7 +14,7 @@ pub mod opened;
 mod slave_impl;
 pub(crate) use slave_impl::variables_of;
 
-/// `fmi2Status` as the importer reasons with it (what [`crate::Error::Fmi`] carries), as
+/// `fmi2Status` as the importer reasons with it (what [`crate::InstanceError::Fmi`] carries), as
 /// an FMU passes it (in a [`LogMessage`]), and the question of an `fmi2Get*Status` call.
 pub use fmi2_abi::{Fmi2Status, Fmi2StatusKind, Status};
 pub use fmu::{Fmu, InstantiateOptions, OpenOptions};

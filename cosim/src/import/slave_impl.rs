@@ -3,7 +3,7 @@
 use model_description::{Causality, ModelDescription, VariableType};
 
 use super::instance::Fmu2Instance;
-use crate::error::{Error, Result};
+use crate::error::{Error, InstanceError, Result};
 use crate::slave::{Slave, StepOutcome, VariableInfo};
 use fmi2_abi::{Fmi2StatusKind, Status};
 
@@ -89,12 +89,12 @@ impl Slave for Fmu2Instance {
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome> {
         match Fmu2Instance::do_step(self, t, h) {
             Ok(()) => Ok(StepOutcome::Completed),
-            Err(Error::Fmi {
+            Err(Error::Instance(InstanceError::Fmi {
                 status: Status::Discard,
                 function,
                 log,
                 ..
-            }) => {
+            })) => {
                 let logged: Vec<&str> = log.0.iter().map(|m| m.message.as_str()).collect();
                 let reason = if logged.is_empty() {
                     format!("{function} returned fmi2Discard")

@@ -11,10 +11,12 @@ use std::sync::{Arc, Mutex};
 
 use untrusted_input::Limits;
 
-use super::protocol::{FrameError, MAGIC, OutputRefs, RemoteError, Reply, Request, VERSION};
+use super::protocol::{self, FrameError, RemoteError, Reply, Request};
+use crate::buffer::Values;
 use crate::error::{Error, Result};
 use crate::import::{Fmu, Fmu2Instance, InstantiateOptions, LogSink, OpenOptions};
 use crate::slave::{Slave, StepOutcome};
+use crate::value::ValueType;
 
 /// Serves on the process's stdin and stdout. The protocol keeps private copies of both;
 /// file descriptor 1 is pointed at stderr and 0 at `/dev/null`, so an FMU that prints or
@@ -38,12 +40,14 @@ pub fn serve_stdio() -> io::Result<()> {
     })
 }
 
-/// What the host holds: the loaded FMU, then its instance.
+/// What the host holds: the loaded FMU, then its instance, and what the master reads.
 #[derive(Default)]
 struct Hosted {
     // Dropped first: terminated and freed before the FMU is.
     instance: Option<Fmu2Instance>,
     fmu: Option<Fmu>,
+    /// The exposed variables ([`Request::Expose`]).
+    exposed: Vec<(ValueType, Vec<u32>)>,
 }
 
 /// Greets, then answers requests from `input` on `output` until `input` ends (the master
@@ -54,21 +58,29 @@ pub fn serve<W: Write + Send + 'static>(
     output: W,
 ) -> std::result::Result<(), FrameError> {
     let output = Arc::new(Mutex::new(BufWriter::new(output)));
-    Reply::Hello {
-        magic: MAGIC,
-        version: VERSION,
-    }
-    .write(&mut *lock(&output))?;
+    protocol::write_hello(&mut *lock(&output))?;
     let mut hosted = Hosted::default();
     loop {
-        let request = match Request::read(&mut input) {
+        let request = match protocol::read::<Request>(&mut input) {
             Ok(request) => request,
             Err(FrameError::Io(e)) if e.kind() == io::ErrorKind::UnexpectedEof => return Ok(()),
             Err(e) => return Err(e),
         };
-        let reply = handle(&mut hosted, request, &output)
-            .unwrap_or_else(|e| Reply::Failed(RemoteError::from_error(&e)));
-        reply.write(&mut *lock(&output))?;
+        let reply = match request {
+            Request::Expose(exposed) => {
+                hosted.exposed = exposed;
+                continue;
+            }
+            Request::Set { vrs, values, ack } => match set(&mut hosted, &vrs, &values) {
+                Ok(()) if ack => Reply::Done,
+                Ok(()) => continue,
+                Err(e) if ack => Reply::Failed(RemoteError::from_error(&e)),
+                Err(e) => Reply::SetFailed(RemoteError::from_error(&e)),
+            },
+            request => handle(&mut hosted, request, &output)
+                .unwrap_or_else(|e| Reply::Failed(RemoteError::from_error(&e))),
+        };
+        protocol::write(&mut *lock(&output), &reply)?;
     }
 }
 
@@ -76,39 +88,45 @@ fn lock<W>(output: &Mutex<W>) -> std::sync::MutexGuard<'_, W> {
     output.lock().unwrap_or_else(|e| e.into_inner())
 }
 
-fn instance(hosted: &mut Hosted) -> Result<&mut Fmu2Instance> {
-    hosted.instance.as_mut().ok_or_else(|| Error::Host {
+fn instance(hosted: &mut Option<Fmu2Instance>) -> Result<&mut Fmu2Instance> {
+    hosted.as_mut().ok_or_else(|| Error::Host {
         instance: String::new(),
         message: "no instance: the master must send Open and Instantiate first".into(),
     })
 }
 
-/// The values of `refs`, as a [`Reply::Outputs`].
-fn get_outputs(instance: &mut Fmu2Instance, refs: &OutputRefs) -> Result<Reply> {
-    let mut reals = vec![0.0; refs.reals.len()];
-    let mut integers = vec![0; refs.integers.len()];
-    let mut booleans = vec![false; refs.booleans.len()];
-    if !reals.is_empty() {
-        instance.get_real(&refs.reals, &mut reals)?;
+/// The values of `vrs`, of type `ty`, in one get call.
+fn get(instance: &mut Fmu2Instance, ty: ValueType, vrs: &[u32]) -> Result<Values> {
+    let mut values = Values::new(ty, vrs.len());
+    match &mut values {
+        Values::Real(v) => instance.get_real(vrs, v)?,
+        Values::Integer(v) => instance.get_integer(vrs, v)?,
+        Values::Boolean(v) => instance.get_boolean(vrs, v)?,
+        Values::String(v) => *v = Slave::get_string(instance, vrs)?,
     }
-    if !integers.is_empty() {
-        instance.get_integer(&refs.integers, &mut integers)?;
-    }
-    if !booleans.is_empty() {
-        instance.get_boolean(&refs.booleans, &mut booleans)?;
-    }
-    Ok(Reply::Outputs {
-        reals,
-        integers,
-        booleans,
-    })
+    Ok(values)
 }
 
-fn frame_error(e: FrameError) -> Error {
-    Error::Host {
-        instance: String::new(),
-        message: e.to_string(),
+fn set(hosted: &mut Hosted, vrs: &[u32], values: &Values) -> Result<()> {
+    let instance = instance(&mut hosted.instance)?;
+    match values {
+        Values::Real(v) => instance.set_real(vrs, v),
+        Values::Integer(v) => instance.set_integer(vrs, v),
+        Values::Boolean(v) => instance.set_boolean(vrs, v),
+        Values::String(v) => {
+            let v: Vec<&str> = v.iter().map(String::as_str).collect();
+            Slave::set_string(instance, vrs, &v)
+        }
     }
+}
+
+/// The exposed values, in the order of the exposure; `None` when a get fails (the
+/// master's own get then meets the failure again, as in process).
+fn exposed(instance: &mut Fmu2Instance, exposed: &[(ValueType, Vec<u32>)]) -> Option<Vec<Values>> {
+    exposed
+        .iter()
+        .map(|(ty, vrs)| get(instance, *ty, vrs).ok())
+        .collect()
 }
 
 fn handle<W: Write + Send + 'static>(
@@ -151,7 +169,7 @@ fn handle<W: Write + Send + 'static>(
             let sink = LogSink::with_tee(
                 false,
                 Box::new(move |m| {
-                    let _ = Reply::Log(m.clone()).write(&mut *lock(&out));
+                    let _ = protocol::write(&mut *lock(&out), &Reply::Log(m.clone()));
                 }),
             );
             let options = InstantiateOptions {
@@ -163,64 +181,43 @@ fn handle<W: Write + Send + 'static>(
             Reply::Done
         }
         Request::SetupExperiment { start, stop } => {
-            instance(hosted)?.setup_experiment(start, stop)?;
+            instance(&mut hosted.instance)?.setup_experiment(start, stop)?;
             Reply::Done
         }
         Request::EnterInitializationMode => {
-            instance(hosted)?.enter_initialization_mode()?;
+            instance(&mut hosted.instance)?.enter_initialization_mode()?;
             Reply::Done
         }
         Request::ExitInitializationMode => {
-            instance(hosted)?.exit_initialization_mode()?;
+            instance(&mut hosted.instance)?.exit_initialization_mode()?;
             Reply::Done
         }
-        Request::DoStep { t, h, then_get } => {
-            let instance = instance(hosted)?;
+        Request::DoStep { t, h } => {
+            let instance = instance(&mut hosted.instance)?;
             let outcome = Slave::do_step(instance, t, h)?;
-            if outcome == StepOutcome::Completed && !then_get.is_empty() {
-                // A failing get is left for the master's own call to meet again.
-                if let Ok(outputs) = get_outputs(instance, &then_get) {
-                    outputs.write(&mut *lock(output)).map_err(frame_error)?;
-                }
-            }
-            Reply::Step(outcome)
+            let exposed = match outcome {
+                StepOutcome::Completed => exposed(instance, &hosted.exposed),
+                _ => None,
+            };
+            Reply::Step { outcome, exposed }
         }
         Request::Terminate => {
-            instance(hosted)?.terminate()?;
+            instance(&mut hosted.instance)?.terminate()?;
             Reply::Done
         }
-        Request::GetReal(vrs) => {
-            let mut v = vec![0.0; vrs.len()];
-            instance(hosted)?.get_real(&vrs, &mut v)?;
-            Reply::Reals(v)
+        Request::Get {
+            value_type,
+            vrs,
+            refresh,
+        } => {
+            let instance = instance(&mut hosted.instance)?;
+            let values = get(instance, value_type, &vrs)?;
+            let exposed = refresh
+                .then(|| exposed(instance, &hosted.exposed))
+                .flatten();
+            Reply::Values { values, exposed }
         }
-        Request::SetReal(vrs, v) => {
-            instance(hosted)?.set_real(&vrs, &v)?;
-            Reply::Done
-        }
-        Request::GetInteger(vrs) => {
-            let mut v = vec![0; vrs.len()];
-            instance(hosted)?.get_integer(&vrs, &mut v)?;
-            Reply::Integers(v)
-        }
-        Request::SetInteger(vrs, v) => {
-            instance(hosted)?.set_integer(&vrs, &v)?;
-            Reply::Done
-        }
-        Request::GetBoolean(vrs) => {
-            let mut v = vec![false; vrs.len()];
-            instance(hosted)?.get_boolean(&vrs, &mut v)?;
-            Reply::Booleans(v)
-        }
-        Request::SetBoolean(vrs, v) => {
-            instance(hosted)?.set_boolean(&vrs, &v)?;
-            Reply::Done
-        }
-        Request::GetString(vrs) => Reply::Strings(instance(hosted)?.get_string(&vrs)?),
-        Request::SetString(vrs, v) => {
-            let v: Vec<&str> = v.iter().map(String::as_str).collect();
-            instance(hosted)?.set_string(&vrs, &v)?;
-            Reply::Done
-        }
+        // Answered by `serve` (they may go unanswered).
+        Request::Expose(_) | Request::Set { .. } => Reply::Done,
     })
 }

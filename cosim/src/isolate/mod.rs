@@ -15,6 +15,7 @@
 //! `call_timeout` has its host killed by a watchdog thread and fails the same way.
 
 mod exit;
+mod exposed;
 mod host;
 pub mod protocol;
 mod proxy;
@@ -27,7 +28,7 @@ use std::time::Duration;
 
 pub use exit::describe_exit;
 pub use host::{serve, serve_stdio};
-pub use proxy::IsolatedSlave;
+pub use proxy::{IsolatedSlave, Traffic};
 pub use unpacked::UnpackedFmu;
 
 /// The command that starts a host process: a program and its arguments. The host speaks

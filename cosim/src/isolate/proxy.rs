@@ -1,23 +1,22 @@
 //! [`IsolatedSlave`]: the master's side of an FMU instance that runs in a host process.
 
-use std::collections::{HashMap, HashSet};
 use std::io::{BufReader, BufWriter};
 use std::os::unix::ffi::OsStrExt;
 use std::os::unix::process::CommandExt;
 use std::process::{Child, ChildStdin, ChildStdout, Command, Stdio};
 use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, Instant};
 
 use super::HostCommand;
 use super::exit::describe_exit;
-use super::protocol::{FrameError, MAGIC, OutputRefs, Reply, Request, VERSION};
+use super::exposed::{Exposed, Scalar};
+use super::protocol::{self, FrameError, Reply, Request, VERSION, get_function, set_function};
 use super::unpacked::UnpackedFmu;
 use super::watchdog::Watchdog;
 use crate::error::{Crash, Error, FmuLog, Result};
 use crate::import::{InstantiateOptions, LogSink};
-use crate::slave::{Slave, StepOutcome, VariableInfo};
-use crate::value::ValueType;
-use model_description::Causality;
+use crate::slave::{Slave, StepOutcome, ValueRef, VariableInfo};
 
 /// How long a host that broke the pipe may take to exit before it is killed: it is
 /// reaped, so the crash message can give its signal, never waited on without bound.
@@ -32,52 +31,38 @@ struct Pipes {
     from_host: BufReader<ChildStdout>,
 }
 
-/// Output values fetched with a step, by value reference.
+/// The frames exchanged with one host: what isolation costs, one frame at a time (each is
+/// a write to a pipe and a wake-up of the other process).
 #[derive(Debug, Default)]
-struct Cache {
-    reals: HashMap<u32, f64>,
-    integers: HashMap<u32, i32>,
-    booleans: HashMap<u32, bool>,
+pub struct Traffic {
+    requests: AtomicU64,
+    replies: AtomicU64,
+    logs: AtomicU64,
 }
 
-/// Each of `vrs` from `values`, if all are there.
-fn cached<T: Copy>(values: &HashMap<u32, T>, vrs: &[u32], out: &mut [T]) -> bool {
-    if !vrs.iter().all(|vr| values.contains_key(vr)) {
-        return false;
-    }
-    for (o, vr) in out.iter_mut().zip(vrs) {
-        *o = values[vr];
-    }
-    true
-}
-
-/// The outputs read since the last step, in the order first read.
-#[derive(Debug, Default)]
-struct Wanted {
-    refs: OutputRefs,
-    seen: HashSet<(ValueType, u32)>,
-}
-
-impl Wanted {
-    /// Adds those of `vrs` (of type `ty`) that are `outputs` and not yet wanted.
-    fn add(&mut self, outputs: &HashSet<(ValueType, u32)>, ty: ValueType, vrs: &[u32]) {
-        for vr in vrs {
-            let key = (ty, *vr);
-            if outputs.contains(&key) && self.seen.insert(key) {
-                match ty {
-                    ValueType::Real => self.refs.reals.push(*vr),
-                    ValueType::Integer => self.refs.integers.push(*vr),
-                    ValueType::Boolean => self.refs.booleans.push(*vr),
-                    ValueType::String => {}
-                }
-            }
-        }
+impl Traffic {
+    /// Requests sent, answered or not.
+    pub fn requests(&self) -> u64 {
+        self.requests.load(Ordering::Relaxed)
     }
 
-    /// The wanted outputs, for the next step; starts again empty.
-    fn take(&mut self) -> OutputRefs {
-        self.seen.clear();
-        std::mem::take(&mut self.refs)
+    /// Replies received, the greeting included, the FMU's log messages not.
+    pub fn replies(&self) -> u64 {
+        self.replies.load(Ordering::Relaxed)
+    }
+
+    /// Log messages received.
+    pub fn logs(&self) -> u64 {
+        self.logs.load(Ordering::Relaxed)
+    }
+
+    /// Requests and replies.
+    pub fn messages(&self) -> u64 {
+        self.requests() + self.replies()
+    }
+
+    fn count(counter: &AtomicU64) {
+        counter.fetch_add(1, Ordering::Relaxed);
     }
 }
 
@@ -85,14 +70,14 @@ impl Wanted {
 /// logger gets the FMU's messages as they are logged (echoed as the in-process importer
 /// echoes them); the results are those of the in-process instance bit for bit.
 ///
-/// A round trip per FMI call is the cost of isolation, so each step also brings back the
-/// outputs the master read after the previous one (a master reads the same ones every
-/// step); a get of those is answered from them until the next call other than a get, or
-/// a set of an input they depend on (by the FMU's declared direct feedthrough, which
-/// Gauss-Seidel relies on as well: an FMU whose output depends on an input it does not
-/// declare would read the value from before the set here). In step mode a set is sent
-/// without waiting for its answer, which is read with the next call's: a failed set is
-/// that call's error (the in-process error, at the same communication point). The
+/// A round trip per FMI call is the cost of isolation, so the host returns the values of
+/// the exposed variables ([`Slave::expose_for_getting`]) with the answer of each step, and
+/// a get is answered from them while they are what the FMU would answer ([`Exposed`]
+/// says when that is). A get that cannot be answered so is a round trip, which brings back
+/// every exposed value as well when some were stale; a variable read without being exposed
+/// is exposed from then on. In step mode a set is sent without waiting for an answer: the
+/// host answers only a failure, read with the next call's answer, and that failure is the
+/// next call's error (the in-process error, at the same communication point). The
 /// unpacked folder is held until the host has been reaped.
 pub struct IsolatedSlave {
     name: String,
@@ -106,21 +91,13 @@ pub struct IsolatedSlave {
     time: Option<f64>,
     /// What the crash was, kept so that every later call fails with the same message.
     crash: Option<Crash>,
-    /// The outputs (Real, Integer, Boolean), the values worth fetching with a step.
-    outputs: HashSet<(ValueType, u32)>,
-    /// The outputs read since the last step: fetched with the next one.
-    wanted: Wanted,
-    /// The values fetched with the last step, valid until the next call other than a get
-    /// or a set of an input they depend on.
-    cache: Option<Cache>,
-    /// For each input (type, value reference): the outputs that depend on it directly.
-    dependents: HashMap<(ValueType, u32), Vec<(ValueType, u32)>>,
-    /// A [`Reply::Outputs`] received during the current call.
-    fetched: Option<Reply>,
+    /// What the master reads, and the values the host last returned.
+    exposed: Exposed,
+    /// Whether the host knows the current exposure (else it goes before the next request).
+    exposure_sent: bool,
     /// In step mode a set is sent without waiting for its answer ([`IsolatedSlave::set`]).
     step_mode: bool,
-    /// Sets sent whose answers are still to be read (before the next call's).
-    pending: usize,
+    traffic: Arc<Traffic>,
     /// Kills the host when a call takes longer than the host command's `call_timeout`.
     watchdog: Option<Watchdog>,
     // Last: removed only after Drop has reaped the host.
@@ -136,6 +113,20 @@ impl std::fmt::Debug for IsolatedSlave {
             .field("time", &self.time)
             .finish_non_exhaustive()
     }
+}
+
+/// Writes the exposure if the host does not know it yet, then `request`.
+fn send(
+    pipes: &mut Pipes,
+    traffic: &Traffic,
+    expose: Option<&Request>,
+    request: &Request,
+) -> std::result::Result<(), FrameError> {
+    for r in expose.into_iter().chain([request]) {
+        protocol::write(&mut pipes.to_host, r)?;
+        Traffic::count(&traffic.requests);
+    }
+    Ok(())
 }
 
 impl IsolatedSlave {
@@ -181,32 +172,6 @@ impl IsolatedSlave {
                 }
             },
         };
-        let variables = unpacked.variables();
-        let outputs = variables
-            .iter()
-            .filter(|v| v.causality == Causality::Output && v.value_type != ValueType::String)
-            .map(|v| (v.value_type, v.value_reference))
-            .collect();
-        let mut dependents: HashMap<(ValueType, u32), Vec<(ValueType, u32)>> = variables
-            .iter()
-            .filter(|v| v.causality == Causality::Input)
-            .map(|v| ((v.value_type, v.value_reference), Vec::new()))
-            .collect();
-        for output in variables
-            .iter()
-            .filter(|v| v.causality == Causality::Output)
-        {
-            for input in &output.feedthrough {
-                if let Some(i) = variables
-                    .iter()
-                    .find(|v| v.causality == Causality::Input && &v.name == input)
-                {
-                    if let Some(list) = dependents.get_mut(&(i.value_type, i.value_reference)) {
-                        list.push((output.value_type, output.value_reference));
-                    }
-                }
-            }
-        }
         let mut slave = IsolatedSlave {
             name: name.to_owned(),
             fmu: unpacked.file_name(),
@@ -219,13 +184,10 @@ impl IsolatedSlave {
             sink: LogSink::new(options.echo_log),
             time: None,
             crash: None,
-            outputs,
-            wanted: Wanted::default(),
-            cache: None,
-            dependents,
-            fetched: None,
+            exposed: Exposed::default(),
+            exposure_sent: true,
             step_mode: false,
-            pending: 0,
+            traffic: Arc::default(),
             watchdog,
             unpacked,
         };
@@ -246,14 +208,15 @@ impl IsolatedSlave {
         Ok(slave)
     }
 
-    /// The process id of the host.
-    pub fn host_id(&self) -> u32 {
-        self.child.id()
-    }
-
     /// What the FMU logged (the most recent messages), as received from the host.
     pub fn log(&self) -> Vec<crate::import::LogMessage> {
         self.sink.messages()
+    }
+
+    /// The frames exchanged with the host so far, and from now on (shared, so it can be
+    /// read after the slave went into a [`crate::system::System`]).
+    pub fn traffic(&self) -> Arc<Traffic> {
+        Arc::clone(&self.traffic)
     }
 
     /// The host's first frame: the protocol's magic and version.
@@ -265,24 +228,26 @@ impl IsolatedSlave {
         if let Some(w) = &self.watchdog {
             w.begin();
         }
-        let greeting = Reply::read(&mut pipes.from_host);
+        let greeting = protocol::read_hello(&mut pipes.from_host);
         if let Some(w) = &self.watchdog {
             w.end();
         }
+        Traffic::count(&self.traffic.replies);
         match greeting {
-            Ok(Reply::Hello { magic, version }) if magic == MAGIC && version == VERSION => Ok(()),
-            Ok(Reply::Hello { magic, version }) if magic == MAGIC => Err(self.broken(
+            Ok(VERSION) => Ok(()),
+            Ok(version) => Err(self.broken(
                 "its startup",
                 format!("the host speaks protocol version {version}, this master {VERSION}"),
                 mark,
             )),
-            Ok(other) => Err(self.broken(
-                "its startup",
-                format!("the host did not open with the protocol's greeting (got {other:?})"),
-                mark,
-            )),
             Err(e) => Err(self.lost("its startup", e, mark)),
         }
+    }
+
+    /// The exposure, if the host has yet to be told of it.
+    fn exposure(&mut self) -> Option<Request> {
+        (!std::mem::replace(&mut self.exposure_sent, true))
+            .then(|| Request::Expose(self.exposed.groups()))
     }
 
     /// Sends `request` and returns its answer, the FMU's log messages passed to the sink
@@ -293,6 +258,7 @@ impl IsolatedSlave {
             return Err(self.crashed());
         }
         self.forget_for(request);
+        let expose = self.exposure();
         let mark = self.sink.mark();
         let Some(pipes) = self.pipes.as_mut() else {
             return Err(self.crashed());
@@ -301,18 +267,19 @@ impl IsolatedSlave {
         if let Some(w) = &self.watchdog {
             w.begin();
         }
-        let answer = request.write(&mut pipes.to_host).and_then(|()| {
+        let answer = send(pipes, &self.traffic, expose.as_ref(), request).and_then(|()| {
             loop {
-                match Reply::read(&mut pipes.from_host)? {
-                    Reply::Log(message) => self.sink.push(message),
-                    outputs @ Reply::Outputs { .. } => self.fetched = Some(outputs),
-                    // The answers of the sets sent before, in order: the first failure is
-                    // the error of this call.
-                    reply if self.pending > 0 => {
-                        self.pending -= 1;
-                        if let Reply::Failed(error) = reply {
-                            failed_set.get_or_insert(error);
-                        }
+                let reply = protocol::read::<Reply>(&mut pipes.from_host)?;
+                if let Reply::Log(message) = reply {
+                    Traffic::count(&self.traffic.logs);
+                    self.sink.push(message);
+                    continue;
+                }
+                Traffic::count(&self.traffic.replies);
+                match reply {
+                    // The sets sent before failed: the first failure is this call's error.
+                    Reply::SetFailed(error) => {
+                        failed_set.get_or_insert(error);
                     }
                     reply => break Ok(reply),
                 }
@@ -339,71 +306,73 @@ impl IsolatedSlave {
         }
     }
 
-    /// A set: in step mode sent without waiting for its answer (read with the next
-    /// call's), else a call answered by `Done`.
-    fn set(&mut self, request: &Request) -> Result<()> {
+    /// A set: in step mode sent without waiting for an answer (the host answers a failure
+    /// only, read with the next call's answer), else a call answered by `Done`.
+    fn set<T: Scalar>(&mut self, vrs: &[u32], values: &[T]) -> Result<()> {
+        self.check_len(set_function(T::TYPE), vrs.len(), values.len())?;
+        let request = Request::Set {
+            vrs: vrs.to_vec(),
+            values: T::into_values(values.to_vec()),
+            ack: !self.step_mode,
+        };
         if !self.step_mode {
-            return self.call_done(request);
+            return self.call_done(&request);
         }
         if self.crash.is_some() {
             return Err(self.crashed());
         }
-        self.forget_for(request);
+        self.forget_for(&request);
+        let expose = self.exposure();
         let mark = self.sink.mark();
         let Some(pipes) = self.pipes.as_mut() else {
             return Err(self.crashed());
         };
-        match request.write(&mut pipes.to_host) {
-            Ok(()) => {
-                self.pending += 1;
-                Ok(())
-            }
-            Err(e) => Err(self.lost(request.function(), e, mark)),
-        }
+        send(pipes, &self.traffic, expose.as_ref(), &request)
+            .map_err(|e| self.lost(request.function(), e, mark))
     }
 
-    /// Drops the fetched values `request` may change: none for a get, those that depend
-    /// on what a set sets, all for anything else.
+    /// A get: from the exposed values when they are fresh, else a round trip that
+    /// refreshes them too (in step mode, when some are stale). What was not exposed is
+    /// exposed from now on.
+    fn get<T: Scalar>(&mut self, vrs: &[u32], out: &mut [T]) -> Result<()> {
+        self.check_len(get_function(T::TYPE), vrs.len(), out.len())?;
+        if self.crash.is_some() {
+            return Err(self.crashed());
+        }
+        if self.exposed.lookup(vrs, out) {
+            return Ok(());
+        }
+        let refs: Vec<ValueRef> = vrs.iter().map(|vr| (T::TYPE, *vr)).collect();
+        if self.exposed.add(&refs, &self.variables) {
+            self.exposure_sent = false;
+        }
+        let request = Request::Get {
+            value_type: T::TYPE,
+            vrs: vrs.to_vec(),
+            refresh: self.step_mode && !self.exposed.all_fresh(),
+        };
+        let Reply::Values { values, exposed } = self.call(&request)? else {
+            return Err(self.broken_by(&request, "with something other than values"));
+        };
+        let Some(values) = T::from_values(values).filter(|v| v.len() == vrs.len()) else {
+            return Err(self.broken_by(&request, "with values of another type or number"));
+        };
+        if let Some(exposed) = exposed {
+            if let Err(why) = self.exposed.store(exposed) {
+                return Err(self.broken_by(&request, &why));
+            }
+        }
+        out.clone_from_slice(&values);
+        Ok(())
+    }
+
+    /// Marks stale the exposed values `request` may change: none for a get, those a set
+    /// can change ([`Exposed::after_set`]), all for anything else.
     fn forget_for(&mut self, request: &Request) {
         match request {
-            Request::GetReal(_)
-            | Request::GetInteger(_)
-            | Request::GetBoolean(_)
-            | Request::GetString(_) => {}
-            Request::SetReal(vrs, _) => self.invalidate(ValueType::Real, vrs),
-            Request::SetInteger(vrs, _) => self.invalidate(ValueType::Integer, vrs),
-            Request::SetBoolean(vrs, _) => self.invalidate(ValueType::Boolean, vrs),
-            Request::SetString(vrs, _) => self.invalidate(ValueType::String, vrs),
-            _ => self.cache = None,
-        }
-    }
-
-    /// After a set of `vrs` of type `ty`: the fetched outputs that depend on them go, as
-    /// the FMU declares direct feedthrough (`<ModelStructure><Outputs>`, all inputs when
-    /// it declares none); a set of anything but an input drops every fetched value.
-    fn invalidate(&mut self, ty: ValueType, vrs: &[u32]) {
-        let Some(cache) = self.cache.as_mut() else {
-            return;
-        };
-        for vr in vrs {
-            let Some(dependents) = self.dependents.get(&(ty, *vr)) else {
-                self.cache = None;
-                return;
-            };
-            for (out_ty, out_vr) in dependents {
-                match out_ty {
-                    ValueType::Real => {
-                        cache.reals.remove(out_vr);
-                    }
-                    ValueType::Integer => {
-                        cache.integers.remove(out_vr);
-                    }
-                    ValueType::Boolean => {
-                        cache.booleans.remove(out_vr);
-                    }
-                    ValueType::String => {}
-                }
-            }
+            Request::Get { .. } | Request::Expose(_) => {}
+            Request::Set { vrs, values, .. } => self.exposed.after_set(values.value_type(), vrs),
+            _ => self.exposed.forget(),
         }
     }
 
@@ -416,10 +385,15 @@ impl IsolatedSlave {
     }
 
     fn unexpected(&mut self, request: &Request, reply: &Reply) -> Error {
+        self.broken_by(request, &format!("with {reply:?}"))
+    }
+
+    /// The host answered `request` in a way the protocol does not allow.
+    fn broken_by(&mut self, request: &Request, how: &str) -> Error {
         let mark = self.sink.mark();
         self.broken(
             request.function(),
-            format!("the host answered {} with {reply:?}", request.function()),
+            format!("the host answered {} {how}", request.function()),
             mark,
         )
     }
@@ -517,28 +491,6 @@ impl IsolatedSlave {
             })
         }
     }
-
-    /// The values of a get, as many as asked for.
-    fn values<T>(
-        &mut self,
-        request: &Request,
-        n: usize,
-        pick: impl FnOnce(Reply) -> std::result::Result<Vec<T>, Reply>,
-    ) -> Result<Vec<T>> {
-        let reply = self.call(request)?;
-        match pick(reply) {
-            Ok(values) if values.len() == n => Ok(values),
-            Ok(values) => {
-                let mark = self.sink.mark();
-                Err(self.broken(
-                    request.function(),
-                    format!("{} values for {n} value references", values.len()),
-                    mark,
-                ))
-            }
-            Err(other) => Err(self.unexpected(request, &other)),
-        }
-    }
 }
 
 impl Drop for IsolatedSlave {
@@ -557,6 +509,13 @@ impl Slave for IsolatedSlave {
     fn variables(&self) -> &[VariableInfo] {
         &self.variables
     }
+    /// Sent with the next request; answered by the values with each step.
+    fn expose_for_getting(&mut self, variables: &[ValueRef]) -> Result<()> {
+        if self.exposed.add(variables, &self.variables) {
+            self.exposure_sent = false;
+        }
+        Ok(())
+    }
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<()> {
         self.call_done(&Request::SetupExperiment { start, stop })?;
         self.time = Some(start);
@@ -571,122 +530,49 @@ impl Slave for IsolatedSlave {
         Ok(())
     }
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome> {
-        let request = Request::DoStep {
-            t,
-            h,
-            then_get: self.wanted.take(),
+        let request = Request::DoStep { t, h };
+        let Reply::Step { outcome, exposed } = self.call(&request)? else {
+            return Err(self.broken_by(&request, "with something other than a step's outcome"));
         };
-        self.fetched = None;
-        match self.call(&request)? {
-            Reply::Step(outcome) => {
-                if outcome == StepOutcome::Completed {
-                    self.time = Some(t + h);
-                    if let (
-                        Request::DoStep { then_get, .. },
-                        Some(Reply::Outputs {
-                            reals,
-                            integers,
-                            booleans,
-                        }),
-                    ) = (&request, self.fetched.take())
-                    {
-                        if reals.len() == then_get.reals.len()
-                            && integers.len() == then_get.integers.len()
-                            && booleans.len() == then_get.booleans.len()
-                        {
-                            self.cache = Some(Cache {
-                                reals: then_get.reals.iter().copied().zip(reals).collect(),
-                                integers: then_get.integers.iter().copied().zip(integers).collect(),
-                                booleans: then_get.booleans.iter().copied().zip(booleans).collect(),
-                            });
-                        }
-                    }
+        if outcome == StepOutcome::Completed {
+            self.time = Some(t + h);
+            if let Some(exposed) = exposed {
+                if let Err(why) = self.exposed.store(exposed) {
+                    return Err(self.broken_by(&request, &why));
                 }
-                Ok(outcome)
             }
-            other => Err(self.unexpected(&request, &other)),
         }
+        Ok(outcome)
     }
     fn terminate(&mut self) -> Result<()> {
         self.step_mode = false;
         self.call_done(&Request::Terminate)
     }
     fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
-        self.check_len("fmi2GetReal", vrs.len(), out.len())?;
-        self.wanted.add(&self.outputs, ValueType::Real, vrs);
-        if self
-            .cache
-            .as_ref()
-            .is_some_and(|c| cached(&c.reals, vrs, out))
-        {
-            return Ok(());
-        }
-        let request = Request::GetReal(vrs.to_vec());
-        let values = self.values(&request, vrs.len(), |r| match r {
-            Reply::Reals(v) => Ok(v),
-            other => Err(other),
-        })?;
-        out.copy_from_slice(&values);
-        Ok(())
+        self.get(vrs, out)
     }
     fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
-        self.check_len("fmi2SetReal", vrs.len(), values.len())?;
-        self.set(&Request::SetReal(vrs.to_vec(), values.to_vec()))
+        self.set(vrs, values)
     }
     fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
-        self.check_len("fmi2GetInteger", vrs.len(), out.len())?;
-        self.wanted.add(&self.outputs, ValueType::Integer, vrs);
-        if self
-            .cache
-            .as_ref()
-            .is_some_and(|c| cached(&c.integers, vrs, out))
-        {
-            return Ok(());
-        }
-        let request = Request::GetInteger(vrs.to_vec());
-        let values = self.values(&request, vrs.len(), |r| match r {
-            Reply::Integers(v) => Ok(v),
-            other => Err(other),
-        })?;
-        out.copy_from_slice(&values);
-        Ok(())
+        self.get(vrs, out)
     }
     fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
-        self.check_len("fmi2SetInteger", vrs.len(), values.len())?;
-        self.set(&Request::SetInteger(vrs.to_vec(), values.to_vec()))
+        self.set(vrs, values)
     }
     fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<()> {
-        self.check_len("fmi2GetBoolean", vrs.len(), out.len())?;
-        self.wanted.add(&self.outputs, ValueType::Boolean, vrs);
-        if self
-            .cache
-            .as_ref()
-            .is_some_and(|c| cached(&c.booleans, vrs, out))
-        {
-            return Ok(());
-        }
-        let request = Request::GetBoolean(vrs.to_vec());
-        let values = self.values(&request, vrs.len(), |r| match r {
-            Reply::Booleans(v) => Ok(v),
-            other => Err(other),
-        })?;
-        out.copy_from_slice(&values);
-        Ok(())
+        self.get(vrs, out)
     }
     fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<()> {
-        self.check_len("fmi2SetBoolean", vrs.len(), values.len())?;
-        self.set(&Request::SetBoolean(vrs.to_vec(), values.to_vec()))
+        self.set(vrs, values)
     }
     fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>> {
-        let request = Request::GetString(vrs.to_vec());
-        self.values(&request, vrs.len(), |r| match r {
-            Reply::Strings(v) => Ok(v),
-            other => Err(other),
-        })
+        let mut out = vec![String::new(); vrs.len()];
+        self.get(vrs, &mut out)?;
+        Ok(out)
     }
     fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<()> {
-        self.check_len("fmi2SetString", vrs.len(), values.len())?;
-        let values = values.iter().map(|s| (*s).to_owned()).collect();
-        self.set(&Request::SetString(vrs.to_vec(), values))
+        let values: Vec<String> = values.iter().map(|s| (*s).to_owned()).collect();
+        self.set(vrs, &values)
     }
 }

@@ -7,8 +7,9 @@ use std::time::{Duration, Instant};
 
 use super::csv_text::{push_real, push_text, push_value};
 use super::{Observer, SystemView};
-use crate::batch::Grouped;
+use crate::buffer::Grouped;
 use crate::error::{Error, Result};
+use crate::slave::ValueRef;
 use crate::system::VarRef;
 
 /// How often recorded rows are pushed to the file even without a failure, so that a crash
@@ -116,15 +117,19 @@ impl<W: Write> Observer for CsvObserver<W> {
         }
         system.read(&mut self.columns)?;
         push_real(&mut self.pending, point.time);
-        for &(batch, at) in &self.columns.slots {
+        for &(buffer, at) in &self.columns.slots {
             self.pending.push(b',');
-            push_value(&mut self.pending, &self.columns.batches[batch].values, at);
+            push_value(&mut self.pending, &self.columns.buffers[buffer].values, at);
         }
         self.pending.push(b'\n');
         if self.due() {
             self.flush()?;
         }
         Ok(())
+    }
+
+    fn reads(&self) -> Vec<(usize, ValueRef)> {
+        self.columns.refs()
     }
 
     fn flush(&mut self) -> Result<()> {

@@ -5,7 +5,7 @@
 //! `1`/`0`; strings (and header names) quoted as RFC 4180 and the `csv` crate do when they
 //! hold a comma, a quote or a line break.
 
-use crate::batch::Values;
+use crate::buffer::Values;
 
 /// Appends `x`: shortest round-trip digits, as `ryu` prints them.
 pub fn push_real(out: &mut Vec<u8>, x: f64) {

@@ -16,9 +16,9 @@ mod real_columns;
 pub use csv_observer::{CsvObserver, FLUSH_INTERVAL};
 pub use real_columns::RealColumns;
 
-use crate::batch::Grouped;
+use crate::buffer::Grouped;
 use crate::error::Result;
-use crate::slave::VariableInfo;
+use crate::slave::{ValueRef, VariableInfo};
 use crate::system::{System, VarRef};
 use crate::value::Value;
 
@@ -90,6 +90,13 @@ impl<'a> SystemView<'a> {
 /// Something that looks at the system at communication points.
 pub trait Observer {
     fn observe(&mut self, system: &mut SystemView<'_>) -> Result<()>;
+    /// What `observe` reads (slave index and variable), exposed to the slaves before the
+    /// run ([`crate::Slave::expose_for_getting`]). An observer that reads what it did not
+    /// declare still reads the right values; of an isolated FMU, at the cost of a round
+    /// trip the first time.
+    fn reads(&self) -> Vec<(usize, ValueRef)> {
+        Vec::new()
+    }
     /// Makes everything observed so far durable; called at the end and when a run fails.
     fn flush(&mut self) -> Result<()>;
 }
@@ -101,7 +108,7 @@ pub struct MemoryObserver {
     pub decimation: u64,
     pub times: Vec<f64>,
     pub rows: Vec<Vec<Value>>,
-    /// The columns as read: one batch per slave and type.
+    /// The columns as read: one buffer per slave and type.
     reader: Grouped,
 }
 
@@ -142,6 +149,10 @@ impl Observer for MemoryObserver {
         self.times.push(point.time);
         self.rows.push(row);
         Ok(())
+    }
+
+    fn reads(&self) -> Vec<(usize, ValueRef)> {
+        self.reader.refs()
     }
 
     fn flush(&mut self) -> Result<()> {

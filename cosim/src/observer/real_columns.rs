@@ -5,8 +5,9 @@
 //! were a third of a short run's time.
 
 use super::{Observer, SystemView};
-use crate::batch::Grouped;
+use crate::buffer::Grouped;
 use crate::error::Result;
+use crate::slave::ValueRef;
 use crate::system::VarRef;
 use crate::value::Value;
 
@@ -50,6 +51,10 @@ impl Observer for RealColumns {
             });
         }
         Ok(())
+    }
+
+    fn reads(&self) -> Vec<(usize, ValueRef)> {
+        self.reader.refs()
     }
 
     fn flush(&mut self) -> Result<()> {

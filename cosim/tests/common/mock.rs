@@ -6,7 +6,9 @@ use std::sync::{Arc, Mutex};
 
 use pgnn_cosim::Causality;
 use pgnn_cosim::import::Status;
-use pgnn_cosim::{Error, FmuLog, Result, Slave, StepOutcome, ValueType, VariableInfo};
+use pgnn_cosim::{
+    Error, FmuLog, InstanceError, Result, Slave, StepOutcome, ValueType, VariableInfo,
+};
 
 pub type Log = Arc<Mutex<Vec<String>>>;
 
@@ -72,12 +74,13 @@ impl Mock {
     }
 
     fn unsupported(&self, function: &str) -> Error {
-        Error::Fmi {
+        InstanceError::Fmi {
             instance: self.name.clone(),
             function: function.into(),
             status: Status::Error,
             log: FmuLog::default(),
         }
+        .into()
     }
 }
 
@@ -158,12 +161,12 @@ impl Slave for Mock {
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome> {
         self.log.lock().unwrap().push(format!("step {}", self.name));
         if self.fail_at.is_some_and(|f| t >= f) {
-            return Err(Error::Fmi {
+            return Err(Error::Instance(InstanceError::Fmi {
                 instance: self.name.clone(),
                 function: format!("fmi2DoStep(t={t}, h={h})"),
                 status: Status::Error,
                 log: FmuLog::default(),
-            });
+            }));
         }
         if self.discard_at.is_some_and(|f| t >= f) {
             let reason = format!("mock discards at t = {t}");

@@ -1,20 +1,22 @@
-//! [`Batch`]: variables of one slave and one type, read (or set) in one `fmi2Get*`
-//! (`fmi2Set*`) call with a vector of value references, into buffers allocated once.
+//! Value buffers: [`Values`] holds values of one type, [`Buffer`] the value references of
+//! one slave and type with such a buffer, read (or set) in one `fmi2Get*` (`fmi2Set*`)
+//! call with a vector of value references, into memory allocated once.
 //!
 //! The exchange plans ([`crate::algorithm`]) and the recording ([`crate::observer`]) are
-//! built from batches when a run is prepared, so that a communication step makes one call
+//! built from buffers when a run is prepared, so that a communication step makes one call
 //! per slave and type instead of one per variable, resolves no names and allocates nothing
-//! (String values aside: the FMU's text has to be copied).
+//! (String values aside: the FMU's text has to be copied). The isolation protocol carries
+//! [`Values`] as they are ([`crate::isolate::protocol`]).
 
 use std::ops::Range;
 
 use crate::error::Result;
-use crate::slave::Slave;
+use crate::slave::{Slave, ValueRef};
 use crate::system::VarRef;
 use crate::value::{Value, ValueType};
 
-/// The buffer of a batch's values, of the batch's type.
-#[derive(Debug, Clone, PartialEq)]
+/// Values of one type: a buffer's, or those of one get or set call.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Values {
     Real(Vec<f64>),
     Integer(Vec<i32>),
@@ -23,13 +25,36 @@ pub enum Values {
 }
 
 impl Values {
-    fn new(ty: ValueType, n: usize) -> Values {
+    /// `n` default values of type `ty`.
+    pub fn new(ty: ValueType, n: usize) -> Values {
         match ty {
             ValueType::Real => Values::Real(vec![0.0; n]),
             ValueType::Integer => Values::Integer(vec![0; n]),
             ValueType::Boolean => Values::Boolean(vec![false; n]),
             ValueType::String => Values::String(vec![String::new(); n]),
         }
+    }
+
+    pub fn value_type(&self) -> ValueType {
+        match self {
+            Values::Real(_) => ValueType::Real,
+            Values::Integer(_) => ValueType::Integer,
+            Values::Boolean(_) => ValueType::Boolean,
+            Values::String(_) => ValueType::String,
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        match self {
+            Values::Real(v) => v.len(),
+            Values::Integer(v) => v.len(),
+            Values::Boolean(v) => v.len(),
+            Values::String(v) => v.len(),
+        }
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
     }
 
     /// Value `i` (a String is copied).
@@ -45,19 +70,19 @@ impl Values {
 
 /// Value references of one slave and one type, with a buffer for their values.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Batch {
+pub struct Buffer {
     pub slave: usize,
     pub vrs: Vec<u32>,
     pub values: Values,
 }
 
-impl Batch {
-    pub fn new(slave: usize, ty: ValueType, vrs: Vec<u32>) -> Batch {
+impl Buffer {
+    pub fn new(slave: usize, ty: ValueType, vrs: Vec<u32>) -> Buffer {
         let values = Values::new(ty, vrs.len());
-        Batch { slave, vrs, values }
+        Buffer { slave, vrs, values }
     }
 
-    /// Reads every value from `slave` (the batch's slave) in one get call.
+    /// Reads every value from `slave` (the buffer's slave) in one get call.
     pub fn read(&mut self, slave: &mut dyn Slave) -> Result<()> {
         match &mut self.values {
             Values::Real(v) => slave.get_real(&self.vrs, v),
@@ -70,7 +95,7 @@ impl Batch {
         }
     }
 
-    /// Sets values `range` of this batch to the variables `vrs` of `target`, in one set
+    /// Sets values `range` of this buffer to the variables `vrs` of `target`, in one set
     /// call.
     pub fn write(&self, range: Range<usize>, target: &mut dyn Slave, vrs: &[u32]) -> Result<()> {
         match &self.values {
@@ -85,12 +110,12 @@ impl Batch {
     }
 }
 
-/// Variables grouped into one batch per slave and type (in the order each pair first
-/// appears), and where each variable's value is: `(batch, position)` per variable, in the
+/// Variables grouped into one buffer per slave and type (in the order each pair first
+/// appears), and where each variable's value is: `(buffer, position)` per variable, in the
 /// order given. A variable given twice is read once.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Grouped {
-    pub batches: Vec<Batch>,
+    pub buffers: Vec<Buffer>,
     pub slots: Vec<(usize, usize)>,
 }
 
@@ -115,27 +140,38 @@ impl Grouped {
                 });
             slots.push((b, at));
         }
-        let batches = keys
+        let buffers = keys
             .into_iter()
             .zip(vrs)
-            .map(|((slave, ty), vrs)| Batch::new(slave, ty, vrs))
+            .map(|((slave, ty), vrs)| Buffer::new(slave, ty, vrs))
             .collect();
-        Grouped { batches, slots }
+        Grouped { buffers, slots }
     }
 
-    /// Reads every batch from `slaves` (the system's slaves, which the batches index).
+    /// Reads every buffer from `slaves` (the system's slaves, which the buffers index).
     pub fn read(&mut self, slaves: &mut [Box<dyn Slave>]) -> Result<()> {
-        for b in &mut self.batches {
+        for b in &mut self.buffers {
             let slave = b.slave;
             b.read(slaves[slave].as_mut())?;
         }
         Ok(())
     }
 
+    /// Every variable read (slave index and variable), each once.
+    pub fn refs(&self) -> Vec<(usize, ValueRef)> {
+        self.buffers
+            .iter()
+            .flat_map(|b| {
+                let ty = b.values.value_type();
+                b.vrs.iter().map(move |vr| (b.slave, (ty, *vr)))
+            })
+            .collect()
+    }
+
     /// The value of variable `i` (of those given), as last read.
     pub fn value(&self, i: usize) -> Value {
         let (b, at) = self.slots[i];
-        self.batches[b].values.value(at)
+        self.buffers[b].values.value(at)
     }
 }
 
@@ -163,12 +199,12 @@ mod tests {
         ];
         let g = Grouped::new(&vars);
         let vrs: Vec<(usize, &[u32])> = g
-            .batches
+            .buffers
             .iter()
             .map(|b| (b.slave, b.vrs.as_slice()))
             .collect();
         assert_eq!(vrs, [(1, &[4, 7][..]), (0, &[2][..]), (1, &[4][..])]);
-        assert_eq!(g.batches[2].values, Values::Integer(vec![0]));
+        assert_eq!(g.buffers[2].values, Values::Integer(vec![0]));
         assert_eq!(g.slots, [(0, 0), (1, 0), (0, 1), (2, 0), (0, 0)]);
     }
 }
