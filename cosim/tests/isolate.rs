@@ -1,8 +1,9 @@
 //! The proxy of an isolated FMU never hangs on a host process that is not one: a host
 //! that exits at once, one that prints instead of greeting, one that closes its pipe and
-//! stays. Each gives [`Error::Crashed`] naming the instance, the FMU and how the host
-//! ended, within seconds. (The real host, `pgnn fmu-host`, and FMUs that crash in it are
-//! tested through the CLI in master/tests/isolate_cli.rs.)
+//! stays, one of another protocol version, one that garbles or cuts a frame. Each gives
+//! [`Error::Crashed`] naming the instance, the FMU and how the host ended, within seconds.
+//! (The real host is tested in tests/isolated_host.rs; `pgnn fmu-host` and FMUs that crash
+//! in it through the CLI in master/tests/isolate_cli.rs.)
 
 mod common;
 
@@ -79,6 +80,53 @@ fn a_host_that_is_not_one_is_reported_without_hanging() {
     assert!(folder.join("modelDescription.xml").is_file());
     drop(unpacked);
     assert!(!folder.exists());
+}
+
+/// The greeting of a host of protocol `version`, as `printf` writes it.
+fn greeting(version: u8) -> String {
+    format!("printf '\\012\\000\\000\\000PGNNFMUH\\{version:03o}\\000'")
+}
+
+#[test]
+fn a_host_that_garbles_or_cuts_a_frame_is_reported_as_such() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = common::first_order_fmu(dir.path());
+    let unpacked = Arc::new(UnpackedFmu::open_with(&fmu, &OpenOptions::default()).unwrap());
+    let file = fmu.file_name().unwrap().to_string_lossy().into_owned();
+    let cases = [
+        (
+            format!("{}; exec sleep 100", greeting(1)),
+            "its startup: its host process broke the protocol (the host speaks protocol \
+             version 1, this master 2) and was then killed by signal 9 (SIGKILL)",
+        ),
+        (
+            format!(
+                "{}; printf '\\003\\000\\000\\000\\377\\377\\377'; exec sleep 100",
+                greeting(2)
+            ),
+            "loading its binary: its host process broke the protocol (a frame of 3 bytes \
+             that is no message: ",
+        ),
+        (
+            format!("{}; printf '\\144\\000\\000\\000abc'; exit 0", greeting(2)),
+            "loading its binary: exited with status 0",
+        ),
+    ];
+    for (script, how) in cases {
+        let start = Instant::now();
+        let err = IsolatedSlave::start(
+            Arc::clone(&unpacked),
+            "lag",
+            InstantiateOptions::default(),
+            &sh(&script),
+        )
+        .unwrap_err();
+        assert!(start.elapsed() < Duration::from_secs(10), "{script}");
+        assert!(err.crashed(), "{err}");
+        let message = err.to_string();
+        let expected = format!("FMU `lag` ({file}) crashed in {how}");
+        assert!(message.starts_with(&expected), "{message}\n{expected}");
+    }
 }
 
 #[test]

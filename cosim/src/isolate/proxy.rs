@@ -333,7 +333,7 @@ impl IsolatedSlave {
 
     /// A get: from the exposed values when they are fresh, else a round trip that
     /// refreshes them too (in step mode, when some are stale). What was not exposed is
-    /// exposed from now on.
+    /// exposed from now on, once the FMU gave it.
     fn get<T: Scalar>(&mut self, vrs: &[u32], out: &mut [T]) -> Result<()> {
         self.check_len(get_function(T::TYPE), vrs.len(), out.len())?;
         if self.crash.is_some() {
@@ -341,10 +341,6 @@ impl IsolatedSlave {
         }
         if self.exposed.lookup(vrs, out) {
             return Ok(());
-        }
-        let refs: Vec<ValueRef> = vrs.iter().map(|vr| (T::TYPE, *vr)).collect();
-        if self.exposed.add(&refs, &self.variables) {
-            self.exposure_sent = false;
         }
         let request = Request::Get {
             value_type: T::TYPE,
@@ -361,6 +357,13 @@ impl IsolatedSlave {
             if let Err(why) = self.exposed.store(exposed) {
                 return Err(self.broken_by(&request, &why));
             }
+        }
+        // Read once, read again (an observer that did not say what it reads): exposed
+        // from the next request on. Only what the FMU gave, so that a value it refuses
+        // does not spoil every step's answer.
+        let refs: Vec<ValueRef> = vrs.iter().map(|vr| (T::TYPE, *vr)).collect();
+        if self.exposed.add(&refs, &self.variables) {
+            self.exposure_sent = false;
         }
         out.clone_from_slice(&values);
         Ok(())
