@@ -76,9 +76,10 @@ impl Traffic {
 /// says when that is). A get that cannot be answered so is a round trip, which brings back
 /// every exposed value as well when some were stale; a variable read without being exposed
 /// is exposed from then on. In step mode a set is sent without waiting for an answer: the
-/// host answers only a failure, read with the next call's answer, and that failure is the
-/// next call's error (the in-process error, at the same communication point). The
-/// unpacked folder is held until the host has been reaped.
+/// host answers only a failure, read with the answer of the next call that goes to the
+/// host, and that failure is that call's error (the in-process error, at the same
+/// communication point: the step from it goes to the host at the latest). The unpacked
+/// folder is held until the host has been reaped.
 pub struct IsolatedSlave {
     name: String,
     /// The FMU's file name, for messages.
