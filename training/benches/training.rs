@@ -9,6 +9,11 @@
 //! (Cholesky solve of `(J'J + mu I) dp = -J'r`, the trial sum of squares) + the
 //! validation sum of squares (at the trial weights). Times are best of N.
 //!
+//! The kernels run with the best instruction set of this CPU, or the one `PGNN_ISA`
+//! (`avx512`, `avx2`, `scalar`) forces ([`pgnn_training::isa`]); the bench says which, and
+//! times the epoch with each of the others this CPU has too (`rust epoch ... forced`),
+//! against the same numpy run.
+//!
 //! `cargo bench -p pgnn-training --bench training`
 
 use std::path::{Path, PathBuf};
@@ -21,6 +26,7 @@ use pgnn_physics::identification::{ExperimentConfig, Split, fit_friction, run_ex
 use pgnn_physics::params::PlantParams;
 use pgnn_training::dataset::{Dataset, Normalized};
 use pgnn_training::init;
+use pgnn_training::isa::{self, Isa};
 use pgnn_training::kernel::{self, ConstantBlock, Exec};
 use pgnn_training::lm::{LeastSquaresProblem, NormalEquations};
 use pgnn_training::prepared::PreparedProblem;
@@ -214,6 +220,8 @@ fn main() {
         val_set.len(),
         layout.len()
     );
+    let used = isa::current();
+    println!("instruction set: {}", isa::describe());
 
     // Results first: the same bits on any number of threads.
     let reference = all.install(|| epoch(&problem, &val_set, &p0));
@@ -260,6 +268,27 @@ fn main() {
         ms(t_ne),
         ms(t_sse)
     );
+    // The other instruction sets this CPU has, forced in turn (AVX2 on an AVX-512
+    // machine, say): same data, weights and constant block.
+    let others: Vec<(Isa, Duration, Duration)> = Isa::available()
+        .into_iter()
+        .filter(|&i| i != used)
+        .map(|i| {
+            isa::force(i).expect("an available instruction set");
+            let t_all = all.install(|| {
+                best_of(REPEATS, || {
+                    drop(std::hint::black_box(epoch(&problem, &val_set, &p0)))
+                })
+            });
+            let t_one = one.install(|| {
+                best_of(REPEATS, || {
+                    drop(std::hint::black_box(epoch(&serial, &val_set, &p0)))
+                })
+            });
+            (i, t_all, t_one)
+        })
+        .collect();
+    isa::force(used).expect("the instruction set in use");
 
     // The numpy baseline on the same data, initial weights and mu.
     let dir = std::env::temp_dir().join(format!("pgnn-training-bench-{}", std::process::id()));
@@ -325,6 +354,16 @@ fn main() {
         Some(t) => {
             let ratio = t / ms(t_all);
             println!("numpy epoch / rust epoch (1 thread): {:.1}x", t / ms(t_one));
+            for &(i, all, one) in &others {
+                println!(
+                    "rust epoch, {} forced: {:.3} ms on {cores} threads ({:.1}x numpy), {:.3} ms on 1 thread ({:.1}x)",
+                    i.describe_tile(),
+                    ms(all),
+                    t / ms(all),
+                    ms(one),
+                    t / ms(one)
+                );
+            }
             println!(
                 "TABLE | {figure} | {ratio:.1}x ({:.2} ms vs {t:.2} ms, {cores} threads) | >= {SPEEDUP_TARGET}x | {}",
                 ms(t_all),
@@ -332,6 +371,14 @@ fn main() {
             );
         }
         None => {
+            for &(i, all, one) in &others {
+                println!(
+                    "rust epoch, {} forced: {:.3} ms on {cores} threads, {:.3} ms on 1 thread",
+                    i.describe_tile(),
+                    ms(all),
+                    ms(one)
+                );
+            }
             println!("TABLE | {figure} | not measured (no numpy) | >= {SPEEDUP_TARGET}x | missed")
         }
     }

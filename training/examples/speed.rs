@@ -4,7 +4,8 @@
 //! CPU time (`/proc/thread-self/schedstat`), which stays meaningful on a machine shared
 //! with other jobs: a pass that is preempted costs wall time, not CPU time.
 //!
-//! `cargo run --release -p pgnn-training --example speed`
+//! `cargo run --release -p pgnn-training --example speed` (`PGNN_ISA=avx2` and so on to
+//! force an instruction set)
 
 use pgnn_network::{Activation, Kind, Network};
 use pgnn_physics::identification::{ExperimentConfig, Split, run_experiment};
@@ -32,6 +33,7 @@ fn time(reps: usize, mut f: impl FnMut()) -> (f64, Option<f64>) {
 }
 
 fn main() {
+    println!("instruction set: {}", pgnn_training::isa::describe());
     let data = run_experiment(&PlantParams::default(), &ExperimentConfig::paper(0)).unwrap();
     let split = Split::paper(data.usable());
     for (kind, act, n) in [

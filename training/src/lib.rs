@@ -11,6 +11,7 @@ pub mod dataset;
 pub mod decomposition;
 pub mod guard;
 pub mod init;
+pub mod isa;
 pub mod kernel;
 pub mod lcurve;
 pub mod lm;

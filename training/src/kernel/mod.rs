@@ -3,8 +3,9 @@
 //! `J'J` (with `J'r`) on each block ([`syrk`]). Never forms `J` (110,000 x 49 doubles);
 //! everything of a block stays in L1/L2.
 //!
-//! Runtime dispatch: on x86-64 with AVX-512 (or AVX2 and FMA) the same generic code is
-//! compiled with those features and the matching micro-kernel; elsewhere plainly.
+//! Runtime dispatch ([`crate::isa`]): on x86-64 with AVX-512 (or AVX2 and FMA) the same
+//! generic code is compiled with those features and the matching micro-kernel and tile;
+//! elsewhere plainly. `PGNN_ISA` forces one the CPU has.
 //!
 //! Results are bit-identical on any thread count and whether chunks run in parallel or
 //! serially ([`Exec`]): samples are cut into fixed chunks of fixed blocks, every entry
@@ -18,6 +19,7 @@ mod syrk;
 use pgnn_network::Network;
 use rayon::prelude::*;
 
+use crate::isa::{self, Isa};
 use block::ChunkSums;
 use syrk::{Plan, Portable};
 
@@ -68,8 +70,8 @@ impl ConstantBlock {
     pub fn new(columns: &[Vec<f64>], exec: Exec) -> Self {
         let d = columns.len();
         let n = columns.first().map_or(0, Vec::len);
-        let isa = Isa::detect();
-        let plan = Plan::new(d + 1, d + 1, d, d + 1, isa.tile());
+        let isa = isa::current();
+        let plan = Plan::new(d + 1, d + 1, d, d + 1, tile_of(isa));
         let s = plan.stride;
         let mut c = vec![0.0; s * s];
         fold_chunks(
@@ -138,7 +140,7 @@ pub fn sum_of_squares_with(
     target: &[f64],
     exec: Exec,
 ) -> f64 {
-    let isa = Isa::detect();
+    let isa = isa::current();
     let mut sse = 0.0;
     fold_chunks(
         target.len(),
@@ -169,7 +171,7 @@ pub fn normal_equations_with(
     exec: Exec,
     constant: Option<&ConstantBlock>,
 ) -> Sums {
-    normal_equations_isa(Isa::detect(), net, params, columns, target, exec, constant)
+    normal_equations_isa(isa::current(), net, params, columns, target, exec, constant)
 }
 
 fn normal_equations_isa(
@@ -181,6 +183,7 @@ fn normal_equations_isa(
     exec: Exec,
     constant: Option<&ConstantBlock>,
 ) -> Sums {
+    assert!(isa.supported(), "this CPU cannot run the {isa} kernels");
     let l = net.layout();
     let np = l.len();
     let constant = constant.filter(|_| l.linear);
@@ -196,7 +199,7 @@ fn normal_equations_isa(
     }
     // Rows from `first_constant` on are PGNN-II's constant columns: only J'r is needed.
     let first_constant = if constant.is_some() { l.wp(0) } else { np };
-    let plan = Plan::new(np + 1, np, np, first_constant, isa.tile());
+    let plan = Plan::new(np + 1, np, np, first_constant, tile_of(isa));
     let s = plan.stride;
     let mut c = vec![0.0; s * s];
     let mut sse = 0.0;
@@ -234,49 +237,98 @@ fn normal_equations_isa(
     sums
 }
 
-/// The instruction set the kernels are compiled for.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Isa {
-    #[cfg(target_arch = "x86_64")]
-    Avx512,
-    #[cfg(target_arch = "x86_64")]
-    Avx2,
-    Portable,
+/// The orthogonal penalty's projections ([`crate::orthogonal`]) over all samples: `e_c =
+/// sum_t q_c[t] f(x_t)` of the network part `f = out - b2 - Wp x` (the output less its bias
+/// and physics layer) and, with `jacobian`, `J[c * h + k] = sum_t q_c[t] df(x_t)/dp_k` over
+/// the `h` hidden indices (`W1`, `b1`, `W2`: the parameters before the physics layer),
+/// row-major `rank x h`. `q` holds the `rank` columns of `Q`, each as long as `columns`.
+/// Chunks run in parallel; each sum runs over a chunk's samples in order, chunks in order.
+pub fn projections(
+    net: &Network,
+    params: &[f64],
+    columns: &[Vec<f64>],
+    q: &[&[f64]],
+    jacobian: bool,
+) -> (Vec<f64>, Vec<f64>) {
+    projections_isa(isa::current(), net, params, columns, q, jacobian)
 }
 
-impl Isa {
-    /// The best this CPU has.
-    fn detect() -> Self {
-        #[cfg(target_arch = "x86_64")]
-        {
-            if std::is_x86_feature_detected!("avx512f") {
-                return Isa::Avx512;
-            }
-            if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
-                return Isa::Avx2;
-            }
-        }
-        Isa::Portable
-    }
+pub(crate) fn projections_isa(
+    isa: Isa,
+    net: &Network,
+    params: &[f64],
+    columns: &[Vec<f64>],
+    q: &[&[f64]],
+    jacobian: bool,
+) -> (Vec<f64>, Vec<f64>) {
+    assert!(isa.supported(), "this CPU cannot run the {isa} kernels");
+    let l = net.layout();
+    let h = l.wp(0).min(l.len());
+    let n = columns.first().map_or(0, Vec::len);
+    assert!(
+        q.iter().all(|c| c.len() == n),
+        "Q's columns and the data differ in length"
+    );
+    let mut e = vec![0.0; q.len()];
+    let mut j = vec![0.0; if jacobian { q.len() * h } else { 0 }];
+    fold_chunks(
+        n,
+        Exec::Parallel,
+        |r| {
+            let cols = chunk_columns(columns, r.clone());
+            let qs: Vec<&[f64]> = q.iter().map(|c| &c[r.clone()]).collect();
+            isa.projection_chunk(net, params, &cols, &qs, jacobian)
+        },
+        |(pe, pj)| {
+            add_to(&mut e, &pe);
+            add_to(&mut j, &pj);
+        },
+    );
+    (e, j)
+}
 
-    fn tile(self) -> (usize, usize) {
-        match self {
-            #[cfg(target_arch = "x86_64")]
-            Isa::Avx512 => syrk::AVX512_TILE,
-            #[cfg(target_arch = "x86_64")]
-            Isa::Avx2 => syrk::AVX2_TILE,
-            Isa::Portable => syrk::PORTABLE_TILE,
-        }
+/// The register tile of `isa`'s `J'J` micro-kernel: (lanes per vector, row vectors,
+/// columns).
+pub(crate) fn tile_of(isa: Isa) -> (usize, usize, usize) {
+    match isa {
+        Isa::Avx512 => syrk::AVX512_TILE,
+        Isa::Avx2 => syrk::AVX2_TILE,
+        Isa::Scalar => syrk::PORTABLE_TILE,
     }
+}
 
+/// The kernels of each instruction set. Only [`isa`] hands out an `Isa` other than
+/// `Scalar` for a CPU that has it, which makes the calls below sound.
+trait Kernels {
+    fn sse_chunk(self, net: &Network, p: &[f64], columns: &[&[f64]], target: &[f64]) -> f64;
+    fn normal_equations_chunk(
+        self,
+        net: &Network,
+        p: &[f64],
+        columns: &[&[f64]],
+        target: &[f64],
+        plan: &Plan,
+    ) -> ChunkSums;
+    fn gram_chunk(self, columns: &[&[f64]], n: usize, plan: &Plan) -> ChunkSums;
+    fn projection_chunk(
+        self,
+        net: &Network,
+        p: &[f64],
+        columns: &[&[f64]],
+        q: &[&[f64]],
+        jacobian: bool,
+    ) -> (Vec<f64>, Vec<f64>);
+}
+
+impl Kernels for Isa {
     fn sse_chunk(self, net: &Network, p: &[f64], columns: &[&[f64]], target: &[f64]) -> f64 {
         match self {
-            // SAFETY: `detect` found the features the functions are compiled for.
+            // SAFETY: `isa` hands out only instruction sets the CPU has (`supported`).
             #[cfg(target_arch = "x86_64")]
             Isa::Avx512 => unsafe { x86::sse_avx512(net, p, columns, target) },
             #[cfg(target_arch = "x86_64")]
             Isa::Avx2 => unsafe { x86::sse_avx2(net, p, columns, target) },
-            Isa::Portable => block::sse_chunk(net, p, columns, target),
+            _ => block::sse_chunk(net, p, columns, target),
         }
     }
 
@@ -289,25 +341,41 @@ impl Isa {
         plan: &Plan,
     ) -> ChunkSums {
         match self {
-            // SAFETY: `detect` found the features the functions are compiled for.
+            // SAFETY: `isa` hands out only instruction sets the CPU has (`supported`).
             #[cfg(target_arch = "x86_64")]
             Isa::Avx512 => unsafe { x86::ne_avx512(net, p, columns, target, plan) },
             #[cfg(target_arch = "x86_64")]
             Isa::Avx2 => unsafe { x86::ne_avx2(net, p, columns, target, plan) },
-            Isa::Portable => {
-                block::normal_equations_chunk::<Portable>(net, p, columns, target, plan)
-            }
+            _ => block::normal_equations_chunk::<Portable>(net, p, columns, target, plan),
         }
     }
 
     fn gram_chunk(self, columns: &[&[f64]], n: usize, plan: &Plan) -> ChunkSums {
         match self {
-            // SAFETY: `detect` found the features the functions are compiled for.
+            // SAFETY: `isa` hands out only instruction sets the CPU has (`supported`).
             #[cfg(target_arch = "x86_64")]
             Isa::Avx512 => unsafe { x86::gram_avx512(columns, n, plan) },
             #[cfg(target_arch = "x86_64")]
             Isa::Avx2 => unsafe { x86::gram_avx2(columns, n, plan) },
-            Isa::Portable => block::gram_chunk::<Portable>(columns, n, plan),
+            _ => block::gram_chunk::<Portable>(columns, n, plan),
+        }
+    }
+
+    fn projection_chunk(
+        self,
+        net: &Network,
+        p: &[f64],
+        columns: &[&[f64]],
+        q: &[&[f64]],
+        jacobian: bool,
+    ) -> (Vec<f64>, Vec<f64>) {
+        match self {
+            // SAFETY: `isa` hands out only instruction sets the CPU has (`supported`).
+            #[cfg(target_arch = "x86_64")]
+            Isa::Avx512 => unsafe { x86::proj_avx512(net, p, columns, q, jacobian) },
+            #[cfg(target_arch = "x86_64")]
+            Isa::Avx2 => unsafe { x86::proj_avx2(net, p, columns, q, jacobian) },
+            _ => block::projection_chunk(net, p, columns, q, jacobian),
         }
     }
 }
@@ -360,6 +428,30 @@ mod x86 {
     pub(super) unsafe fn gram_avx2(x: &[&[f64]], len: usize, plan: &Plan) -> ChunkSums {
         block::gram_chunk::<Avx2>(x, len, plan)
     }
+
+    /// Projections of one chunk: each element's operations are fixed (unfused), the
+    /// features only widen the vectors.
+    #[target_feature(enable = "avx512f,avx2,fma")]
+    pub(super) unsafe fn proj_avx512(
+        n: &Network,
+        p: &[f64],
+        x: &[&[f64]],
+        q: &[&[f64]],
+        jacobian: bool,
+    ) -> (Vec<f64>, Vec<f64>) {
+        block::projection_chunk(n, p, x, q, jacobian)
+    }
+
+    #[target_feature(enable = "avx2,fma")]
+    pub(super) unsafe fn proj_avx2(
+        n: &Network,
+        p: &[f64],
+        x: &[&[f64]],
+        q: &[&[f64]],
+        jacobian: bool,
+    ) -> (Vec<f64>, Vec<f64>) {
+        block::projection_chunk(n, p, x, q, jacobian)
+    }
 }
 
 #[cfg(test)]
@@ -404,17 +496,10 @@ mod tests {
             .collect()
     }
 
+    /// The portable kernels first, then the SIMD ones this CPU has.
     fn isas() -> Vec<Isa> {
-        let mut v = vec![Isa::Portable];
-        #[cfg(target_arch = "x86_64")]
-        {
-            if std::is_x86_feature_detected!("avx512f") {
-                v.push(Isa::Avx512);
-            }
-            if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
-                v.push(Isa::Avx2);
-            }
-        }
+        let mut v = Isa::available();
+        v.rotate_right(1);
         v
     }
 
@@ -425,7 +510,7 @@ mod tests {
             let p = &net.params;
             let constant = ConstantBlock::new(&x, Exec::Serial);
             assert_eq!(constant, ConstantBlock::new(&x, Exec::Parallel));
-            let fused: Vec<Isa> = isas().into_iter().filter(|&i| i != Isa::Portable).collect();
+            let fused: Vec<Isa> = isas().into_iter().filter(|&i| i != Isa::Scalar).collect();
             // The SIMD kernels agree with each other bit for bit; the portable one (no
             // FMA on x86-64) to rounding.
             let reference = normal_equations_isa(isas()[0], &net, p, &x, &y, Exec::Parallel, None);

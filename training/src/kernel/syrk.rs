@@ -2,8 +2,9 @@
 //! only, by register-blocked micro-kernels (AVX-512, AVX2/FMA, portable).
 //!
 //! `G` is stored by sample: row `t` holds the `S` values of sample `t` (`S` a multiple of
-//! 8, padded with zeros), so that 8 consecutive entries of `C`'s row index are one
-//! vector. `C` is stored by column (`c[b * S + a]` is entry `(a, b)`).
+//! 8, padded with zeros), so that `W` consecutive entries of `C`'s row index are one
+//! vector (`W` = 8 for AVX-512 and the portable lanes, 4 for AVX2: a quarter of the
+//! triangle's diagonal waste). `C` is stored by column (`c[b * S + a]` is entry `(a, b)`).
 //!
 //! Why the bits equal those of the GEMM (`matrixmultiply::dgemm`) this replaces: every
 //! entry is its own lane, its sum over the block's samples runs in sample order as one
@@ -11,19 +12,21 @@
 //! x86-64 with FMA, aarch64), and the block's sum is added to `C` once, `c + acc`. Only
 //! which entries share a register changes, never an entry's sequence of operations.
 
-/// Eight `f64` lanes, one per entry of `C`.
+/// `WIDTH` `f64` lanes, one per entry of `C`.
 pub(crate) trait Lanes: Copy {
+    /// Lanes per vector (4 or 8).
+    const WIDTH: usize;
     /// `+0` in every lane.
     fn zero() -> Self;
-    /// Eight values from `p`.
+    /// `WIDTH` values from `p`.
     ///
     /// # Safety
-    /// `p..p + 8` readable.
+    /// `p..p + WIDTH` readable.
     unsafe fn load(p: *const f64) -> Self;
     /// Writes the lanes to `p`.
     ///
     /// # Safety
-    /// `p..p + 8` writable.
+    /// `p..p + WIDTH` writable.
     unsafe fn store(self, p: *mut f64);
     /// `x` in every lane.
     fn splat(x: f64) -> Self;
@@ -39,6 +42,7 @@ pub(crate) trait Lanes: Copy {
 pub(crate) struct Portable([f64; 8]);
 
 impl Lanes for Portable {
+    const WIDTH: usize = 8;
     #[inline(always)]
     fn zero() -> Self {
         Self([0.0; 8])
@@ -95,6 +99,7 @@ mod x86 {
     pub(crate) struct Avx512(__m512d);
 
     impl Lanes for Avx512 {
+        const WIDTH: usize = 8;
         #[inline(always)]
         fn zero() -> Self {
             // SAFETY: only reached from code compiled (and dispatched) with avx512f.
@@ -127,54 +132,47 @@ mod x86 {
         }
     }
 
-    /// Two AVX2 registers with FMA. Only used inside functions compiled with `avx2,fma`.
+    /// One AVX2 register with FMA. Only used inside functions compiled with `avx2,fma`.
     #[derive(Clone, Copy)]
-    pub(crate) struct Avx2(__m256d, __m256d);
+    pub(crate) struct Avx2(__m256d);
 
     impl Lanes for Avx2 {
+        const WIDTH: usize = 4;
         #[inline(always)]
         fn zero() -> Self {
             // SAFETY: avx2 (dispatch).
-            unsafe { Self(_mm256_setzero_pd(), _mm256_setzero_pd()) }
+            Self(unsafe { _mm256_setzero_pd() })
         }
         #[inline(always)]
         unsafe fn load(p: *const f64) -> Self {
-            // SAFETY: 8 readable values (caller), avx2 (dispatch).
-            unsafe { Self(_mm256_loadu_pd(p), _mm256_loadu_pd(p.add(4))) }
+            // SAFETY: 4 readable values (caller), avx2 (dispatch).
+            Self(unsafe { _mm256_loadu_pd(p) })
         }
         #[inline(always)]
         unsafe fn store(self, p: *mut f64) {
-            // SAFETY: 8 writable values (caller), avx2 (dispatch).
-            unsafe {
-                _mm256_storeu_pd(p, self.0);
-                _mm256_storeu_pd(p.add(4), self.1);
-            }
+            // SAFETY: 4 writable values (caller), avx2 (dispatch).
+            unsafe { _mm256_storeu_pd(p, self.0) }
         }
         #[inline(always)]
         fn splat(x: f64) -> Self {
             // SAFETY: avx2 (dispatch).
-            unsafe { Self(_mm256_set1_pd(x), _mm256_set1_pd(x)) }
+            Self(unsafe { _mm256_set1_pd(x) })
         }
         #[inline(always)]
         fn mul_acc(self, b: Self, acc: Self) -> Self {
             // SAFETY: fma (dispatch).
-            unsafe {
-                Self(
-                    _mm256_fmadd_pd(self.0, b.0, acc.0),
-                    _mm256_fmadd_pd(self.1, b.1, acc.1),
-                )
-            }
+            Self(unsafe { _mm256_fmadd_pd(self.0, b.0, acc.0) })
         }
         #[inline(always)]
         fn add(self, b: Self) -> Self {
             // SAFETY: avx2 (dispatch).
-            unsafe { Self(_mm256_add_pd(self.0, b.0), _mm256_add_pd(self.1, b.1)) }
+            Self(unsafe { _mm256_add_pd(self.0, b.0) })
         }
     }
 }
 
-/// One register tile: rows `row..row + 8 * vectors` of `C` times columns
-/// `col..col + cols`.
+/// One register tile: rows `row..row + W * vectors` of `C` times columns
+/// `col..col + cols` (`W` the plan's lanes per vector).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) struct Tile {
     row: usize,
@@ -188,33 +186,43 @@ pub(crate) struct Tile {
 pub(crate) struct Plan {
     /// Row stride of `G` and `C` (a multiple of 8).
     pub stride: usize,
+    /// Lanes per vector the tiles are cut for ([`Lanes::WIDTH`]).
+    lanes: usize,
     tiles: Vec<Tile>,
 }
 
-/// Largest tile (row vectors, columns) per lane type: accumulators stay in registers
-/// (AVX-512: 16 of 32 registers; AVX2: 12 of 16).
-pub(crate) const AVX512_TILE: (usize, usize) = (2, 8);
+/// Largest tile (lanes per vector, row vectors, columns) per lane type: accumulators,
+/// row vectors and a broadcast stay in registers (AVX-512: 16 + 2 + 1 of 32 registers;
+/// AVX2: 12 + 2 + 1 of 16; 3 vectors x 4 columns would need all 16, and the compiler
+/// then keeps accumulators on the stack: 25 % slower on AVX2 forced on a Zen 4). AVX2's
+/// vectors of 4 rows cut the entries computed beyond the triangle: PGNN-II n = 2 with
+/// its constant block computes 452 entries a sample with them, 536 with vectors of 8.
+pub(crate) const AVX512_TILE: (usize, usize, usize) = (8, 2, 8);
 /// See [`AVX512_TILE`].
-pub(crate) const AVX2_TILE: (usize, usize) = (1, 6);
+pub(crate) const AVX2_TILE: (usize, usize, usize) = (4, 2, 6);
 /// See [`AVX512_TILE`].
-pub(crate) const PORTABLE_TILE: (usize, usize) = (1, 4);
+pub(crate) const PORTABLE_TILE: (usize, usize, usize) = (8, 1, 4);
 
 impl Plan {
     /// The entries `(a, b)` with `a < rows`, `a <= b <= last_col` of a `G` with `width`
     /// columns, except that rows `a >= only_last_from` need only column `last_col` (their
     /// other entries are known: PGNN-II's constant physics block). `tile` is the
-    /// largest register tile.
+    /// largest register tile (lanes per vector, row vectors, columns).
     pub fn new(
         width: usize,
         rows: usize,
         last_col: usize,
         only_last_from: usize,
-        tile: (usize, usize),
+        tile: (usize, usize, usize),
     ) -> Self {
         let stride = width.div_ceil(8) * 8;
-        let (max_vectors, max_cols) = tile;
+        let (w, max_vectors, max_cols) = tile;
+        assert!(w > 0 && stride.is_multiple_of(w) && max_vectors > 0 && max_cols > 0);
         let mut tiles = Vec::new();
         let mut push = |row: usize, vectors: usize, from: usize, to: usize| {
+            if from > to {
+                return;
+            }
             // Columns from..=to in pieces of at most max_cols, as even as possible.
             let n = to + 1 - from;
             let pieces = n.div_ceil(max_cols);
@@ -234,19 +242,31 @@ impl Plan {
         while row < rows {
             if row >= only_last_from {
                 push(row, 1, last_col, last_col);
-                row += 8;
-            } else if max_vectors >= 2 && row + 8 < rows && row + 8 < only_last_from {
-                push(row, 1, row, (row + 7).min(last_col));
-                if row + 8 <= last_col {
-                    push(row, 2, row + 8, last_col);
-                }
-                row += 16;
-            } else {
-                push(row, 1, row, last_col);
-                row += 8;
+                row += w;
+                continue;
             }
+            // A band of k row vectors: column c of its diagonal part needs the vectors
+            // up to c's own, the columns right of it all k.
+            let mut k = 1;
+            while k < max_vectors && row + k * w < rows && row + k * w < only_last_from {
+                k += 1;
+            }
+            for v in 0..k - 1 {
+                push(
+                    row,
+                    v + 1,
+                    row + v * w,
+                    (row + (v + 1) * w - 1).min(last_col),
+                );
+            }
+            push(row, k, row + (k - 1) * w, last_col);
+            row += k * w;
         }
-        Self { stride, tiles }
+        Self {
+            stride,
+            lanes: w,
+            tiles,
+        }
     }
 
     /// `C += G'G` on the planned entries; `g` holds `len` rows of `stride` values, `c`
@@ -254,9 +274,9 @@ impl Plan {
     #[inline(always)]
     pub fn update<V: Lanes>(&self, g: &[f64], len: usize, c: &mut [f64]) {
         let s = self.stride;
-        assert!(g.len() >= len * s && c.len() >= s * s);
+        assert!(g.len() >= len * s && c.len() >= s * s && self.lanes == V::WIDTH);
         for t in &self.tiles {
-            assert!(t.row + 8 * t.vectors <= s && t.col + t.cols <= s);
+            assert!(t.row + V::WIDTH * t.vectors <= s && t.col + t.cols <= s);
             // SAFETY: the asserts bound every load of `g` (rows < len, values < stride)
             // and every load and store of `c` (columns < stride, rows < stride).
             unsafe {
@@ -278,6 +298,10 @@ impl Plan {
                     (2, 6) => tile::<V, 2, 6>(g, s, len, t.row, t.col, c),
                     (2, 7) => tile::<V, 2, 7>(g, s, len, t.row, t.col, c),
                     (2, 8) => tile::<V, 2, 8>(g, s, len, t.row, t.col, c),
+                    (3, 1) => tile::<V, 3, 1>(g, s, len, t.row, t.col, c),
+                    (3, 2) => tile::<V, 3, 2>(g, s, len, t.row, t.col, c),
+                    (3, 3) => tile::<V, 3, 3>(g, s, len, t.row, t.col, c),
+                    (3, 4) => tile::<V, 3, 4>(g, s, len, t.row, t.col, c),
                     other => unreachable!("tile shape {other:?} beyond the planned maximum"),
                 }
             }
@@ -288,7 +312,8 @@ impl Plan {
 /// The accumulators of one tile stay in registers over the block's samples.
 ///
 /// # Safety
-/// `g` holds `len` rows of `s` values, `c` `s * s`; `row + 8 * RV <= s`, `col + C <= s`.
+/// `g` holds `len` rows of `s` values, `c` `s * s`; `row + V::WIDTH * RV <= s`,
+/// `col + C <= s`.
 #[inline(always)]
 unsafe fn tile<V: Lanes, const RV: usize, const C: usize>(
     g: *const f64,
@@ -305,7 +330,7 @@ unsafe fn tile<V: Lanes, const RV: usize, const C: usize>(
             let base = g.add(t * s);
             let mut a = [V::zero(); RV];
             for (v, a) in a.iter_mut().enumerate() {
-                *a = V::load(base.add(row + 8 * v));
+                *a = V::load(base.add(row + V::WIDTH * v));
             }
             for k in 0..C {
                 let b = V::splat(*base.add(col + k));
@@ -319,7 +344,7 @@ unsafe fn tile<V: Lanes, const RV: usize, const C: usize>(
         for (k, acc) in acc.iter().enumerate() {
             // SAFETY: within the bounds the caller guarantees.
             unsafe {
-                let p = c.add((col + k) * s + row + 8 * v);
+                let p = c.add((col + k) * s + row + V::WIDTH * v);
                 V::load(p).add(*acc).store(p);
             }
         }
@@ -336,7 +361,7 @@ mod tests {
             .tiles
             .iter()
             .flat_map(|t| {
-                (t.row..t.row + 8 * t.vectors)
+                (t.row..t.row + plan.lanes * t.vectors)
                     .flat_map(move |a| (t.col..t.col + t.cols).map(move |b| (a, b)))
             })
             .collect();
@@ -366,7 +391,7 @@ mod tests {
                 assert!(
                     plan.tiles
                         .iter()
-                        .all(|t| t.vectors <= tile.0 && t.cols <= tile.1)
+                        .all(|t| t.vectors <= tile.1 && t.cols <= tile.2)
                 );
             }
         }
@@ -375,6 +400,9 @@ mod tests {
         let lanes = |plan: &Plan| plan.tiles.iter().map(|t| t.vectors * t.cols).sum::<usize>();
         assert_eq!(lanes(&Plan::new(30, 29, 29, 20, AVX512_TILE)), 67);
         assert_eq!(lanes(&Plan::new(30, 29, 29, 29, AVX512_TILE)), 72);
+        // AVX2: 113 vectors of 4 (452 entries, not 536).
+        assert_eq!(lanes(&Plan::new(30, 29, 29, 20, AVX2_TILE)), 113);
+        assert_eq!(lanes(&Plan::new(30, 29, 29, 20, (4, 3, 4))), 113);
     }
 
     #[test]
