@@ -27,19 +27,20 @@
 
 use nalgebra::{DMatrix, DVector};
 use pgnn_network::Network;
-use rayon::prelude::*;
 
 use crate::augmented::{Augmented, ExtraResiduals};
 use crate::dataset::Normalized;
 use crate::decomposition::Decomposition;
+use crate::kernel;
 
 /// Singular values below this times the largest are dropped from Q (the regressor's exact
 /// linear relation leaves one at the level of rounding).
 pub const RANK_TOLERANCE: f64 = 1e-9;
 
-/// Samples per parallel chunk; chunk sums are added in chunk order, so results do not
-/// depend on the number of threads.
-const CHUNK: usize = 8192;
+/// Samples per chunk of the reference loop (the kernel's chunks): chunk sums are added
+/// in chunk order, so results do not depend on the number of threads.
+#[cfg(test)]
+const CHUNK: usize = kernel::CHUNK;
 
 /// The orthonormal basis `Q` of the physics regressor's span over the training data.
 #[derive(Debug, Clone, PartialEq)]
@@ -106,7 +107,30 @@ pub struct OrthogonalPenalty<'a> {
 
 impl OrthogonalPenalty<'_> {
     /// `Q' (W2 h)` and, with `jacobian`, `Q' dh/dp` over the hidden indices (rank x P).
+    /// One pass of the block kernels over the data ([`kernel::projections`]); the bits
+    /// are those of the per-sample loop [`Self::projections_per_sample`].
     fn projections(&self, p: &[f64], jacobian: bool) -> (DVector<f64>, DMatrix<f64>) {
+        let (rank, np, n) = (self.basis.rank(), self.split.layout.len(), self.data.len());
+        let q: Vec<&[f64]> = (0..rank)
+            .map(|c| &self.basis.q.as_slice()[c * n..(c + 1) * n])
+            .collect();
+        let (e, jh) = kernel::projections(self.net, p, &self.data.columns, &q, jacobian);
+        let mut j = DMatrix::zeros(rank, if jacobian { np } else { 0 });
+        if jacobian {
+            let h = self.split.hidden_indices().len();
+            for c in 0..rank {
+                for k in self.split.hidden_indices() {
+                    j[(c, k)] = jh[c * h + k];
+                }
+            }
+        }
+        (DVector::from_vec(e), j)
+    }
+
+    /// [`Self::projections`] sample by sample through `Network::output_and_gradient`: the
+    /// reference the kernel is tested against.
+    #[cfg(test)]
+    fn projections_per_sample(&self, p: &[f64], jacobian: bool) -> (DVector<f64>, DMatrix<f64>) {
         let (rank, np, d) = (
             self.basis.rank(),
             self.split.layout.len(),
@@ -114,7 +138,7 @@ impl OrthogonalPenalty<'_> {
         );
         let starts: Vec<usize> = (0..self.data.len()).step_by(CHUNK).collect();
         let parts: Vec<(DVector<f64>, DMatrix<f64>)> = starts
-            .into_par_iter()
+            .into_iter()
             .map(|s| {
                 let mut e = DVector::zeros(rank);
                 let mut j = DMatrix::zeros(rank, if jacobian { np } else { 0 });
@@ -175,3 +199,77 @@ impl ExtraResiduals for OrthogonalPenalty<'_> {
 
 /// The orthogonal-projection training problem.
 pub type Orthogonal<'a> = Augmented<'a, OrthogonalPenalty<'a>>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::isa::Isa;
+    use pgnn_network::{Activation, Kind, MinMax};
+
+    /// The block kernels give the bits of the per-sample loop on every instruction set,
+    /// over two chunks and a partial block.
+    #[test]
+    fn the_kernel_projections_have_the_bits_of_the_per_sample_loop() {
+        let n = CHUNK + 1000 + 37;
+        let l = Kind::Pgnn2.layout(2);
+        let columns: Vec<Vec<f64>> = (0..l.inputs)
+            .map(|i| {
+                (0..n)
+                    .map(|t| ((t * (i + 3)) as f64 * 0.001 + i as f64).sin())
+                    .collect()
+            })
+            .collect();
+        let data = Normalized {
+            target: (0..n).map(|t| (t as f64 * 0.0007).cos()).collect(),
+            columns,
+        };
+        let norm = |d: usize| MinMax {
+            min: (0..d).map(|i| -1.0 - 0.1 * i as f64).collect(),
+            max: (0..d).map(|i| 2.0 + 0.3 * i as f64).collect(),
+        };
+        for (activation, hidden) in [(Activation::Tanh, 2), (Activation::Relu, 4)] {
+            let l = Kind::Pgnn2.layout(hidden);
+            let net = Network {
+                kind: Kind::Pgnn2,
+                activation,
+                hidden,
+                input_norm: norm(l.inputs),
+                output_norm: norm(1),
+                ts: 1e-3,
+                params: (0..l.len()).map(|k| (k as f64 * 0.37).sin()).collect(),
+            };
+            let split = Decomposition::new(&net);
+            let basis = PhysicsBasis::new(&split, &data);
+            let penalty = OrthogonalPenalty {
+                net: &net,
+                data: &data,
+                split: split.clone(),
+                basis: &basis,
+                beta: 1.0,
+            };
+            let p = &net.params;
+            let q: Vec<&[f64]> = (0..basis.rank())
+                .map(|c| &basis.q.as_slice()[c * n..(c + 1) * n])
+                .collect();
+            let h = split.hidden_indices().len();
+            for jacobian in [false, true] {
+                let (e, j) = penalty.projections_per_sample(p, jacobian);
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                let want_j: Vec<f64> = (0..basis.rank())
+                    .flat_map(|c| (0..h).map(move |k| (c, k)))
+                    .filter(|_| jacobian)
+                    .map(|(c, k)| j[(c, k)])
+                    .collect();
+                for isa in Isa::available() {
+                    let (ke, kj) =
+                        kernel::projections_isa(isa, &net, p, &data.columns, &q, jacobian);
+                    assert_eq!(bits(&ke), bits(e.as_slice()), "{isa} {activation:?}");
+                    assert_eq!(bits(&kj), bits(&want_j), "{isa} {activation:?} J");
+                }
+                let (pe, pj) = penalty.projections(p, jacobian);
+                assert_eq!(pe, e);
+                assert_eq!(pj, j);
+            }
+        }
+    }
+}
