@@ -221,7 +221,7 @@ fn main() {
         layout.len()
     );
     let used = isa::current();
-    println!("instruction set: {}", isa::describe());
+    println!("instruction set: {}", kernel::describe());
 
     // Results first: the same bits on any number of threads.
     let reference = all.install(|| epoch(&problem, &val_set, &p0));
@@ -357,7 +357,7 @@ fn main() {
             for &(i, all, one) in &others {
                 println!(
                     "rust epoch, {} forced: {:.3} ms on {cores} threads ({:.1}x numpy), {:.3} ms on 1 thread ({:.1}x)",
-                    i.describe_tile(),
+                    kernel::describe_tile(i),
                     ms(all),
                     t / ms(all),
                     ms(one),
@@ -374,7 +374,7 @@ fn main() {
             for &(i, all, one) in &others {
                 println!(
                     "rust epoch, {} forced: {:.3} ms on {cores} threads, {:.3} ms on 1 thread",
-                    i.describe_tile(),
+                    kernel::describe_tile(i),
                     ms(all),
                     ms(one)
                 );

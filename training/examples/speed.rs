@@ -33,7 +33,7 @@ fn time(reps: usize, mut f: impl FnMut()) -> (f64, Option<f64>) {
 }
 
 fn main() {
-    println!("instruction set: {}", pgnn_training::isa::describe());
+    println!("instruction set: {}", pgnn_training::kernel::describe());
     let data = run_experiment(&PlantParams::default(), &ExperimentConfig::paper(0)).unwrap();
     let split = Split::paper(data.usable());
     for (kind, act, n) in [

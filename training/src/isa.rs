@@ -1,4 +1,4 @@
-//! The instruction set the training kernels ([`crate::kernel`]) run with, chosen once per
+//! The instruction set the training kernels run with, chosen once per
 //! process: the best this CPU has (AVX-512, else AVX2 with FMA, else the portable code),
 //! or the one the environment variable `PGNN_ISA` names (`avx512`, `avx2` or `scalar`),
 //! if the CPU has it. A request the CPU cannot run is ignored (the best is used, and
@@ -73,23 +73,6 @@ impl Isa {
     /// Those this CPU can run, best first.
     pub fn available() -> Vec<Isa> {
         Self::ALL.into_iter().filter(|i| i.supported()).collect()
-    }
-
-    /// The register tile of the `J'J` micro-kernel: (rows per vector, largest tile's
-    /// row vectors, its columns).
-    pub fn tile(self) -> (usize, usize, usize) {
-        crate::kernel::tile_of(self)
-    }
-
-    /// `avx512 (J'J tile 16 x 8)`, say.
-    pub fn describe_tile(self) -> String {
-        let (lanes, vectors, cols) = self.tile();
-        format!(
-            "{} (J'J tile {} x {cols}, {vectors} vector{} of {lanes})",
-            self.name(),
-            lanes * vectors,
-            if vectors == 1 { "" } else { "s" }
-        )
     }
 
     fn code(self) -> u8 {
@@ -172,13 +155,12 @@ pub fn cpu_model() -> Option<String> {
         .filter(|m| !m.is_empty())
 }
 
-/// The CPU and the instruction set the training runs with, for reports:
-/// `AMD EPYC 7551 32-Core Processor, avx2 (J'J tile 12 x 4, 3 vectors of 4; best avx2)`.
-pub fn describe() -> String {
-    let cpu = cpu_model().unwrap_or_else(|| std::env::consts::ARCH.to_owned());
+/// Why the current instruction set is the one in use: `the best this CPU has`, or
+/// `forced by PGNN_ISA=avx2, best avx512`, say.
+pub fn how_chosen() -> String {
     let isa = current();
     let best = Isa::best();
-    let how = match requested() {
+    match requested() {
         Some(Ok(r)) if r == isa && r != best => {
             format!("forced by {ENV}={}, best {best}", r.name())
         }
@@ -186,8 +168,19 @@ pub fn describe() -> String {
         Some(Err(v)) => format!("{ENV}={v:?} not understood, best {best}"),
         _ if isa != best => format!("forced, best {best}"),
         _ => "the best this CPU has".to_owned(),
-    };
-    format!("{cpu}, {} ({how})", isa.describe_tile())
+    }
+}
+
+/// The CPU's model name, or its architecture when the model is not known.
+pub fn cpu() -> String {
+    cpu_model().unwrap_or_else(|| std::env::consts::ARCH.to_owned())
+}
+
+/// The CPU and the instruction set the training runs with, for reports:
+/// `AMD EPYC 7551 32-Core Processor, avx2 (the best this CPU has)`; with the kernel's
+/// tile, [`crate::kernel::describe`].
+pub fn describe() -> String {
+    format!("{}, {} ({})", cpu(), current().name(), how_chosen())
 }
 
 #[cfg(test)]

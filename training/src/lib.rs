@@ -7,6 +7,7 @@
 pub mod augmented;
 pub mod certify;
 pub mod compliance;
+pub mod configuration;
 pub mod dataset;
 pub mod decomposition;
 pub mod guard;

@@ -12,6 +12,7 @@
 use rayon::prelude::*;
 
 use crate::augmented::Augmented;
+use crate::configuration::{Candidate, Setup, TrainConfig};
 use crate::decomposition::Decomposition;
 use crate::lcurve;
 use crate::lm::TrainLm;
@@ -19,7 +20,6 @@ use crate::orthogonal::{OrthogonalPenalty, PhysicsBasis};
 use crate::physics_penalty::{PhysicsPenalty, PhysicsScaling, Regularized, optimized_init};
 use crate::problem::NetworkProblem;
 use crate::regularization::{LCurve, LCurvePoint, Lambda, Regularization};
-use crate::train::{Candidate, Setup, TrainConfig};
 
 /// The candidates of `config` (a regularized PGNN-II) and, for [`Lambda::Auto`], the L-curve.
 pub(crate) fn train(

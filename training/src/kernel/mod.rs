@@ -71,7 +71,7 @@ impl ConstantBlock {
         let d = columns.len();
         let n = columns.first().map_or(0, Vec::len);
         let isa = isa::current();
-        let plan = Plan::new(d + 1, d + 1, d, d + 1, tile_of(isa));
+        let plan = Plan::new(d + 1, d + 1, d, d + 1, tile(isa));
         let s = plan.stride;
         let mut c = vec![0.0; s * s];
         fold_chunks(
@@ -199,7 +199,7 @@ fn normal_equations_isa(
     }
     // Rows from `first_constant` on are PGNN-II's constant columns: only J'r is needed.
     let first_constant = if constant.is_some() { l.wp(0) } else { np };
-    let plan = Plan::new(np + 1, np, np, first_constant, tile_of(isa));
+    let plan = Plan::new(np + 1, np, np, first_constant, tile(isa));
     let s = plan.stride;
     let mut c = vec![0.0; s * s];
     let mut sse = 0.0;
@@ -287,9 +287,32 @@ pub(crate) fn projections_isa(
     (e, j)
 }
 
+/// `avx512 (J'J tile 16 x 8, 2 vectors of 8)`, say: the instruction set and its `J'J`
+/// micro-kernel's register tile.
+pub fn describe_tile(isa: Isa) -> String {
+    let (lanes, vectors, cols) = tile(isa);
+    format!(
+        "{} (J'J tile {} x {cols}, {vectors} vector{} of {lanes})",
+        isa.name(),
+        lanes * vectors,
+        if vectors == 1 { "" } else { "s" }
+    )
+}
+
+/// The CPU, the instruction set in use with its tile, and why it is the one in use:
+/// `AMD EPYC, avx2 (J'J tile 8 x 6, 2 vectors of 4) (forced by PGNN_ISA=avx2, best avx512)`.
+pub fn describe() -> String {
+    format!(
+        "{}, {} ({})",
+        isa::cpu(),
+        describe_tile(isa::current()),
+        isa::how_chosen()
+    )
+}
+
 /// The register tile of `isa`'s `J'J` micro-kernel: (lanes per vector, row vectors,
 /// columns).
-pub(crate) fn tile_of(isa: Isa) -> (usize, usize, usize) {
+pub fn tile(isa: Isa) -> (usize, usize, usize) {
     match isa {
         Isa::Avx512 => syrk::AVX512_TILE,
         Isa::Avx2 => syrk::AVX2_TILE,
