@@ -1,4 +1,4 @@
-"""`pgnn batch --slurm` on a real single-node Slurm cluster.
+"""`pgnn batch slurm` on a real single-node Slurm cluster.
 
 The test starts its own cluster: Debian's munged, slurmctld and slurmd (scripts/setup.sh
 installs slurm-wlm and munge), as child processes of the test (no systemd), with the
@@ -7,7 +7,7 @@ folder and free ports picked for this run. Every daemon is stopped by its PID at
 also when the test fails.
 
 The sweep: 16 sets of the crasher C FMU (y = k t) in 4 array tasks, one of them made to
-segfault. Its summary.csv must equal the local unsharded `pgnn batch` run's (but for the
+segfault. Its summary.csv must equal the local unsharded `pgnn batch run`'s (but for the
 wall time column); the failed set is named with its task's Slurm state and log file; a
 rerun submits only that set.
 """
@@ -146,23 +146,26 @@ def test_a_sweep_as_a_job_array_equals_the_local_run_and_reruns_only_the_failed_
     sets = tmp_path / "sets.csv"
     rows = ["name,k,crash_mode,crash_at"] + [f"p{i:02},{0.5 + 0.25 * i},{1 if i == 7 else 0},0.5" for i in range(16)]
     sets.write_text("\n".join(rows) + "\n")
-    common = [str(pgnn), "batch", str(fmu), "--sets", str(sets), "--step", "0.01",
+    common = [str(fmu), "--sets", str(sets), "--step", "0.01",
               "--summary", "y:final,mean,rms", "--timeout", "60"]
-    slurm = ["--slurm", "--partition", "debug", "--sets-per-task", "4", "--time", "00:05:00",
-             "--max-parallel", "2"]
+    slurm = [str(pgnn), "batch", "slurm"] + common + ["--partition", "debug", "--sets-per-task", "4",
+                                                      "--time", "00:05:00", "--max-parallel", "2"]
 
-    local = subprocess.run(common + ["--out-dir", str(tmp_path / "local")], capture_output=True, text=True)
+    local = subprocess.run([str(pgnn), "batch", "run"] + common + ["--out-dir", str(tmp_path / "local")],
+                           capture_output=True, text=True)
     assert local.returncode == 1, local.stderr
     assert "p07: error: crashed: killed by SIGSEGV" in local.stderr
 
     out = tmp_path / "cluster"
-    dry = subprocess.run(common + ["--out-dir", str(out)] + slurm + ["--dry-run"], env=cluster, capture_output=True, text=True)
+    dry = subprocess.run(slurm + ["--out-dir", str(out), "--dry-run"], env=cluster, capture_output=True, text=True)
     assert dry.returncode == 0, dry.stderr
     assert "#SBATCH --array=1-4%2\n" in dry.stdout and "#SBATCH --partition=debug\n" in dry.stdout
-    assert '--shard "${SLURM_ARRAY_TASK_ID}/4" --resume' in dry.stdout
+    assert 'batch task --shard "${SLURM_ARRAY_TASK_ID}/4" --resume' in dry.stdout
+    # The tasks get the parsed options (JSON in the script), none of the Slurm ones.
+    assert '"summary":["y:final,mean,rms"]' in dry.stdout and '"partition"' not in dry.stdout
     assert not out.exists(), "a dry run writes nothing"
 
-    first = subprocess.run(common + ["--out-dir", str(out)] + slurm, env=cluster, capture_output=True, text=True, timeout=300)
+    first = subprocess.run(slurm + ["--out-dir", str(out)], env=cluster, capture_output=True, text=True, timeout=300)
     assert first.returncode == 1, first.stdout + first.stderr
     assert "4 array tasks for 16 sets" in first.stdout, first.stdout
     assert summary_without_wall_time(out / "summary.csv") == summary_without_wall_time(tmp_path / "local" / "summary.csv")
@@ -183,7 +186,7 @@ def test_a_sweep_as_a_job_array_equals_the_local_run_and_reruns_only_the_failed_
     # are not touched.
     results = out / "summaries"
     before = {p.name: p.stat().st_mtime_ns for p in results.glob("*.json") if p.name != "p07.json"}
-    second = subprocess.run(common + ["--out-dir", str(out)] + slurm, env=cluster, capture_output=True, text=True, timeout=300)
+    second = subprocess.run(slurm + ["--out-dir", str(out)], env=cluster, capture_output=True, text=True, timeout=300)
     assert second.returncode == 1, second.stdout + second.stderr
     assert "1 array tasks for 1 sets (1 of 16 without a result)" in second.stdout, second.stdout
     job2 = second.stdout.split("submitted job ")[1].split(":")[0]
@@ -192,17 +195,17 @@ def test_a_sweep_as_a_job_array_equals_the_local_run_and_reruns_only_the_failed_
     assert {p.name: p.stat().st_mtime_ns for p in results.glob("*.json") if p.name != "p07.json"} == before
     assert summary_without_wall_time(out / "summary.csv") == summary_without_wall_time(tmp_path / "local" / "summary.csv")
 
-    # --no-wait returns once submitted; --gather then gives the same table from what the
-    # arrays left.
+    # --no-wait returns once submitted; `batch gather` then gives the same table from what
+    # the arrays left.
     (out / "summary.csv").unlink()
-    third = subprocess.run(common + ["--out-dir", str(out)] + slurm + ["--no-wait"], env=cluster, capture_output=True, text=True, timeout=60)
+    third = subprocess.run(slurm + ["--out-dir", str(out), "--no-wait"], env=cluster, capture_output=True, text=True, timeout=60)
     assert third.returncode == 0, third.stdout + third.stderr
-    assert f"when it is done: pgnn batch --gather {out}" in third.stdout
+    assert f"when it is done: pgnn batch gather {out}" in third.stdout
     job3 = third.stdout.split("submitted job ")[1].split(":")[0]
     deadline = time.monotonic() + 120
     while subprocess.run(["squeue", "-h", "-j", job3], env=cluster, capture_output=True, text=True).stdout.strip():
         assert time.monotonic() < deadline, "the --no-wait job did not end"
         time.sleep(0.5)
-    gathered = subprocess.run([str(pgnn), "batch", "--gather", str(out)], capture_output=True, text=True)
+    gathered = subprocess.run([str(pgnn), "batch", "gather", str(out)], capture_output=True, text=True)
     assert gathered.returncode == 1 and "16 sets (1 not ok)" in gathered.stdout, gathered.stdout + gathered.stderr
     assert summary_without_wall_time(out / "summary.csv") == summary_without_wall_time(tmp_path / "local" / "summary.csv")

@@ -40,9 +40,10 @@ enum Command {
     Reproduce(commands::reproduce::Args),
     /// Co-simulate an SSP system of FMI 2.0 co-simulation FMUs and write the results to CSV.
     Simulate(commands::simulate::Args),
-    /// Run one system for every parameter set (row) of a CSV, each set in its own process,
-    /// on all cores or as a Slurm job array; summary.csv and heat maps.
-    Batch(Box<commands::batch::Args>),
+    /// Run one system for every parameter set (row) of a CSV, each set in its own process:
+    /// `batch run` on this machine's cores, `batch slurm` as a Slurm job array, `batch
+    /// gather` to merge shards, `batch plot` for a heat map of summary.csv.
+    Batch(commands::batch::Args),
     /// The host process of one isolated FMU (`simulate --isolate` starts it): speaks the
     /// master's protocol on stdin and stdout.
     #[command(hide = true)]
@@ -66,9 +67,15 @@ fn main() -> ExitCode {
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
-        Err(err) => {
-            eprintln!("pgnn: error: {err}");
-            ExitCode::FAILURE
-        }
+        Err(err) => match err.downcast_ref::<commands::Exit>() {
+            Some(exit) => {
+                eprintln!("pgnn: {exit}");
+                ExitCode::from(exit.code)
+            }
+            None => {
+                eprintln!("pgnn: error: {err}");
+                ExitCode::FAILURE
+            }
+        },
     }
 }

@@ -1,6 +1,6 @@
-//! `pgnn batch` end to end: crash containment (issue 12: every set in its own process,
-//! a crash, abort, error or hang fails that set only), shards that together equal one
-//! run byte for byte, summaries, `--gather` and `--resume` (issue 15).
+//! `pgnn batch` end to end: crash containment (every set in its own process, a crash,
+//! abort, error or hang fails that set only), shards that together equal one run byte
+//! for byte, summaries, `batch gather`, `batch plot` and `--resume`.
 
 mod common;
 
@@ -43,6 +43,7 @@ fn a_crashing_aborting_failing_or_hanging_set_fails_alone() {
     let out = dir.path().join("out");
     let args = [
         "batch",
+        "run",
         s(&fmu),
         "--sets",
         s(&sets),
@@ -157,6 +158,7 @@ fn shards_together_equal_one_run_byte_for_byte() {
     let run = |out: &Path, shard: Option<&str>| {
         let mut args = vec![
             "batch",
+            "run",
             s(&ssp),
             "--sets",
             s(&sets),
@@ -202,7 +204,7 @@ fn shards_together_equal_one_run_byte_for_byte() {
         );
     }
     assert_eq!(counted, 12);
-    let o = pgnn_in(tmp.path(), &["batch", "--gather", s(&sharded)]);
+    let o = pgnn_in(tmp.path(), &["batch", "gather", s(&sharded)]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     for i in 0..12 {
         let name = format!("s{i:02}.csv");
@@ -234,7 +236,7 @@ fn shards_together_equal_one_run_byte_for_byte() {
         tmp.path(),
         &[
             "batch",
-            "--plot",
+            "plot",
             s(&sharded.join("summary.csv")),
             "--x",
             "src.u",
@@ -242,7 +244,7 @@ fn shards_together_equal_one_run_byte_for_byte() {
             "src.k",
             "--value",
             "dst.y:final",
-            "--plot-out",
+            "--out",
             s(&png),
         ],
     );
@@ -270,6 +272,7 @@ fn no_traces_keeps_only_the_summaries() {
             tmp.path(),
             &[
                 "batch",
+                "run",
                 s(&ssp),
                 "--sets",
                 s(&sets),

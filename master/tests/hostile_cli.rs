@@ -1,7 +1,7 @@
-//! `pgnn simulate` and `pgnn batch` with careless and hostile input (issue 12): every
-//! refusal comes before any output is touched, with a clear message and exit code; the
-//! previous results survive every failure; a signal ends the run after a whole row; no
-//! unpacked folder is left behind; nothing outside is read.
+//! `pgnn simulate` and `pgnn batch` with careless and hostile input (docs/hostile_input.md):
+//! every refusal comes before any output is touched, with a clear message and exit code;
+//! the previous results survive every failure; a signal ends the run after a whole row;
+//! no unpacked folder is left behind; nothing outside is read.
 
 mod common;
 
@@ -197,6 +197,7 @@ fn batch_set_names_must_be_unique_before_anything_runs() {
     let out_dir = dir.path().join("results");
     let o = pgnn(&[
         "batch",
+        "run",
         s(&ssp),
         "--sets",
         s(&sets),
@@ -212,13 +213,14 @@ fn batch_set_names_must_be_unique_before_anything_runs() {
     assert!(!out_dir.exists());
 }
 
-/// `pgnn batch <ssp> --sets <sets> --out-dir <dir>/results <args>` refused with exit 1 and
+/// `pgnn batch run <ssp> --sets <sets> --out-dir <dir>/results <args>` refused with exit 1 and
 /// `message`, within 5 s (a sets file that blocked would hang it), nothing written.
 fn batch_refused(dir: &Path, sets: &Path, args: &[&str], message: &str) {
     let ssp = chain_ssp(dir);
     let out_dir = dir.join("results");
     let mut all = vec![
         "batch",
+        "run",
         s(&ssp),
         "--sets",
         s(sets),
@@ -507,6 +509,7 @@ fn an_interrupted_batch_keeps_each_sets_rows_and_cleans_up() {
         .env("TMPDIR", tmp.path())
         .args([
             "batch",
+            "run",
             s(&ssp),
             "--sets",
             s(&sets),

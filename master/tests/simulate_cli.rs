@@ -164,6 +164,7 @@ fn batch_runs_one_csv_per_parameter_set() {
     let out_dir = dir.path().join("results");
     let o = pgnn(&[
         "batch",
+        "run",
         s(&ssp),
         "--sets",
         s(&sets),

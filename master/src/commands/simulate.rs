@@ -15,9 +15,13 @@ use pgnn_cosim::simulate::{SimulateOptions, parse_assignment, simulate_ssp};
 use pgnn_cosim::single_fmu::simulate_fmu;
 use pgnn_cosim::ssp::{LoadOptions, SourceOptions};
 use pgnn_cosim::untrusted_input::{Limits, parse_size};
+use serde::{Deserialize, Serialize};
 
-/// Options shared by `simulate` and `batch`.
-#[derive(Debug, clap::Args)]
+use super::{Exit, Outcome};
+
+/// Options shared by `simulate` and `batch` (a batch hands them to its sets' processes
+/// and its Slurm tasks serialized).
+#[derive(Debug, Clone, clap::Args, Serialize, Deserialize)]
 pub struct RunArgs {
     /// Communication step [s].
     #[arg(long, default_value_t = 1e-4, value_parser = positive_finite)]
@@ -31,6 +35,7 @@ pub struct RunArgs {
     /// Co-simulation algorithm: gauss-seidel (inputs see outputs of the same point through
     /// direct feedthrough) or jacobi (all outputs read first: one step of delay).
     #[arg(long, default_value = "gauss-seidel", value_parser = parse_algorithm)]
+    #[serde(with = "algorithm_text")]
     pub algorithm: AlgorithmKind,
     /// With jacobi: step the FMUs in parallel.
     #[arg(long)]
@@ -99,15 +104,34 @@ pub fn interrupt_flag() -> Result<Arc<AtomicUsize>, std::io::Error> {
     Ok(signal)
 }
 
-/// The exit code of a run ended by a signal: 128 + its number (130 SIGINT, 143 SIGTERM).
-pub fn interrupted_exit(error: &pgnn_cosim::Error, flag: &AtomicUsize) -> Option<i32> {
+/// The ending of a run stopped by a signal: exit code 128 + its number (130 SIGINT, 143
+/// SIGTERM), the error as the message.
+pub fn interrupted_exit(error: &pgnn_cosim::Error, flag: &AtomicUsize) -> Option<Exit> {
     error.interrupted()?;
     let signal = flag.load(std::sync::atomic::Ordering::Relaxed);
-    Some(128 + i32::try_from(signal).unwrap_or(0))
+    Some(Exit::signal(signal, error.to_string()))
 }
 
 fn parse_algorithm(s: &str) -> Result<AlgorithmKind, String> {
     s.parse().map_err(|e: pgnn_cosim::Error| e.to_string())
+}
+
+/// `--algorithm` as the command line spells it, in a serialized [`RunArgs`].
+mod algorithm_text {
+    use pgnn_cosim::algorithm::AlgorithmKind;
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(kind: &AlgorithmKind, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(match kind {
+            AlgorithmKind::GaussSeidel => "gauss-seidel",
+            AlgorithmKind::Jacobi => "jacobi",
+        })
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<AlgorithmKind, D::Error> {
+        let text = String::deserialize(d)?;
+        super::parse_algorithm(&text).map_err(serde::de::Error::custom)
+    }
 }
 
 impl RunArgs {
@@ -182,7 +206,7 @@ pub struct Args {
 }
 
 /// The exit code of a run whose isolated FMU crashed (its host process died).
-pub const CRASH_EXIT: i32 = 4;
+pub const CRASH_EXIT: u8 = 4;
 
 /// A progress bar that appears only once a run has taken a second.
 struct LateBar {
@@ -214,7 +238,7 @@ impl LateBar {
     }
 }
 
-pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
+pub fn run(args: &Args) -> Outcome {
     let mut options = args.run.options()?;
     if args.isolate {
         options.load.isolate =
@@ -247,14 +271,16 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     // Interrupted: everything the run held (unpacked folders, instances) is freed by
     // now and its rows are in the partial file; exit with the signal's code.
     if let Err(e) = &summary {
-        if let Some(code) = interrupted_exit(e, &flag) {
-            eprintln!("pgnn: {e}");
-            std::process::exit(code);
+        if let Some(exit) = interrupted_exit(e, &flag) {
+            return Err(exit.into());
         }
         if e.crashed() {
             // The system (and every host process and unpacked folder) is gone by now.
-            eprintln!("pgnn: error: {e}");
-            std::process::exit(CRASH_EXIT);
+            return Err(Exit {
+                code: CRASH_EXIT,
+                message: format!("error: {e}"),
+            }
+            .into());
         }
     }
     let summary = summary?;

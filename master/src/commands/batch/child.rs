@@ -1,5 +1,5 @@
-//! The child side of a batch: `pgnn batch ... --one-set NAME` (hidden) runs one set in
-//! this process, with the summary observer beside the CSV, and leaves its report in
+//! The child side of a batch: `pgnn batch one-set NAME` (hidden), the batch described
+//! on stdin, runs one set in this process, with the summary observer beside the CSV, and leaves its report in
 //! `<out-dir>/summaries/.<name>.report.json` for the parent. The parent runs every set
 //! this way, so an FMU that crashes, aborts or hangs takes only its own set with it.
 
@@ -11,8 +11,9 @@ use pgnn_cosim::simulate::simulate_ssp_observed;
 use pgnn_cosim::single_fmu::{instance_name, simulate_fmu_observed};
 use serde::{Deserialize, Serialize};
 
-use super::Args;
+use super::BatchArgs;
 use super::summary::SummaryObserver;
+use crate::commands::Outcome;
 use crate::commands::simulate::{interrupt_flag, interrupted_exit, is_fmu};
 
 /// What a child that finished tells its parent.
@@ -35,9 +36,8 @@ pub fn report_path(out_dir: &Path, name: &str) -> PathBuf {
 }
 
 /// Runs set `name` of the batch `args` in this process.
-pub fn run_one(args: &Args, system: &Path, name: &str) -> Result<(), Box<dyn std::error::Error>> {
-    let sets_file = args.sets_file.as_deref().ok_or("--one-set needs --sets")?;
-    let out_dir = args.out_dir.as_deref().ok_or("--one-set needs --out-dir")?;
+pub fn run_one(args: &BatchArgs, name: &str) -> Outcome {
+    let (system, sets_file, out_dir) = (&args.system, &args.sets_file, &args.out_dir);
     let set = read_sets(sets_file, args.run.max_text_size)?
         .into_iter()
         .find(|s| s.name == name)
@@ -63,9 +63,8 @@ pub fn run_one(args: &Args, system: &Path, name: &str) -> Result<(), Box<dyn std
     let summary = match result {
         Ok(summary) => summary,
         Err(e) => {
-            if let Some(code) = interrupted_exit(&e, &flag) {
-                eprintln!("pgnn: {e}");
-                std::process::exit(code);
+            if let Some(exit) = interrupted_exit(&e, &flag) {
+                return Err(exit.into());
             }
             return Err(e.into());
         }

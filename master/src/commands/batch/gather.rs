@@ -1,11 +1,20 @@
-//! `pgnn batch --gather DIR`: merges the per-set results a batch left in
+//! `pgnn batch gather DIR`: merges the per-set results a batch left in
 //! `DIR/summaries/` (from one run, from shards, from a Slurm array and its reruns) into
 //! `DIR/summary.csv`, one row per set in the order of the sets file.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use super::child::summaries_dir;
 use super::summary::{SetResult, Status, write_summary_csv};
+
+/// Arguments of `pgnn batch gather`.
+#[derive(Debug, clap::Args)]
+pub struct GatherArgs {
+    /// The output folder of the batch (its `--out-dir`): reads DIR/summaries/, writes
+    /// DIR/summary.csv.
+    #[arg(value_name = "DIR")]
+    pub dir: PathBuf,
+}
 
 /// Every `summaries/<name>.json` of `out_dir` (the hidden files are the children's).
 pub fn read_results(out_dir: &Path) -> Result<Vec<SetResult>, Box<dyn std::error::Error>> {
@@ -46,8 +55,8 @@ pub fn write_and_report(
     Ok(failed.len())
 }
 
-/// The `--gather DIR` command.
-pub fn run(dir: &Path) -> Result<(), Box<dyn std::error::Error>> {
+/// The `gather DIR` command.
+pub fn run(dir: &Path) -> crate::commands::Outcome {
     let results = read_results(dir)?;
     if results.is_empty() {
         return Err(format!("{}: no set results", summaries_dir(dir).display()).into());

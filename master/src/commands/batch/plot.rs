@@ -1,4 +1,4 @@
-//! `pgnn batch --plot summary.csv --x A --y B --value C [--facet F]`: a heat map of one
+//! `pgnn batch plot summary.csv --x A --y B --value C [--facet F]`: a heat map of one
 //! column of a batch's `summary.csv` over two parameter columns, one panel per value of
 //! a third (e.g. the feedforward kind), with the value written in each cell.
 
@@ -9,36 +9,36 @@ use plotters::coord::ranged1d::SegmentValue;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-/// The `--plot` options.
+/// Arguments of `pgnn batch plot`.
 #[derive(Debug, Clone, clap::Args)]
 pub struct PlotArgs {
-    /// Draw a heat map of a batch's summary.csv (with --x, --y and --value) and exit.
-    #[arg(long, value_name = "SUMMARY.CSV", requires_all = ["x", "y", "value"])]
-    pub plot: Option<PathBuf>,
+    /// A batch's summary.csv (rows whose status is not ok are left out).
+    #[arg(value_name = "SUMMARY.CSV")]
+    pub summary: PathBuf,
     /// The column along the horizontal axis.
-    #[arg(long, requires = "plot")]
-    pub x: Option<String>,
+    #[arg(long)]
+    pub x: String,
     /// The column along the vertical axis.
-    #[arg(long, requires = "plot")]
-    pub y: Option<String>,
+    #[arg(long)]
+    pub y: String,
     /// The column whose values colour the cells.
-    #[arg(long, requires = "plot")]
-    pub value: Option<String>,
+    #[arg(long)]
+    pub value: String,
     /// One panel per distinct value of this column.
-    #[arg(long, requires = "plot")]
+    #[arg(long)]
     pub facet: Option<String>,
     /// Multiply the values by this before showing them (e.g. 1e6 for m to um).
-    #[arg(long, requires = "plot", default_value_t = 1.0)]
+    #[arg(long, default_value_t = 1.0)]
     pub value_scale: f64,
     /// The name of the value on the colour bar (default: the column).
-    #[arg(long, requires = "plot")]
+    #[arg(long)]
     pub value_label: Option<String>,
     /// Colour by log10 of the value (values spanning decades).
-    #[arg(long, requires = "plot")]
+    #[arg(long)]
     pub log_color: bool,
-    /// The PNG to write (default: the summary's path with .png).
-    #[arg(long, requires = "plot", value_name = "PNG")]
-    pub plot_out: Option<PathBuf>,
+    /// The PNG to write (default: SUMMARY.CSV with .png).
+    #[arg(long, value_name = "PNG", alias = "plot-out")]
+    pub out: Option<PathBuf>,
 }
 
 /// The table the heat map is drawn from: one cell per (facet, x, y).
@@ -83,10 +83,7 @@ pub fn read_grid(path: &Path, args: &PlotArgs) -> Result<Grid, Box<dyn std::erro
             )
         })
     };
-    let (x, y, value) = match (&args.x, &args.y, &args.value) {
-        (Some(x), Some(y), Some(v)) => (column(x)?, column(y)?, column(v)?),
-        _ => return Err("--plot needs --x, --y and --value".into()),
-    };
+    let (x, y, value) = (column(&args.x)?, column(&args.y)?, column(&args.value)?);
     let facet = args.facet.as_deref().map(column).transpose()?;
     let status = header.iter().position(|h| h == "status");
     let mut rows = Vec::new();
@@ -190,8 +187,7 @@ pub fn draw(grid: &Grid, args: &PlotArgs, out: &Path) -> Result<(), String> {
     let value_name = args
         .value_label
         .clone()
-        .or_else(|| args.value.clone())
-        .unwrap_or_default();
+        .unwrap_or_else(|| args.value.clone());
     for (f, area) in maps.split_evenly((1, grid.facets.len())).iter().enumerate() {
         let title = match &args.facet {
             Some(name) => format!("{name} = {}", grid.facets[f]),
@@ -211,8 +207,8 @@ pub fn draw(grid: &Grid, args: &PlotArgs, out: &Path) -> Result<(), String> {
         chart
             .configure_mesh()
             .disable_mesh()
-            .x_desc(args.x.clone().unwrap_or_default())
-            .y_desc(args.y.clone().unwrap_or_default())
+            .x_desc(args.x.as_str())
+            .y_desc(args.y.as_str())
             .x_label_formatter(&|s| label(&grid.xs, s))
             .y_label_formatter(&|s| label(&grid.ys, s))
             .label_style(("sans-serif", 14))
@@ -284,12 +280,12 @@ pub fn draw(grid: &Grid, args: &PlotArgs, out: &Path) -> Result<(), String> {
         .map_err(|e| format!("cannot write {}: {e}", out.display()))
 }
 
-/// The `--plot` command.
-pub fn run(args: &PlotArgs) -> Result<(), Box<dyn std::error::Error>> {
-    let summary = args.plot.as_deref().ok_or("--plot needs summary.csv")?;
+/// The `plot` command.
+pub fn run(args: &PlotArgs) -> crate::commands::Outcome {
+    let summary = args.summary.as_path();
     let grid = read_grid(summary, args)?;
     let out = args
-        .plot_out
+        .out
         .clone()
         .unwrap_or_else(|| summary.with_extension("png"));
     draw(&grid, args, &out)?;
@@ -321,15 +317,15 @@ mod tests {
         )
         .unwrap();
         let args = PlotArgs {
-            plot: Some(path.clone()),
-            x: Some("fb".into()),
-            y: Some("ripple".into()),
-            value: Some("e:mae".into()),
+            summary: path.clone(),
+            x: "fb".into(),
+            y: "ripple".into(),
+            value: "e:mae".into(),
             facet: Some("ff".into()),
             value_scale: 1e6,
             value_label: None,
             log_color: false,
-            plot_out: None,
+            out: None,
         };
         let grid = read_grid(&path, &args).unwrap();
         assert_eq!(grid.facets, ["none", "mass"]);
@@ -348,7 +344,7 @@ mod tests {
             assert!(bytes.starts_with(b"\x89PNG"), "not a PNG");
         }
         let mut bad = args.clone();
-        bad.value = Some("e:rms".into());
+        bad.value = "e:rms".into();
         let e = read_grid(&path, &bad).unwrap_err().to_string();
         assert!(e.contains("no column `e:rms`"), "{e}");
     }

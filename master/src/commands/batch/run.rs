@@ -1,11 +1,10 @@
-//! The parent side of a batch: every set runs as a child process (`pgnn batch ...
-//! --one-set NAME`, the same arguments), so a set whose FMU segfaults, aborts, exits or
+//! The parent side of a batch: every set runs as a child process (`pgnn batch one-set
+//! NAME`, the batch described on its stdin), so a set whose FMU segfaults, aborts, exits or
 //! hangs fails alone: its exit status, signal or `--timeout` becomes its status and
 //! reason, the rows it wrote are kept as `<name>.csv.partial`, and the other sets run on.
 
 use std::collections::VecDeque;
-use std::ffi::OsString;
-use std::io::Read;
+use std::io::{Read, Write};
 use std::os::unix::process::{CommandExt, ExitStatusExt};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, ExitStatus, Stdio};
@@ -17,14 +16,15 @@ use rayon::prelude::*;
 
 use super::child::{Report, report_path, summaries_dir};
 use super::summary::{SetResult, Status};
+use crate::commands::signal_name;
 use pgnn_cosim::sets::Set;
 
 /// How a batch runs its sets.
 #[derive(Debug)]
 pub struct Runner<'a> {
     pub out_dir: &'a Path,
-    /// The batch's own arguments (after `pgnn batch`), given again to each child.
-    pub argv: Vec<OsString>,
+    /// The batch as JSON ([`super::BatchArgs`]), written to each child's stdin.
+    pub description: String,
     pub timeout: Option<Duration>,
     pub jobs: usize,
     pub interrupt: Arc<AtomicUsize>,
@@ -116,15 +116,18 @@ impl Runner<'_> {
             });
         }
         let mut child = command
-            .arg("batch")
-            .args(&self.argv)
-            .arg("--one-set")
+            .args(["batch", "one-set"])
             .arg(&set.name)
             .env("TMPDIR", tmp.path())
-            .stdin(Stdio::null())
+            .stdin(Stdio::piped())
             .stdout(Stdio::null())
             .stderr(Stdio::piped())
             .spawn()?;
+        if let Some(mut stdin) = child.stdin.take() {
+            // The child reads it whole before anything else; one that died first gets its
+            // ending judged below, whatever this write says.
+            let _ = stdin.write_all(self.description.as_bytes());
+        }
         let log = Arc::new(Mutex::new(VecDeque::new()));
         let echo = child.stderr.take().map(|stderr| {
             let log = Arc::clone(&log);
@@ -287,24 +290,6 @@ fn read_report(path: &Path) -> Result<Report, Box<dyn std::error::Error>> {
     let report = serde_json::from_slice(&text)?;
     let _ = std::fs::remove_file(path);
     Ok(report)
-}
-
-/// The name of a signal that ends a process.
-pub fn signal_name(signal: i32) -> String {
-    let name = match signal {
-        libc::SIGSEGV => "SIGSEGV",
-        libc::SIGABRT => "SIGABRT",
-        libc::SIGBUS => "SIGBUS",
-        libc::SIGFPE => "SIGFPE",
-        libc::SIGILL => "SIGILL",
-        libc::SIGKILL => "SIGKILL",
-        libc::SIGTERM => "SIGTERM",
-        libc::SIGINT => "SIGINT",
-        libc::SIGHUP => "SIGHUP",
-        libc::SIGPIPE => "SIGPIPE",
-        _ => return format!("signal {signal}"),
-    };
-    format!("{name} (signal {signal})")
 }
 
 /// Echoes a child's stderr line by line as `<name>: <line>` and keeps the last lines;

@@ -1,13 +1,13 @@
-//! `pgnn batch ... --slurm`: the sets as a Slurm job array. One array task per shard
-//! (`--shard $SLURM_ARRAY_TASK_ID/N`, the task count from the sets still without a result
-//! and `--sets-per-task`), every task running this same `pgnn batch` with the same
-//! arguments on a node of the cluster, into the same output folder on the shared file
-//! system. The master submits with `sbatch`, waits (`scontrol show job`; `sacct` needs a
-//! database a small cluster may not have), gathers `summary.csv` and names each failed
-//! task with its Slurm state and log file. Run again, it submits only the sets that have
-//! no ok result.
+//! `pgnn batch slurm`: the sets as a Slurm job array. One array task per shard (the
+//! task count from the sets still without a result and `--sets-per-task`), every task
+//! running `pgnn batch task --shard $SLURM_ARRAY_TASK_ID/N --resume` on a node of the
+//! cluster, into the same output folder on the shared file system. What the tasks run is
+//! the parsed [`BatchArgs`] serialized into the script (JSON on the task's stdin), not
+//! the submitting command's text. The master submits with `sbatch`, waits (`scontrol show
+//! job`; `sacct` needs a database a small cluster may not have), gathers `summary.csv`
+//! and names each failed task with its Slurm state and log file. Run again, it submits
+//! only the sets that have no ok result.
 
-use std::ffi::OsString;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Duration;
@@ -15,82 +15,36 @@ use std::time::Duration;
 use super::child::summaries_dir;
 use super::shard::shard_of;
 use super::summary::{SetResult, Status};
-use super::{Args, done_before, gather};
+use super::{BatchArgs, done_before, gather};
+use crate::commands::Outcome;
 use pgnn_cosim::sets::Set;
 
-/// The `--slurm` options.
+/// The options of the job array.
 #[derive(Debug, Clone, clap::Args)]
 pub struct SlurmArgs {
-    /// Run the sets as a Slurm job array (one task per shard) and gather the results.
-    #[arg(long)]
-    pub slurm: bool,
     /// The partition to submit to (sbatch --partition).
-    #[arg(long, requires = "slurm")]
+    #[arg(long)]
     pub partition: Option<String>,
     /// Most array tasks running at once (the array's `%K`).
-    #[arg(long, requires = "slurm", value_parser = clap::value_parser!(u32).range(1..))]
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
     pub max_parallel: Option<u32>,
     /// Time limit of each task (sbatch --time, e.g. 00:30:00).
-    #[arg(long, requires = "slurm")]
+    #[arg(long)]
     pub time: Option<String>,
     /// One more sbatch option for the script, e.g. `--sbatch-arg=--mem=2G`; repeatable.
-    #[arg(
-        long,
-        requires = "slurm",
-        allow_hyphen_values = true,
-        value_name = "ARG"
-    )]
+    #[arg(long, allow_hyphen_values = true, value_name = "ARG")]
     pub sbatch_arg: Vec<String>,
     /// Print the script and submit nothing.
-    #[arg(long, requires = "slurm")]
+    #[arg(long)]
     pub dry_run: bool,
-    /// Submit and return at once (gather later with `--gather DIR`).
-    #[arg(long, requires = "slurm")]
+    /// Submit and return at once (gather later with `pgnn batch gather DIR`).
+    #[arg(long)]
     pub no_wait: bool,
     /// Sets per array task (the task count is the sets to run over this, rounded up);
     /// default 1, or as many as keep the array within 1000 tasks (Slurm's default
     /// MaxArraySize is 1001).
-    #[arg(long, requires = "slurm", value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
     pub sets_per_task: Option<u64>,
-}
-
-/// Flags of the submitting run that the tasks do not take (with a value or not).
-const SUBMIT_ONLY_WITH_VALUE: &[&str] = &[
-    "--partition",
-    "--max-parallel",
-    "--time",
-    "--sbatch-arg",
-    "--sets-per-task",
-    "--shard",
-];
-const SUBMIT_ONLY_FLAGS: &[&str] = &["--slurm", "--dry-run", "--no-wait", "--resume"];
-
-/// The arguments of `pgnn batch` as each task gets them: the submitting run's, without
-/// the Slurm and shard options (the script adds the shard and `--resume`).
-pub fn task_arguments(argv: &[OsString]) -> Vec<OsString> {
-    let mut out = Vec::new();
-    let mut skip_value = false;
-    for arg in argv {
-        if skip_value {
-            skip_value = false;
-            continue;
-        }
-        let text = arg.to_string_lossy();
-        if SUBMIT_ONLY_FLAGS.contains(&text.as_ref()) {
-            continue;
-        }
-        if SUBMIT_ONLY_WITH_VALUE.contains(&text.as_ref()) {
-            skip_value = true;
-            continue;
-        }
-        let with_value = text
-            .split_once('=')
-            .is_some_and(|(flag, _)| SUBMIT_ONLY_WITH_VALUE.contains(&flag));
-        if !with_value {
-            out.push(arg.clone());
-        }
-    }
-    out
 }
 
 /// Most array tasks without `--sets-per-task`.
@@ -107,15 +61,20 @@ fn quote(word: &str) -> String {
     format!("'{}'", word.replace('\'', r"'\''"))
 }
 
+/// The line after which the script holds the batch's description, and which ends it
+/// (the description is one line of JSON, which starts with `{`).
+const END: &str = "END_OF_BATCH";
+
 /// What the script is made of.
 #[derive(Debug)]
 pub struct Script<'a> {
     pub tasks: u64,
     pub slurm: &'a SlurmArgs,
-    /// The pgnn binary, its working folder and the task arguments (before the shard).
+    /// The pgnn binary and its working folder.
     pub exe: PathBuf,
     pub cwd: PathBuf,
-    pub args: Vec<OsString>,
+    /// What every task runs: [`BatchArgs`] as JSON.
+    pub description: String,
     pub log_dir: PathBuf,
 }
 
@@ -143,19 +102,15 @@ impl Script<'_> {
             s.push_str(&format!("#SBATCH {a}\n"));
         }
         s.push_str("# One shard of the sets per array task; the sets with a result are skipped.\n");
+        s.push_str("# The batch (system, sets, output folder, options) follows as JSON.\n");
         s.push_str("set -eu\n");
         s.push_str(&format!(
-            "exec {} batch",
-            quote(&self.exe.display().to_string())
-        ));
-        for a in &self.args {
-            s.push(' ');
-            s.push_str(&quote(&a.to_string_lossy()));
-        }
-        s.push_str(&format!(
-            " --shard \"${{SLURM_ARRAY_TASK_ID}}/{}\" --resume\n",
+            "exec {} batch task --shard \"${{SLURM_ARRAY_TASK_ID}}/{}\" --resume <<'{END}'\n",
+            quote(&self.exe.display().to_string()),
             self.tasks
         ));
+        s.push_str(&self.description);
+        s.push_str(&format!("\n{END}\n"));
         s
     }
 }
@@ -239,9 +194,9 @@ fn wait_for(job: &str) -> Result<Vec<TaskState>, Box<dyn std::error::Error>> {
     }
 }
 
-/// The `--slurm` run.
-pub fn run(args: &Args, out_dir: &Path, sets: &[Set]) -> Result<(), Box<dyn std::error::Error>> {
-    let slurm = &args.slurm;
+/// The `slurm` command.
+pub fn run(batch: &BatchArgs, slurm: &SlurmArgs, sets: &[Set]) -> Outcome {
+    let out_dir = batch.out_dir.as_path();
     let todo: Vec<&Set> = sets
         .iter()
         .filter(|s| done_before(out_dir, s).is_none())
@@ -258,7 +213,7 @@ pub fn run(args: &Args, out_dir: &Path, sets: &[Set]) -> Result<(), Box<dyn std:
         slurm,
         exe: std::env::current_exe()?,
         cwd: std::env::current_dir()?,
-        args: task_arguments(&std::env::args_os().skip(2).collect::<Vec<_>>()),
+        description: batch.to_json()?,
         log_dir: log_dir.clone(),
     };
     let text = script.text();
@@ -286,7 +241,7 @@ pub fn run(args: &Args, out_dir: &Path, sets: &[Set]) -> Result<(), Box<dyn std:
         log_dir.display()
     );
     if slurm.no_wait {
-        println!("when it is done: pgnn batch --gather {}", out_dir.display());
+        println!("when it is done: pgnn batch gather {}", out_dir.display());
         return Ok(());
     }
     let states = wait_for(&job)?;
@@ -336,7 +291,7 @@ fn finish(
     names: &[&str],
     ran: &[(&Set, u64, Option<TaskState>)],
     task_count: usize,
-) -> Result<(), Box<dyn std::error::Error>> {
+) -> Outcome {
     let dir = summaries_dir(out_dir);
     let mut reported = Vec::new();
     for (set, task, state) in ran {
@@ -394,19 +349,32 @@ fn finish(
 mod tests {
     use super::*;
 
-    fn os(v: &[&str]) -> Vec<OsString> {
-        v.iter().map(OsString::from).collect()
+    use clap::Parser;
+
+    /// `pgnn batch` as the binary parses it.
+    #[derive(Debug, Parser)]
+    struct Batch {
+        #[command(subcommand)]
+        command: super::super::Command,
+    }
+
+    fn parse_slurm(argv: &[&str]) -> (BatchArgs, SlurmArgs) {
+        let all = std::iter::once("batch").chain(argv.iter().copied());
+        match Batch::try_parse_from(all).unwrap().command {
+            super::super::Command::Slurm(c) => (c.batch, c.slurm),
+            other => panic!("{other:?}"),
+        }
     }
 
     #[test]
-    fn tasks_get_the_arguments_without_the_slurm_ones() {
-        let argv = os(&[
+    fn every_option_of_the_batch_reaches_the_tasks_and_no_slurm_one() {
+        let (batch, slurm) = parse_slurm(&[
+            "slurm",
             "sys.ssp",
             "--sets",
             "s.csv",
             "--out-dir",
             "out",
-            "--slurm",
             "--partition",
             "p",
             "--max-parallel=2",
@@ -418,65 +386,110 @@ mod tests {
             "--dry-run",
             "--sets-per-task",
             "4",
-            "--summary",
-            "a.y:final",
-            "--shard",
-            "1/2",
             "--no-wait",
-            "--resume",
+            "--summary",
+            "a.y:final,rms",
+            "--summary",
+            "b.e:maxabs",
+            "--no-traces",
+            "--timeout",
+            "2.5",
+            "--jobs",
+            "3",
             "--step",
             "0.01",
+            "--start-time",
+            "0.5",
+            "--stop-time",
+            "2",
+            "--algorithm",
+            "jacobi",
+            "--parallel",
+            "--set",
+            "a.label=it's",
+            "--record",
+            "a.y",
+            "--decimation",
+            "3",
+            "--fmu-log",
+            "--lenient",
+            "--allow-outside-paths",
+            "--max-unpacked-size",
+            "2G",
+            "--max-entries",
+            "7",
+            "--max-ratio",
+            "9",
+            "--max-text-size",
+            "1K",
         ]);
-        assert_eq!(
-            task_arguments(&argv),
-            os(&[
-                "sys.ssp",
-                "--sets",
-                "s.csv",
-                "--out-dir",
-                "out",
-                "--summary",
-                "a.y:final",
-                "--step",
-                "0.01"
-            ])
-        );
+        assert_eq!(slurm.sbatch_arg, ["--mem=1G", "--exclusive"]);
+        let json = batch.to_json().unwrap();
+        let task: BatchArgs = serde_json::from_str(&json).unwrap();
+        assert_eq!(format!("{task:?}"), format!("{batch:?}"));
+        assert!(json.contains(r#""summary":["a.y:final,rms","b.e:maxabs"]"#), "{json}");
+        assert!(json.contains(r#""algorithm":"jacobi""#), "{json}");
+        for slurm_only in ["partition", "sbatch", "dry_run", "no_wait", "sets_per_task"] {
+            assert!(!json.contains(slurm_only), "{slurm_only} in {json}");
+        }
+        // The defaults go as they are, too.
+        let (plain, _) = parse_slurm(&["slurm", "sys.ssp", "--sets", "s.csv", "--out-dir", "o"]);
+        let task: BatchArgs = serde_json::from_str(&plain.to_json().unwrap()).unwrap();
+        assert_eq!(format!("{task:?}"), format!("{plain:?}"));
     }
 
     #[test]
     fn the_script_runs_one_shard_per_task() {
-        let slurm = SlurmArgs {
-            slurm: true,
-            partition: Some("debug".into()),
-            max_parallel: Some(2),
-            time: Some("00:05:00".into()),
-            sbatch_arg: vec!["--mem=1G".into()],
-            dry_run: true,
-            no_wait: false,
-            sets_per_task: Some(4),
-        };
+        let (batch, slurm) = parse_slurm(&[
+            "slurm",
+            "sys.ssp",
+            "--sets",
+            "s.csv",
+            "--out-dir",
+            "out",
+            "--set",
+            "a.label=it's",
+            "--partition",
+            "debug",
+            "--max-parallel",
+            "2",
+            "--time",
+            "00:05:00",
+            "--sbatch-arg=--mem=1G",
+        ]);
+        let description = batch.to_json().unwrap();
         let script = Script {
             tasks: 4,
             slurm: &slurm,
             exe: "/opt/pgnn/bin/pgnn".into(),
             cwd: "/shared/study".into(),
-            args: os(&["sys.ssp", "--set", "a.label=it's"]),
+            description: description.clone(),
             log_dir: "/shared/study/out/slurm".into(),
         };
+        let text = script.text();
         assert_eq!(
-            script.text(),
-            "#!/bin/bash\n\
-             #SBATCH --job-name=pgnn-batch\n\
-             #SBATCH --array=1-4%2\n\
-             #SBATCH --output=/shared/study/out/slurm/task-%a.log\n\
-             #SBATCH --chdir=/shared/study\n\
-             #SBATCH --partition=debug\n\
-             #SBATCH --time=00:05:00\n\
-             #SBATCH --mem=1G\n\
-             # One shard of the sets per array task; the sets with a result are skipped.\n\
-             set -eu\n\
-             exec '/opt/pgnn/bin/pgnn' batch 'sys.ssp' '--set' 'a.label=it'\\''s' --shard \"${SLURM_ARRAY_TASK_ID}/4\" --resume\n"
+            text,
+            format!(
+                "#!/bin/bash\n\
+                 #SBATCH --job-name=pgnn-batch\n\
+                 #SBATCH --array=1-4%2\n\
+                 #SBATCH --output=/shared/study/out/slurm/task-%a.log\n\
+                 #SBATCH --chdir=/shared/study\n\
+                 #SBATCH --partition=debug\n\
+                 #SBATCH --time=00:05:00\n\
+                 #SBATCH --mem=1G\n\
+                 # One shard of the sets per array task; the sets with a result are skipped.\n\
+                 # The batch (system, sets, output folder, options) follows as JSON.\n\
+                 set -eu\n\
+                 exec '/opt/pgnn/bin/pgnn' batch task --shard \"${{SLURM_ARRAY_TASK_ID}}/4\" --resume <<'END_OF_BATCH'\n\
+                 {description}\n\
+                 END_OF_BATCH\n"
+            )
         );
+        // One line of JSON, which no shell expands (the quoted delimiter) and which
+        // cannot end the here-document early.
+        assert!(!description.contains('\n') && description.starts_with('{'));
+        assert!(description.contains(r#""sets":["a.label=it's"]"#), "{description}");
     }
 
     #[test]

@@ -89,6 +89,28 @@ impl std::str::FromStr for SummarySpec {
     }
 }
 
+impl std::fmt::Display for SummarySpec {
+    /// As the command line spells it: `variable:reduction,reduction`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let names: Vec<&str> = self.reductions.iter().map(|r| r.name()).collect();
+        write!(f, "{}:{}", self.variable, names.join(","))
+    }
+}
+
+impl Serialize for SummarySpec {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_str(self)
+    }
+}
+
+impl<'de> Deserialize<'de> for SummarySpec {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        String::deserialize(d)?
+            .parse()
+            .map_err(serde::de::Error::custom)
+    }
+}
+
 /// The running sums of one variable.
 #[derive(Debug, Clone, Copy)]
 struct Accumulator {
