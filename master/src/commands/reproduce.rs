@@ -10,38 +10,16 @@ use pgnn_physics::params::PlantParams;
 use pgnn_study::extrapolation::Extrapolation;
 use pgnn_study::{Simulation, StudyConfig};
 
+use super::study::StudyOptions;
+
 /// Arguments of `pgnn reproduce`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
     /// Output folder (report.md, results.json, models/, fmus/, figures).
     #[arg(long, default_value = "out/reproduce")]
     pub out: PathBuf,
-    /// Restarts per network configuration (the paper: 50).
-    #[arg(long)]
-    pub restarts: Option<usize>,
-    /// Quick run: 5 restarts per configuration (unless --restarts is given).
-    #[arg(long)]
-    pub quick: bool,
-    /// Dither seed of the identification experiment.
-    #[arg(long, default_value_t = 0)]
-    pub seed: u64,
-    /// Seed of the networks' initial weights.
-    #[arg(long, default_value_t = 1)]
-    pub train_seed: u64,
-    /// Repeat the study for K pairs of seeds (--seed + i, --train-seed + i), each into
-    /// OUT/seeds-<seed>-<train seed>/, and write how often each claim holds to
-    /// OUT/seeds.md and seeds.json.
-    #[arg(long, value_name = "K", value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..=1000))]
-    pub seeds: Option<usize>,
-    /// Add the regularized and orthogonal-projection PGNN-II (pgnn2r-*, pgnn2o-*), the
-    /// parameter drift and the stability certificates to the tables (beyond the paper).
-    #[arg(long)]
-    pub extended: bool,
-    /// Also train PGNN-I and PGNN-II with the stability certificate imposed (pgnn1c-*,
-    /// pgnn2c-*: after every trainlm step the weights are projected onto a Lipschitz bound
-    /// in u(t-1) of at most 0.99, SPEC 6c), beside the others (beyond the paper).
-    #[arg(long)]
-    pub certify: bool,
+    #[command(flatten)]
+    pub study: StudyOptions,
     /// Add the x rows (pgnn1x-*, pgnn2x-*, mass-x, friction-x; beyond the paper): identified
     /// over the envelope the study declares for the paper's motor (0.25 m/s, 20 m/s^2, the
     /// 0.05 m stroke) and trained with physics compliance on its grid; their claims beside
@@ -92,23 +70,13 @@ pub fn config(args: &Args) -> Result<StudyConfig, String> {
         }
         simulation
     };
-    let config = StudyConfig {
-        experiment: ExperimentConfig::paper(args.seed),
-        restarts: super::study::restarts(args.restarts, args.quick),
-        train_seed: args.train_seed,
-        quick: args.quick,
+    let config = args.study.rows(StudyConfig {
+        experiment: ExperimentConfig::paper(args.study.seed),
+        restarts: args.study.restarts(),
+        train_seed: args.study.train_seed,
+        quick: args.study.quick,
         ..StudyConfig::paper(&args.out, simulation)
-    };
-    let config = if args.extended {
-        config.extended()
-    } else {
-        config
-    };
-    let config = if args.certify {
-        config.certified()
-    } else {
-        config
-    };
+    });
     if let Some(k) = args.pair_penalty {
         if !(args.extrapolation && k >= 0.0 && k.is_finite()) {
             return Err(format!(
@@ -129,6 +97,6 @@ pub fn config(args: &Args) -> Result<StudyConfig, String> {
 }
 
 /// Runs the subcommand: `pgnn study` on `ClmPlant.fmu` with the paper's settings.
-pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
-    super::study::execute(&config(args)?, args.seeds)
+pub fn run(args: &Args) -> super::Outcome {
+    super::study::execute(&config(args)?, args.study.seeds)
 }

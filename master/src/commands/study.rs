@@ -13,6 +13,7 @@ use pgnn_study::extrapolation::{Extrapolation, Gamma};
 use pgnn_study::seeds::{SeedPair, render, run_seeds};
 use pgnn_study::{Simulation, StudyConfig, StudyOutcome};
 
+use super::Outcome;
 use super::bars::Bars;
 use super::options::{DEFAULT_CONTROLLER, FeedbackArgs, PortArgs, require_file};
 use super::train_compliance::EnvelopeArgs;
@@ -27,6 +28,34 @@ pub struct Args {
     pub ports: PortArgs,
     #[command(flatten)]
     pub feedback: FeedbackArgs,
+    #[command(flatten)]
+    pub study: StudyOptions,
+    /// Add the x rows (pgnn1x-*, pgnn2x-*, mass-x, friction-x): identified over the
+    /// operating envelope (--envelope-velocity, --envelope-acceleration, optionally
+    /// --envelope-position; default the identification motion's stroke) and trained with
+    /// physics compliance on its grid (docs/extrapolation.md).
+    #[arg(long)]
+    pub extrapolation: bool,
+    /// With --extrapolation: gamma_ZE of the x rows' physics compliance, a number >= 0 (0:
+    /// envelope identification alone) or `auto`, the default (per configuration the best of
+    /// 0.01, 0.1 and 1 by the closed-loop score over the envelope's motions).
+    #[arg(long, default_value = "auto", allow_negative_numbers = true)]
+    pub compliance_envelope: String,
+    /// With --extrapolation: the operating envelope.
+    #[command(flatten)]
+    pub envelope: EnvelopeArgs,
+    /// The controller FMU (from `cargo xtask fmu`).
+    #[arg(long, default_value = DEFAULT_CONTROLLER)]
+    pub controller: PathBuf,
+    /// Output folder (report.md, results.json, models/, fmus/, figures).
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+/// The options `pgnn study` and `pgnn reproduce` share: restarts, seeds, and the rows
+/// beyond the paper.
+#[derive(Debug, clap::Args)]
+pub struct StudyOptions {
     /// Quick run: 5 restarts per configuration (unless --restarts is given).
     #[arg(long)]
     pub quick: bool,
@@ -50,38 +79,34 @@ pub struct Args {
     pub extended: bool,
     /// Also train PGNN-I and PGNN-II with the stability certificate imposed (pgnn1c-*,
     /// pgnn2c-*: after every trainlm step the weights are projected onto a Lipschitz bound
-    /// in u(t-1) of at most 0.99, SPEC 6c), beside the others (beyond the paper).
+    /// in u(t-1) of at most 0.99), beside the others (beyond the paper).
     #[arg(long)]
     pub certify: bool,
-    /// Add the x rows (pgnn1x-*, pgnn2x-*, mass-x, friction-x): identified over the
-    /// operating envelope (--envelope-velocity, --envelope-acceleration, optionally
-    /// --envelope-position; default the identification motion's stroke) and trained with
-    /// physics compliance on its grid (docs/extrapolation.md).
-    #[arg(long)]
-    pub extrapolation: bool,
-    /// With --extrapolation: gamma_ZE of the x rows' physics compliance, a number >= 0 (0:
-    /// envelope identification alone) or `auto`, the default (per configuration the best of
-    /// 0.01, 0.1 and 1 by the closed-loop score over the envelope's motions).
-    #[arg(long, default_value = "auto", allow_negative_numbers = true)]
-    pub compliance_envelope: String,
-    /// With --extrapolation: the operating envelope.
-    #[command(flatten)]
-    pub envelope: EnvelopeArgs,
-    /// The controller FMU (from `cargo xtask fmu`).
-    #[arg(long, default_value = DEFAULT_CONTROLLER)]
-    pub controller: PathBuf,
-    /// Output folder (report.md, results.json, models/, fmus/, figures).
-    #[arg(long)]
-    pub out: PathBuf,
 }
 
-/// Restarts: `--restarts`, else 5 for `--quick`, else the paper's 50.
-pub fn restarts(restarts: Option<usize>, quick: bool) -> usize {
-    restarts.unwrap_or(if quick {
-        StudyConfig::QUICK_RESTARTS
-    } else {
-        StudyConfig::PAPER_RESTARTS
-    })
+impl StudyOptions {
+    /// Restarts: `--restarts`, else 5 for `--quick`, else the paper's 50.
+    pub fn restarts(&self) -> usize {
+        self.restarts.unwrap_or(if self.quick {
+            StudyConfig::QUICK_RESTARTS
+        } else {
+            StudyConfig::PAPER_RESTARTS
+        })
+    }
+
+    /// `config` with the rows of `--extended` and `--certify`, as asked.
+    pub fn rows(&self, config: StudyConfig) -> StudyConfig {
+        let config = if self.extended {
+            config.extended()
+        } else {
+            config
+        };
+        if self.certify {
+            config.certified()
+        } else {
+            config
+        }
+    }
 }
 
 /// The study's settings from the arguments.
@@ -99,12 +124,12 @@ pub fn config(args: &Args) -> Result<StudyConfig, Box<dyn std::error::Error>> {
         controller: args.controller.clone(),
         topology: ports.topology,
     };
-    let base = StudyConfig::plant(&args.out, simulation, feedback);
-    let base = if args.extended { base.extended() } else { base };
-    let base = if args.certify { base.certified() } else { base };
+    let base = args
+        .study
+        .rows(StudyConfig::plant(&args.out, simulation, feedback));
     let experiment = ExperimentConfig {
         feedback,
-        ..ExperimentConfig::paper(args.seed)
+        ..ExperimentConfig::paper(args.study.seed)
     };
     let distance = experiment.cycle()?.motion().distance();
     let base = match args
@@ -119,9 +144,9 @@ pub fn config(args: &Args) -> Result<StudyConfig, Box<dyn std::error::Error>> {
     };
     Ok(StudyConfig {
         experiment,
-        restarts: restarts(args.restarts, args.quick),
-        train_seed: args.train_seed,
-        quick: args.quick,
+        restarts: args.study.restarts(),
+        train_seed: args.study.train_seed,
+        quick: args.study.quick,
         paper_plant: ports.true_params.is_some(),
         ideal: ports.true_params,
         ..base
@@ -143,10 +168,7 @@ pub fn gamma(text: &str) -> Result<Gamma, String> {
 
 /// Runs the study `config` with progress bars, then prints Tables II and III and the
 /// claims; with `seeds`, once per seed pair, then how often each claim held.
-pub fn execute(
-    config: &StudyConfig,
-    seeds: Option<usize>,
-) -> Result<(), Box<dyn std::error::Error>> {
+pub fn execute(config: &StudyConfig, seeds: Option<usize>) -> Outcome {
     let Some(k) = seeds else {
         let outcome = pgnn_study::run(config, &Bars::new())?;
         for w in &outcome.warnings {
@@ -178,8 +200,8 @@ studies in {}/seeds-*/, summary in seeds.md and seeds.json",
 }
 
 /// Runs the subcommand.
-pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
-    execute(&config(args)?, args.seeds)
+pub fn run(args: &Args) -> Outcome {
+    execute(&config(args)?, args.study.seeds)
 }
 
 fn print_claims(claims: &[Claim], with_detail: bool) {

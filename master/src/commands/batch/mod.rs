@@ -99,7 +99,10 @@ pub struct BatchArgs {
     /// has on its node).
     #[arg(long, value_parser = clap::value_parser!(u16).range(1..))]
     pub jobs: Option<u16>,
-    #[command(flatten, next_help_heading = "Simulation options (as for pgnn simulate)")]
+    #[command(
+        flatten,
+        next_help_heading = "Simulation options (as for pgnn simulate)"
+    )]
     pub run: RunArgs,
 }
 

@@ -427,7 +427,10 @@ mod tests {
         let json = batch.to_json().unwrap();
         let task: BatchArgs = serde_json::from_str(&json).unwrap();
         assert_eq!(format!("{task:?}"), format!("{batch:?}"));
-        assert!(json.contains(r#""summary":["a.y:final,rms","b.e:maxabs"]"#), "{json}");
+        assert!(
+            json.contains(r#""summary":["a.y:final,rms","b.e:maxabs"]"#),
+            "{json}"
+        );
         assert!(json.contains(r#""algorithm":"jacobi""#), "{json}");
         for slurm_only in ["partition", "sbatch", "dry_run", "no_wait", "sets_per_task"] {
             assert!(!json.contains(slurm_only), "{slurm_only} in {json}");
@@ -489,7 +492,10 @@ mod tests {
         // One line of JSON, which no shell expands (the quoted delimiter) and which
         // cannot end the here-document early.
         assert!(!description.contains('\n') && description.starts_with('{'));
-        assert!(description.contains(r#""sets":["a.label=it's"]"#), "{description}");
+        assert!(
+            description.contains(r#""sets":["a.label=it's"]"#),
+            "{description}"
+        );
     }
 
     #[test]
