@@ -5,12 +5,12 @@
 # friction (75 co-simulations of ClmLoop.ssp on the nominal motion), reduced to the
 # tracking error's MAE and largest |e| while they run, and the MAE drawn as a heat map.
 # Needs `cargo xtask fmu` and `cargo build --release -p pgnn-master`.
-# Add --slurm --partition P --sets-per-task 8 to the batch line to run it on a cluster.
+# For a cluster: `batch slurm --partition P --sets-per-task 8` in place of `batch run`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/bandwidth_ripple}
-./target/release/pgnn batch target/fmu/ClmLoop.ssp --sets examples/bandwidth_ripple_sets.csv \
+./target/release/pgnn batch run target/fmu/ClmLoop.ssp --sets examples/bandwidth_ripple_sets.csv \
     --out-dir "$out" --no-traces --summary controller.e:mae,maxabs,rms
-./target/release/pgnn batch --plot "$out/summary.csv" --x controller.fb_bandwidth \
+./target/release/pgnn batch plot "$out/summary.csv" --x controller.fb_bandwidth \
     --y plant.ripple_a1 --value controller.e:mae --facet controller.feedforward \
-    --value-scale 1e6 --value-label "MAE [um]" --log-color --plot-out "$out/heatmap.png"
+    --value-scale 1e6 --value-label "MAE [um]" --log-color --out "$out/heatmap.png"
