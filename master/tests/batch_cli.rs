@@ -300,3 +300,121 @@ fn no_traces_keeps_only_the_summaries() {
     assert_eq!(rows[0]["status"], "failed");
     assert!(rows[0]["reason"].contains("nope"), "{:?}", rows[0]);
 }
+
+#[test]
+fn each_batch_subcommand_has_its_help() {
+    for sub in ["run", "slurm", "gather", "plot"] {
+        let o = common::pgnn(&["batch", sub, "--help"]);
+        let stdout = String::from_utf8_lossy(&o.stdout);
+        assert!(
+            o.status.success(),
+            "{sub}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        assert!(
+            stdout.contains(&format!("Usage: pgnn batch {sub} ")),
+            "{sub}: {stdout}"
+        );
+    }
+    let o = common::pgnn(&["batch", "--help"]);
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    for sub in ["run", "slurm", "gather", "plot"] {
+        assert!(stdout.contains(&format!("  {sub} ")), "{stdout}");
+    }
+    // The processes the batch starts are not for the user.
+    assert!(
+        !stdout.contains("  task ") && !stdout.contains("  one-set "),
+        "{stdout}"
+    );
+}
+
+/// What a Slurm array task runs, without Slurm: the dry run's script holds the batch as
+/// JSON, and `pgnn batch task` given it on stdin runs its shard as `batch run --shard`
+/// would.
+#[test]
+fn the_slurm_script_carries_the_batch_to_its_tasks() {
+    let dir = tempfile::tempdir().unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let ssp = chain_ssp(dir.path());
+    let sets = dir.path().join("sets.csv");
+    std::fs::write(&sets, "name,src.u\na,1\nb,2\nc,3\n").unwrap();
+    let out = dir.path().join("out");
+    let o = pgnn_in(
+        tmp.path(),
+        &[
+            "batch",
+            "slurm",
+            s(&ssp),
+            "--sets",
+            s(&sets),
+            "--out-dir",
+            s(&out),
+            "--step",
+            "0.01",
+            "--no-traces",
+            "--summary",
+            "src.y:final",
+            "--partition",
+            "debug",
+            "--sets-per-task",
+            "2",
+            "--dry-run",
+        ],
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let script = String::from_utf8_lossy(&o.stdout).into_owned();
+    assert!(!out.exists(), "a dry run writes nothing");
+    assert!(script.contains("#SBATCH --array=1-2\n"), "{script}");
+    let (head, rest) = script
+        .split_once("<<'END_OF_BATCH'\n")
+        .unwrap_or_else(|| panic!("{script}"));
+    assert!(
+        head.ends_with("batch task --shard \"${SLURM_ARRAY_TASK_ID}/2\" --resume "),
+        "{head}"
+    );
+    let (json, tail) = rest.split_once('\n').unwrap();
+    assert_eq!(tail, "END_OF_BATCH\n");
+    assert!(!json.contains("partition"), "{json}");
+    for shard in ["1/2", "2/2"] {
+        let mut task = std::process::Command::new(env!("CARGO_BIN_EXE_pgnn"))
+            .env("TMPDIR", tmp.path())
+            .args(["batch", "task", "--shard", shard, "--resume"])
+            .stdin(std::process::Stdio::piped())
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        use std::io::Write;
+        task.stdin
+            .take()
+            .unwrap()
+            .write_all(json.as_bytes())
+            .unwrap();
+        let o = task.wait_with_output().unwrap();
+        let stdout = String::from_utf8_lossy(&o.stdout);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        assert!(stdout.contains(&format!("shard {shard}: ")), "{stdout}");
+    }
+    let o = pgnn_in(tmp.path(), &["batch", "gather", s(&out)]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let rows = table(&out.join("summary.csv"));
+    assert_eq!(rows.len(), 3);
+    assert!(rows.iter().all(|r| r["status"] == "ok"), "{rows:?}");
+    // --no-traces and --summary reached the tasks.
+    assert_eq!(names(&out), ["summaries", "summary.csv"]);
+    let exact = 3.0 * (1.0 - (-10.0f64).exp());
+    assert!((rows[2]["src.y:final"].parse::<f64>().unwrap() - exact).abs() < 1e-12);
+
+    // A task given no description says so.
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_pgnn"))
+        .args(["batch", "task", "--shard", "1/1"])
+        .stdin(std::process::Stdio::null())
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("the batch description on stdin (JSON)"),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+}
