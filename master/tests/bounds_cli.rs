@@ -1,6 +1,7 @@
-//! Bounds on what a user value may size (issue 12, "panics and wrapping arithmetic",
-//! "hangs"): out-of-range arguments are the argument parser's errors (exit 2) before any
-//! work, and training data no solver can converge on is an error (exit 1), not a hang.
+//! Bounds on what a user value may size (docs/hostile_input.md, "Bounds": no panics,
+//! wrapping arithmetic or hangs): out-of-range arguments are the argument parser's
+//! errors (exit 2) before any work, and training data no solver can converge on is an
+//! error (exit 1), not a hang.
 
 use std::path::Path;
 use std::process::{Command, Output, Stdio};

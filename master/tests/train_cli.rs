@@ -53,7 +53,7 @@ fn identify_then_train_every_kind() {
         );
         let m = pgnn_models::FeedforwardModel::read(&model).unwrap();
         assert_eq!(m.kind(), kind);
-        // The stability certificate (SPEC 6c) of the model written, as stored in it.
+        // The stability certificate of the model written, as stored in it.
         let c = m.certificate();
         assert!(
             stdout.contains(&format!("certificate: L = {:.4}", c.lipschitz_u_prev)),

@@ -54,7 +54,8 @@ pub struct Args {
     /// Regularization of PGNN-II.
     #[command(flatten)]
     pub regularization: RegularizationArgs,
-    /// Impose the stability certificate (SPEC 6c): after every step the weights are
+    /// Impose the stability certificate (docs/training.md, "Stability certificate of the
+    /// recursion"): after every step the weights are
     /// projected onto a Lipschitz bound in u(t-1) of at most 0.99, so that the recursion
     /// is a contraction (the paper's -u(t-1) has bound 1: this gives up that form).
     #[arg(long)]
@@ -291,7 +292,7 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     if let (Some(plant), Some(selection)) = (&plant, &selection) {
         print!("{}", plant.describe(selection, args.verbose));
     }
-    // SPEC 6c: whether the model's recursion on its own u(t-1) is proven stable.
+    // The stability certificate: whether the model's recursion on its own u(t-1) is proven stable.
     println!("certificate: {}", model.certificate().describe());
     println!("model -> {}", args.out.display());
     Ok(())

@@ -1,4 +1,5 @@
-//! `pgnn train`'s regularization options (issue 14; SPEC 6a, 6b): `--regularization
+//! `pgnn train`'s regularization options (docs/training.md, "Regularized and
+//! orthogonal-projection PGNN-II"): `--regularization
 //! physics [--lambda X | --lambda auto] [--lcurve FILE.csv]` and `--regularization
 //! orthogonal [--beta X]`, for PGNN-II; and what the command prints about them.
 
@@ -13,8 +14,8 @@ use pgnn_training::{LCurve, Lambda, Regularization};
 #[derive(Debug, clap::Args)]
 pub struct RegularizationArgs {
     /// PGNN-II only: none (the paper's training), physics (weights towards the friction
-    /// compensator's, network weights towards zero; SPEC 6a) or orthogonal (the network's
-    /// output kept out of the physics regressor's span; SPEC 6b).
+    /// compensator's, network weights towards zero) or orthogonal (the network's
+    /// output kept out of the physics regressor's span).
     #[arg(long, default_value = "none")]
     pub regularization: String,
     /// With `--regularization physics`: the weight lambda (a number >= 0) or `auto`, the

@@ -1,4 +1,5 @@
-//! `pgnn train --plant PLANT.fmu` (issue 14, SPEC 6): the closed-loop selection of the
+//! `pgnn train --plant PLANT.fmu` (docs/training.md, "Models, solver, restarts and
+//! selection"): the closed-loop selection of the
 //! study for one configuration. The candidates that pass the guard run as the feedforward
 //! of the packaged controller FMU on the user's plant FMU, in closed loop on the
 //! identification reference (one back-and-forth motion, no dither), and the restart that
