@@ -30,6 +30,7 @@ pub mod isolate;
 pub mod observer;
 pub mod result_file;
 pub mod sets;
+pub mod signal;
 pub mod simulate;
 pub mod single_fmu;
 pub mod slave;
@@ -40,6 +41,7 @@ pub mod value;
 
 pub use error::{Crash, Error, FmuLog, InstanceError, Result};
 pub use model_description::{Causality, Variability};
+pub use signal::signal_name;
 pub use slave::{Slave, StepOutcome, ValueRef, VariableInfo};
 /// The archive and input policy the master applies (its limits are the CLI's flags).
 pub use untrusted_input;

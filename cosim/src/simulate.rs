@@ -89,16 +89,6 @@ pub fn all_outputs(system: &System) -> Vec<VarRef> {
     out
 }
 
-/// The name of a signal number, for messages.
-pub fn signal_name(signal: usize) -> &'static str {
-    match signal {
-        1 => "SIGHUP",
-        2 => "SIGINT",
-        15 => "SIGTERM",
-        _ => "a signal",
-    }
-}
-
 /// Ends the run at the first communication point after the flag is set; observed after
 /// the CSV, so the row of that point is recorded whole first.
 struct Interrupt<'a>(&'a AtomicUsize);
@@ -108,7 +98,10 @@ impl Observer for Interrupt<'_> {
         match self.0.load(Ordering::Relaxed) {
             0 => Ok(()),
             signal => Err(Error::Interrupted {
-                signal: signal_name(signal),
+                signal: i32::try_from(signal)
+                    .ok()
+                    .and_then(crate::signal_name)
+                    .unwrap_or("a signal"),
             }),
         }
     }
