@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The feedback-bandwidth sweep of the README: the controller FMU's feedback bandwidth
+# The feedback-bandwidth sweep of docs/batch.md: the controller FMU's feedback bandwidth
 # (its gain set to m (2 pi fb)^2 / 3 for the nominal 19.96 kg, so the crossover is at fb)
 # against the plant's force-ripple amplitude, for the feedforward kinds none, mass and
 # friction (75 co-simulations of ClmLoop.ssp on the nominal motion), reduced to the

@@ -1,7 +1,7 @@
 //! The sets file of `pgnn batch`: one parameter set per row, named by its `name` column
 //! (or `set-<row>`); each name is a result file, so names must be usable and unique.
 //!
-//! The file comes from someone else (issue 12): [`read_sets`] reads it only if it is a
+//! The file comes from someone else (docs/hostile_input.md): [`read_sets`] reads it only if it is a
 //! regular file within the text-size limit (a FIFO would block, a device or a huge file
 //! would exhaust the memory), and [`parse_sets`] (the fuzz target's entry) bounds the
 //! number of sets, columns and values ([`MAX_SETS`], [`MAX_COLUMNS`], [`MAX_VALUES`]):

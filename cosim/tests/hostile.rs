@@ -1,4 +1,4 @@
-//! Hostile and careless FMUs and SSPs (issue 12, "archive escape", "crash on a crafted
+//! Hostile and careless FMUs and SSPs (docs/hostile_input.md: "archive escape", "crash on a crafted
 //! size", "unbounded reads", "accepted nonsense"): each is refused with an error that
 //! names the problem, before anything outside the archive or folder is read or loaded.
 //! A sentinel file outside holds a secret that would appear in a message if it were read,

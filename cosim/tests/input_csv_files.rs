@@ -1,4 +1,4 @@
-//! The input CSV of `pgnn simulate --input` is a file from someone else (issue 12): a FIFO
+//! The input CSV of `pgnn simulate --input` is a file from someone else (docs/hostile_input.md): a FIFO
 //! is refused without blocking, a file past the text-size limit before it is read, and a
 //! sound one still reads.
 

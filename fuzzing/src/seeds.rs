@@ -156,7 +156,7 @@ pub fn all(scratch: &Path) -> Vec<(&'static str, String, Vec<u8>)> {
         b"time,r_next\n0.0,0.0\n0.0001,1e-6\n0.0002,4e-6\n".to_vec(),
     );
 
-    // The sweep of the README's batch example, and a small file with the default names.
+    // The sweep of the batch example (docs/batch.md), and a small file with the default names.
     add(
         "batch_sets",
         "bandwidth_ripple_sets.csv",

@@ -17,7 +17,7 @@
 //! newton at a magnet pitch of [`params::Ripple::DEFAULT_PERIOD`] metre. The paper's model has a
 //! ripple of unpublished size; under the 5 Hz feedback a 1 N ripple alone leaves tens
 //! of micrometres of tracking error, so the paper's "< 10 um" implies a ripple of order
-//! 0.1 N (see the README for the measurements behind the choice).
+//! 0.1 N (see docs/deviations.md for the measurements behind the choice).
 
 pub mod closed_loop;
 pub mod controller;

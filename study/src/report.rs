@@ -199,7 +199,12 @@ pub fn render(r: &ReportInput<'_>) -> String {
             if t.guard_changed { "yes" } else { "no" }
         );
     }
-    let _ = writeln!(s, "\n## Timings\n\n| part | wall time [s] |\n|---|---:|");
+    let _ = writeln!(
+        s,
+        "\n## Timings\n\nOn {} threads of {}.\n\n| part | wall time [s] |\n|---|---:|",
+        rayon::current_num_threads(),
+        pgnn_training::kernel::describe()
+    );
     for (part, secs) in r.timings {
         let _ = writeln!(s, "| {part} | {secs:.2} |");
     }

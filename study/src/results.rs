@@ -82,7 +82,7 @@ pub struct StudyResults {
     /// Per regularized configuration, its L-curve and the lambda chosen (extended study).
     #[serde(skip_serializing_if = "BTreeMap::is_empty")]
     pub lcurves: BTreeMap<String, LCurve>,
-    /// The stability certificate of every model's recursion (SPEC 6c; extended study).
+    /// The stability certificate of every model's recursion (after Bolderman et al. 2023; extended study).
     #[serde(skip_serializing_if = "BTreeMap::is_empty")]
     pub certificates: BTreeMap<String, Certificate>,
     /// The physics-layer parameters of every PGNN-II beside the true and least-squares

@@ -122,6 +122,15 @@ fn one_configuration_in_process_writes_everything_and_reports_progress() {
         "{report}"
     );
     assert!(report.contains("| pgnn2-n2-tanh | 1 |"), "{report}");
+    // The timings name the machine and the kernels' instruction set they were taken on.
+    let isa = pgnn_training::isa::current().name();
+    assert!(
+        report.contains(&format!(
+            "threads of {}, {isa} (J'J tile",
+            pgnn_training::isa::cpu()
+        )),
+        "{report}"
+    );
     let data = pgnn_plant_loop::io_csv::read(&dir.path().join("identification.csv")).unwrap();
     assert_eq!(
         data.u.len() as u64,

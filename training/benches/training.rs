@@ -1,9 +1,9 @@
-//! The training benchmark (issues 5 and 13): one trainlm epoch of PGNN-II (n = 2, tanh) on
+//! The training benchmark: one trainlm epoch of PGNN-II (n = 2, tanh) on
 //! the full training split, on all cores and on one thread, beside a vectorized numpy
 //! implementation of the same epoch on the same data in the same run (`trainlm_numpy.py`,
 //! which checks that its `J'J`, `J'r` and sums of squares equal these), and the wall
 //! time of the paper's 50 restarts. Prints `TABLE | figure | now | target | met|missed`
-//! lines for issue 13's table.
+//! lines for the performance table (docs/benchmarks.md).
 //!
 //! One epoch = `normal_equations` (Jacobian, `J'J`, `J'r`, `r'r`) + one trial step
 //! (Cholesky solve of `(J'J + mu I) dp = -J'r`, the trial sum of squares) + the
@@ -37,7 +37,7 @@ use pgnn_training::train::{TrainConfig, train};
 const REPEATS: usize = 50;
 /// trainlm's initial mu.
 const MU: f64 = 1e-3;
-/// Targets of issue 13.
+/// Targets of the performance table (docs/benchmarks.md).
 const SPEEDUP_TARGET: f64 = 10.0;
 const RESTARTS_TARGET_S: f64 = 4.0;
 

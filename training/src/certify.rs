@@ -1,5 +1,5 @@
-//! `pgnn train --certify`: training with the stability certificate imposed (SPEC 6c,
-//! issue 14 item 4). After every trainlm step (and on the initial weights) the weights
+//! `pgnn train --certify`: training with the stability certificate imposed (after Bolderman
+//! et al. 2023). After every trainlm step (and on the initial weights) the weights
 //! are projected onto `L <= max` by scaling the weights through which `u(t-1)` enters
 //! ([`Network::scale_u_prev_weights`]), which scales the bound by the same factor; the
 //! step is then accepted only if the projected weights lower the error, as trainlm's

@@ -1,5 +1,5 @@
 //! PGNN-II split into its physics part and its network part, in the normalized coordinates
-//! it is trained in (SPEC 6a/6b: `u_hat = NN(x; theta_NN) + theta_phy' x_phy`).
+//! it is trained in (Bolderman et al. 2022, Kon et al. 2022: `u_hat = NN(x; theta_NN) + theta_phy' x_phy`).
 //!
 //! The network computes `un = W2 h + b2 + Wp xn` with `xn_i = (x_i - c_i)/g_i` and
 //! `u = g_u un + c_u`. Written in physical units this is

@@ -1,4 +1,4 @@
-//! The L-curve's `lambda`s and its corner (SPEC 6a).
+//! The L-curve's `lambda`s and its corner (Bolderman et al. 2022).
 
 use crate::regularization::{LCURVE_MAX, LCURVE_MIN, LCURVE_POINTS, LCurvePoint};
 

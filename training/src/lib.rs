@@ -1,7 +1,7 @@
 //! Training of the learned feedforwards (docs/paper.md §5): the identification data turned into
 //! series-parallel regression data, Levenberg-Marquardt as MATLAB's `trainlm`, seeded
 //! restarts across all cores, and a selection that guards against networks that
-//! misbehave where the data are thin. Beyond the paper (issue 14, SPEC 6a/6b): PGNN-II
+//! misbehave where the data are thin. Beyond the paper (Bolderman et al. 2022, Kon et al. 2022): PGNN-II
 //! regularized towards its physics, or with the network kept out of the physics' span.
 
 pub mod augmented;

@@ -1,4 +1,4 @@
-//! The orthogonal-projection PGNN of Kon et al. 2022 (SPEC 6b) as extra least-squares
+//! The orthogonal-projection PGNN of Kon et al. 2022 as extra least-squares
 //! residuals.
 //!
 //! Stack the physics regressor over the training data, `Phi` (N x n_phy: the eight
@@ -90,7 +90,7 @@ impl PhysicsBasis {
     }
 }
 
-/// SPEC 6b's extra residuals `sqrt(beta) Q' f_NN(X)`.
+/// The extra residuals of Kon et al. 2022, `sqrt(beta) Q' f_NN(X)`.
 #[derive(Debug, Clone)]
 pub struct OrthogonalPenalty<'a> {
     /// The network (kind, normalization; `params` ignored).

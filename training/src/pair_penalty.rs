@@ -2,7 +2,7 @@
 //! physics-guided inputs come in nearly collinear pairs, `r(t), r(t-1)`, `dr(t), dr(t-1)`
 //! and `sign dr(t), sign dr(t-1)`, and on them the regressor is exactly rank deficient
 //! (`ddr(t) = 4/Ts dr(t) + 4/Ts^2 (r(t-1) - r(t))`). Training can then turn a pair into
-//! large opposite weights that cancel on the training motion and nowhere else (the README's
+//! large opposite weights that cancel on the training motion and nowhere else (docs/own_motor.md's
 //! Motor8 example: r(t) 659.2, r(t-1) 671.0, dr(t) -651.8, dr(t-1) +658.9 for fv = 12). The
 //! physics model gives both inputs of a pair one weight (`fv (dr + dr1)`, `fc (sign + sign1)`,
 //! 0 on the positions), so the penalty here is on the difference of each pair's physical

@@ -1,4 +1,4 @@
-//! The regularized PGNN of Bolderman et al. 2022 (SPEC 6a) as extra least-squares
+//! The regularized PGNN of Bolderman et al. 2022 as extra least-squares
 //! residuals, and its optimized initialization.
 //!
 //! Cost, in N^2 as MATLAB's `mse` measures it (outputs denormalized, weights in the
@@ -80,7 +80,7 @@ impl LinearRow {
     }
 }
 
-/// The penalty rows of SPEC 6a, linear in the weights.
+/// The penalty rows of Bolderman et al. 2022, linear in the weights.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PhysicsPenalty {
     /// The decomposition into physics and network parameters.
@@ -203,7 +203,7 @@ impl ExtraResiduals for PhysicsPenalty {
 pub type Regularized<'a> = Augmented<'a, PhysicsPenalty>;
 
 /// The indices the optimized initialization solves for: `W2`, `Wp`, `b2` (the output layer
-/// and the physics layer; SPEC 6a's `[W_out, b_out, theta_phy]`).
+/// and the physics layer; Bolderman et al. 2022's `[W_out, b_out, theta_phy]`).
 pub fn output_indices(problem: &Regularized<'_>) -> Vec<usize> {
     let l = problem.extra.split.layout;
     let mut z: Vec<usize> = (0..l.hidden).map(|j| l.w2(j)).collect();
@@ -212,7 +212,7 @@ pub fn output_indices(problem: &Regularized<'_>) -> Vec<usize> {
     z
 }
 
-/// SPEC 6a's optimized initialization: with the hidden layer of `p0` fixed, the weights
+/// Bolderman et al. 2022's optimized initialization: with the hidden layer of `p0` fixed, the weights
 /// of [`output_indices`] that minimize the regularized cost. The residuals are linear in
 /// them, so one Gauss-Newton step from `p0` on that block reaches the minimizer exactly
 /// (solved through the symmetric eigen-decomposition, smallest eigenvalues below

@@ -1,4 +1,4 @@
-//! Regularized training of PGNN-II, beyond the paper (issue 14, SPEC 6a and 6b): what to
+//! Regularized training of PGNN-II, beyond the paper (Bolderman et al. 2022, Kon et al. 2022): what to
 //! regularize with, and the L-curve a regularized training reports.
 //!
 //! Both methods add least-squares residuals to the data residuals, so trainlm applies
@@ -20,12 +20,12 @@ use serde::{Deserialize, Serialize};
 /// The default `beta` of [`Regularization::Orthogonal`]: the in-span part of the network's
 /// output costs as much as the same mean square of misfit. Any `beta > 0` has the same
 /// minimizer in the limit (the physics layer absorbs the in-span part at no cost in data
-/// fit), so the weight only sets how fast trainlm gets there; see the README for the
+/// fit), so the weight only sets how fast trainlm gets there; see docs/training.md for the
 /// measured effect.
 pub const DEFAULT_BETA: f64 = 1.0;
 
 /// The `lambda`s of the L-curve: [`LCURVE_POINTS`] values log-spaced from
-/// [`LCURVE_MIN`] to [`LCURVE_MAX`], the range of the authors' toolbox (SPEC 6a).
+/// [`LCURVE_MIN`] to [`LCURVE_MAX`], the range of the authors' toolbox (Bolderman et al. 2022).
 pub const LCURVE_MIN: f64 = 1e-5;
 /// Largest `lambda` of the L-curve.
 pub const LCURVE_MAX: f64 = 10.0;
@@ -47,13 +47,13 @@ pub enum Lambda {
 pub enum Regularization {
     /// None: the paper's training.
     None,
-    /// SPEC 6a: physics-layer weights towards `theta*` (scaled by `Lambda_phy`), network
+    /// Bolderman et al. 2022: physics-layer weights towards `theta*` (scaled by `Lambda_phy`), network
     /// weights towards zero, weight `lambda`; optimized initialization.
     Physics {
         /// The weight.
         lambda: Lambda,
     },
-    /// SPEC 6b: the network's output in the span of the physics regressor, weight `beta`.
+    /// Kon et al. 2022: the network's output in the span of the physics regressor, weight `beta`.
     Orthogonal {
         /// The weight (>= 0; normalization in [`crate::orthogonal`]).
         beta: f64,

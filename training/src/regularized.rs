@@ -1,6 +1,6 @@
-//! The restarts of a regularized PGNN-II (issue 14): the physics regularization of SPEC 6a
+//! The restarts of a regularized PGNN-II: the physics regularization of Bolderman et al. 2022
 //! with its optimized initialization and, for [`Lambda::Auto`], the L-curve; the
-//! orthogonal projection of SPEC 6b. The candidates they return go through the usual
+//! orthogonal projection of Kon et al. 2022. The candidates they return go through the usual
 //! guard and selection (best validation MSE among those that pass).
 //!
 //! Deviation from the toolbox, stated: it restarts only at the first `lambda` of the
@@ -34,7 +34,7 @@ pub(crate) fn train(
     }
 }
 
-/// SPEC 6a's penalty for this setup at weight `lambda`: `theta*` the friction compensator
+/// The penalty of Bolderman et al. 2022 for this setup at weight `lambda`: `theta*` the friction compensator
 /// in normalized units, `MSE*` its normalized training MSE.
 pub(crate) fn physics_penalty(setup: &Setup, lambda: f64) -> PhysicsPenalty {
     let t = &setup.template;

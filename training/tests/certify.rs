@@ -1,4 +1,4 @@
-//! `--certify` (SPEC 6c): the projection puts the Lipschitz bound in `u(t-1)` at the
+//! `--certify` (after Bolderman et al. 2023): the projection puts the Lipschitz bound in `u(t-1)` at the
 //! allowed maximum and leaves certified weights alone; a training with it gives only
 //! certified candidates.
 

@@ -1,5 +1,5 @@
-//! The residuals of the regularized PGNN-II (SPEC 6a) and of the orthogonal projection
-//! (SPEC 6b): the physics/network split against the network's own output, every analytic
+//! The residuals of the regularized PGNN-II (Bolderman et al. 2022) and of the orthogonal projection
+//! (Kon et al. 2022): the physics/network split against the network's own output, every analytic
 //! Jacobian against finite differences, the sparse normal equations against the dense ones,
 //! and the optimized initialization against a direct least-squares solve.
 

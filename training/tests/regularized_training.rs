@@ -1,5 +1,5 @@
-//! Training the regularized PGNN-II (SPEC 6a) and the orthogonal-projection PGNN-II
-//! (SPEC 6b): the large-beta limit is the least-squares physics, the L-curve and its
+//! Training the regularized PGNN-II (Bolderman et al. 2022) and the orthogonal-projection PGNN-II
+//! (Kon et al. 2022): the large-beta limit is the least-squares physics, the L-curve and its
 //! corner, the model file's record, and the restarts going through the usual selection.
 
 mod common;
