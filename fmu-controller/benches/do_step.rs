@@ -12,7 +12,7 @@ use std::hint::black_box;
 use fmi2_testkit::timing::{best, report};
 use fmi2_testkit::{FMI2_TRUE, Fmi, Fmi2Status, cdylib, file_uri};
 use fmu_controller::PgnnController;
-use fmu_export::Model;
+
 use pgnn_models::FeedforwardModel;
 use pgnn_physics::closed_loop::{ClosedLoop, Reference};
 use pgnn_physics::controller::Controller;
@@ -26,8 +26,7 @@ const N: usize = 200_000;
 const RUNS: usize = 7;
 
 fn vr(name: &str) -> u32 {
-    PgnnController::INFO
-        .variables
+    <PgnnController as fmu_export::Variables>::VARIABLES
         .iter()
         .find(|v| v.name == name)
         .unwrap()

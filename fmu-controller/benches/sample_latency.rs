@@ -129,7 +129,7 @@ fn run(model: &FeedforwardModel, n: usize) -> Run {
     let inst = fmi().instantiate_in("latency", &file_uri(dir.path()));
     let cycles = (n as f64 * TS / NOMINAL_CYCLE_DURATION).ceil() as i32;
     assert_eq!(
-        inst.set_integer(&items(&[("feedforward", kind)])),
+        inst.set_integer(&items(&[("feedforward", kind.name())])),
         Fmi2Status::OK
     );
     assert_eq!(inst.set_integer(&[(vr("cycles"), cycles)]), Fmi2Status::OK);
@@ -186,7 +186,7 @@ fn main() {
             "friction (shipped)".into(),
             pgnn_models::default_baselines()
                 .into_iter()
-                .find(|m| m.kind() == "friction")
+                .find(|m| m.kind() == pgnn_models::FeedforwardKind::Friction)
                 .expect("a friction baseline"),
         ),
         (

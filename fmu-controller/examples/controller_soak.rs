@@ -8,14 +8,13 @@
 use fmi2_testkit::soak::{check, soak};
 use fmi2_testkit::{Fmi, cdylib, file_uri};
 use fmu_controller::PgnnController;
-use fmu_export::Model;
+
 use pgnn_models::FeedforwardModel;
 use pgnn_physics::feedforward::FrictionCompensator;
 use pgnn_physics::params::TS;
 
 fn vr(name: &str) -> u32 {
-    PgnnController::INFO
-        .variables
+    <PgnnController as fmu_export::Variables>::VARIABLES
         .iter()
         .find(|v| v.name == name)
         .unwrap_or_else(|| panic!("no variable {name}"))
@@ -23,9 +22,9 @@ fn vr(name: &str) -> u32 {
 }
 
 fn trajectory_item(name: &str) -> i32 {
-    fmu_controller::TRAJECTORY_TYPE
-        .value_of(name)
+    name.parse::<fmu_controller::Trajectory>()
         .expect("a trajectory")
+        .value()
 }
 
 fn main() {

@@ -23,6 +23,6 @@ mod variables;
 
 pub use model::PgnnController;
 pub use sample_grid::MAX_SAMPLES_PER_STEP;
-pub use variables::{FEEDFORWARD_TYPE, TRAJECTORY_TYPE};
+pub use variables::{Trajectory, vr};
 
 fmu_export::export_fmi2!(PgnnController);

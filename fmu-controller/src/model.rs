@@ -4,60 +4,46 @@
 use std::cell::Cell;
 use std::path::{Path, PathBuf};
 
-use fmu_export::{
-    DefaultExperimentDef, EnumType, InstantiateContext, Logger, Model, ModelInfo, StepError,
-};
-use pgnn_models::FeedforwardModel;
-use pgnn_models::shipped::{ControllerDefaults, derived_guid, resource_files};
+use fmu_export::{DefaultExperimentDef, InstantiateContext, Logger, Model, ModelInfo, StepError};
+use pgnn_models::shipped::{derived_guid, resource_files};
+use pgnn_models::{FeedforwardKind, FeedforwardModel};
 use pgnn_physics::closed_loop::Reference;
 use pgnn_physics::controller::{Controller, ControllerOutput};
 use pgnn_physics::dither::{Dither, DitherConfig};
 use pgnn_physics::feedback::{FeedbackController, FeedbackSettings};
 use pgnn_physics::feedforward::Window;
-use pgnn_physics::trajectory::{BackAndForth, MotionLimits, Preset};
+use pgnn_physics::trajectory::{BackAndForth, MotionLimits};
 use serde::{Deserialize, Serialize};
 
 use crate::sample_grid::{self, MAX_SAMPLES_PER_STEP, TooManySamples};
-use crate::variables::{FEEDFORWARD_TYPE, TRAJECTORY_TYPE, UNITS, VARIABLES, vr};
+use crate::variables::{Trajectory, UNITS};
 
 /// The largest sample index a restored state may hold (2^53).
 const MAX_SAMPLE_INDEX: i64 = 1 << 53;
 
+/// The parameters, as set before initialization (their declarations are in
+/// `variables.rs`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
-struct Parameters {
-    feedforward: String,
-    model_file: String,
-    trajectory: String,
-    distance: f64,
-    max_velocity: f64,
-    max_acceleration: f64,
-    max_jerk: f64,
-    cycles: i32,
-    r0: f64,
-    dither_std: f64,
-    dither_hold: f64,
-    dither_seed: i32,
-    force_limit: f64,
-    ts: f64,
-    fb_gain: f64,
-    fb_bandwidth: f64,
+pub(crate) struct Parameters {
+    pub(crate) feedforward: FeedforwardKind,
+    pub(crate) model_file: String,
+    pub(crate) trajectory: Trajectory,
+    pub(crate) distance: f64,
+    pub(crate) max_velocity: f64,
+    pub(crate) max_acceleration: f64,
+    pub(crate) max_jerk: f64,
+    pub(crate) cycles: i32,
+    pub(crate) r0: f64,
+    pub(crate) dither_std: f64,
+    pub(crate) dither_hold: f64,
+    pub(crate) dither_seed: i32,
+    pub(crate) force_limit: f64,
+    pub(crate) ts: f64,
+    pub(crate) fb_gain: f64,
+    pub(crate) fb_bandwidth: f64,
 }
 
 impl Parameters {
-    fmu_export::real_fields! {
-        vr::DISTANCE => distance,
-        vr::MAX_VELOCITY => max_velocity,
-        vr::MAX_ACCELERATION => max_acceleration,
-        vr::MAX_JERK => max_jerk,
-        vr::R0 => r0,
-        vr::DITHER_STD => dither_std,
-        vr::DITHER_HOLD => dither_hold,
-        vr::FORCE_LIMIT => force_limit,
-        vr::TS => ts,
-        vr::FB_GAIN => fb_gain,
-        vr::FB_BANDWIDTH => fb_bandwidth,
-    }
-
     /// The feedback controller, after the checks of `ts` and the feedback settings.
     fn feedback(&self) -> Result<FeedbackController, String> {
         if !(self.ts > 0.0) {
@@ -76,9 +62,10 @@ impl Parameters {
             .ok()
             .filter(|&c| c >= 1)
             .ok_or_else(|| format!("invalid parameter `cycles` = {}: must be >= 1", self.cycles))?;
-        let cycle = match self.trajectory.as_str() {
-            "external" => return Ok(None),
-            "custom" => BackAndForth::with_limits(
+        let cycle = match (self.trajectory, self.trajectory.preset()) {
+            (Trajectory::External, _) => return Ok(None),
+            (_, Some(preset)) => BackAndForth::preset(preset, self.ts),
+            (_, None) => BackAndForth::with_limits(
                 MotionLimits {
                     distance: self.distance,
                     velocity: self.max_velocity,
@@ -88,15 +75,6 @@ impl Parameters {
                 self.ts,
             )
             .map_err(|e| e.to_string())?,
-            name => BackAndForth::preset(
-                Preset::from_name(name).ok_or_else(|| {
-                    format!(
-                        "unknown trajectory `{name}`; expected one of {}",
-                        TRAJECTORY_TYPE.listing()
-                    )
-                })?,
-                self.ts,
-            ),
         };
         Ok(Some(Reference::cycles(cycle, cycles)))
     }
@@ -175,10 +153,10 @@ impl Running {
 /// The controller FMU's model.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct PgnnController {
-    params: Parameters,
+    pub(crate) params: Parameters,
     resources: Option<PathBuf>,
-    y: f64,
-    r_next: f64,
+    pub(crate) y: f64,
+    pub(crate) r_next: f64,
     running: Option<Running>,
     /// The signals of the current sample for the current inputs: computed once per
     /// communication point, however many outputs the importer reads, and reused by the
@@ -188,9 +166,16 @@ pub struct PgnnController {
 }
 
 impl PgnnController {
+    /// Sets an input: the signals of the current sample are computed anew when next read.
+    pub(crate) fn set_input(&mut self, set: impl FnOnce(&mut Self)) -> fmu_export::SetResult {
+        self.current.set(None);
+        set(self);
+        Ok(())
+    }
+
     /// The signals of the current sample and its reference window (zero before
     /// initialization).
-    fn current(&self) -> (Window, ControllerOutput) {
+    pub(crate) fn current(&self) -> (Window, ControllerOutput) {
         if let Some(c) = self.current.get() {
             return c;
         }
@@ -228,7 +213,6 @@ impl Model for PgnnController {
             tolerance: None,
             step_size: Some(1e-4),
         },
-        variables: VARIABLES,
     };
 
     fn instantiate(ctx: &InstantiateContext) -> Result<Self, String> {
@@ -251,108 +235,11 @@ impl Model for PgnnController {
             .is_some_and(|files| derived_guid(builtin, &files) == given)
     }
 
-    /// The feedback start values an export ships (`resources/defaults.json`) replace the
-    /// table's.
-    fn apply_shipped_start_values(&mut self, ctx: &InstantiateContext) -> Result<(), String> {
-        let Some(dir) = &ctx.resources else {
-            return Ok(());
-        };
-        if let Some(d) = ControllerDefaults::read(dir)? {
-            self.params.fb_gain = d.fb_gain;
-            self.params.fb_bandwidth = d.fb_bandwidth;
-        }
-        Ok(())
-    }
-
-    fn get_real(&self, vr: u32) -> Result<f64, String> {
-        let (w, out) = self.current();
-        Ok(match vr {
-            vr::Y => self.y,
-            vr::R_NEXT => self.r_next,
-            vr::U => out.u,
-            vr::U_FF => out.u_ff,
-            vr::U_FB => out.u_fb,
-            vr::R => w.now,
-            vr::E => out.e,
-            vr::DITHER => out.dither,
-            _ => {
-                return self
-                    .params
-                    .real(vr)
-                    .ok_or_else(|| format!("no Real variable {vr}"));
-            }
-        })
-    }
-
-    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
-        self.current.set(None);
-        match vr {
-            vr::Y => self.y = value,
-            vr::R_NEXT => self.r_next = value,
-            _ => {
-                *self
-                    .params
-                    .real_mut(vr)
-                    .ok_or_else(|| format!("no settable Real variable {vr}"))? = value
-            }
-        }
-        Ok(())
-    }
-
-    fn get_integer(&self, vr: u32) -> Result<i32, String> {
-        let item = |ty: &EnumType, name: &str| {
-            ty.value_of(name)
-                .ok_or_else(|| format!("{} `{name}` is no item of {}", ty.name, ty.name))
-        };
-        match vr {
-            vr::CYCLES => Ok(self.params.cycles),
-            vr::DITHER_SEED => Ok(self.params.dither_seed),
-            vr::FEEDFORWARD => item(&FEEDFORWARD_TYPE, &self.params.feedforward),
-            vr::TRAJECTORY => item(&TRAJECTORY_TYPE, &self.params.trajectory),
-            _ => Err(format!("no Integer variable {vr}")),
-        }
-    }
-
-    /// The Enumerations arrive as their item's value, already checked to be one by the
-    /// layer (the table's type); they are kept by item name.
-    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
-        let item = |ty: &EnumType| {
-            ty.name_of(value)
-                .map(str::to_owned)
-                .ok_or_else(|| format!("{value} is no item of {}: {}", ty.name, ty.listing()))
-        };
-        match vr {
-            vr::CYCLES => self.params.cycles = value,
-            vr::DITHER_SEED => self.params.dither_seed = value,
-            vr::FEEDFORWARD => self.params.feedforward = item(&FEEDFORWARD_TYPE)?,
-            vr::TRAJECTORY => self.params.trajectory = item(&TRAJECTORY_TYPE)?,
-            _ => return Err(format!("no Integer variable {vr}")),
-        }
-        Ok(())
-    }
-
-    fn get_string(&self, vr: u32) -> Result<String, String> {
-        match vr {
-            vr::MODEL_FILE => Ok(self.params.model_file.clone()),
-            _ => Err(format!("no String variable {vr}")),
-        }
-    }
-
-    fn set_string(&mut self, vr: u32, value: &str) -> Result<(), String> {
-        match vr {
-            vr::MODEL_FILE => {
-                self.params.model_file = value.to_owned();
-                Ok(())
-            }
-            _ => Err(format!("no String variable {vr}")),
-        }
-    }
-
     fn exit_initialization(&mut self, log: &Logger) -> Result<(), String> {
         let p = &self.params;
         let feedback = p.feedback()?;
         let model = pgnn_models::load(
-            &p.feedforward,
+            p.feedforward,
             &p.model_file,
             self.resources.as_deref(),
             p.ts,
@@ -390,26 +277,16 @@ impl Model for PgnnController {
     }
 
     /// A restored controller must be the one its parameters build: the parameters pass
-    /// the checks of initialization (`ts > 0`, feedback settings, trajectory, dither),
+    /// the checks of initialization (`ts > 0`, feedback settings, trajectory, dither; the
+    /// choices are items of their enums, or the state would not deserialize),
     /// the feedback, dither, force limit and reference are what they give, the
     /// feedforward model is one the model loader accepts for `feedforward` and `ts`
     /// ([`FeedforwardModel::check_fits`]), and the running state is one stepping can
     /// reach (a sample index `k >= 0`, an offset in `(-1, 0]`, finite signals). Before
-    /// initialization only the choices are checked; the rest is checked when it ends.
+    /// initialization only the inputs are checked; the rest is checked when it ends.
     fn check_restored(&self) -> Result<(), String> {
         use fmu_export::restore::{finite, same_configuration};
         let p = &self.params;
-        for (name, value, allowed) in [
-            ("feedforward", &p.feedforward, &FEEDFORWARD_TYPE),
-            ("trajectory", &p.trajectory, &TRAJECTORY_TYPE),
-        ] {
-            if !value.is_empty() && allowed.value_of(value).is_none() {
-                return Err(format!(
-                    "unknown {name} `{value}`; expected one of {}",
-                    allowed.listing()
-                ));
-            }
-        }
         finite("y, r_next", &[self.y, self.r_next])?;
         let Some(run) = &self.running else {
             return Ok(());
@@ -418,7 +295,7 @@ impl Model for PgnnController {
         let restored = &run.controller;
         let model = restored.feedforward().model();
         model
-            .check_fits(&p.feedforward, p.ts)
+            .check_fits(p.feedforward, p.ts)
             .map_err(|why| format!("the feedforward model: {why}"))?;
         let mut rebuilt = Controller::new(feedback, model.clone()).with_force_limit(p.force_limit);
         if let Some(d) = p.dither()? {

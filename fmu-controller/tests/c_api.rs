@@ -12,7 +12,7 @@ use std::sync::OnceLock;
 use common::{fmi, guid, item, items, vr};
 use fmi2_testkit::{Fmi2Status, Instance, file_uri};
 use fmu_controller::PgnnController;
-use fmu_export::Model;
+
 use pgnn_models::FeedforwardModel;
 use pgnn_physics::closed_loop::{ClosedLoop, Reference};
 use pgnn_physics::feedback::FeedbackController;
@@ -31,7 +31,10 @@ fn baselines() -> &'static [FeedforwardModel] {
 }
 
 fn baseline(kind: &str) -> &'static FeedforwardModel {
-    baselines().iter().find(|m| m.kind() == kind).unwrap()
+    baselines()
+        .iter()
+        .find(|m| m.kind().name() == kind)
+        .unwrap()
 }
 
 /// A resources folder with `<kind>.json` of every baseline and the friction compensator
@@ -207,21 +210,29 @@ fn feedforward_and_trajectory_are_enumerations_refusing_other_values_at_set() {
 }
 
 /// The item names are the strings the controller accepted as Strings before, in the order
-/// of `pgnn_models::KINDS` and of the trajectory presets.
+/// of `pgnn_models::FeedforwardKind` and of `fmu_controller::Trajectory`, whose values
+/// they are.
 #[test]
 fn enumeration_items_are_the_kinds_and_trajectories() {
-    for (i, kind) in pgnn_models::KINDS.iter().enumerate() {
+    use pgnn_models::FeedforwardKind;
+    let kinds = [
+        "default", "none", "mass", "friction", "ideal", "nnarx", "pgnn1", "pgnn2",
+    ];
+    for (i, kind) in kinds.iter().enumerate() {
         assert_eq!(item("feedforward", kind), i as i32 + 1);
+        let parsed: FeedforwardKind = kind.parse().unwrap();
+        assert_eq!(parsed.value(), i as i32 + 1);
     }
     for (i, name) in ["nominal", "fast", "slow", "custom", "external"]
         .iter()
         .enumerate()
     {
         assert_eq!(item("trajectory", name), i as i32 + 1);
+        let parsed: fmu_controller::Trajectory = name.parse().unwrap();
+        assert_eq!(parsed.value(), i as i32 + 1);
     }
     let ty = |name: &str| {
-        let v = PgnnController::INFO
-            .variables
+        let v = <PgnnController as fmu_export::Variables>::VARIABLES
             .iter()
             .find(|v| v.name == name)
             .unwrap();
@@ -230,7 +241,7 @@ fn enumeration_items_are_the_kinds_and_trajectories() {
             _ => panic!("{name}"),
         }
     };
-    assert_eq!(ty("feedforward"), pgnn_models::KINDS.len());
+    assert_eq!(ty("feedforward"), FeedforwardKind::ALL.len());
     assert_eq!(ty("trajectory"), 5);
 }
 

@@ -42,7 +42,7 @@ fn warnings(model: &FeedforwardModel) -> Vec<Message> {
         Fmi2Status::OK
     );
     assert_eq!(
-        inst.set_integer(&items(&[("feedforward", model.kind())])),
+        inst.set_integer(&items(&[("feedforward", model.kind().name())])),
         Fmi2Status::OK
     );
     inst.initialize(0.0);

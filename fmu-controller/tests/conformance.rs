@@ -35,6 +35,7 @@ fn subject() -> Subject {
     Subject {
         fmi: common::load().with_resources(file_uri(&resources())),
         info: &PgnnController::INFO,
+        variables: <PgnnController as fmu_export::Variables>::VARIABLES,
         step: TS,
         // A measured position of a few mm that the PID and the reference both act on.
         inputs: |k| vec![(common::vr("y"), 2e-3 * (k as f64 * 1e-3).sin())],

@@ -150,7 +150,7 @@ fn allocations_while_running(model: &FeedforwardModel, external: bool, logging: 
     let cycles = (SAMPLES as f64 * TS / pgnn_physics::trajectory::NOMINAL_CYCLE_DURATION).ceil();
     let reference = Reference::cycles(BackAndForth::preset(Preset::Nominal, TS), cycles as u64);
     let r0 = external.then(|| reference.at(0));
-    let inst = InProcess::new(&file_uri(dir.path()), kind, SAMPLES, r0, logging);
+    let inst = InProcess::new(&file_uri(dir.path()), kind.name(), SAMPLES, r0, logging);
     let logged = inst.messages().len();
     let mut expected = ClosedLoop::new(
         Plant::nominal(PlantParams::default()).unwrap(),
@@ -221,7 +221,7 @@ fn a_sample_of_the_friction_compensator_allocates_nothing() {
 #[test]
 fn a_sample_of_a_trained_pgnn2_allocates_nothing() {
     let model = trained(Kind::Pgnn2, Activation::Tanh);
-    assert_eq!(model.kind(), "pgnn2");
+    assert_eq!(model.kind(), pgnn_models::FeedforwardKind::Pgnn2);
     for logging in [false, true] {
         assert_eq!(
             allocations_while_running(&model, false, logging),

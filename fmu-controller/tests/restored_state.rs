@@ -131,7 +131,12 @@ fn a_sound_state_is_accepted_and_its_edits_are_refused_naming_the_reason() {
     let trajectory = edited(&state, |s| {
         s["model"]["params"]["trajectory"] = "bogus".into()
     });
-    assert_refused(&c, &trajectory, "unknown trajectory `bogus`");
+    // The choices are enums: another name is no state of this FMU.
+    assert_refused(
+        &c,
+        &trajectory,
+        "unknown variant `bogus`, expected one of `nominal`, `fast`, `slow`, `custom`, `external`",
+    );
 
     // Built parts that are not what the parameters give.
     let d = edited(&state, |s| {
@@ -224,7 +229,8 @@ fn a_state_before_initialization_is_checked_for_its_choices_only() {
     });
     assert_eq!(inst.deserialize(&bogus).err(), Some(ERROR));
     assert!(
-        inst.last_error().contains("unknown feedforward `bogus`"),
+        inst.last_error()
+            .contains("unknown variant `bogus`, expected one of `default`, `none`"),
         "{}",
         inst.last_error()
     );

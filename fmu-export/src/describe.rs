@@ -89,7 +89,7 @@ fn without_guid<M: Model>() -> ModelDescription {
         unit_definitions: UnitDefinitions {
             units: info.units.iter().map(unit).collect(),
         },
-        type_definitions: type_definitions(info.variables),
+        type_definitions: type_definitions(M::VARIABLES),
         log_categories: LogCategories {
             categories: STANDARD_CATEGORIES
                 .iter()
@@ -107,9 +107,9 @@ fn without_guid<M: Model>() -> ModelDescription {
             step_size: de.step_size,
         }),
         model_variables: ModelVariables {
-            variables: info.variables.iter().map(scalar_variable).collect(),
+            variables: M::VARIABLES.iter().map(scalar_variable).collect(),
         },
-        model_structure: structure(info.variables),
+        model_structure: structure(M::VARIABLES),
         ..Default::default()
     }
 }

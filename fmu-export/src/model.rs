@@ -5,8 +5,9 @@ use std::path::{Path, PathBuf};
 
 use serde::{Serialize, de::DeserializeOwned};
 
+use crate::declare::Variables;
 use crate::logger::Logger;
-use crate::variables::{UnitDef, Variable};
+use crate::variables::UnitDef;
 
 /// Static facts about a model, from which its modelDescription is generated.
 #[derive(Debug, Clone, Copy)]
@@ -25,8 +26,6 @@ pub struct ModelInfo {
     /// `(name, description)`.
     pub log_categories: &'static [(&'static str, &'static str)],
     pub default_experiment: DefaultExperimentDef,
-    /// The variable table; its order is the order of `<ModelVariables>`.
-    pub variables: &'static [Variable],
 }
 
 /// `<DefaultExperiment>` attributes; `None` leaves one out.
@@ -59,21 +58,22 @@ pub enum StepError {
 
 /// A model exported as an FMI 2.0 co-simulation FMU by [`crate::export_fmi2!`].
 ///
-/// Value references passed to the get/set hooks are always ones the table declares for that
-/// base type, and set values have passed the table's rules (causality, variability, state,
-/// finite, in range), so the hooks only map references to fields. A set hook may still
-/// reject a value with `Err` (e.g. a malformed file name); it must then leave `self`
-/// unchanged.
+/// Its variables ([`Variables`], written by [`crate::variables!`]) give the table and
+/// the get/set dispatch: the layer calls a variable's setter only with values that passed
+/// the table's rules (causality, variability, state, finite, in range, an Enumeration's
+/// item), so setters only store values. A setter may still reject a value with `Err`
+/// (e.g. a malformed file name); it must then leave `self` unchanged.
 ///
 /// `Clone` gives `fmi2GetFMUstate`/`fmi2SetFMUstate`; `Serialize + DeserializeOwned` gives
 /// the serialized FMU states (JSON; a NaN stored in a model field cannot be restored and
 /// makes `fmi2DeSerializeFMUstate` fail with a logged error).
-pub trait Model: Clone + Serialize + DeserializeOwned + 'static {
+pub trait Model: Variables + Clone + Serialize + DeserializeOwned + 'static {
     const INFO: ModelInfo;
 
-    /// Creates the model. The layer then applies every parameter's and input's `start`
-    /// from the table through the set hooks, so start values are written only there, and
-    /// then calls [`Model::apply_shipped_start_values`].
+    /// Creates the model. The layer then applies every parameter's and input's declared
+    /// `start` through the setters, so start values are written only in the declarations,
+    /// and then the start values the FMU ships in its resources
+    /// ([`crate::START_VALUES_FILE`]), which replace the compiled-in ones.
     fn instantiate(ctx: &InstantiateContext) -> Result<Self, String>;
 
     /// Whether `given`, a GUID other than the one generated from the table (`builtin`), is
@@ -82,35 +82,6 @@ pub trait Model: Clone + Serialize + DeserializeOwned + 'static {
     /// anything is created; `false` (the default) refuses every other GUID.
     fn accepts_guid(_given: &str, _builtin: &str, _resources: Option<&Path>) -> bool {
         false
-    }
-
-    /// Called after the table's start values are applied (at `fmi2Instantiate` and
-    /// `fmi2Reset`): start values the FMU ships in its resources may replace them, since
-    /// the table's are compiled in. `Err` fails the call. The default does nothing.
-    fn apply_shipped_start_values(&mut self, _ctx: &InstantiateContext) -> Result<(), String> {
-        Ok(())
-    }
-
-    fn get_real(&self, vr: u32) -> Result<f64, String>;
-    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String>;
-
-    fn get_integer(&self, vr: u32) -> Result<i32, String> {
-        Err(format!("model has no Integer variable {vr}"))
-    }
-    fn set_integer(&mut self, vr: u32, _value: i32) -> Result<(), String> {
-        Err(format!("model has no Integer variable {vr}"))
-    }
-    fn get_boolean(&self, vr: u32) -> Result<bool, String> {
-        Err(format!("model has no Boolean variable {vr}"))
-    }
-    fn set_boolean(&mut self, vr: u32, _value: bool) -> Result<(), String> {
-        Err(format!("model has no Boolean variable {vr}"))
-    }
-    fn get_string(&self, vr: u32) -> Result<String, String> {
-        Err(format!("model has no String variable {vr}"))
-    }
-    fn set_string(&mut self, vr: u32, _value: &str) -> Result<(), String> {
-        Err(format!("model has no String variable {vr}"))
     }
 
     /// `fmi2ExitInitializationMode`: build the model from its parameters (load files,

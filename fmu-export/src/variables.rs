@@ -1,5 +1,6 @@
-//! The static variable table: each variable of a model is declared once, here, and both the
-//! generated modelDescription and the runtime set/get rules are derived from it.
+//! The static variable table: the modelDescription and the runtime set/get rules are
+//! derived from it. Models write it through [`variables!`](crate::variables), which
+//! gives each entry its accessors as well.
 //!
 //! The builders are `const fn`, so a table is a `const` slice, and a builder used on the
 //! wrong type (e.g. `.unit()` on an Integer) fails at compile time.
@@ -261,6 +262,24 @@ impl Variable {
                 start,
             } => *start = Some(declared_type.value(item)),
             _ => panic!("start_item is for Enumeration variables"),
+        }
+        self
+    }
+
+    /// Start of an Enumeration: the item of that value (one out of range fails to
+    /// compile in a `const`).
+    pub const fn start_value(mut self, value: i32) -> Self {
+        match &mut self.kind {
+            VarKind::Enumeration {
+                declared_type,
+                start,
+            } => {
+                if value < 1 || value as usize > declared_type.items.len() {
+                    panic!("no item of the Enumeration type has this value");
+                }
+                *start = Some(value);
+            }
+            _ => panic!("start_value is for Enumeration variables"),
         }
         self
     }

@@ -91,9 +91,10 @@ impl VrIndex {
         VrIndex { table, families }
     }
 
-    /// The variable that the `base` family's functions reach with `vr` (`base` is an
-    /// access type: Enumerations are found under [`BaseType::Integer`]).
-    pub(crate) fn find(&self, base: BaseType, vr: u32) -> Option<&'static Variable> {
+    /// The variable that the `base` family's functions reach with `vr` and its table
+    /// position (`base` is an access type: Enumerations are found under
+    /// [`BaseType::Integer`]).
+    pub(crate) fn find(&self, base: BaseType, vr: u32) -> Option<(usize, &'static Variable)> {
         let family = match base {
             BaseType::Real => &self.families[0],
             BaseType::Integer => &self.families[1],
@@ -102,7 +103,7 @@ impl VrIndex {
             BaseType::Enumeration => return None,
         };
         let table = self.table;
-        family.get(vr).map(|i| &table[i])
+        family.get(vr).map(|i| (i, &table[i]))
     }
 }
 
@@ -147,17 +148,18 @@ mod tests {
         ] {
             for vr in 0..20 {
                 assert_eq!(
-                    index.find(base, vr).map(|v| v.name),
+                    index.find(base, vr).map(|(_, v)| v.name),
                     linear(base, vr).map(|v| v.name),
                     "{base:?} {vr}"
                 );
             }
-            assert_eq!(index.find(base, u32::MAX), None);
+            assert!(index.find(base, u32::MAX).is_none());
         }
-        assert_eq!(index.find(BaseType::Real, 3).unwrap().name, "k");
-        assert_eq!(index.find(BaseType::Integer, 1).unwrap().name, "mode");
-        assert_eq!(index.find(BaseType::Boolean, 7).unwrap().name, "on");
-        assert_eq!(index.find(BaseType::Real, 1), None);
+        assert_eq!(index.find(BaseType::Real, 3).unwrap().1.name, "k");
+        assert_eq!(index.find(BaseType::Integer, 1).unwrap().1.name, "mode");
+        assert_eq!(index.find(BaseType::Boolean, 7).unwrap().1.name, "on");
+        assert!(index.find(BaseType::Real, 1).is_none());
+        assert_eq!(index.find(BaseType::Integer, 1).unwrap().0, 3);
     }
 
     static SPARSE: &[Variable] = &[
@@ -175,11 +177,11 @@ mod tests {
         let index = VrIndex::new(SPARSE);
         assert!(matches!(index.families[0], Family::Sparse(_)));
         assert_eq!(
-            index.find(BaseType::Real, 4_000_000_000).unwrap().name,
+            index.find(BaseType::Real, 4_000_000_000).unwrap().1.name,
             "far"
         );
-        assert_eq!(index.find(BaseType::Real, 5).unwrap().name, "near");
-        assert_eq!(index.find(BaseType::Real, 6), None);
+        assert_eq!(index.find(BaseType::Real, 5).unwrap().1.name, "near");
+        assert!(index.find(BaseType::Real, 6).is_none());
         assert!(matches!(VrIndex::new(TABLE).families[0], Family::Dense(_)));
     }
 }

@@ -9,7 +9,7 @@ use std::hint::black_box;
 
 use fmi2_testkit::timing::{best, report};
 use fmi2_testkit::{FMI2_TRUE, Fmi, Fmi2Status, cdylib};
-use fmu_export::Model;
+
 use fmu_plant::ClmPlant;
 use pgnn_physics::params::{PlantParams, TS};
 use pgnn_physics::plant::Plant;
@@ -18,8 +18,7 @@ const N: usize = 200_000;
 const RUNS: usize = 7;
 
 fn vr(name: &str) -> u32 {
-    ClmPlant::INFO
-        .variables
+    <ClmPlant as fmu_export::Variables>::VARIABLES
         .iter()
         .find(|v| v.name == name)
         .unwrap()

@@ -6,13 +6,12 @@
 
 use fmi2_testkit::soak::{check, soak};
 use fmi2_testkit::{Fmi, cdylib};
-use fmu_export::Model;
+
 use fmu_plant::ClmPlant;
 use pgnn_physics::params::TS;
 
 fn vr(name: &str) -> u32 {
-    ClmPlant::INFO
-        .variables
+    <ClmPlant as fmu_export::Variables>::VARIABLES
         .iter()
         .find(|v| v.name == name)
         .unwrap_or_else(|| panic!("no variable {name}"))

@@ -5,7 +5,7 @@ use pgnn_physics::params::{FrictionParams, PlantParams, Ripple, RippleHarmonic};
 use pgnn_physics::plant::{IntegrationMode, IntegratorConfig, Plant, PlantState};
 use serde::{Deserialize, Serialize};
 
-use crate::variables::{UNITS, VARIABLES, vr};
+use crate::variables::UNITS;
 
 /// The most samples of `ts` one communication step may integrate: 1e8 (10^4 s of
 /// simulated time at the default ts = 1e-4 s, seconds of computing). A longer step is
@@ -15,23 +15,23 @@ pub const MAX_SAMPLES_PER_STEP: u64 = 100_000_000;
 
 /// Every parameter of the table, as set before initialization.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
-struct Parameters {
-    m: f64,
-    fc: f64,
-    fv: f64,
-    fs: f64,
-    vs: f64,
-    c1: f64,
-    omega: f64,
-    ripple_period: f64,
-    ripple_a1: f64,
-    ripple_phi1: f64,
-    ripple_a2: f64,
-    ripple_phi2: f64,
-    y0: f64,
-    v0: f64,
-    ts: f64,
-    substeps: i32,
+pub(crate) struct Parameters {
+    pub(crate) m: f64,
+    pub(crate) fc: f64,
+    pub(crate) fv: f64,
+    pub(crate) fs: f64,
+    pub(crate) vs: f64,
+    pub(crate) c1: f64,
+    pub(crate) omega: f64,
+    pub(crate) ripple_period: f64,
+    pub(crate) ripple_a1: f64,
+    pub(crate) ripple_phi1: f64,
+    pub(crate) ripple_a2: f64,
+    pub(crate) ripple_phi2: f64,
+    pub(crate) y0: f64,
+    pub(crate) v0: f64,
+    pub(crate) ts: f64,
+    pub(crate) substeps: i32,
 }
 
 impl Parameters {
@@ -79,38 +79,20 @@ impl Parameters {
         };
         Plant::new(self.plant_params(), config, self.ts, state).map_err(|e| e.to_string())
     }
-
-    fmu_export::real_fields! {
-        vr::M => m,
-        vr::FC => fc,
-        vr::FV => fv,
-        vr::FS => fs,
-        vr::VS => vs,
-        vr::C1 => c1,
-        vr::OMEGA => omega,
-        vr::RIPPLE_PERIOD => ripple_period,
-        vr::RIPPLE_A1 => ripple_a1,
-        vr::RIPPLE_PHI1 => ripple_phi1,
-        vr::RIPPLE_A2 => ripple_a2,
-        vr::RIPPLE_PHI2 => ripple_phi2,
-        vr::Y0 => y0,
-        vr::V0 => v0,
-        vr::TS => ts,
-    }
 }
 
 /// The plant FMU's model.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct ClmPlant {
-    params: Parameters,
+    pub(crate) params: Parameters,
     /// The held input force [N].
-    u: f64,
+    pub(crate) u: f64,
     /// Built by `exit_initialization`.
     plant: Option<Plant>,
 }
 
 impl ClmPlant {
-    fn state(&self) -> PlantState {
+    pub(crate) fn state(&self) -> PlantState {
         self.plant.as_ref().map_or(
             PlantState {
                 y: self.params.y0,
@@ -140,7 +122,6 @@ impl Model for ClmPlant {
             tolerance: None,
             step_size: Some(1e-4),
         },
-        variables: VARIABLES,
     };
 
     fn instantiate(_ctx: &InstantiateContext) -> Result<Self, String> {
@@ -149,48 +130,6 @@ impl Model for ClmPlant {
             u: 0.0,
             plant: None,
         })
-    }
-
-    fn get_real(&self, vr: u32) -> Result<f64, String> {
-        match vr {
-            vr::U => Ok(self.u),
-            vr::Y => Ok(self.state().y),
-            vr::V => Ok(self.state().v),
-            _ => self
-                .params
-                .real(vr)
-                .ok_or_else(|| format!("no Real variable {vr}")),
-        }
-    }
-
-    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
-        if vr == vr::U {
-            self.u = value;
-            return Ok(());
-        }
-        let slot = self
-            .params
-            .real_mut(vr)
-            .ok_or_else(|| format!("no settable Real variable {vr}"))?;
-        *slot = value;
-        Ok(())
-    }
-
-    fn get_integer(&self, vr: u32) -> Result<i32, String> {
-        match vr {
-            vr::SUBSTEPS => Ok(self.params.substeps),
-            _ => Err(format!("no Integer variable {vr}")),
-        }
-    }
-
-    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
-        match vr {
-            vr::SUBSTEPS => {
-                self.params.substeps = value;
-                Ok(())
-            }
-            _ => Err(format!("no Integer variable {vr}")),
-        }
     }
 
     fn exit_initialization(&mut self, log: &Logger) -> Result<(), String> {

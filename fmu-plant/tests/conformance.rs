@@ -11,6 +11,7 @@ fn subject() -> Subject {
     Subject {
         fmi: common::load(),
         info: &ClmPlant::INFO,
+        variables: <ClmPlant as fmu_export::Variables>::VARIABLES,
         step: TS,
         // From the first break-away on, so the short comparisons see the mover move; the
         // long runs reach the pause in which it sticks again.

@@ -52,7 +52,7 @@ fn identify_then_train_every_kind() {
             "{stdout}"
         );
         let m = pgnn_models::FeedforwardModel::read(&model).unwrap();
-        assert_eq!(m.kind(), kind);
+        assert_eq!(m.kind().name(), kind);
         // The stability certificate (SPEC 6c) of the model written, as stored in it.
         let c = m.certificate();
         assert!(

@@ -30,9 +30,6 @@ pub const MAX_MODEL_FILE_BYTES: u64 = 16 << 20;
 /// Why a model file was refused.
 #[derive(Debug, thiserror::Error)]
 pub enum ModelFileError {
-    /// The `feedforward` kind is not one this build knows.
-    #[error("unknown feedforward kind `{0}`; expected one of {KINDS:?}")]
-    UnknownKind(String),
     /// The default file was asked for, but no resources folder is known.
     #[error(
         "no resources folder is known (fmuResourceLocation), so the default model file cannot be found; set `model_file`"
@@ -48,7 +45,7 @@ pub enum ModelFileError {
     )]
     NotShipped {
         /// The kind asked for.
-        kind: String,
+        kind: FeedforwardKind,
         /// Where the shipped model would be.
         path: PathBuf,
     },
@@ -75,9 +72,9 @@ pub enum ModelFileError {
         /// The file.
         path: PathBuf,
         /// Its kind.
-        found: &'static str,
+        found: FeedforwardKind,
         /// The kind asked for.
-        wanted: String,
+        wanted: FeedforwardKind,
     },
     /// A learned model that does not hold together (sizes, normalization, kind).
     #[error("invalid learned model in {path}: {reason}")]
@@ -101,14 +98,26 @@ pub enum ModelFileError {
     },
 }
 
-/// The kinds of feedforward, by the names used in files and parameters.
-pub const KINDS: &[&str] = &[
-    "default", "none", "mass", "friction", "ideal", "nnarx", "pgnn1", "pgnn2",
-];
-
-/// The kind that means "whatever model the FMU ships": `resources/feedforward.json`
-/// (or `model_file`) of any kind. A controller FMU made for one model is a drop-in.
-pub const DEFAULT_KIND: &str = "default";
+fmu_export::enumeration! {
+    /// The kinds of feedforward, by the names used in model files, in the controller FMU's
+    /// `feedforward` parameter (an Enumeration of these items in this order, values 1 to
+    /// 8) and on the command line. [`FeedforwardKind::Default`] means "whatever model the
+    /// FMU ships": `resources/feedforward.json` (or `model_file`) of any kind, so a
+    /// controller FMU made for one model is a drop-in.
+    #[derive(Default, Serialize, Deserialize)]
+    #[serde(rename_all = "lowercase")]
+    pub enum FeedforwardKind: "Feedforward" = "Feedforward of the controller; the learned kinds (nnarx, pgnn1, pgnn2) need model_file unless the FMU ships resources/<kind>.json", what "feedforward kind" {
+        #[default]
+        Default = "default": "The model this FMU ships (resources/feedforward.json; the friction compensator in the default FMU, the exported model in one made by pgnn export)",
+        None = "none": "No feedforward",
+        Mass = "mass": "Mass-acceleration feedforward, eq. (8) (resources/mass.json or model_file)",
+        Friction = "friction": "Friction compensator: mass, viscous and Coulomb friction (resources/friction.json or model_file)",
+        Ideal = "ideal": "Inverse of the true plant without ripple (resources/ideal.json or model_file)",
+        Nnarx = "nnarx": "Learned NNARX network, eq. (9): needs model_file (made by pgnn train --kind nnarx)",
+        Pgnn1 = "pgnn1": "Learned PGNN-I, eq. (10): needs model_file (made by pgnn train --kind pgnn1)",
+        Pgnn2 = "pgnn2": "Learned PGNN-II, eq. (11): needs model_file (made by pgnn train --kind pgnn2)",
+    }
+}
 
 /// The file name of the shipped model in an FMU's `resources/`.
 pub const DEFAULT_FILE: &str = "feedforward.json";
@@ -134,16 +143,17 @@ pub enum FeedforwardModel {
 }
 
 impl FeedforwardModel {
-    /// The kind's name (`none`, `mass`, ...).
-    pub fn kind(&self) -> &'static str {
+    /// The model's kind (never [`FeedforwardKind::Default`]); its name is the file's
+    /// `kind` tag.
+    pub fn kind(&self) -> FeedforwardKind {
         match self {
-            Self::None => "none",
-            Self::Mass(_) => "mass",
-            Self::Friction(_) => "friction",
-            Self::Ideal(_) => "ideal",
-            Self::Nnarx(_) => "nnarx",
-            Self::Pgnn1(_) => "pgnn1",
-            Self::Pgnn2(_) => "pgnn2",
+            Self::None => FeedforwardKind::None,
+            Self::Mass(_) => FeedforwardKind::Mass,
+            Self::Friction(_) => FeedforwardKind::Friction,
+            Self::Ideal(_) => FeedforwardKind::Ideal,
+            Self::Nnarx(_) => FeedforwardKind::Nnarx,
+            Self::Pgnn1(_) => FeedforwardKind::Pgnn1,
+            Self::Pgnn2(_) => FeedforwardKind::Pgnn2,
         }
     }
 
@@ -238,7 +248,7 @@ impl FeedforwardModel {
                 source,
             })?;
         if let Self::Nnarx(m) | Self::Pgnn1(m) | Self::Pgnn2(m) = &model {
-            m.check(model.kind())
+            m.check(model.kind().name())
                 .map_err(|reason| ModelFileError::InvalidNetwork {
                     path: path.into(),
                     reason,
@@ -250,11 +260,11 @@ impl FeedforwardModel {
     /// Whether this model (e.g. one restored from an FMU state, not read from a file) is
     /// one [`load`] could have given for `kind` at sample time `ts`: a learned model that
     /// holds together, of the kind asked for, made for `ts`.
-    pub fn check_fits(&self, kind: &str, ts: f64) -> Result<(), String> {
+    pub fn check_fits(&self, kind: FeedforwardKind, ts: f64) -> Result<(), String> {
         if let Self::Nnarx(m) | Self::Pgnn1(m) | Self::Pgnn2(m) = self {
-            m.check(self.kind())?;
+            m.check(self.kind().name())?;
         }
-        if kind != DEFAULT_KIND && self.kind() != kind {
+        if kind != FeedforwardKind::Default && self.kind() != kind {
             return Err(format!(
                 "a `{}` feedforward, but `{kind}` was asked for",
                 self.kind()
@@ -344,14 +354,14 @@ pub fn default_baselines() -> Vec<FeedforwardModel> {
 
 /// Where the model of `kind` is read from: `model_file` if given (a relative path is
 /// looked up in `resources` first, then taken as is), else `resources/<kind>.json`
-/// (`resources/feedforward.json` for [`DEFAULT_KIND`]).
+/// (`resources/feedforward.json` for [`FeedforwardKind::Default`]).
 pub fn model_path(
-    kind: &str,
+    kind: FeedforwardKind,
     model_file: &str,
     resources: Option<&Path>,
 ) -> Result<PathBuf, ModelFileError> {
     if model_file.is_empty() {
-        let name = if kind == DEFAULT_KIND {
+        let name = if kind == FeedforwardKind::Default {
             DEFAULT_FILE.to_owned()
         } else {
             format!("{kind}.json")
@@ -369,30 +379,24 @@ pub fn model_path(
 
 /// Loads the feedforward of `kind` and checks it fits a controller at sample time `ts`.
 pub fn load(
-    kind: &str,
+    kind: FeedforwardKind,
     model_file: &str,
     resources: Option<&Path>,
     ts: f64,
 ) -> Result<FeedforwardModel, ModelFileError> {
-    if !KINDS.contains(&kind) {
-        return Err(ModelFileError::UnknownKind(kind.into()));
-    }
-    if kind == "none" {
+    if kind == FeedforwardKind::None {
         return Ok(FeedforwardModel::None);
     }
     let path = model_path(kind, model_file, resources)?;
     if model_file.is_empty() && !path.exists() {
-        return Err(ModelFileError::NotShipped {
-            kind: kind.into(),
-            path,
-        });
+        return Err(ModelFileError::NotShipped { kind, path });
     }
     let model = FeedforwardModel::read(&path)?;
-    if kind != DEFAULT_KIND && model.kind() != kind {
+    if kind != FeedforwardKind::Default && model.kind() != kind {
         return Err(ModelFileError::KindMismatch {
             path,
             found: model.kind(),
-            wanted: kind.into(),
+            wanted: kind,
         });
     }
     if let Some(file_ts) = model.ts() {
@@ -450,17 +454,22 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let d = Some(dir.path());
         let err = |r: Result<FeedforwardModel, ModelFileError>| r.unwrap_err().to_string();
-        assert!(err(load("pgnn9", "", d, TS)).contains("unknown feedforward kind `pgnn9`"));
+        let unknown = "pgnn9".parse::<FeedforwardKind>().unwrap_err().to_string();
+        assert_eq!(
+            unknown,
+            "unknown feedforward kind `pgnn9`; expected one of default, none, mass, friction, ideal, nnarx, pgnn1, pgnn2"
+        );
+        use FeedforwardKind::{Friction, Mass};
         // No file of that kind in the resources: the FMU does not ship it.
-        assert!(err(load("mass", "", d, TS)).contains("needs a model file"));
+        assert!(err(load(Mass, "", d, TS)).contains("needs a model file"));
         // A named file that is not there.
-        assert!(err(load("mass", "absent.json", d, TS)).contains("cannot read"));
-        assert!(err(load("mass", "", None, TS)).contains("no resources folder"));
+        assert!(err(load(Mass, "absent.json", d, TS)).contains("cannot read"));
+        assert!(err(load(Mass, "", None, TS)).contains("no resources folder"));
         write(dir.path(), "mass.json", "{\"kind\": \"mass\", \"m\": ");
-        assert!(err(load("mass", "", d, TS)).contains("malformed"));
+        assert!(err(load(Mass, "", d, TS)).contains("malformed"));
         write(dir.path(), "mass.json", "{\"kind\": \"mass\", \"m\": 20.0}");
         assert!(
-            err(load("mass", "", d, TS)).contains("malformed"),
+            err(load(Mass, "", d, TS)).contains("malformed"),
             "missing ts"
         );
         write(
@@ -468,9 +477,38 @@ mod tests {
             "other.json",
             &FeedforwardModel::Mass(MassFeedforward { m: 20.0, ts: TS }).to_json(),
         );
-        assert!(err(load("friction", "other.json", d, TS)).contains("holds a `mass` feedforward"));
-        assert!(err(load("mass", "other.json", d, 2e-4)).contains("ts = 0.0001 s"));
-        assert_eq!(load("none", "", None, TS).unwrap(), FeedforwardModel::None);
+        assert!(err(load(Friction, "other.json", d, TS)).contains("holds a `mass` feedforward"));
+        assert!(err(load(Mass, "other.json", d, 2e-4)).contains("ts = 0.0001 s"));
+        assert_eq!(
+            load(FeedforwardKind::None, "", None, TS).unwrap(),
+            FeedforwardModel::None
+        );
+    }
+
+    #[test]
+    fn the_kinds_keep_their_names_and_values() {
+        use fmu_export::Enumeration;
+        let names: Vec<&str> = FeedforwardKind::ALL.iter().map(|k| k.name()).collect();
+        assert_eq!(
+            names,
+            [
+                "default", "none", "mass", "friction", "ideal", "nnarx", "pgnn1", "pgnn2"
+            ]
+        );
+        for (value, kind) in (1..).zip(FeedforwardKind::ALL) {
+            assert_eq!(kind.value(), value);
+            assert_eq!(FeedforwardKind::from_value(value), Some(*kind));
+            assert_eq!(kind.name().parse::<FeedforwardKind>(), Ok(*kind));
+            let json = serde_json::to_string(kind).unwrap();
+            assert_eq!(json, format!("\"{kind}\""));
+            assert_eq!(
+                serde_json::from_str::<FeedforwardKind>(&json).unwrap(),
+                *kind
+            );
+        }
+        assert_eq!(FeedforwardKind::from_value(9), None);
+        assert_eq!(FeedforwardKind::TYPE.items.len(), 8);
+        assert_eq!(FeedforwardKind::default(), FeedforwardKind::Default);
     }
 
     #[test]
@@ -478,10 +516,13 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let m = FeedforwardModel::Mass(MassFeedforward { m: 20.5, ts: TS });
         write(dir.path(), DEFAULT_FILE, &m.to_json());
-        assert_eq!(load(DEFAULT_KIND, "", Some(dir.path()), TS).unwrap(), m);
+        assert_eq!(
+            load(FeedforwardKind::Default, "", Some(dir.path()), TS).unwrap(),
+            m
+        );
         write(dir.path(), "other.json", &FeedforwardModel::None.to_json());
         assert_eq!(
-            load(DEFAULT_KIND, "other.json", Some(dir.path()), TS).unwrap(),
+            load(FeedforwardKind::Default, "other.json", Some(dir.path()), TS).unwrap(),
             FeedforwardModel::None
         );
     }

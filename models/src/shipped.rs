@@ -2,9 +2,10 @@
 //!
 //! The controller's binary checks the GUID at `fmi2Instantiate` and its start values are
 //! compiled in, so an FMU that ships another model or other feedback settings cannot
-//! change either. Instead it ships its feedback start values as a resource
-//! ([`DEFAULTS_FILE`], read by the controller at instantiation), and its GUID is derived
-//! from the binary's built-in GUID and the bytes of every resource ([`derived_guid`]).
+//! change either. Instead it ships its start values as a resource
+//! ([`fmu_export::START_VALUES_FILE`], applied by the export layer at instantiation), and
+//! its GUID is derived from the binary's built-in GUID and the bytes of every resource
+//! ([`derived_guid`]).
 //! The exporter computes that GUID from the files it packs; the controller recomputes it
 //! from its unpacked resources folder ([`resource_files`]) and accepts it, so an FMU whose
 //! resources were changed after export is refused like any other GUID mismatch, and two
@@ -12,54 +13,7 @@
 
 use std::path::Path;
 
-use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
-
-/// The file in `resources/` with the feedback start values of an exported controller.
-pub const DEFAULTS_FILE: &str = "defaults.json";
-
-/// The controller FMU's start values an export ships (`resources/defaults.json`),
-/// named as the FMU's parameters.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ControllerDefaults {
-    /// Feedback gain [N/m] (`fb_gain`).
-    pub fb_gain: f64,
-    /// Feedback bandwidth [Hz] (`fb_bandwidth`).
-    pub fb_bandwidth: f64,
-}
-
-impl ControllerDefaults {
-    /// The file's text; numbers read back bit for bit.
-    pub fn to_json(&self) -> String {
-        serde_json::to_string_pretty(self).expect("two numbers serialize")
-    }
-
-    /// Parses the file's bytes, refusing unknown fields and non-finite or non-positive
-    /// values with the reason.
-    pub fn from_json(bytes: &[u8]) -> Result<Self, String> {
-        let d: Self = serde_json::from_slice(bytes).map_err(|e| e.to_string())?;
-        for (name, value) in [("fb_gain", d.fb_gain), ("fb_bandwidth", d.fb_bandwidth)] {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(format!("{name} = {value} must be finite and > 0"));
-            }
-        }
-        Ok(d)
-    }
-
-    /// The defaults shipped in `resources`, `None` when the folder has no
-    /// [`DEFAULTS_FILE`].
-    pub fn read(resources: &Path) -> Result<Option<Self>, String> {
-        let path = resources.join(DEFAULTS_FILE);
-        match std::fs::read(&path) {
-            Ok(bytes) => Self::from_json(&bytes)
-                .map(Some)
-                .map_err(|e| format!("malformed {}: {e}", path.display())),
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
-            Err(e) => Err(format!("cannot read {}: {e}", path.display())),
-        }
-    }
-}
 
 /// The GUID of an FMU whose binary has the GUID `builtin` and which ships `resources`
 /// (path relative to `resources/` with `/` separators, bytes; any order): the SHA-256 of
@@ -142,7 +96,7 @@ mod tests {
     fn files() -> Vec<(String, Vec<u8>)> {
         vec![
             ("feedforward.json".into(), b"{\"kind\": \"none\"}".to_vec()),
-            (DEFAULTS_FILE.into(), b"{}".to_vec()),
+            ("defaults.json".into(), b"{}".to_vec()),
         ]
     }
 
@@ -183,32 +137,9 @@ mod tests {
         }
         let read = resource_files(dir.path()).unwrap();
         let names: Vec<&str> = read.iter().map(|(n, _)| n.as_str()).collect();
-        assert_eq!(names, [DEFAULTS_FILE, "feedforward.json", "sub/x.txt"]);
+        assert_eq!(names, ["defaults.json", "feedforward.json", "sub/x.txt"]);
         let mut expected = files();
         expected.push(("sub/x.txt".into(), b"x".to_vec()));
         assert_eq!(derived_guid("g", &read), derived_guid("g", &expected));
-    }
-
-    #[test]
-    fn defaults_round_trip_and_bad_ones_are_refused() {
-        let d = ControllerDefaults {
-            fb_gain: 2105.5472066,
-            fb_bandwidth: 5.0,
-        };
-        assert_eq!(ControllerDefaults::from_json(d.to_json().as_bytes()), Ok(d));
-        let err = |s: &str| ControllerDefaults::from_json(s.as_bytes()).unwrap_err();
-        assert!(err("{\"fb_gain\": 1, \"fb_bandwidth\": 0}").contains("fb_bandwidth = 0"));
-        assert!(err("{\"fb_gain\": 1}").contains("fb_bandwidth"));
-        assert!(err("{\"fb_gain\": 1, \"fb_bandwidth\": 5, \"x\": 1}").contains("unknown field"));
-        let dir = tempfile::tempdir().unwrap();
-        assert_eq!(ControllerDefaults::read(dir.path()), Ok(None));
-        std::fs::write(dir.path().join(DEFAULTS_FILE), d.to_json()).unwrap();
-        assert_eq!(ControllerDefaults::read(dir.path()), Ok(Some(d)));
-        std::fs::write(dir.path().join(DEFAULTS_FILE), "[").unwrap();
-        assert!(
-            ControllerDefaults::read(dir.path())
-                .unwrap_err()
-                .contains("malformed")
-        );
     }
 }

@@ -5,17 +5,19 @@
 //! archive layout is `fmu-package`'s.
 //!
 //! The binary's start values are compiled in and it checks the GUID at
-//! `fmi2Instantiate`, so the export ships the feedback start values in
-//! `resources/defaults.json` (declared with the same values in the modelDescription) and
-//! takes the GUID `pgnn_models::shipped::derived_guid` makes of the built-in GUID and the
-//! resources, which the controller recomputes from its resources folder.
+//! `fmi2Instantiate`, so the export ships the feedback start values as the export layer's
+//! shipped start values (`resources/defaults.json`, which also write the modelDescription's
+//! start attributes: [`fmu_export::StartValues`]) and takes the GUID
+//! `pgnn_models::shipped::derived_guid` makes of the built-in GUID and the resources,
+//! which the controller recomputes from its resources folder.
 
 use std::path::Path;
 
+use fmu_export::{START_VALUES_FILE as DEFAULTS_FILE, StartValues};
 use fmu_package::{FmuContents, documentation, read_fmu, write_fmu};
 use model_description::{ModelDescription, VariableType};
 use pgnn_models::FeedforwardModel;
-use pgnn_models::shipped::{ControllerDefaults, DEFAULTS_FILE, derived_guid};
+use pgnn_models::shipped::derived_guid;
 use pgnn_physics::feedback::FeedbackSettings;
 
 use crate::error::StudyError;
@@ -66,23 +68,6 @@ pub fn real_start(md: &ModelDescription, name: &str) -> Option<f64> {
         })
 }
 
-fn set_real_start(md: &mut ModelDescription, name: &str, value: f64) -> Result<(), StudyError> {
-    let var = md
-        .model_variables
-        .variables
-        .iter_mut()
-        .find(|v| v.name == name);
-    match var.map(|v| &mut v.kind) {
-        Some(VariableType::Real(r)) => {
-            r.start = Some(value);
-            Ok(())
-        }
-        _ => Err(StudyError::Setting(format!(
-            "the controller FMU has no Real parameter {name}"
-        ))),
-    }
-}
-
 /// The controller's sample time: the start of its `ts` parameter.
 pub fn controller_ts(md: &ModelDescription) -> Result<f64, StudyError> {
     real_start(md, "ts").ok_or_else(|| {
@@ -128,14 +113,16 @@ pub fn exported_contents(
     feedback.validate(ts)?;
     let mut contents = template.clone();
     contents.set_resource(pgnn_models::DEFAULT_FILE, model.to_json().into_bytes());
-    let defaults = ControllerDefaults {
-        fb_gain: feedback.gain,
-        fb_bandwidth: feedback.bandwidth,
-    };
-    contents.set_resource(DEFAULTS_FILE, defaults.to_json().into_bytes());
+    let starts = feedback_start_values(feedback)?;
+    starts
+        .write_into(&mut contents.model_description)
+        .map_err(|e| {
+            StudyError::Setting(format!(
+                "the controller FMU cannot take the start values: {e}"
+            ))
+        })?;
+    contents.set_resource(DEFAULTS_FILE, starts.to_json().into_bytes());
     let md = &mut contents.model_description;
-    set_real_start(md, "fb_gain", feedback.gain)?;
-    set_real_start(md, "fb_bandwidth", feedback.bandwidth)?;
     let shipped = format!(
         "This export ships {} as its default feedforward (feedforward = \"default\", resources/{}) and the \
          feedback fb_gain = {} N/m, fb_bandwidth = {} Hz as start values (resources/{DEFAULTS_FILE}).",
@@ -157,6 +144,16 @@ pub fn exported_contents(
     );
     contents.documentation = Some(documentation(&contents.model_description, &note));
     Ok(contents)
+}
+
+/// The start values an export ships for `feedback`: `fb_gain` and `fb_bandwidth`.
+pub fn feedback_start_values(feedback: &FeedbackSettings) -> Result<StartValues, StudyError> {
+    let mut starts = StartValues::new();
+    starts
+        .set("fb_gain", feedback.gain)
+        .and_then(|()| starts.set("fb_bandwidth", feedback.bandwidth))
+        .map_err(StudyError::Setting)?;
+    Ok(starts)
 }
 
 /// Writes the controller FMU `out` of [`exported_contents`].
@@ -205,21 +202,18 @@ pub fn shipped(path: &Path) -> Result<ShippedController, StudyError> {
         &name,
         ts,
     )?;
-    let declared = FeedbackSettings {
-        gain: real_start(md, "fb_gain").unwrap_or(FeedbackSettings::PAPER.gain),
-        bandwidth: real_start(md, "fb_bandwidth").unwrap_or(FeedbackSettings::PAPER.bandwidth),
-    };
-    let feedback = match contents.resource(DEFAULTS_FILE) {
-        Some(bytes) => {
-            let d = ControllerDefaults::from_json(bytes).map_err(|e| {
+    // The shipped start values over the description's, as the controller applies them.
+    let mut md = md.clone();
+    if let Some(bytes) = contents.resource(DEFAULTS_FILE) {
+        StartValues::from_json(bytes)
+            .and_then(|starts| starts.write_into(&mut md))
+            .map_err(|e| {
                 StudyError::Setting(format!("{name}: malformed resources/{DEFAULTS_FILE}: {e}"))
             })?;
-            FeedbackSettings {
-                gain: d.fb_gain,
-                bandwidth: d.fb_bandwidth,
-            }
-        }
-        None => declared,
+    }
+    let feedback = FeedbackSettings {
+        gain: real_start(&md, "fb_gain").unwrap_or(FeedbackSettings::PAPER.gain),
+        bandwidth: real_start(&md, "fb_bandwidth").unwrap_or(FeedbackSettings::PAPER.bandwidth),
     };
     Ok(ShippedController {
         model,

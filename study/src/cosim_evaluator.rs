@@ -221,7 +221,7 @@ impl Evaluator for CoSimulation {
         // directory, which is the host's: give it the absolute path.
         let absolute = std::path::absolute(&file).map_err(StudyError::file(&file))?;
         let settings = [
-            ("feedforward", Value::String(model.kind().into())),
+            ("feedforward", Value::String(model.kind().name().into())),
             (
                 "model_file",
                 Value::String(absolute.to_string_lossy().into_owned()),

@@ -2,12 +2,13 @@
 //! feedforward, the feedback as shipped defaults and declared start values, the model
 //! named in the description and documentation, and a GUID derived from the content.
 
+use fmu_export::{START_VALUES_FILE as DEFAULTS_FILE, StartValue, StartValues};
 use fmu_package::{FmuContents, Platform, documentation, read_fmu, write_fmu};
 use model_description::{
     Causality, CoSimulation, ModelDescription, ModelVariables, RealVariable, ScalarVariable,
     Variability, VariableType,
 };
-use pgnn_models::shipped::{ControllerDefaults, DEFAULTS_FILE, derived_guid};
+use pgnn_models::shipped::derived_guid;
 use pgnn_models::{DEFAULT_FILE, FeedforwardModel};
 use pgnn_physics::feedback::FeedbackSettings;
 use pgnn_physics::feedforward::{FrictionCompensator, MassFeedforward};
@@ -94,10 +95,14 @@ fn the_export_ships_the_model_and_the_feedback_and_names_them() {
         written.resource(DEFAULT_FILE),
         Some(model.to_json().as_bytes())
     );
-    let defaults = ControllerDefaults::from_json(written.resource(DEFAULTS_FILE).unwrap()).unwrap();
+    let defaults = StartValues::from_json(written.resource(DEFAULTS_FILE).unwrap()).unwrap();
+    let values: Vec<(&str, &StartValue)> = defaults.iter().collect();
     assert_eq!(
-        (defaults.fb_gain, defaults.fb_bandwidth),
-        (MOTOR8.gain, MOTOR8.bandwidth)
+        values,
+        [
+            ("fb_gain", &StartValue::Real(MOTOR8.gain)),
+            ("fb_bandwidth", &StartValue::Real(MOTOR8.bandwidth))
+        ]
     );
     let md = &written.model_description;
     assert_eq!(real_start(md, "fb_gain"), Some(MOTOR8.gain));

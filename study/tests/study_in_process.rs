@@ -79,7 +79,10 @@ fn one_configuration_in_process_writes_everything_and_reports_progress() {
     // The identified baselines are the controller FMU's default ones (same seed, same
     // data), and their tracking is that of the in-process evaluation.
     let defaults = pgnn_models::default_baselines();
-    let friction = defaults.iter().find(|m| m.kind() == "friction").unwrap();
+    let friction = defaults
+        .iter()
+        .find(|m| m.kind() == pgnn_models::FeedforwardKind::Friction)
+        .unwrap();
     let written = std::fs::read_to_string(dir.path().join("models/friction.json")).unwrap();
     assert_eq!(written.trim_end(), friction.to_json().trim_end());
     let FeedforwardModel::Friction(f) = friction else {

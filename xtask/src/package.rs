@@ -63,7 +63,10 @@ fn default_feedforwards() -> Vec<(String, Vec<u8>)> {
                 .iter()
                 .map(|m| (format!("{}.json", m.kind()), m.to_json().into_bytes()))
                 .collect();
-            if let Some(friction) = models.iter().find(|m| m.kind() == "friction") {
+            if let Some(friction) = models
+                .iter()
+                .find(|m| m.kind() == pgnn_models::FeedforwardKind::Friction)
+            {
                 files.push((
                     pgnn_models::DEFAULT_FILE.into(),
                     friction.to_json().into_bytes(),

@@ -5,7 +5,7 @@ use std::sync::OnceLock;
 
 use fmi2_testkit::{Fmi, Fmi2Status, cdylib, file_uri};
 use fmu_controller::PgnnController;
-use fmu_export::Model;
+
 use pgnn_models::FeedforwardModel;
 use pgnn_network::{Activation, Kind};
 use pgnn_physics::closed_loop::{ClosedLoop, Reference};
@@ -34,8 +34,7 @@ pub fn fmi() -> &'static Fmi {
 
 /// The value reference of a variable, from the table the description is generated from.
 pub fn vr(name: &str) -> u32 {
-    PgnnController::INFO
-        .variables
+    <PgnnController as fmu_export::Variables>::VARIABLES
         .iter()
         .find(|v| v.name == name)
         .unwrap_or_else(|| panic!("no variable {name}"))
@@ -44,8 +43,7 @@ pub fn vr(name: &str) -> u32 {
 
 /// The value of item `item` of the Enumeration variable `name` (`feedforward`, `trajectory`).
 pub fn item(name: &str, item: &str) -> i32 {
-    let v = PgnnController::INFO
-        .variables
+    let v = <PgnnController as fmu_export::Variables>::VARIABLES
         .iter()
         .find(|v| v.name == name)
         .unwrap_or_else(|| panic!("no variable {name}"));
@@ -107,7 +105,7 @@ pub fn assert_runs_bit_for_bit(model: FeedforwardModel) {
 
     let inst = fmi().instantiate_in("learned", &file_uri(dir.path()));
     assert_eq!(
-        inst.set_integer(&items(&[("feedforward", kind)])),
+        inst.set_integer(&items(&[("feedforward", kind.name())])),
         Fmi2Status::OK
     );
     inst.initialize(0.0);

@@ -8,46 +8,39 @@
 //! step whose result overflows to infinity is discarded (`fmi2Discard`).
 
 use fmu_export::{
-    Causality, DefaultExperimentDef, InstantiateContext, Logger, Model, ModelInfo, StepError,
-    UnitDef, Variability, Variable,
+    DefaultExperimentDef, InstantiateContext, Logger, Model, ModelInfo, StepError, UnitDef,
 };
 use serde::{Deserialize, Serialize};
 
-pub const VR_K: u32 = 0;
-pub const VR_T: u32 = 1;
-pub const VR_X0: u32 = 2;
-pub const VR_U: u32 = 3;
-pub const VR_X: u32 = 4;
-/// String value reference of `resourcesDir`.
-pub const VR_RESOURCES: u32 = 0;
+pub use vr::*;
 
 /// `k` equal to this makes `do_step` panic (test hook for the layer's panic handling).
 pub const PANIC_TRIGGER_GAIN: f64 = -7777.0;
 
-const VARIABLES: &[Variable] = &[
-    Variable::real("k", VR_K, Causality::Parameter, Variability::Fixed)
-        .start(1.0)
-        .describe("Gain"),
-    Variable::real("T", VR_T, Causality::Parameter, Variability::Fixed)
+fmu_export::variables! {
+    model FirstOrder;
+    mod vr;
+    VR_K: Real("k", 0, Parameter, Fixed).start(1.0).describe("Gain") => k;
+    VR_T: Real("T", 1, Parameter, Fixed)
         .start(1.0)
         .unit("s")
-        .describe("Time constant, > 0"),
-    Variable::real("x0", VR_X0, Causality::Parameter, Variability::Fixed)
+        .describe("Time constant, > 0")
+        => t_const;
+    /// Only settable before initialization: x starts from it.
+    VR_X0: Real("x0", 2, Parameter, Fixed)
         .start(0.0)
-        .describe("Initial state"),
-    Variable::real("u", VR_U, Causality::Input, Variability::Continuous)
-        .start(0.0)
-        .describe("Input"),
-    Variable::real("x", VR_X, Causality::Output, Variability::Continuous)
-        .describe("State and output"),
-    Variable::string(
-        "resourcesDir",
-        VR_RESOURCES,
-        Causality::Local,
-        Variability::Fixed,
-    )
-    .describe("The resources folder the FMU was given (empty if none)"),
-];
+        .describe("Initial state")
+        => get(|m| m.x0), set(|m, v| {
+            (m.x0, m.x) = (v, v);
+            Ok(())
+        });
+    VR_U: Real("u", 3, Input, Continuous).start(0.0).describe("Input") => u;
+    VR_X: Real("x", 4, Output, Continuous).describe("State and output") => x;
+    /// String value reference of `resourcesDir`.
+    VR_RESOURCES: String("resourcesDir", 0, Local, Fixed)
+        .describe("The resources folder the FMU was given (empty if none)")
+        => get(|m| m.resources.clone());
+}
 
 /// The model: parameters, input and state.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -77,7 +70,6 @@ impl Model for FirstOrder {
             tolerance: None,
             step_size: Some(1e-2),
         },
-        variables: VARIABLES,
     };
 
     fn instantiate(ctx: &InstantiateContext) -> Result<Self, String> {
@@ -95,36 +87,6 @@ impl Model for FirstOrder {
             x: 0.0,
             resources,
         })
-    }
-
-    fn get_real(&self, vr: u32) -> Result<f64, String> {
-        Ok(match vr {
-            VR_K => self.k,
-            VR_T => self.t_const,
-            VR_X0 => self.x0,
-            VR_U => self.u,
-            VR_X => self.x,
-            _ => return Err(format!("no Real {vr}")),
-        })
-    }
-
-    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
-        match vr {
-            VR_K => self.k = value,
-            VR_T => self.t_const = value,
-            // Only settable before initialization: x starts from it.
-            VR_X0 => (self.x0, self.x) = (value, value),
-            VR_U => self.u = value,
-            _ => return Err(format!("Real {vr} is not settable")),
-        }
-        Ok(())
-    }
-
-    fn get_string(&self, vr: u32) -> Result<String, String> {
-        match vr {
-            VR_RESOURCES => Ok(self.resources.clone()),
-            _ => Err(format!("no String {vr}")),
-        }
     }
 
     fn exit_initialization(&mut self, log: &Logger) -> Result<(), String> {

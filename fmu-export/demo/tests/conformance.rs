@@ -10,6 +10,7 @@ fn subject() -> Subject {
     Subject {
         fmi: common::load(),
         info: &FirstOrder::INFO,
+        variables: <FirstOrder as fmu_export::Variables>::VARIABLES,
         step: 1e-3,
         inputs: |k| vec![(VR_U, (k as f64 * 0.01).sin())],
         other: vec![

@@ -4,16 +4,19 @@ use std::ffi::c_char;
 
 use crate::abi::*;
 use crate::call_state::{CallState, mask};
+use crate::declare::Access;
 use crate::describe::guid;
 use crate::guard::{catch_or, log_panic_to, with_instance};
 use crate::instance::{ERROR_CATEGORY, Instance};
 use crate::logger::{Logger, STANDARD_CATEGORIES};
 use crate::model::{InstantiateContext, Model};
 use crate::resource_uri::resources_path;
-use crate::variables::VarKind;
+use crate::start_values::{StartValues, Typed};
+use crate::variables::{VarKind, Variable};
 use crate::vr_index::VrIndex;
 
 use super::c_str;
+use super::set_rules::{check_integer, check_real};
 
 pub fn get_types_platform() -> *const c_char {
     FMI2_TYPES_PLATFORM.as_ptr()
@@ -91,7 +94,7 @@ pub unsafe fn instantiate<M: Model>(
         ctx,
         guid,
         strings: Vec::new(),
-        index: VrIndex::new(M::INFO.variables),
+        index: VrIndex::new(M::VARIABLES),
     };
     Box::into_raw(Box::new(instance)).cast()
 }
@@ -144,31 +147,65 @@ fn prepare<M: Model>(
         resources,
     };
     let mut model = M::instantiate(&ctx)?;
-    apply_start_values(&mut model)?;
-    model.apply_shipped_start_values(&ctx)?;
+    apply_start_values(&mut model, &ctx)?;
     Ok((model, ctx, accepted))
 }
 
-/// Applies the table's start value of every parameter and input through the set hooks.
-fn apply_start_values<M: Model>(model: &mut M) -> Result<(), String> {
+/// Applies the declared start value of every parameter and input through the setters,
+/// then the start values the FMU ships in its resources ([`crate::START_VALUES_FILE`]),
+/// checked as an `fmi2Set*` call's values are.
+fn apply_start_values<M: Model>(model: &mut M, ctx: &InstantiateContext) -> Result<(), String> {
     use model_description::Causality::{Input, Parameter};
-    for v in M::INFO
-        .variables
+    for (pos, v) in M::VARIABLES
         .iter()
-        .filter(|v| matches!(v.causality, Parameter | Input))
+        .enumerate()
+        .filter(|(_, v)| matches!(v.causality, Parameter | Input))
     {
-        let vr = v.value_reference;
-        let result = match v.kind {
-            VarKind::Real { start: Some(x), .. } => model.set_real(vr, x),
+        let start = match v.kind {
+            VarKind::Real { start: Some(x), .. } => Typed::Real(x),
             VarKind::Integer { start: Some(x), .. }
-            | VarKind::Enumeration { start: Some(x), .. } => model.set_integer(vr, x),
-            VarKind::Boolean { start: Some(x) } => model.set_boolean(vr, x),
-            VarKind::String { start: Some(x) } => model.set_string(vr, x),
+            | VarKind::Enumeration { start: Some(x), .. } => Typed::Integer(x),
+            VarKind::Boolean { start: Some(x) } => Typed::Boolean(x),
+            VarKind::String { start: Some(x) } => Typed::String(x.to_owned()),
+            _ => continue,
+        };
+        set::<M>(model, pos, v, start)
+            .map_err(|e| format!("start value of \"{}\" rejected: {e}", v.name))?;
+    }
+    let Some(dir) = &ctx.resources else {
+        return Ok(());
+    };
+    let Some(shipped) = StartValues::read(dir)? else {
+        return Ok(());
+    };
+    let file = dir.join(crate::START_VALUES_FILE);
+    let malformed = |e: String| format!("malformed {}: {e}", file.display());
+    for (pos, value) in shipped.resolve(M::VARIABLES).map_err(malformed)? {
+        let v = &M::VARIABLES[pos];
+        let checked = match &value {
+            Typed::Real(x) => check_real(v, x),
+            Typed::Integer(x) => check_integer(v, x),
             _ => Ok(()),
         };
-        result.map_err(|e| format!("start value of \"{}\" rejected: {e}", v.name))?;
+        checked
+            .and_then(|()| set::<M>(model, pos, v, value))
+            .map_err(malformed)?;
     }
     Ok(())
+}
+
+/// Writes `value` through the setter of the variable at `pos`.
+fn set<M: Model>(model: &mut M, pos: usize, v: &Variable, value: Typed) -> Result<(), String> {
+    match (M::ACCESS.get(pos), value) {
+        (Some(Access::Real { set: Some(set), .. }), Typed::Real(x)) => set(model, x),
+        (Some(Access::Integer { set: Some(set), .. }), Typed::Integer(x)) => set(model, x),
+        (Some(Access::Boolean { set: Some(set), .. }), Typed::Boolean(x)) => set(model, x),
+        (Some(Access::String { set: Some(set), .. }), Typed::String(x)) => set(model, &x),
+        _ => Err(format!(
+            "variable \"{}\" has no setter of its type in the model's declarations",
+            v.name
+        )),
+    }
 }
 
 /// `fmi2FreeInstance`: legal in every state; NULL is ignored.
@@ -317,8 +354,7 @@ pub unsafe fn reset<M: Model>(c: Fmi2Component) -> Fmi2Status {
             let result = inst
                 .model
                 .reset(&inst.ctx)
-                .and_then(|()| apply_start_values(&mut inst.model))
-                .and_then(|()| inst.model.apply_shipped_start_values(&inst.ctx));
+                .and_then(|()| apply_start_values(&mut inst.model, &inst.ctx));
             if let Err(why) = result {
                 return inst.fail(F, &why);
             }

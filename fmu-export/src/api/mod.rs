@@ -9,7 +9,7 @@
 
 mod fmu_state;
 mod lifecycle;
-mod set_rules;
+pub(crate) mod set_rules;
 mod status;
 mod step;
 mod values;

@@ -8,7 +8,7 @@ use crate::variables::{VarKind, Variable};
 /// Whether `v` may be set in `state`: inputs and tunable parameters until the end of the
 /// simulation, fixed parameters only before `fmi2ExitInitializationMode`; never outputs,
 /// locals, calculated parameters, the independent variable or constants.
-pub(super) fn settable(v: &Variable, state: CallState) -> Result<(), String> {
+pub(crate) fn settable(v: &Variable, state: CallState) -> Result<(), String> {
     let before_init = matches!(
         state,
         CallState::Instantiated | CallState::InitializationMode
@@ -31,7 +31,7 @@ pub(super) fn settable(v: &Variable, state: CallState) -> Result<(), String> {
 }
 
 /// A Real must be finite (NaN or infinity would poison the model silently) and in range.
-pub(super) fn check_real(v: &Variable, value: &f64) -> Result<(), String> {
+pub(crate) fn check_real(v: &Variable, value: &f64) -> Result<(), String> {
     if !value.is_finite() {
         return Err(format!(
             "variable \"{}\": value {value} is not finite",
@@ -45,7 +45,7 @@ pub(super) fn check_real(v: &Variable, value: &f64) -> Result<(), String> {
 }
 
 /// An Integer must be in range; an Enumeration must be the value of one of its items.
-pub(super) fn check_integer(v: &Variable, value: &i32) -> Result<(), String> {
+pub(crate) fn check_integer(v: &Variable, value: &i32) -> Result<(), String> {
     match v.kind {
         VarKind::Integer { min, max, .. } => in_range(v.name, *value, min, max),
         VarKind::Enumeration { declared_type, .. } => match declared_type.name_of(*value) {
@@ -61,7 +61,7 @@ pub(super) fn check_integer(v: &Variable, value: &i32) -> Result<(), String> {
     }
 }
 
-pub(super) fn no_check<T>(_: &Variable, _: &T) -> Result<(), String> {
+pub(crate) fn no_check<T>(_: &Variable, _: &T) -> Result<(), String> {
     Ok(())
 }
 

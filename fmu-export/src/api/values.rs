@@ -1,10 +1,10 @@
 //! `fmi2Get*`/`fmi2Set*` for the four base types. One generic getter and one generic setter
-//! do the checks; the eight exported functions only say how to convert and which hook to
-//! call.
+//! do the checks; the eight exported functions only say how to convert and which of the
+//! variable's accessors ([`crate::Access`]) to call.
 //!
 //! A set call is checked completely (known value reference, settable now, legal value)
-//! before any value is written, so a call these checks reject changes nothing. The model's
-//! set hook can still refuse a value that passed them (its own consistency rules): the call
+//! before any value is written, so a call these checks reject changes nothing. The
+//! variable's setter can still refuse a value that passed them (its own consistency rules): the call
 //! then returns `fmi2Error` naming the value, and the values before it in the same call stay
 //! written (undoing them would mean cloning the model on every set). The instance keeps its
 //! state, since every value it holds is one its hooks accepted.
@@ -15,6 +15,7 @@ use model_description::BaseType;
 
 use crate::abi::*;
 use crate::call_state::mask;
+use crate::declare::Access;
 use crate::guard::with_instance;
 use crate::instance::Instance;
 use crate::model::Model;
@@ -31,7 +32,7 @@ unsafe fn get_values<M: Model, T>(
     vr: *const Fmi2ValueReference,
     nvr: usize,
     out: *mut T,
-    mut read: impl FnMut(&mut Instance<M>, u32) -> Result<T, String>,
+    mut read: impl FnMut(&mut Instance<M>, &Access<M>) -> Option<T>,
 ) -> Fmi2Status {
     // SAFETY: per the contract.
     unsafe {
@@ -44,12 +45,12 @@ unsafe fn get_values<M: Model, T>(
             }
             let vrs = std::slice::from_raw_parts(vr, nvr);
             for (i, &r) in vrs.iter().enumerate() {
-                if inst.index.find(base, r).is_none() {
+                let Some((pos, var)) = inst.index.find(base, r) else {
                     return inst.reject(function, &format!("unknown {base} value reference {r}"));
-                }
-                match read(inst, r) {
-                    Ok(value) => out.add(i).write(value),
-                    Err(why) => return inst.reject(function, &why),
+                };
+                match M::ACCESS.get(pos).and_then(|access| read(inst, access)) {
+                    Some(value) => out.add(i).write(value),
+                    None => return inst.reject(function, &no_accessor(var, "getter of this type")),
                 }
             }
             Fmi2Status::OK
@@ -69,7 +70,7 @@ unsafe fn set_values<M: Model, R: Copy, T>(
     values: *const R,
     convert: impl Fn(R) -> Option<T>,
     check: impl Fn(&crate::variables::Variable, &T) -> Result<(), String>,
-    write: impl Fn(&mut M, u32, T) -> Result<(), String>,
+    write: impl Fn(&mut M, &Access<M>, T) -> Option<Result<(), String>>,
 ) -> Fmi2Status {
     // SAFETY: per the contract.
     unsafe {
@@ -86,7 +87,7 @@ unsafe fn set_values<M: Model, R: Copy, T>(
             // write) instead of collecting the checked values: a set call allocates
             // nothing, which a real-time host stepping the FMU needs.
             for (&r, &raw) in vrs.iter().zip(raw) {
-                let Some(var) = inst.index.find(base, r) else {
+                let Some((pos, var)) = inst.index.find(base, r) else {
                     return inst.reject(function, &format!("unknown {base} value reference {r}"));
                 };
                 let Some(value) = convert(raw) else {
@@ -98,11 +99,22 @@ unsafe fn set_values<M: Model, R: Copy, T>(
                 if let Err(why) = settable(var, inst.state).and_then(|()| check(var, &value)) {
                     return inst.reject(function, &why);
                 }
+                if !M::ACCESS.get(pos).is_some_and(Access::has_setter) {
+                    return inst.reject(function, &no_accessor(var, "setter"));
+                }
             }
             for (&r, &raw) in vrs.iter().zip(raw) {
-                let value = convert(raw).expect("converted in the first pass");
-                if let Err(why) = write(&mut inst.model, r, value) {
-                    return inst.reject(function, &why);
+                let (Some(value), Some((pos, var))) = (convert(raw), inst.index.find(base, r))
+                else {
+                    return inst.reject(function, "a value changed between the two passes");
+                };
+                match M::ACCESS
+                    .get(pos)
+                    .and_then(|a| write(&mut inst.model, a, value))
+                {
+                    Some(Ok(())) => {}
+                    Some(Err(why)) => return inst.reject(function, &why),
+                    None => return inst.reject(function, &no_accessor(var, "setter")),
                 }
             }
             Fmi2Status::OK
@@ -122,9 +134,18 @@ pub unsafe fn get_real<M: Model>(
 ) -> Fmi2Status {
     // SAFETY: per the contract.
     unsafe {
-        get_values::<M, _>(c, "fmi2GetReal", BaseType::Real, vr, nvr, value, |i, r| {
-            i.model.get_real(r)
-        })
+        get_values::<M, _>(
+            c,
+            "fmi2GetReal",
+            BaseType::Real,
+            vr,
+            nvr,
+            value,
+            |i, a| match *a {
+                Access::Real { get, .. } => Some(get(&i.model)),
+                _ => None,
+            },
+        )
     }
 }
 
@@ -147,7 +168,10 @@ pub unsafe fn get_integer<M: Model>(
             vr,
             nvr,
             value,
-            |i, r| i.model.get_integer(r),
+            |i, a| match *a {
+                Access::Integer { get, .. } => Some(get(&i.model)),
+                _ => None,
+            },
         )
     }
 }
@@ -171,7 +195,10 @@ pub unsafe fn get_boolean<M: Model>(
             vr,
             nvr,
             value,
-            |i, r| i.model.get_boolean(r).map(fmi2_boolean),
+            |i, a| match *a {
+                Access::Boolean { get, .. } => Some(fmi2_boolean(get(&i.model))),
+                _ => None,
+            },
         )
     }
 }
@@ -197,15 +224,18 @@ pub unsafe fn get_string<M: Model>(
             vr,
             nvr,
             value,
-            |i, r| {
+            |i, a| {
+                let Access::String { get, .. } = *a else {
+                    return None;
+                };
                 if std::mem::take(&mut first) {
                     i.strings.clear();
                 }
-                let s = i.model.get_string(r)?;
+                let s = get(&i.model);
                 let s = CString::new(s.replace('\0', "\\0")).unwrap_or_default();
                 let ptr: *const c_char = s.as_ptr();
                 i.strings.push(s);
-                Ok(ptr)
+                Some(ptr)
             },
         )
     }
@@ -232,7 +262,10 @@ pub unsafe fn set_real<M: Model>(
             value,
             Some,
             check_real,
-            M::set_real,
+            |m, a, x| match *a {
+                Access::Real { set: Some(set), .. } => Some(set(m, x)),
+                _ => None,
+            },
         )
     }
 }
@@ -258,7 +291,10 @@ pub unsafe fn set_integer<M: Model>(
             value,
             Some,
             check_integer,
-            M::set_integer,
+            |m, a, x| match *a {
+                Access::Integer { set: Some(set), .. } => Some(set(m, x)),
+                _ => None,
+            },
         )
     }
 }
@@ -285,7 +321,10 @@ pub unsafe fn set_boolean<M: Model>(
             value,
             convert,
             no_check,
-            M::set_boolean,
+            |m, a, x| match *a {
+                Access::Boolean { set: Some(set), .. } => Some(set(m, x)),
+                _ => None,
+            },
         )
     }
 }
@@ -302,7 +341,10 @@ pub unsafe fn set_string<M: Model>(
 ) -> Fmi2Status {
     // SAFETY: per the contract, each pointer is NULL or a valid C string.
     let convert = |p: Fmi2String| unsafe { c_str(p) };
-    let write = |m: &mut M, r: u32, s: String| m.set_string(r, &s);
+    let write = |m: &mut M, a: &Access<M>, s: String| match *a {
+        Access::String { set: Some(set), .. } => Some(set(m, &s)),
+        _ => None,
+    };
     // SAFETY: per the contract.
     unsafe {
         set_values::<M, _, _>(
@@ -317,4 +359,13 @@ pub unsafe fn set_string<M: Model>(
             write,
         )
     }
+}
+
+/// The message for a variable without the accessor a call needs: a getter of the call's
+/// type, or a setter (e.g. a settable variable declared with a getter only).
+fn no_accessor(var: &crate::variables::Variable, what: &str) -> String {
+    format!(
+        "variable \"{}\" has no {what} in the model's declarations",
+        var.name
+    )
 }

@@ -5,7 +5,7 @@
 use std::sync::OnceLock;
 
 use fmi2_testkit::{Fmi, cdylib};
-use fmu_export::Model;
+
 use fmu_plant::ClmPlant;
 use pgnn_physics::params::TS;
 
@@ -26,8 +26,7 @@ pub fn fmi() -> &'static Fmi {
 
 /// The value reference of a variable, from the table the description is generated from.
 pub fn vr(name: &str) -> u32 {
-    ClmPlant::INFO
-        .variables
+    <ClmPlant as fmu_export::Variables>::VARIABLES
         .iter()
         .find(|v| v.name == name)
         .unwrap_or_else(|| panic!("no variable {name}"))

@@ -134,8 +134,7 @@ fn restore<M: Model>(data: &[u8]) {
 /// `c` is a live instance of `M`.
 unsafe fn exercise<M: Model>(c: fmi2_testkit::Fmi2Component) {
     let vr_of = |name: &str| {
-        M::INFO
-            .variables
+        <M as fmu_export::Variables>::VARIABLES
             .iter()
             .find(|v| v.name == name)
             .map(|v| v.value_reference)
@@ -156,7 +155,7 @@ unsafe fn exercise<M: Model>(c: fmi2_testkit::Fmi2Component) {
                 t += ts;
             }
         }
-        for v in M::INFO.variables {
+        for v in <M as fmu_export::Variables>::VARIABLES {
             let vr = v.value_reference;
             match v.kind {
                 VarKind::Real { .. } => {
@@ -207,8 +206,7 @@ pub fn take<M: Model>(setup: &Setup, scratch: &std::path::Path) -> Vec<u8> {
     let inst = Fuzzed::<M>::new(Some(&format!("file://{dir}")));
     let c = inst.c;
     let vr = |name: &str| {
-        M::INFO
-            .variables
+        <M as fmu_export::Variables>::VARIABLES
             .iter()
             .find(|v| v.name == name)
             .map(|v| v.value_reference)
@@ -233,9 +231,10 @@ pub fn take<M: Model>(setup: &Setup, scratch: &std::path::Path) -> Vec<u8> {
                 steps,
                 ..
             } => {
-                let item = fmu_controller::FEEDFORWARD_TYPE
-                    .value_of(feedforward)
-                    .expect("a feedforward item");
+                let item = feedforward
+                    .parse::<pgnn_models::FeedforwardKind>()
+                    .expect("a feedforward item")
+                    .value();
                 ok(
                     api::set_integer::<M>(c, &vr("feedforward").unwrap(), 1, &item),
                     "feedforward",

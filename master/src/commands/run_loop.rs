@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use pgnn_models::FeedforwardModel;
+use pgnn_models::{FeedforwardKind, FeedforwardModel};
 use pgnn_physics::closed_loop::{ClosedLoop, Reference, Trace};
 use pgnn_physics::dither::{Dither, DitherConfig};
 use pgnn_physics::feedback::FeedbackController;
@@ -16,7 +16,7 @@ use pgnn_physics::trajectory::{BackAndForth, Preset};
 pub struct Args {
     /// Feedforward kind: none, mass, friction or ideal.
     #[arg(long, default_value = "friction")]
-    feedforward: String,
+    feedforward: FeedforwardKind,
     /// Feedforward model file (JSON); default: the baseline identified in process
     /// (the same as the controller FMU's resources).
     #[arg(long)]
@@ -50,13 +50,13 @@ fn feedforward(args: &Args) -> Result<FeedforwardModel, Box<dyn std::error::Erro
                 .map(|n| n.to_string_lossy().into_owned())
                 .unwrap_or_default();
             Ok(pgnn_models::load(
-                &args.feedforward,
+                args.feedforward,
                 &name,
                 dir.as_deref(),
                 TS,
             )?)
         }
-        None if args.feedforward == "none" => Ok(FeedforwardModel::None),
+        None if args.feedforward == FeedforwardKind::None => Ok(FeedforwardModel::None),
         None => pgnn_models::default_baselines()
             .into_iter()
             .find(|m| m.kind() == args.feedforward)

@@ -42,9 +42,11 @@ pub struct Subject {
     /// The library, loaded with the FMU's GUID and, if the model needs one to initialize,
     /// a default resources URI ([`Fmi::with_resources`]).
     pub fmi: Fmi,
-    /// The model's static facts; its variable table is the one the modelDescription is
-    /// generated from and the layer enforces.
+    /// The model's static facts.
     pub info: &'static ModelInfo,
+    /// The model's variable table (`<M as fmu_export::Variables>::VARIABLES`): the one the
+    /// modelDescription is generated from and the layer enforces.
+    pub variables: &'static [Variable],
     /// A communication step the model accepts.
     pub step: f64,
     /// Legal values of Real inputs to set before the step from sample `k` (`t = k * step`).
@@ -156,8 +158,7 @@ fn settable(v: &Variable) -> bool {
 impl Subject {
     /// The table's variable called `name`.
     pub fn var(&self, name: &str) -> &'static Variable {
-        self.info
-            .variables
+        self.variables
             .iter()
             .find(|v| v.name == name)
             .unwrap_or_else(|| panic!("{} has no variable {name}", self.info.model_name))
@@ -170,7 +171,7 @@ impl Subject {
 
     /// The table's variables that `filter` selects.
     fn vars(&self, filter: impl Fn(&Variable) -> bool) -> Vec<&'static Variable> {
-        self.info.variables.iter().filter(|v| filter(v)).collect()
+        self.variables.iter().filter(|v| filter(v)).collect()
     }
 
     /// Real inputs.
