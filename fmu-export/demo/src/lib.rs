@@ -1,7 +1,7 @@
-//! `FirstOrder`: dx/dt = (k*u - x)/T, the smallest model that exercises every part of
+//! `FirstOrder`: dx/dt = (k*(u + b) - x)/T, the smallest model that exercises every part of
 //! fmu-export, with an exact step solution so tests can check values to the last digits:
 //!
-//! x(t+h) = k*u + (x(t) - k*u) * exp(-h/T)
+//! x(t+h) = k*(u + b) + (x(t) - k*(u + b)) * exp(-h/T)
 //!
 //! Test hooks (documented, not hidden by obscurity): a gain of exactly
 //! [`PANIC_TRIGGER_GAIN`] makes `do_step` panic, to test that the layer catches panics; a
@@ -40,6 +40,7 @@ fmu_export::variables! {
     VR_RESOURCES: String("resourcesDir", 0, Local, Fixed)
         .describe("The resources folder the FMU was given (empty if none)")
         => get(|m| m.resources.clone());
+    VR_B: Real("b", 5, Parameter, Fixed).start(0.0).describe("Input offset") => b;
 }
 
 /// The model: parameters, input and state.
@@ -49,6 +50,7 @@ pub struct FirstOrder {
     t_const: f64,
     x0: f64,
     u: f64,
+    b: f64,
     x: f64,
     resources: String,
 }
@@ -57,7 +59,7 @@ impl Model for FirstOrder {
     const INFO: ModelInfo = ModelInfo {
         model_name: "FirstOrder",
         model_identifier: "FirstOrder",
-        description: "First-order lag dx/dt = (k*u - x)/T with exact steps",
+        description: "First-order lag dx/dt = (k*(u + b) - x)/T with exact steps",
         author: "pgnn-fmu",
         version: env!("CARGO_PKG_VERSION"),
         copyright: fmu_export::COPYRIGHT,
@@ -84,6 +86,7 @@ impl Model for FirstOrder {
             t_const: 0.0,
             x0: 0.0,
             u: 0.0,
+            b: 0.0,
             x: 0.0,
             resources,
         })
@@ -108,11 +111,11 @@ impl Model for FirstOrder {
         if self.k == PANIC_TRIGGER_GAIN {
             panic!("test hook: k = {PANIC_TRIGGER_GAIN} makes do_step panic");
         }
-        let target = self.k * self.u;
+        let target = self.k * (self.u + self.b);
         let x = target + (self.x - target) * (-h / self.t_const).exp();
         if !x.is_finite() {
             return Err(StepError::Discard(format!(
-                "state overflows: k*u = {target}"
+                "state overflows: k*(u + b) = {target}"
             )));
         }
         self.x = x;

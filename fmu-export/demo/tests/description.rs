@@ -31,7 +31,7 @@ fn generated_description_has_the_table_contents() {
     );
     assert!(!cs.provides_directional_derivative && !cs.can_interpolate_inputs);
     let names: Vec<&str> = md.variables().iter().map(|v| v.name.as_str()).collect();
-    assert_eq!(names, ["k", "T", "x0", "u", "x", "resourcesDir"]);
+    assert_eq!(names, ["k", "T", "x0", "u", "x", "resourcesDir", "b"]);
     assert_eq!(md.variable("u").unwrap().causality, Causality::Input);
     assert_eq!(md.model_structure.outputs.indices(), vec![5]);
     assert_eq!(
