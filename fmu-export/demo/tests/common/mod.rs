@@ -7,7 +7,7 @@ use std::sync::OnceLock;
 pub use fmi2_testkit::{Fmi, Message};
 
 #[allow(unused_imports)]
-pub use fmu_demo::{PANIC_TRIGGER_GAIN, VR_K, VR_RESOURCES, VR_T, VR_U, VR_X, VR_X0};
+pub use fmu_demo::{PANIC_TRIGGER_GAIN, VR_B, VR_K, VR_RESOURCES, VR_T, VR_U, VR_X, VR_X0};
 
 pub type Instance = fmi2_testkit::Instance<'static>;
 
