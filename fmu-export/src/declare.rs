@@ -467,3 +467,100 @@ macro_rules! __enum_setter {
         })
     };
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::variables::VarKind;
+
+    crate::enumeration! {
+        #[derive(Default)]
+        pub enum Mode: "Mode" = "How it runs", what "mode" {
+            #[default]
+            Slow = "slow": "Carefully",
+            Fast = "fast": "Quickly",
+        }
+    }
+
+    #[derive(Debug, Default)]
+    struct Every {
+        on: bool,
+        name: String,
+        mode: Mode,
+        other: Mode,
+        n: i32,
+    }
+
+    crate::variables! {
+        model Every;
+        mod vr;
+        ON: Boolean("on", 0, Parameter, Fixed).start(true) => on;
+        NAME: String("name", 0, Parameter, Fixed).start("x") => name;
+        MODE: Enumeration<Mode>("mode", 0, Parameter, Fixed).start(Mode::Fast) => mode;
+        OTHER: Enumeration<Mode>("other", 1, Parameter, Fixed)
+            => get(|m| m.other), set(|m, v| {
+                m.other = v;
+                Ok(())
+            });
+        TWICE: Integer("twice", 2, Output, Discrete) => get(|m| 2 * m.n);
+    }
+
+    #[test]
+    fn every_base_type_declares_its_entry_and_accessors() {
+        let t = Every::VARIABLES;
+        assert_eq!((vr::ON, vr::OTHER, vr::TWICE), (0, 1, 2));
+        assert_eq!(t[0].kind, VarKind::Boolean { start: Some(true) });
+        assert_eq!(t[1].kind, VarKind::String { start: Some("x") });
+        assert!(matches!(
+            t[2].kind,
+            VarKind::Enumeration { declared_type, start: Some(2) } if declared_type.name == "Mode"
+        ));
+        let mut m = Every {
+            n: 21,
+            ..Every::default()
+        };
+        let Access::Boolean {
+            set: Some(set),
+            get,
+        } = Every::ACCESS[0]
+        else {
+            panic!()
+        };
+        set(&mut m, true).unwrap();
+        assert!(get(&m));
+        let Access::String {
+            set: Some(set),
+            get,
+        } = Every::ACCESS[1]
+        else {
+            panic!()
+        };
+        set(&mut m, "file.json").unwrap();
+        assert_eq!(get(&m), "file.json");
+        for i in [2, 3] {
+            let Access::Integer {
+                set: Some(set),
+                get,
+            } = Every::ACCESS[i]
+            else {
+                panic!()
+            };
+            set(&mut m, 2).unwrap();
+            assert_eq!(get(&m), 2);
+            assert!(set(&mut m, 3).unwrap_err().contains("3 is no item of Mode"));
+        }
+        assert_eq!((m.mode, m.other), (Mode::Fast, Mode::Fast));
+        let Access::Integer { set: None, get } = Every::ACCESS[4] else {
+            panic!()
+        };
+        assert_eq!(get(&m), 42);
+        assert_eq!(
+            "medium".parse::<Mode>().unwrap_err().to_string(),
+            "unknown mode `medium`; expected one of slow, fast"
+        );
+        assert_eq!(
+            Mode::TYPE.items,
+            &[("slow", "Carefully"), ("fast", "Quickly")]
+        );
+    }
+}
