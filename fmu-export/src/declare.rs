@@ -166,6 +166,8 @@ macro_rules! enumeration {
             $( $(#[$item_meta])* $item ),+
         }
 
+        // Generated API: an enum that uses only some of it must not warn.
+        #[allow(dead_code)]
         impl $name {
             /// Every item, in value order.
             pub const ALL: &'static [$name] = &[$($name::$item),+];
@@ -277,6 +279,7 @@ macro_rules! variables {
     };
     (@next ($model:ty) $vr:ident [$($c:tt)*] [$($t:tt)*] [$($a:tt)*];) => {
         /// Value references, each named after its variable's declaration.
+        #[allow(dead_code)]
         pub mod $vr {
             $($c)*
         }
