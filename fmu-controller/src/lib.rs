@@ -19,10 +19,12 @@
 
 mod model;
 mod sample_grid;
+mod trajectory;
 mod variables;
 
 pub use model::PgnnController;
 pub use sample_grid::MAX_SAMPLES_PER_STEP;
-pub use variables::{Trajectory, vr};
+pub use trajectory::Trajectory;
+pub use variables::vr;
 
 fmu_export::export_fmi2!(PgnnController);

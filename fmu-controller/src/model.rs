@@ -4,7 +4,9 @@
 use std::cell::Cell;
 use std::path::{Path, PathBuf};
 
-use fmu_export::{DefaultExperimentDef, InstantiateContext, Logger, Model, ModelInfo, StepError};
+use fmu_export::{
+    DefaultExperimentDef, InstantiateContext, Logger, Model, ModelInfo, StepError, UnitDef,
+};
 use pgnn_models::shipped::{derived_guid, resource_files};
 use pgnn_models::{FeedforwardKind, FeedforwardModel};
 use pgnn_physics::closed_loop::Reference;
@@ -16,7 +18,7 @@ use pgnn_physics::trajectory::{BackAndForth, MotionLimits};
 use serde::{Deserialize, Serialize};
 
 use crate::sample_grid::{self, MAX_SAMPLES_PER_STEP, TooManySamples};
-use crate::variables::{Trajectory, UNITS};
+use crate::trajectory::Trajectory;
 
 /// The largest sample index a restored state may hold (2^53).
 const MAX_SAMPLE_INDEX: i64 = 1 << 53;
@@ -149,6 +151,19 @@ impl Running {
         }
     }
 }
+
+/// SI exponents `[kg, m, s, A, K, mol, cd, rad]`; positions and errors are shown in um,
+/// sample times in ms.
+const UNITS: &[UnitDef] = &[
+    UnitDef::new("N", [1, 1, -2, 0, 0, 0, 0, 0]),
+    UnitDef::new("m", [0, 1, 0, 0, 0, 0, 0, 0]).display(&[("mm", 1e3), ("um", 1e6)]),
+    UnitDef::new("m/s", [0, 1, -1, 0, 0, 0, 0, 0]),
+    UnitDef::new("m/s2", [0, 1, -2, 0, 0, 0, 0, 0]),
+    UnitDef::new("m/s3", [0, 1, -3, 0, 0, 0, 0, 0]),
+    UnitDef::new("s", [0, 0, 1, 0, 0, 0, 0, 0]).display(&[("ms", 1e3)]),
+    UnitDef::new("N/m", [1, 0, -2, 0, 0, 0, 0, 0]),
+    UnitDef::new("Hz", [0, 0, -1, 0, 0, 0, 0, 0]),
+];
 
 /// The controller FMU's model.
 #[derive(Debug, Clone, Serialize, Deserialize)]

@@ -2,52 +2,12 @@
 //! (the modelDescription is generated from the table), start value and the model field or
 //! computed output it reaches.
 
-use fmu_export::UnitDef;
 use pgnn_models::FeedforwardKind;
 use pgnn_physics::feedback::FeedbackSettings;
 use pgnn_physics::trajectory::Preset;
-use serde::{Deserialize, Serialize};
 
 use crate::model::PgnnController;
-
-fmu_export::enumeration! {
-    /// The controller's reference, the `trajectory` parameter.
-    #[derive(Default, Serialize, Deserialize)]
-    #[serde(rename_all = "lowercase")]
-    pub enum Trajectory: "Trajectory" = "Reference of the controller", what "trajectory" {
-        #[default]
-        Nominal = "nominal": "The paper's nominal back-and-forth motion",
-        Fast = "fast": "The paper's fast motion",
-        Slow = "slow": "The paper's slow motion",
-        Custom = "custom": "Back-and-forth motion with the limits distance, max_velocity, max_acceleration, max_jerk",
-        External = "external": "From the input r_next (one sample ahead); every communication step must be one sample",
-    }
-}
-
-impl Trajectory {
-    /// The paper's preset of this choice, if it is one.
-    pub fn preset(self) -> Option<Preset> {
-        match self {
-            Trajectory::Nominal => Some(Preset::Nominal),
-            Trajectory::Fast => Some(Preset::Fast),
-            Trajectory::Slow => Some(Preset::Slow),
-            Trajectory::Custom | Trajectory::External => None,
-        }
-    }
-}
-
-/// SI exponents `[kg, m, s, A, K, mol, cd, rad]`; positions and errors are shown in um,
-/// sample times in ms.
-pub const UNITS: &[UnitDef] = &[
-    UnitDef::new("N", [1, 1, -2, 0, 0, 0, 0, 0]),
-    UnitDef::new("m", [0, 1, 0, 0, 0, 0, 0, 0]).display(&[("mm", 1e3), ("um", 1e6)]),
-    UnitDef::new("m/s", [0, 1, -1, 0, 0, 0, 0, 0]),
-    UnitDef::new("m/s2", [0, 1, -2, 0, 0, 0, 0, 0]),
-    UnitDef::new("m/s3", [0, 1, -3, 0, 0, 0, 0, 0]),
-    UnitDef::new("s", [0, 0, 1, 0, 0, 0, 0, 0]).display(&[("ms", 1e3)]),
-    UnitDef::new("N/m", [1, 0, -2, 0, 0, 0, 0, 0]),
-    UnitDef::new("Hz", [0, 0, -1, 0, 0, 0, 0, 0]),
-];
+use crate::trajectory::Trajectory;
 
 const NOMINAL: pgnn_physics::trajectory::MotionLimits = Preset::Nominal.limits();
 

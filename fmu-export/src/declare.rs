@@ -2,13 +2,13 @@
 //! declarations into the value-reference constants, the variable table (from which the
 //! modelDescription is generated) and, in the same order, how each variable reaches the
 //! model ([`Access`]), so that no value reference, table entry or get/set arm is written
-//! twice. [`enumeration!`](crate::enumeration) makes a Rust enum an Enumeration type.
+//! twice. [`enumeration!`](model_description::enumeration!) makes a Rust enum an Enumeration type.
 //!
 //! The declarations say what a variable *is* (base type, causality, variability, start,
 //! unit, bounds) and not how FMI 2.0 transports it, so that another version of the
 //! standard can be generated from the same list.
 
-use crate::variables::{EnumType, Variable};
+use crate::variables::Variable;
 
 /// The variables of a model: the table in `<ModelVariables>` order and, position for
 /// position, each one's accessors. Written by [`variables!`](crate::variables), which
@@ -80,157 +80,6 @@ impl<M> Access<M> {
             Access::String { set, .. } => set.is_some(),
         }
     }
-}
-
-/// A Rust enum that is an FMI Enumeration type: its items in value order (the first has
-/// the value 1), with names and descriptions, written by
-/// [`enumeration!`](crate::enumeration) (which also gives the `const fn value` that a
-/// declaration's `.start(item)` needs in a constant).
-pub trait Enumeration: Copy + 'static {
-    /// The `<SimpleType>`: type name, description, items.
-    const TYPE: &'static EnumType;
-    /// The item's value (1 for the first item).
-    fn value(self) -> i32;
-    /// The item of that value.
-    fn from_value(value: i32) -> Option<Self>;
-}
-
-/// The item of `E` with that value, or why there is none (the layer checks values
-/// against the table before a setter sees them, so this is a second line).
-pub fn enum_item<E: Enumeration>(value: i32) -> Result<E, String> {
-    E::from_value(value).ok_or_else(|| {
-        format!(
-            "{value} is no item of {}: {}",
-            E::TYPE.name,
-            E::TYPE.listing()
-        )
-    })
-}
-
-/// A name that is no item of an [`Enumeration`] (the `FromStr` error of an enum made by
-/// [`enumeration!`](crate::enumeration)): says which names there are.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct UnknownItem {
-    /// What `what` is called in the message (e.g. "feedforward kind").
-    pub what: &'static str,
-    /// The name given.
-    pub given: String,
-    /// The items' names.
-    pub items: Vec<&'static str>,
-}
-
-impl std::fmt::Display for UnknownItem {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "unknown {} `{}`; expected one of {}",
-            self.what,
-            self.given,
-            self.items.join(", ")
-        )
-    }
-}
-
-impl std::error::Error for UnknownItem {}
-
-/// Defines a fieldless enum that is an FMI Enumeration type ([`Enumeration`]): item `i`
-/// (0-based) has the value `i + 1`, its name and description are the literals given.
-/// Also defines `ALL`, `const fn value`, `name`, `description`, `Display` (the name) and
-/// `FromStr` (by name, erring with [`UnknownItem`]); derives `Debug, Clone, Copy,
-/// PartialEq, Eq, Hash` (add others, e.g. serde's, as attributes).
-///
-/// ```
-/// fmu_export::enumeration! {
-///     /// How the lamp is lit.
-///     pub enum Mode: "Mode" = "Lighting mode", what "mode" {
-///         Off = "off": "Dark",
-///         On = "on": "Lit",
-///     }
-/// }
-/// use fmu_export::Enumeration;
-/// assert_eq!(Mode::On.value(), 2);
-/// assert_eq!("off".parse::<Mode>(), Ok(Mode::Off));
-/// assert_eq!(Mode::TYPE.items[1], ("on", "Lit"));
-/// ```
-#[macro_export]
-macro_rules! enumeration {
-    (
-        $(#[$meta:meta])*
-        $vis:vis enum $name:ident : $type_name:literal = $type_description:literal, what $what:literal {
-            $( $(#[$item_meta:meta])* $item:ident = $item_name:literal : $item_description:literal ),+ $(,)?
-        }
-    ) => {
-        $(#[$meta])*
-        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-        $vis enum $name {
-            $( $(#[$item_meta])* $item ),+
-        }
-
-        // Generated API: an enum that uses only some of it must not warn.
-        #[allow(dead_code)]
-        impl $name {
-            /// Every item, in value order.
-            pub const ALL: &'static [$name] = &[$($name::$item),+];
-
-            /// The item's value in the FMU: 1 for the first item.
-            pub const fn value(self) -> i32 {
-                self as i32 + 1
-            }
-
-            /// The item's name, as in the FMU and in files.
-            pub const fn name(self) -> &'static str {
-                match self {
-                    $($name::$item => $item_name),+
-                }
-            }
-
-            /// The item's description.
-            pub const fn description(self) -> &'static str {
-                match self {
-                    $($name::$item => $item_description),+
-                }
-            }
-        }
-
-        impl $crate::Enumeration for $name {
-            const TYPE: &'static $crate::EnumType = &$crate::EnumType {
-                name: $type_name,
-                description: $type_description,
-                items: &[$(($item_name, $item_description)),+],
-            };
-
-            fn value(self) -> i32 {
-                $name::value(self)
-            }
-
-            fn from_value(value: i32) -> Option<Self> {
-                let i = usize::try_from(value).ok()?.checked_sub(1)?;
-                Self::ALL.get(i).copied()
-            }
-        }
-
-        impl ::std::fmt::Display for $name {
-            fn fmt(&self, f: &mut ::std::fmt::Formatter<'_>) -> ::std::fmt::Result {
-                f.write_str(self.name())
-            }
-        }
-
-        impl ::std::str::FromStr for $name {
-            type Err = $crate::UnknownItem;
-
-            fn from_str(s: &str) -> Result<Self, Self::Err> {
-                Self::ALL
-                    .iter()
-                    .copied()
-                    .find(|item| item.name() == s)
-                    .ok_or_else(|| $crate::UnknownItem {
-                        what: $what,
-                        given: s.to_owned(),
-                        items: Self::ALL.iter().map(|item| item.name()).collect(),
-                    })
-            }
-        }
-    };
 }
 
 /// Declares a model's variables once each: every declaration gives the variable's
@@ -474,6 +323,7 @@ macro_rules! __enum_setter {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::Enumeration;
     use crate::variables::VarKind;
 
     crate::enumeration! {

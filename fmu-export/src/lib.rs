@@ -38,12 +38,14 @@ mod vr_index;
 /// for tests that call the exported functions.
 pub use fmi2_abi as abi;
 
-pub use declare::{Access, Enumeration, SetResult, UnknownItem, Variables, enum_item};
+pub use declare::{Access, SetResult, Variables};
 pub use describe::{COPYRIGHT, GENERATION_DATE, guid, model_description, model_description_xml};
 pub use instance::Instance;
 pub use logger::{Logger, STANDARD_CATEGORIES};
 pub use model::{DefaultExperimentDef, InstantiateContext, Model, ModelInfo, StepError};
+pub use model_description::enumeration;
+pub use model_description::enumeration::{EnumType, Enumeration, UnknownItem, enum_item};
 pub use model_description::{Causality, Initial, Variability};
 pub use resource_uri::resources_path;
 pub use start_values::{START_VALUES_FILE, StartValue, StartValues};
-pub use variables::{EnumType, UnitDef, VarKind, Variable};
+pub use variables::{UnitDef, VarKind, Variable};

@@ -5,6 +5,7 @@
 //! The builders are `const fn`, so a table is a `const` slice, and a builder used on the
 //! wrong type (e.g. `.unit()` on an Integer) fails at compile time.
 
+use model_description::enumeration::EnumType;
 use model_description::{BaseType, Causality, Initial, Variability};
 
 /// One variable of the table.
@@ -56,67 +57,6 @@ pub enum VarKind {
         declared_type: &'static EnumType,
         start: Option<i32>,
     },
-}
-
-/// An Enumeration type (a `<SimpleType>` of `<TypeDefinitions>`, a drop-down list in GUI
-/// tools). Item `i` (0-based) has the value `i + 1`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct EnumType {
-    pub name: &'static str,
-    pub description: &'static str,
-    /// `(name, description)` of each item.
-    pub items: &'static [(&'static str, &'static str)],
-}
-
-impl EnumType {
-    /// The value of the item called `name`; panics (at compile time in a `const`) when
-    /// there is none.
-    pub const fn value(&self, name: &str) -> i32 {
-        let mut i = 0;
-        while i < self.items.len() {
-            if str_eq(self.items[i].0, name) {
-                return i as i32 + 1;
-            }
-            i += 1;
-        }
-        panic!("no such item of the Enumeration type")
-    }
-
-    /// The value of the item called `name`, if any.
-    pub fn value_of(&self, name: &str) -> Option<i32> {
-        let i = self.items.iter().position(|(n, _)| *n == name)?;
-        i32::try_from(i + 1).ok()
-    }
-
-    /// The name of the item with that value, if any.
-    pub fn name_of(&self, value: i32) -> Option<&'static str> {
-        let i = usize::try_from(value).ok()?.checked_sub(1)?;
-        self.items.get(i).map(|(n, _)| *n)
-    }
-
-    /// `1 = a, 2 = b, ...`: the items with their values, for messages.
-    pub fn listing(&self) -> String {
-        (1..)
-            .zip(self.items)
-            .map(|(value, (name, _))| format!("{value} = {name}"))
-            .collect::<Vec<_>>()
-            .join(", ")
-    }
-}
-
-const fn str_eq(a: &str, b: &str) -> bool {
-    let (a, b) = (a.as_bytes(), b.as_bytes());
-    if a.len() != b.len() {
-        return false;
-    }
-    let mut i = 0;
-    while i < a.len() {
-        if a[i] != b[i] {
-            return false;
-        }
-        i += 1;
-    }
-    true
 }
 
 impl Variable {

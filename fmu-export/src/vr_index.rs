@@ -110,7 +110,7 @@ impl VrIndex {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::variables::EnumType;
+    use crate::EnumType;
     use model_description::{Causality, Variability};
 
     static MODE: EnumType = EnumType {

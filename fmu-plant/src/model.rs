@@ -1,11 +1,11 @@
 //! The `ClmPlant` model: parameters until initialization, then a `pgnn_physics::Plant`.
 
-use fmu_export::{DefaultExperimentDef, InstantiateContext, Logger, Model, ModelInfo, StepError};
+use fmu_export::{
+    DefaultExperimentDef, InstantiateContext, Logger, Model, ModelInfo, StepError, UnitDef,
+};
 use pgnn_physics::params::{FrictionParams, PlantParams, Ripple, RippleHarmonic};
 use pgnn_physics::plant::{IntegrationMode, IntegratorConfig, Plant, PlantState};
 use serde::{Deserialize, Serialize};
-
-use crate::variables::UNITS;
 
 /// The most samples of `ts` one communication step may integrate: 1e8 (10^4 s of
 /// simulated time at the default ts = 1e-4 s, seconds of computing). A longer step is
@@ -102,6 +102,19 @@ impl ClmPlant {
         )
     }
 }
+
+/// Units: SI exponents `[kg, m, s, A, K, mol, cd, rad]`; positions are shown in mm or um,
+/// the chunk length in ms.
+const UNITS: &[UnitDef] = &[
+    UnitDef::new("N", [1, 1, -2, 0, 0, 0, 0, 0]),
+    UnitDef::new("m", [0, 1, 0, 0, 0, 0, 0, 0]).display(&[("mm", 1e3), ("um", 1e6)]),
+    UnitDef::new("m/s", [0, 1, -1, 0, 0, 0, 0, 0]),
+    UnitDef::new("kg", [1, 0, 0, 0, 0, 0, 0, 0]),
+    UnitDef::new("N.s/m", [1, 0, -1, 0, 0, 0, 0, 0]),
+    UnitDef::new("rad/m", [0, -1, 0, 0, 0, 0, 0, 1]),
+    UnitDef::new("rad", [0, 0, 0, 0, 0, 0, 0, 1]),
+    UnitDef::new("s", [0, 0, 1, 0, 0, 0, 0, 0]).display(&[("ms", 1e3)]),
+];
 
 impl Model for ClmPlant {
     const INFO: ModelInfo = ModelInfo {

@@ -2,25 +2,12 @@
 //! modelDescription is generated from the table), start value and the model field or
 //! state it reaches.
 
-use fmu_export::UnitDef;
 use pgnn_physics::params::{FrictionParams, Ripple, TS};
 use pgnn_physics::plant::IntegratorConfig;
 
 use crate::model::ClmPlant;
 
 const F: FrictionParams = FrictionParams::TABLE_I;
-/// Units: SI exponents `[kg, m, s, A, K, mol, cd, rad]`; positions are shown in mm or um,
-/// the chunk length in ms.
-pub const UNITS: &[UnitDef] = &[
-    UnitDef::new("N", [1, 1, -2, 0, 0, 0, 0, 0]),
-    UnitDef::new("m", [0, 1, 0, 0, 0, 0, 0, 0]).display(&[("mm", 1e3), ("um", 1e6)]),
-    UnitDef::new("m/s", [0, 1, -1, 0, 0, 0, 0, 0]),
-    UnitDef::new("kg", [1, 0, 0, 0, 0, 0, 0, 0]),
-    UnitDef::new("N.s/m", [1, 0, -1, 0, 0, 0, 0, 0]),
-    UnitDef::new("rad/m", [0, -1, 0, 0, 0, 0, 0, 1]),
-    UnitDef::new("rad", [0, 0, 0, 0, 0, 0, 0, 1]),
-    UnitDef::new("s", [0, 0, 1, 0, 0, 0, 0, 0]).display(&[("ms", 1e3)]),
-];
 
 // The variables, in `<ModelVariables>` order (Real unless noted).
 fmu_export::variables! {

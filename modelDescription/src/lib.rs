@@ -6,6 +6,7 @@
 //! consistency rules (section 2.2 of FMI 2.0) that the XML schema alone does not.
 
 mod description;
+pub mod enumeration;
 mod enums;
 mod structure;
 mod type_defs;

@@ -98,7 +98,7 @@ pub enum ModelFileError {
     },
 }
 
-fmu_export::enumeration! {
+model_description::enumeration! {
     /// The kinds of feedforward, by the names used in model files, in the controller FMU's
     /// `feedforward` parameter (an Enumeration of these items in this order, values 1 to
     /// 8) and on the command line. [`FeedforwardKind::Default`] means "whatever model the
@@ -487,7 +487,7 @@ mod tests {
 
     #[test]
     fn the_kinds_keep_their_names_and_values() {
-        use fmu_export::Enumeration;
+        use model_description::enumeration::Enumeration;
         let names: Vec<&str> = FeedforwardKind::ALL.iter().map(|k| k.name()).collect();
         assert_eq!(
             names,

@@ -3,7 +3,7 @@
 //! The controller's binary checks the GUID at `fmi2Instantiate` and its start values are
 //! compiled in, so an FMU that ships another model or other feedback settings cannot
 //! change either. Instead it ships its start values as a resource
-//! ([`fmu_export::START_VALUES_FILE`], applied by the export layer at instantiation), and
+//! (`resources/defaults.json`, applied by the export layer at instantiation), and
 //! its GUID is derived from the binary's built-in GUID and the bytes of every resource
 //! ([`derived_guid`]).
 //! The exporter computes that GUID from the files it packs; the controller recomputes it
