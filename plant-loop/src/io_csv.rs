@@ -116,6 +116,30 @@ pub fn parse(bytes: &[u8], path: &Path) -> Result<IoData, LoopError> {
         u.push(field(cu)?);
         y.push(field(cy)?);
     }
+    from_columns(t, u, y, path)
+}
+
+/// The data of the finite columns `t`, `u`, `y` (one value per sample, as [`parse`] reads
+/// them from a file): the sample time from the time column, which must be uniform
+/// (`path` names the data in errors).
+pub fn from_columns(
+    t: Vec<f64>,
+    u: Vec<f64>,
+    y: Vec<f64>,
+    path: &Path,
+) -> Result<IoData, LoopError> {
+    let data_error = |problem: String| LoopError::Data {
+        path: path.to_owned(),
+        problem,
+    };
+    if t.len() != u.len() || t.len() != y.len() {
+        return Err(data_error(format!(
+            "the columns differ in length: time {}, u {}, y {}",
+            t.len(),
+            u.len(),
+            y.len()
+        )));
+    }
     if t.len() < 10 {
         return Err(data_error(format!("only {} samples", t.len())));
     }
