@@ -101,8 +101,8 @@ pub fn cosim_kind(e: &CoSimError) -> Kind {
         | E::AlgebraicLoop { .. }
         | E::InputCsv { .. }
         | E::Sets { .. }
-        | E::Csv(_)
-        | E::Untrusted(_) => Kind::Input,
+        | E::Csv(_) => Kind::Input,
+        E::Untrusted(u) => untrusted_kind(u),
         E::ZipRaw(_)
         | E::MissingEntry { .. }
         | E::ModelDescriptionXml { .. }
@@ -130,10 +130,31 @@ pub fn cosim_kind(e: &CoSimError) -> Kind {
     }
 }
 
+/// An archive or file refused by the input policy: a bad FMU if it is an `.fmu`, else a
+/// bad input file.
+fn untrusted_kind(e: &pgnn_cosim::untrusted_input::Error) -> Kind {
+    use pgnn_cosim::untrusted_input::Error as U;
+    let path = match e {
+        U::File { path, .. }
+        | U::Zip { path, .. }
+        | U::Limit { path, .. }
+        | U::NotRegular { path, .. }
+        | U::NotUtf8 { path } => Some(path),
+        U::Entry { archive, .. } => Some(archive),
+        #[allow(unreachable_patterns)]
+        _ => None,
+    };
+    let fmu = path
+        .and_then(|p| p.extension())
+        .is_some_and(|x| x.eq_ignore_ascii_case("fmu"));
+    if fmu { Kind::Fmu } else { Kind::Input }
+}
+
 /// The kind of a loop-layer error.
 pub fn loop_kind(e: &LoopError) -> Kind {
     match e {
-        LoopError::File { .. } | LoopError::Csv { .. } | LoopError::Read(_) => Kind::Input,
+        LoopError::File { .. } | LoopError::Csv { .. } => Kind::Input,
+        LoopError::Read(u) => untrusted_kind(u),
         LoopError::Data { .. } => Kind::Input,
         LoopError::CoSimulation(c) => cosim_kind(c),
         LoopError::Package(_) | LoopError::Plant(_) => Kind::Fmu,
