@@ -86,6 +86,21 @@ if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
     .venv/bin/python -m pip install -q -r tests/requirements.txt
     echo "$want" > "$stamp"
 fi
+# The Python package pgnn_fmu (python/: PyO3 and maturin, an abi3 wheel) built from this
+# checkout and installed into .venv; built again only when a source it is built from
+# changed (the stamp hashes those files).
+pkg_stamp=.venv/.pgnn_fmu.sha
+pkg_want=$({ find python physics models network training modelDescription fmi2-abi cosim \
+    fmu-package untrusted-input plant-loop study -type f -not -path '*/target/*' \
+    -not -path '*/__pycache__/*' -not -name '*.pyc'; echo Cargo.toml; echo Cargo.lock; } \
+    | LC_ALL=C sort | xargs sha256sum | sha256sum | cut -d' ' -f1)
+if [ "$(cat "$pkg_stamp" 2>/dev/null)" != "$pkg_want" ] || ! .venv/bin/python -c 'import pgnn_fmu' 2>/dev/null; then
+    echo "setup: building and installing the Python package pgnn_fmu (python/)"
+    # maturin comes from tests/requirements.txt (its build hook runs the maturin command, hence
+    # the PATH), so the build needs no isolated environment.
+    PATH="$PWD/.venv/bin:$PATH" .venv/bin/python -m pip install -q --no-build-isolation ./python
+    echo "$pkg_want" > "$pkg_stamp"
+fi
 # ecospy's wheel ships the `ecos` command without its run bit.
 .venv/bin/python - <<'PY'
 import importlib.util, os, stat
