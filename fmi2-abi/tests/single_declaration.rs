@@ -1,15 +1,16 @@
-//! The FMI 2.0 C ABI is declared in this crate only: scans every `.rs` file of the workspace
-//! outside `fmi2-abi/` and `target/` and fails on an FMI declaration of its own:
+//! The FMI 2.0 C ABI is declared in this crate only, and the FMI 3.0 one in `fmi3-abi` only:
+//! scans every `.rs` file of the workspace outside `fmi2-abi/`, `fmi3-abi/` and `target/` and
+//! fails on an FMI declaration (of either version) of its own:
 //!
 //! - an `extern "C" fn(..)` pointer type of FMI shape (in a `type` alias or a struct field);
 //! - a `#[repr(C)]` struct or enum of FMI shape;
 //! - a type alias, struct or enum named like an FMI C type;
 //! - a symbol name written as a string for a lookup: a byte or C string (`b"fmi2..`,
-//!   `c"fmi2..`), a NUL-terminated one, one passed to a lookup (`get`, `sym!`, `symbol`,
+//!   `c"fmi3..`), a NUL-terminated one, one passed to a lookup (`get`, `sym!`, `symbol`,
 //!   `has_symbol`, `exports`, `concat!`), or a table of names;
 //! - a status number mapping (`3 => Status::Error`, `Status::Error => 3`, `Error = 3`) or an
-//!   FMI enumerator or constant spelled as its number (`Fmi2Status(3)`,
-//!   `const FMI2_TRUE: .. = 1`).
+//!   FMI enumerator or constant spelled as its number (`Fmi2Status(3)`, `Fmi3Status(3)`,
+//!   `const FMI2_TRUE: .. = 1`, `const FMI3_TRUE: .. = true`).
 //!
 //! Names in messages (`"fmi2DoStep: illegal call sequence"`, `const F: &str = "fmi2DoStep"`)
 //! are not lookups and pass; so do the `#[no_mangle] extern "C" fn fmi2DoStep(..)`
@@ -18,12 +19,14 @@
 
 use std::path::{Path, PathBuf};
 
-use fmi2_abi::symbols;
+/// The folders of the two ABI crates, the only ones allowed to declare FMI types.
+const ABI_CRATES: &[&str] = &["fmi2-abi", "fmi3-abi"];
 
 /// Words that make a C signature or struct an FMI one.
 const FMI_MARKERS: &[&str] = &[
     "Fmi",
     "fmi2",
+    "fmi3",
     "c_void",
     "c_char",
     "c_int",
@@ -45,6 +48,8 @@ const FMI_TYPE_NAMES: &[&str] = &[
     "CallbackLogger",
     "CallbackFunctions",
     "FmuState",
+    "InstanceEnvironment",
+    "LogMessageCallback",
 ];
 
 /// Calls that look a symbol up by name.
@@ -70,7 +75,7 @@ fn workspace_root() -> PathBuf {
 }
 
 /// Every `.rs` file under `dir`, skipping `target/`, hidden directories and, at the root,
-/// this crate.
+/// the ABI crates.
 fn rust_files(root: &Path, dir: &Path, out: &mut Vec<PathBuf>) {
     let mut entries: Vec<_> = std::fs::read_dir(dir)
         .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
@@ -81,8 +86,9 @@ fn rust_files(root: &Path, dir: &Path, out: &mut Vec<PathBuf>) {
     for path in entries {
         let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
         if path.is_dir() {
-            let skip =
-                name == "target" || name.starts_with('.') || (dir == root && name == "fmi2-abi");
+            let skip = name == "target"
+                || name.starts_with('.')
+                || (dir == root && ABI_CRATES.contains(&name));
             if !skip {
                 rust_files(root, &path, out);
             }
@@ -122,7 +128,10 @@ fn string_literals(line: &str) -> Vec<(String, String)> {
 }
 
 fn is_symbol(name: &str) -> bool {
-    symbols::ALL.iter().any(|s| s.to_bytes() == name.as_bytes())
+    fmi2_abi::symbols::ALL
+        .iter()
+        .chain(fmi3_abi::symbols::ALL)
+        .any(|s| s.to_bytes() == name.as_bytes())
 }
 
 /// The symbol literals of a line; a literal that is a symbol name followed by `\0` counts.
@@ -198,12 +207,15 @@ fn status_discriminant(code: &str) -> bool {
         && right.starts_with(|c: char| ('0'..='5').contains(&c))
 }
 
-/// `const FMI2_TRUE: Fmi2Boolean = 1;`: an FMI constant given its number.
+/// `const FMI2_TRUE: Fmi2Boolean = 1;`, `const FMI3_TRUE: Fmi3Boolean = true;`: an FMI
+/// constant given its value.
 fn fmi_constant(code: &str) -> bool {
-    code.contains("const FMI2_")
+    (code.contains("const FMI2_") || code.contains("const FMI3_"))
         && code.rsplit('=').next().is_some_and(|v| {
-            v.trim()
-                .starts_with(|c: char| c.is_ascii_digit() || c == '-')
+            let v = v.trim();
+            v.starts_with(|c: char| c.is_ascii_digit() || c == '-')
+                || v.starts_with("true")
+                || v.starts_with("false")
         })
 }
 
@@ -232,14 +244,22 @@ fn maps_status_numbers(code: &str) -> bool {
     (number(&first_token(left)) && status(right)) || (status(left) && number(&first_token(right)))
 }
 
-/// `Fmi2Status(3)`, `Fmi2StatusKind(2)`, `Fmi2Type(1)`: an enumerator by its number.
+/// `Fmi2Status(3)`, `Fmi2StatusKind(2)`, `Fmi3DependencyKind(5)`: an enumerator by its
+/// number.
 fn enumerator_by_number(code: &str) -> bool {
-    ["Fmi2Status(", "Fmi2StatusKind(", "Fmi2Type("]
-        .iter()
-        .any(|t| {
-            code.match_indices(t)
-                .any(|(at, _)| code[at + t.len()..].starts_with(|c: char| ('0'..='5').contains(&c)))
-        })
+    [
+        "Fmi2Status(",
+        "Fmi2StatusKind(",
+        "Fmi2Type(",
+        "Fmi3Status(",
+        "Fmi3DependencyKind(",
+        "Fmi3IntervalQualifier(",
+    ]
+    .iter()
+    .any(|t| {
+        code.match_indices(t)
+            .any(|(at, _)| code[at + t.len()..].starts_with(|c: char| ('0'..='5').contains(&c)))
+    })
 }
 
 /// The name declared by `type X`, `struct X` or `enum X` on this line, if any.
@@ -259,6 +279,8 @@ fn declared_name<'a>(code: &'a str, keyword: &str) -> Option<&'a str> {
 fn is_fmi_type_name(keyword: &str, name: &str) -> bool {
     name.starts_with("Fmi2")
         || name.starts_with("fmi2")
+        || name.starts_with("Fmi3")
+        || name.starts_with("fmi3")
         || (keyword == "type" && (name.starts_with("Fmi") || FMI_TYPE_NAMES.contains(&name)))
 }
 
@@ -342,7 +364,8 @@ fn no_fmi_declaration_outside_the_abi_crate() {
     }
     assert!(
         report.is_empty(),
-        "FMI declarations outside fmi2-abi (declare them there and use them from it):\n{}",
+        "FMI declarations outside fmi2-abi and fmi3-abi (declare them there and use them \
+         from it):\n{}",
         report.join("\n")
     );
 }
@@ -373,8 +396,22 @@ fn the_scanner_finds_each_kind_of_declaration_and_passes_messages() {
     assert!(flagged("    Error = 3,"));
     assert!(flagged("let s = Fmi2Status(3);"));
     assert!(flagged("pub const FMI2_TRUE: FmiBoolean = 1;"));
+    assert!(flagged(
+        "type DoStep3 = unsafe extern \"C\" fn(*mut c_void, f64, f64, bool) -> c_int;"
+    ));
+    assert!(flagged("pub type Fmi3Float64 = f64;"));
+    assert!(flagged("let s = lib.get(b\"fmi3DoStep\\0\");"));
+    assert!(flagged("do_step: sym!(\"fmi3DoStep\"),"));
+    assert!(flagged("let s = Fmi3Status(3);"));
+    assert!(flagged("pub const FMI3_TRUE: bool = true;"));
+    assert!(flagged("pub type InstanceEnvironment = *mut c_void;"));
 
     assert!(!flagged("const F: &str = \"fmi2DoStep\";"));
+    assert!(!flagged("const G: &str = \"fmi3DoStep\";"));
+    assert!(!flagged(
+        "#[unsafe(no_mangle)]\npub unsafe extern \"C\" fn fmi3DoStep(i: Fmi3Instance) -> Fmi3Status {"
+    ));
+    assert!(!flagged("assert_eq!(s, Fmi3Status::DISCARD);"));
     assert!(!flagged(
         "self.require(\n    \"fmi2EnterInitializationMode\",\n    &[InstanceState::Instantiated],\n)?;"
     ));
