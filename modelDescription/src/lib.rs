@@ -1,4 +1,5 @@
-//! FMI 2.0 `modelDescription.xml` (co-simulation subset) as Rust types.
+//! FMI 2.0 `modelDescription.xml` (co-simulation subset) as Rust types, and FMI 3.0 in
+//! [`fmi3`]; [`fmi_version`] tells which of the two a document is written for.
 //!
 //! The same serde types write the project's generated descriptions and parse third-party
 //! ones, so what we write is exactly what we can read back ([`ModelDescription::to_xml`],
@@ -7,11 +8,13 @@
 
 mod description;
 mod enums;
+pub mod fmi3;
 mod structure;
 mod type_defs;
 mod units;
 mod validate;
 mod variables;
+mod version;
 mod xml;
 mod xml_f64;
 
@@ -30,4 +33,5 @@ pub use variables::{
     BooleanVariable, EnumerationVariable, IntegerVariable, ModelVariables, RawScalarVariable,
     RealVariable, ScalarVariable, StringVariable, VariableType,
 };
+pub use version::{FmiVersion, VersionError, fmi_version};
 pub use xml::Error;

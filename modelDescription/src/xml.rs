@@ -15,15 +15,21 @@ pub enum Error {
 
 const HEADER: &str = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
 
+/// `value` as a pretty-printed (2-space) UTF-8 document with XML declaration; the one
+/// writer of both versions' descriptions.
+pub(crate) fn write<T: Serialize>(value: &T) -> Result<String, Error> {
+    let mut out = String::from(HEADER);
+    let mut ser = quick_xml::se::Serializer::new(&mut out);
+    ser.indent(' ', 2);
+    value.serialize(ser)?;
+    out.push('\n');
+    Ok(out)
+}
+
 impl ModelDescription {
     /// The description as a pretty-printed (2-space) UTF-8 document with XML declaration.
     pub fn to_xml(&self) -> Result<String, Error> {
-        let mut out = String::from(HEADER);
-        let mut ser = quick_xml::se::Serializer::new(&mut out);
-        ser.indent(' ', 2);
-        self.serialize(ser)?;
-        out.push('\n');
-        Ok(out)
+        write(self)
     }
 
     /// Parses a description; unknown attributes and elements are ignored.
