@@ -24,9 +24,7 @@ pub enum VersionError {
     WrongRoot(String),
     #[error("the modelDescription has no fmiVersion attribute")]
     MissingVersion,
-    #[error(
-        "the FMU is written for FMI {0}, which is not supported (only FMI 2.0 and 3.0 are)"
-    )]
+    #[error("the FMU is written for FMI {0}, which is not supported (only FMI 2.0 and 3.0 are)")]
     Fmi1(String),
     #[error(
         "fmiVersion \"{0}\" is not a version this importer knows (FMI 2.0 and 3.0 are supported)"
@@ -121,7 +119,10 @@ mod tests {
             fmi_version("<fmiModelDescription modelName=\"m\"/>"),
             Err(VersionError::MissingVersion)
         );
-        assert_eq!(fmi_version("<?xml version=\"1.0\"?>"), Err(VersionError::NoRoot));
+        assert_eq!(
+            fmi_version("<?xml version=\"1.0\"?>"),
+            Err(VersionError::NoRoot)
+        );
         assert!(matches!(
             fmi_version("<fmiModelDescription fmiVersion=\"2.0></x>"),
             Err(VersionError::NotXml(_))

@@ -23,7 +23,9 @@ use super::structure::{ModelStructure, Unknown};
 use super::type_defs::{
     EnumerationItem, FloatType, IntegerType, TypeDefinition, TypeDefinitions, TypeKind,
 };
-use super::variables::{FloatAttributes, IntegerAttributes, ModelVariables, Variable, VariableKind};
+use super::variables::{
+    FloatAttributes, IntegerAttributes, ModelVariables, Variable, VariableKind,
+};
 use crate::enums::Variability;
 use crate::{UnknownList, VariableType};
 
@@ -54,7 +56,10 @@ impl ModelDescription {
             .iter()
             .map(|v| variable(v, &vr_at))
             .collect::<Result<Vec<_>, _>>()?;
-        if !variables.iter().any(|v| v.causality == Causality::Independent) {
+        if !variables
+            .iter()
+            .any(|v| v.causality == Causality::Independent)
+        {
             let vr = md
                 .variables()
                 .iter()
@@ -109,7 +114,12 @@ impl ModelDescription {
             scheduled_execution: None,
             unit_definitions: md.unit_definitions.clone(),
             type_definitions: TypeDefinitions {
-                types: md.type_definitions.types.iter().filter_map(type_definition).collect(),
+                types: md
+                    .type_definitions
+                    .types
+                    .iter()
+                    .filter_map(type_definition)
+                    .collect(),
             },
             log_categories: md.log_categories.clone(),
             default_experiment: md.default_experiment.clone(),
@@ -132,8 +142,7 @@ fn co_simulation(cs: &crate::CoSimulation) -> CoSimulation {
         can_get_and_set_fmu_state: cs.can_get_and_set_fmu_state,
         can_serialize_fmu_state: cs.can_serialize_fmu_state,
         provides_directional_derivatives: cs.provides_directional_derivative,
-        can_handle_variable_communication_step_size: cs
-            .can_handle_variable_communication_step_size,
+        can_handle_variable_communication_step_size: cs.can_handle_variable_communication_step_size,
         max_output_derivative_order: cs.max_output_derivative_order,
         ..Default::default()
     }

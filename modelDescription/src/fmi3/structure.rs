@@ -18,11 +18,23 @@ pub struct ModelStructure {
         skip_serializing_if = "Vec::is_empty"
     )]
     pub continuous_state_derivatives: Vec<Unknown>,
-    #[serde(rename = "ClockedState", default, skip_serializing_if = "Vec::is_empty")]
+    #[serde(
+        rename = "ClockedState",
+        default,
+        skip_serializing_if = "Vec::is_empty"
+    )]
     pub clocked_states: Vec<Unknown>,
-    #[serde(rename = "InitialUnknown", default, skip_serializing_if = "Vec::is_empty")]
+    #[serde(
+        rename = "InitialUnknown",
+        default,
+        skip_serializing_if = "Vec::is_empty"
+    )]
     pub initial_unknowns: Vec<Unknown>,
-    #[serde(rename = "EventIndicator", default, skip_serializing_if = "Vec::is_empty")]
+    #[serde(
+        rename = "EventIndicator",
+        default,
+        skip_serializing_if = "Vec::is_empty"
+    )]
     pub event_indicators: Vec<Unknown>,
 }
 

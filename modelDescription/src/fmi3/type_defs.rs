@@ -190,8 +190,9 @@ pub struct RawType {
     items: Vec<EnumerationItem>,
 }
 
-/// A type element by its name.
+/// A type element by its name (the variants are named as the schema's elements).
 #[doc(hidden)]
+#[allow(clippy::enum_variant_names)]
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub enum WireType {
     Float32Type(RawType),

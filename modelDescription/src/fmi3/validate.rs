@@ -17,25 +17,35 @@ use crate::enums::{Initial, Variability};
 pub enum ValidationError {
     #[error("fmiVersion is \"{0}\", expected \"3.0\"")]
     WrongFmiVersion(String),
-    #[error("the description offers no interface (ModelExchange, CoSimulation or ScheduledExecution)")]
+    #[error(
+        "the description offers no interface (ModelExchange, CoSimulation or ScheduledExecution)"
+    )]
     NoInterface,
     #[error("variable \"{name}\": the name is used by another variable too")]
     DuplicateName { name: String },
-    #[error("variable \"{name}\": value reference {value_reference} is already used by \"{other}\" (FMI 3.0 value references are unique across all types)")]
+    #[error(
+        "variable \"{name}\": value reference {value_reference} is already used by \"{other}\" (FMI 3.0 value references are unique across all types)"
+    )]
     DuplicateValueReference {
         name: String,
         other: String,
         value_reference: u32,
     },
-    #[error("variable \"{name}\": causality {causality} with variability {variability} is not allowed")]
+    #[error(
+        "variable \"{name}\": causality {causality} with variability {variability} is not allowed"
+    )]
     IllegalCausalityVariability {
         name: String,
         causality: Causality,
         variability: Variability,
     },
-    #[error("variable \"{name}\": variability continuous is only allowed for Float32 and Float64, not {base_type}")]
+    #[error(
+        "variable \"{name}\": variability continuous is only allowed for Float32 and Float64, not {base_type}"
+    )]
     ContinuousNonFloat { name: String, base_type: BaseType },
-    #[error("variable \"{name}\": initial {initial} is not allowed for causality {causality} with variability {variability}")]
+    #[error(
+        "variable \"{name}\": initial {initial} is not allowed for causality {causality} with variability {variability}"
+    )]
     IllegalInitial {
         name: String,
         initial: Initial,
@@ -48,19 +58,27 @@ pub enum ValidationError {
     ForbiddenStart { name: String, reason: &'static str },
     #[error("exactly one variable must have causality independent, {count} do")]
     IndependentCount { count: usize },
-    #[error("variable \"{name}\": the independent variable must be Float32 or Float64, not {base_type}")]
+    #[error(
+        "variable \"{name}\": the independent variable must be Float32 or Float64, not {base_type}"
+    )]
     IndependentNotFloat { name: String, base_type: BaseType },
     #[error("variable \"{name}\": unit \"{unit}\" is not declared in UnitDefinitions")]
     UndeclaredUnit { name: String, unit: String },
-    #[error("variable \"{name}\": displayUnit \"{display_unit}\" is not a DisplayUnit of unit \"{unit}\"")]
+    #[error(
+        "variable \"{name}\": displayUnit \"{display_unit}\" is not a DisplayUnit of unit \"{unit}\""
+    )]
     UndeclaredDisplayUnit {
         name: String,
         unit: String,
         display_unit: String,
     },
-    #[error("variable \"{name}\": declaredType \"{declared_type}\" is not declared in TypeDefinitions")]
+    #[error(
+        "variable \"{name}\": declaredType \"{declared_type}\" is not declared in TypeDefinitions"
+    )]
     UndeclaredType { name: String, declared_type: String },
-    #[error("variable \"{name}\": declaredType \"{declared_type}\" is a {type_base} type, the variable is {base_type}")]
+    #[error(
+        "variable \"{name}\": declaredType \"{declared_type}\" is a {type_base} type, the variable is {base_type}"
+    )]
     DeclaredTypeMismatch {
         name: String,
         declared_type: String,
@@ -84,7 +102,9 @@ pub enum ValidationError {
     },
     #[error("variable \"{name}\": a Dimension needs exactly one of start and valueReference")]
     DimensionNeedsOne { name: String },
-    #[error("variable \"{name}\": a Dimension's valueReference {value_reference} does not refer to a structural parameter of an integer type")]
+    #[error(
+        "variable \"{name}\": a Dimension's valueReference {value_reference} does not refer to a structural parameter of an integer type"
+    )]
     DimensionNotStructural { name: String, value_reference: u32 },
     #[error("ModelStructure {list}: value reference {value_reference} is not a variable")]
     InvalidUnknown {
@@ -97,13 +117,17 @@ pub enum ValidationError {
     UnexpectedUnknown { list: &'static str, name: String },
     #[error("ModelStructure {list}: variable \"{name}\" is listed twice")]
     RepeatedUnknown { list: &'static str, name: String },
-    #[error("ModelStructure {list}: variable \"{name}\" depends on value reference {dependency}, which is not a variable")]
+    #[error(
+        "ModelStructure {list}: variable \"{name}\" depends on value reference {dependency}, which is not a variable"
+    )]
     InvalidDependency {
         list: &'static str,
         name: String,
         dependency: u32,
     },
-    #[error("ModelStructure {list}: variable \"{name}\" has {kinds} dependenciesKind entries for {dependencies} dependencies")]
+    #[error(
+        "ModelStructure {list}: variable \"{name}\" has {kinds} dependenciesKind entries for {dependencies} dependencies"
+    )]
     DependenciesKindMismatch {
         list: &'static str,
         name: String,
@@ -194,7 +218,10 @@ fn independent(md: &ModelDescription, errors: &mut Vec<E>) {
             count: independents.len(),
         });
     }
-    for v in independents.into_iter().filter(|v| !v.base_type().is_float()) {
+    for v in independents
+        .into_iter()
+        .filter(|v| !v.base_type().is_float())
+    {
         errors.push(E::IndependentNotFloat {
             name: v.name.clone(),
             base_type: v.base_type(),
@@ -297,7 +324,11 @@ fn units_and_types(md: &ModelDescription, v: &Variable, errors: &mut Vec<E>) {
                 name: v.name.clone(),
             }),
             (Some(d), Some(items)) => {
-                for &value in e.start.iter().filter(|s| !items.iter().any(|i| i.value == **s)) {
+                for &value in e
+                    .start
+                    .iter()
+                    .filter(|s| !items.iter().any(|i| i.value == **s))
+                {
                     errors.push(E::StartNotAnItem {
                         name: v.name.clone(),
                         value,
@@ -424,7 +455,8 @@ fn structure(md: &ModelDescription, by_vr: &HashMap<u32, &Variable>, errors: &mu
 
     // Outputs and calculated parameters that are not exact, and the states and their
     // derivatives that are not (FMI 3.0 section 2.4.8, InitialUnknown).
-    let not_exact = |v: &Variable| matches!(v.initial(), Some(Initial::Approx | Initial::Calculated));
+    let not_exact =
+        |v: &Variable| matches!(v.initial(), Some(Initial::Approx | Initial::Calculated));
     let mut initial: Vec<u32> = Vec::new();
     for v in md.variables() {
         let output = v.causality == Causality::Output && not_exact(v) && v.clocks.is_empty();
@@ -448,7 +480,13 @@ fn structure(md: &ModelDescription, by_vr: &HashMap<u32, &Variable>, errors: &mu
             }
         }
     }
-    compare(by_vr, "InitialUnknown", &ms.initial_unknowns, Some(&initial), errors);
+    compare(
+        by_vr,
+        "InitialUnknown",
+        &ms.initial_unknowns,
+        Some(&initial),
+        errors,
+    );
     compare(by_vr, "ClockedState", &ms.clocked_states, None, errors);
     compare(by_vr, "EventIndicator", &ms.event_indicators, None, errors);
 }
@@ -490,7 +528,11 @@ fn compare(
                 dependency,
             });
         }
-        if let Some(kinds) = u.dependencies_kind.as_deref().filter(|k| k.len() != deps.len()) {
+        if let Some(kinds) = u
+            .dependencies_kind
+            .as_deref()
+            .filter(|k| k.len() != deps.len())
+        {
             errors.push(E::DependenciesKindMismatch {
                 list,
                 name: v.name.clone(),

@@ -114,13 +114,7 @@ pub(crate) fn parse_list<T: XmlValue>(text: Option<&str>) -> Result<Vec<T>, Stri
 
 /// Values as an `xs:list` attribute; none is absent.
 pub(crate) fn write_list<T: XmlValue>(values: &[T]) -> Option<String> {
-    (!values.is_empty()).then(|| {
-        values
-            .iter()
-            .map(T::to_xml)
-            .collect::<Vec<_>>()
-            .join(" ")
-    })
+    (!values.is_empty()).then(|| values.iter().map(T::to_xml).collect::<Vec<_>>().join(" "))
 }
 
 #[cfg(test)]
@@ -141,7 +135,10 @@ mod tests {
         assert_eq!(Vec::<u8>::from_xml("00ff1A"), Ok(vec![0, 255, 26]));
         assert_eq!(vec![0u8, 255, 26].to_xml(), "00FF1A");
         assert!(Vec::<u8>::from_xml("abc").is_err());
-        assert_eq!(parse_list::<f64>(Some("1 2.5  INF")), Ok(vec![1.0, 2.5, f64::INFINITY]));
+        assert_eq!(
+            parse_list::<f64>(Some("1 2.5  INF")),
+            Ok(vec![1.0, 2.5, f64::INFINITY])
+        );
         assert_eq!(write_list(&[1.0f64, 1e-12]), Some("1 1e-12".into()));
         assert_eq!(write_list::<f64>(&[]), None);
     }

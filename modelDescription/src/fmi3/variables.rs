@@ -291,7 +291,10 @@ pub struct RawVariable {
     can_handle_multiple_set_per_time_instant: Option<bool>,
     #[serde(rename = "@clocks", skip_serializing_if = "Option::is_none")]
     clocks: Option<String>,
-    #[serde(rename = "@intermediateUpdate", skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "@intermediateUpdate",
+        skip_serializing_if = "Option::is_none"
+    )]
     intermediate_update: Option<bool>,
     #[serde(rename = "@previous", skip_serializing_if = "Option::is_none")]
     previous: Option<u32>,
@@ -573,7 +576,10 @@ impl From<Variable> for WireVariable {
                 W::Boolean
             }
             K::String { start } => {
-                raw.start_elements = start.into_iter().map(|value| StartElement { value }).collect();
+                raw.start_elements = start
+                    .into_iter()
+                    .map(|value| StartElement { value })
+                    .collect();
                 W::String
             }
             K::Binary(b) => {
