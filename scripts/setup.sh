@@ -8,18 +8,51 @@
 #                                   (scripts/main.sh --platforms all): also the cross
 #                                   toolchains and .venv with cargo-zigbuild and ziglang
 #   bash scripts/setup.sh           all tests (scripts/test.sh): also Wine, qemu-user,
-#                                   valgrind, Slurm and munge, rustfmt and clippy, and .venv
-#                                   with the test tools of tests/requirements.txt
+#                                   valgrind, Slurm and munge, rustfmt and clippy, .venv
+#                                   with the test tools of tests/requirements.txt, and the
+#                                   Python package pgnn_fmu built from this checkout into it
+#   bash scripts/setup.sh --tests --no-package
+#                                   the same without the package, and
+#   bash scripts/setup.sh --python-package
+#                                   the package alone (scripts/test.sh builds it after the
+#                                   Rust tests, which compile most of what it is built from)
 #
 # Debian packages are installed only when what they provide is missing, so a second run
 # installs nothing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 purpose=${1:---tests}
+package=yes
+[ "${2:-}" != --no-package ] || package=no
 case "$purpose" in
     --main | --cross | --tests) ;;
-    *) echo "usage: bash scripts/setup.sh [--main | --cross | --tests]" >&2; exit 2 ;;
+    --python-package) ;;
+    *) echo "usage: bash scripts/setup.sh [--main | --cross | --tests [--no-package] | --python-package]" >&2; exit 2 ;;
 esac
+
+# The Python package pgnn_fmu (python/: PyO3 and maturin, an abi3 wheel) built from this
+# checkout and installed into .venv, which the test tools' installation made; built again
+# only when a source it is built from changed (the stamp hashes the workspace's Rust
+# sources and manifests and python/).
+python_package() {
+    local stamp=.venv/.pgnn_fmu.sha want
+    want=$(find . \( -path ./target -o -path ./.venv -o -path ./out -o -path ./fuzzing/fuzz \
+            -o -name __pycache__ \) -prune -o -type f \( -name '*.rs' -o -name Cargo.toml \
+            -o -name Cargo.lock -o -path './python/*' \) -print \
+        | LC_ALL=C sort | xargs sha256sum | sha256sum | cut -d' ' -f1)
+    if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ] || ! .venv/bin/python -c 'import pgnn_fmu' 2>/dev/null; then
+        echo "setup: building and installing the Python package pgnn_fmu (python/)"
+        # maturin comes from tests/requirements.txt (its build hook runs the maturin command,
+        # hence the PATH), so the build needs no isolated environment.
+        PATH="$PWD/.venv/bin:$PATH" .venv/bin/python -m pip install -q --no-build-isolation ./python
+        echo "$want" > "$stamp"
+    fi
+}
+if [ "$purpose" = --python-package ]; then
+    [ -x .venv/bin/python ] || { echo "setup: run bash scripts/setup.sh --tests first" >&2; exit 2; }
+    python_package
+    exit 0
+fi
 
 # The main job's Debian packages.
 need=()
@@ -114,21 +147,6 @@ if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
     .venv/bin/python -m pip install -q -r tests/requirements.txt
     echo "$want" > "$stamp"
 fi
-# The Python package pgnn_fmu (python/: PyO3 and maturin, an abi3 wheel) built from this
-# checkout and installed into .venv; built again only when a source it is built from
-# changed (the stamp hashes those files).
-pkg_stamp=.venv/.pgnn_fmu.sha
-pkg_want=$({ find python physics models network training modelDescription fmi2-abi cosim \
-    fmu-package untrusted-input plant-loop study -type f -not -path '*/target/*' \
-    -not -path '*/__pycache__/*' -not -name '*.pyc'; echo Cargo.toml; echo Cargo.lock; } \
-    | LC_ALL=C sort | xargs sha256sum | sha256sum | cut -d' ' -f1)
-if [ "$(cat "$pkg_stamp" 2>/dev/null)" != "$pkg_want" ] || ! .venv/bin/python -c 'import pgnn_fmu' 2>/dev/null; then
-    echo "setup: building and installing the Python package pgnn_fmu (python/)"
-    # maturin comes from tests/requirements.txt (its build hook runs the maturin command, hence
-    # the PATH), so the build needs no isolated environment.
-    PATH="$PWD/.venv/bin:$PATH" .venv/bin/python -m pip install -q --no-build-isolation ./python
-    echo "$pkg_want" > "$pkg_stamp"
-fi
 # ecospy's wheel ships the `ecos` command without its run bit.
 .venv/bin/python - <<'PY'
 import importlib.util, os, stat
@@ -139,3 +157,4 @@ if spec and spec.origin:
     if exe.exists() and not os.access(exe, os.X_OK):
         exe.chmod(exe.stat().st_mode | stat.S_IXUSR | stat.S_IXGRP | stat.S_IXOTH)
 PY
+[ "$package" = no ] || python_package

@@ -21,7 +21,7 @@ phase() {
     "$@"
     printf '  %4d  %s\n' "$(( $(date +%s) - s ))" "$*" >> "$timings"
 }
-phase bash scripts/setup.sh
+phase bash scripts/setup.sh --tests --no-package
 # The tree's form: formatted, and clippy-clean with warnings as errors.
 phase cargo fmt --all --check
 phase cargo clippy --workspace --all-targets --release -- -D warnings
@@ -37,5 +37,6 @@ if compgen -G "tests/test_*.py" >/dev/null; then
     # the aarch64 libraries under qemu-user.
     phase cargo xtask fmu --platforms linux64,win64,aarch64
     phase cargo build --release -p pgnn-master
+    phase bash scripts/setup.sh --python-package
     phase .venv/bin/python -m pytest -q --durations=15 tests
 fi

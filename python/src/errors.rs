@@ -113,11 +113,8 @@ pub fn cosim_kind(e: &CoSimError) -> Kind {
         | E::MissingBinary { .. }
         | E::LoadLibrary { .. }
         | E::MissingFunction { .. }
-        | E::Instantiate { .. }
-        | E::Fmi { .. }
-        | E::UnknownStatus { .. }
+        | E::Instance(_)
         | E::Discarded { .. }
-        | E::CallSequence { .. }
         | E::Usage { .. }
         | E::Host { .. } => Kind::Fmu,
         E::UnknownVariable { .. }
