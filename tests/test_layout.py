@@ -48,7 +48,7 @@ def _workspace():
 
 
 def _allowed_folders(names, table):
-    """Crate folders named in a cell: a folder (`modelDescription`, `fmu-export/testkit`),
+    """Crate folders named in a cell: a folder (`modelDescription`, `fmi2-testkit`),
     a package or a short name as the table writes it ("physics", "fmi2-testkit",
     "the other FMU")."""
     out = set()
@@ -99,9 +99,9 @@ def test_the_check_catches_an_import_up_the_floors():
     crates = _workspace()
     pkg, deps = crates["physics"]
     crates["physics"] = (pkg, {**deps, "study": {"normal"}})
-    pkg, deps = crates["fmu-export/testkit"]
-    crates["fmu-export/testkit"] = (pkg, {**deps, "fmu-plant": {"dev"}})
+    pkg, deps = crates["fmi2-testkit"]
+    crates["fmi2-testkit"] = (pkg, {**deps, "fmu-plant": {"dev"}})
     assert _violations(table, crates) == [
-        "fmu-export/testkit (dev) -> fmu-plant",
+        "fmi2-testkit (dev) -> fmu-plant",
         "physics (normal) -> study",
     ]

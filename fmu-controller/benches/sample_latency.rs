@@ -36,7 +36,7 @@ use pgnn_physics::params::{PlantParams, TS};
 use pgnn_physics::plant::Plant;
 use pgnn_physics::trajectory::NOMINAL_CYCLE_DURATION;
 
-/// The target of issue 13 for p99.9 of one sample [ns].
+/// The target of the performance table (docs/benchmarks.md) for p99.9 of one sample [ns].
 const TARGET_P999_NS: u64 = 1_000;
 
 struct Options {
@@ -249,7 +249,7 @@ fn main() {
             us(*lo),
             us(*hi)
         );
-        // The row of issue 13's table, for tests/bench_table.py.
+        // The row of the performance table, for tests/bench_table.py.
         println!(
             "TABLE | controller FMU, one sample through the C API (set y, get u, doStep), {name} | \
              p99.9 {} - {} in {} runs of {} samples | p99.9 < 1 us (no allocation: \

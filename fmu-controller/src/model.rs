@@ -421,7 +421,7 @@ impl Model for PgnnController {
 }
 
 /// Logs an fmi2Warning (`logStatusWarning`) when a learned model's recursion is not
-/// certified stable (SPEC 6c: Lipschitz bound in `u(t-1)` not below 1), with the bound and
+/// certified stable (after Bolderman et al. 2023: Lipschitz bound in `u(t-1)` not below 1), with the bound and
 /// what it means. The physics baselines are not warned about: their `L = 1` is the exact
 /// `-u(t-1)` of eq. (7), whose bounded output rests on the forcing telescoping, which
 /// holds by construction; a learned model has no such guarantee.

@@ -1,4 +1,4 @@
-//! The stability certificate at initialization (SPEC 6c): a learned model whose recursion
+//! The stability certificate at initialization (after Bolderman et al. 2023): a learned model whose recursion
 //! is not certified (Lipschitz bound in `u(t-1)` not below 1) is run, but logged as an
 //! fmi2Warning under `logStatusWarning` with its bound; a certified one and the physics
 //! baselines (the exact `-u(t-1)` of eq. (7)) are not.

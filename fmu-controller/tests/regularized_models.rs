@@ -1,5 +1,5 @@
-//! Model files of the regularized PGNN-II (SPEC 6a) and of the orthogonal-projection
-//! PGNN-II (SPEC 6b), with their regularization record, run in the controller FMU exactly
+//! Model files of the regularized PGNN-II (Bolderman et al. 2022) and of the orthogonal-projection
+//! PGNN-II (Kon et al. 2022), with their regularization record, run in the controller FMU exactly
 //! as the Rust inference runs them, bit for bit.
 
 mod common;

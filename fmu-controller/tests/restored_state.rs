@@ -1,4 +1,4 @@
-//! Restored FMU states are checked again (issue 12): bytes given to
+//! Restored FMU states are checked again (docs/hostile_input.md): bytes given to
 //! `fmi2DeSerializeFMUstate` whose parameters `fmi2ExitInitializationMode` would refuse
 //! (ts = 0, which looped forever in the next step), whose built controller, reference or
 //! feedforward model is not what the parameters give or does not hold together (a network

@@ -1,4 +1,4 @@
-//! Restored FMU states are checked again (issue 12): bytes given to
+//! Restored FMU states are checked again (docs/hostile_input.md): bytes given to
 //! `fmi2DeSerializeFMUstate`, and states given to `fmi2SetFMUstate`, whose parameters
 //! `fmi2ExitInitializationMode` would refuse (ts = 0, which looped forever in the next
 //! step, a negative mass, no substeps), whose built plant is not what its parameters give,

@@ -1,4 +1,4 @@
-//! The stability certificate of a feedforward's recursion (SPEC 6c, after Bolderman et
+//! The stability certificate of a feedforward's recursion (after Bolderman et
 //! al. 2023, arXiv 2301.08568): every model runs as `u(t) = g(u(t-1), w(t))` on its own
 //! previous output, and a Lipschitz constant `L < 1` of `g` in `u(t-1)` makes that a
 //! contraction, hence input-to-state stable.

@@ -33,7 +33,7 @@ pub struct TrainingRecord {
     pub test_mse: f64,
     /// Whether it passed the selection guard (bounded recursion, quiet at rest).
     pub guard_passed: bool,
-    /// The regularization it was trained with (PGNN-II, SPEC 6a/6b); absent for plain
+    /// The regularization it was trained with (PGNN-II; Bolderman et al. 2022, Kon et al. 2022); absent for plain
     /// training, so that files of plain models stay as they were and older files load.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub regularization: Option<RegularizationRecord>,
@@ -78,7 +78,7 @@ pub struct ComplianceRecord {
 #[serde(tag = "method", rename_all = "snake_case", deny_unknown_fields)]
 pub enum RegularizationRecord {
     /// Physics-layer weights towards the least-squares physics, network weights towards
-    /// zero (Bolderman et al. 2022; SPEC 6a).
+    /// zero (Bolderman et al. 2022).
     Physics {
         /// The weight `lambda` trained with.
         lambda: f64,
@@ -86,7 +86,7 @@ pub enum RegularizationRecord {
         l_curve: bool,
     },
     /// The network's output in the span of the physics regressor penalized (Kon et al.
-    /// 2022; SPEC 6b).
+    /// 2022).
     Orthogonal {
         /// The weight `beta` trained with.
         beta: f64,
@@ -126,7 +126,7 @@ pub struct LearnedModel {
     pub network: Network,
     /// How it was trained.
     pub training: TrainingRecord,
-    /// The stability certificate of its recursion (SPEC 6c), for people and other tools
+    /// The stability certificate of its recursion (after Bolderman et al. 2023), for people and other tools
     /// reading the file. Optional, so files from before it load; never trusted: on load
     /// it is recomputed from the weights and a file whose claim differs is refused
     /// ([`LearnedModel::check`]).

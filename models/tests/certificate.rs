@@ -1,4 +1,4 @@
-//! The stability certificate in the model file (SPEC 6c): every kind has one, a learned
+//! The stability certificate in the model file (after Bolderman et al. 2023): every kind has one, a learned
 //! model's is written beside its weights, old files without it load, and a file whose
 //! claim the weights do not bear out is refused (the claim is never trusted).
 

@@ -1,4 +1,4 @@
-//! Model files from others (issue 12): the controller FMU reads the file its `model_file`
+//! Model files from others (docs/hostile_input.md): the controller FMU reads the file its `model_file`
 //! names, so a FIFO, a device, a huge file or a file whose sizes overflow must be refused
 //! with the reason, without blocking or allocating; and a model that would not load is
 //! never written.
