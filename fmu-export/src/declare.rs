@@ -93,7 +93,7 @@ impl<M> Access<M> {
 /// `=> get(|m| ..);` for a value computed from the model (read only), or
 /// `=> get(|m| ..), set(|m, v| ..);` with a setter returning `Result<(), String>`.
 /// `Base` is `Real` (a field of type `f64`), `Integer` (`i32`), `Boolean` (`bool`),
-/// `String` (`String`) or `Enumeration<E>` (`E` an [`Enumeration`]; its `.start` takes
+/// `String` (`String`) or `Enumeration<E>` (`E` an [`Enumeration`](crate::Enumeration); its `.start` takes
 /// an item of `E`). Start values are applied at instantiation and reset by the layer
 /// through the setters.
 ///

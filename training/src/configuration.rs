@@ -1,8 +1,8 @@
 //! What a training run is given and what its restarts share: the configuration
 //! ([`TrainConfig`]), the normalized data sets, the network template and the guard's bounds
-//! every restart of one configuration starts from ([`Setup`]), and one restart's outcome
+//! every restart of one configuration starts from (`Setup`), and one restart's outcome
 //! ([`Candidate`]). The paper's training ([`crate::train`]) and the regularized ones
-//! ([`crate::regularized`]) both build on them.
+//! (`regularized`) both build on them.
 
 use pgnn_network::{Activation, Kind, MinMax, Network};
 use pgnn_physics::feedforward::FrictionCompensator;

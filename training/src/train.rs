@@ -1,6 +1,6 @@
 //! Training one network configuration: `M` seeded restarts of trainlm across all cores,
 //! the spread over restarts, and the selection (best validation MSE among the candidates
-//! that pass the [`guard`]).
+//! that pass the [`guard`](crate::guard)).
 
 use pgnn_models::{FeedforwardModel, LearnedModel, TrainingRecord};
 use pgnn_network::Network;

@@ -72,7 +72,7 @@ impl Traffic {
 ///
 /// A round trip per FMI call is the cost of isolation, so the host returns the values of
 /// the exposed variables ([`Slave::expose_for_getting`]) with the answer of each step, and
-/// a get is answered from them while they are what the FMU would answer ([`Exposed`]
+/// a get is answered from them while they are what the FMU would answer (`Exposed`
 /// says when that is). A get that cannot be answered so is a round trip, which brings back
 /// every exposed value as well when some were stale; a variable read without being exposed
 /// is exposed from then on. In step mode a set is sent without waiting for an answer: the
