@@ -97,23 +97,47 @@ pub fn check_sample_time(
 }
 
 /// The parts of the controller FMU that ships `model` and `feedback`, made from
-/// `template`: the model as `resources/feedforward.json`, the feedback as
-/// `resources/defaults.json` and as the start values of `fb_gain` and `fb_bandwidth`,
-/// the model named in the description and the documentation, and the derived GUID.
-/// Refuses a model of another sample time than the controller's and feedback settings
-/// the controller would refuse.
+/// `template`, at the model's sample time (the template's for a model without one, as
+/// no feedforward): see [`exported_contents_at`].
 pub fn exported_contents(
     template: &FmuContents,
     model: &FeedforwardModel,
     feedback: &FeedbackSettings,
 ) -> Result<FmuContents, LoopError> {
+    let ts = match model.ts() {
+        Some(ts) => ts,
+        None => controller_ts(&template.model_description)?,
+    };
+    exported_contents_at(template, model, feedback, ts)
+}
+
+/// The parts of the controller FMU that ships `model` and `feedback` and samples at `ts`,
+/// made from `template`: the model as `resources/feedforward.json`, the feedback and the
+/// sample time as `resources/defaults.json` and as the start values of `fb_gain`,
+/// `fb_bandwidth` and `ts`, the DefaultExperiment's stepSize `ts` (so that an importer's
+/// default step is one sample), the model named in the description and the
+/// documentation, and the derived GUID. The binary takes any `ts`, so the sample time
+/// travels with the model instead of the model being tied to the template's. Refuses a
+/// model made for another sample time than `ts` and feedback settings the controller
+/// would refuse at `ts`.
+pub fn exported_contents_at(
+    template: &FmuContents,
+    model: &FeedforwardModel,
+    feedback: &FeedbackSettings,
+    ts: f64,
+) -> Result<FmuContents, LoopError> {
     let builtin = template.model_description.guid.clone();
-    let ts = controller_ts(&template.model_description)?;
+    controller_ts(&template.model_description)?;
+    if !(ts > 0.0 && ts.is_finite()) {
+        return Err(LoopError::Setting(format!(
+            "the sample time {ts} s is not a number > 0"
+        )));
+    }
     check_sample_time(model, "the model", CONTROLLER_MODEL, ts)?;
     feedback.validate(ts)?;
     let mut contents = template.clone();
     contents.set_resource(pgnn_models::DEFAULT_FILE, model.to_json().into_bytes());
-    let starts = feedback_start_values(feedback)?;
+    let starts = shipped_start_values(feedback, ts)?;
     starts
         .write_into(&mut contents.model_description)
         .map_err(|e| {
@@ -123,9 +147,13 @@ pub fn exported_contents(
         })?;
     contents.set_resource(DEFAULTS_FILE, starts.to_json().into_bytes());
     let md = &mut contents.model_description;
+    md.default_experiment
+        .get_or_insert_with(Default::default)
+        .step_size = Some(ts);
     let shipped = format!(
         "This export ships {} as its default feedforward (feedforward = \"default\", resources/{}) and the \
-         feedback fb_gain = {} N/m, fb_bandwidth = {} Hz as start values (resources/{DEFAULTS_FILE}).",
+         feedback fb_gain = {} N/m, fb_bandwidth = {} Hz and the sample time ts = {ts} s as start values \
+         (resources/{DEFAULTS_FILE}).",
         model.describe(),
         pgnn_models::DEFAULT_FILE,
         feedback.gain,
@@ -137,10 +165,10 @@ pub fn exported_contents(
     });
     md.guid = derived_guid(&builtin, &contents.resources);
     let note = format!(
-        "Exported by pgnn export. FMI 2.0 co-simulation; the communication step must be a whole number of \
-         samples of ts = {ts} s. The GUID is derived from the binary's built-in GUID {builtin} and the bytes \
-         of every file under resources/, which the FMU checks at fmi2Instantiate: changing a resource makes it \
-         refuse to instantiate."
+        "Exported by pgnn export. FMI 2.0 co-simulation at ts = {ts} s (the DefaultExperiment's stepSize): a \
+         communication step should be a whole number of samples of ts. The GUID is derived from the binary's \
+         built-in GUID {builtin} and the bytes of every file under resources/, which the FMU checks at \
+         fmi2Instantiate: changing a resource makes it refuse to instantiate."
     );
     contents.documentation = Some(documentation(&contents.model_description, &note));
     Ok(contents)
@@ -156,6 +184,16 @@ pub fn feedback_start_values(feedback: &FeedbackSettings) -> Result<StartValues,
     Ok(starts)
 }
 
+/// The start values an export ships: the feedback's and the sample time `ts`.
+pub fn shipped_start_values(
+    feedback: &FeedbackSettings,
+    ts: f64,
+) -> Result<StartValues, LoopError> {
+    let mut starts = feedback_start_values(feedback)?;
+    starts.set("ts", ts).map_err(LoopError::Setting)?;
+    Ok(starts)
+}
+
 /// Writes the controller FMU `out` of [`exported_contents`].
 pub fn export_controller(
     template: &FmuContents,
@@ -164,6 +202,19 @@ pub fn export_controller(
     out: &Path,
 ) -> Result<FmuContents, LoopError> {
     let contents = exported_contents(template, model, feedback)?;
+    write_fmu(out, &contents)?;
+    Ok(contents)
+}
+
+/// Writes the controller FMU `out` of [`exported_contents_at`].
+pub fn export_controller_at(
+    template: &FmuContents,
+    model: &FeedforwardModel,
+    feedback: &FeedbackSettings,
+    ts: f64,
+    out: &Path,
+) -> Result<FmuContents, LoopError> {
+    let contents = exported_contents_at(template, model, feedback, ts)?;
     write_fmu(out, &contents)?;
     Ok(contents)
 }
@@ -185,8 +236,16 @@ pub struct ShippedController {
 pub fn shipped(path: &Path) -> Result<ShippedController, LoopError> {
     let contents = read_fmu(path)?;
     let name = path.display().to_string();
-    let md = &contents.model_description;
-    let ts = controller_ts(md)?;
+    // The shipped start values over the description's, as the controller applies them.
+    let mut md = contents.model_description.clone();
+    if let Some(bytes) = contents.resource(DEFAULTS_FILE) {
+        StartValues::from_json(bytes)
+            .and_then(|starts| starts.write_into(&mut md))
+            .map_err(|e| {
+                LoopError::Setting(format!("{name}: malformed resources/{DEFAULTS_FILE}: {e}"))
+            })?;
+    }
+    let ts = controller_ts(&md)?;
     let resource = pgnn_models::DEFAULT_FILE;
     let bytes = contents.resource(resource).ok_or_else(|| {
         LoopError::Setting(format!(
@@ -202,15 +261,6 @@ pub fn shipped(path: &Path) -> Result<ShippedController, LoopError> {
         &name,
         ts,
     )?;
-    // The shipped start values over the description's, as the controller applies them.
-    let mut md = md.clone();
-    if let Some(bytes) = contents.resource(DEFAULTS_FILE) {
-        StartValues::from_json(bytes)
-            .and_then(|starts| starts.write_into(&mut md))
-            .map_err(|e| {
-                LoopError::Setting(format!("{name}: malformed resources/{DEFAULTS_FILE}: {e}"))
-            })?;
-    }
     let feedback = FeedbackSettings {
         gain: real_start(&md, "fb_gain").unwrap_or(FeedbackSettings::PAPER.gain),
         bandwidth: real_start(&md, "fb_bandwidth").unwrap_or(FeedbackSettings::PAPER.bandwidth),

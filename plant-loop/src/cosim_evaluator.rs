@@ -10,10 +10,9 @@ use pgnn_models::FeedforwardModel;
 use pgnn_physics::closed_loop::Trace;
 use pgnn_physics::feedback::FeedbackSettings;
 use pgnn_physics::identification::{ExperimentConfig, IoData};
-use pgnn_physics::params::TS;
 use pgnn_physics::trajectory::Preset;
 
-use crate::controller_fmu::{export_controller, read_template};
+use crate::controller_fmu::{controller_ts, export_controller_at, read_template};
 use crate::error::LoopError;
 use crate::evaluator::{Evaluator, mae_or_diverged};
 use crate::motion::Motion;
@@ -29,6 +28,9 @@ pub struct CoSimulation {
     /// Where the models' controller FMUs go (`None`: identification only).
     fmu_dir: Option<PathBuf>,
     feedback: FeedbackSettings,
+    /// The controller's sample time in the tracking runs \[s\]: the models' FMUs are
+    /// exported at it and the candidates run the packaged controller at it.
+    ts: f64,
 }
 
 impl CoSimulation {
@@ -55,12 +57,18 @@ impl CoSimulation {
         controller: &Path,
         topology: LoopTopology,
     ) -> Result<Self, LoopError> {
+        let template = read_template(controller)?;
+        let ts = controller_ts(&template.model_description)?;
         Ok(Self {
-            plant_loop: PlantLoop::new(plant, topology),
+            plant_loop: PlantLoop {
+                step: ts,
+                ..PlantLoop::new(plant, topology)
+            },
             controller: controller.to_owned(),
-            template: read_template(controller)?,
+            template,
             fmu_dir: None,
             feedback: FeedbackSettings::PAPER,
+            ts,
         })
     }
 
@@ -72,10 +80,24 @@ impl CoSimulation {
     }
 
     /// The same with communication step `step` \[s\] (a whole number of the controller's
-    /// samples; default `TS`).
+    /// samples; default its sample time).
     pub fn with_step(mut self, step: f64) -> Self {
         self.plant_loop.step = step;
         self
+    }
+
+    /// The same with the controller sampling at `ts` \[s\] in the tracking runs, and the
+    /// communication step `ts` (the identification takes its sample time from its
+    /// [`ExperimentConfig`]).
+    pub fn with_sample_time(mut self, ts: f64) -> Self {
+        self.ts = ts;
+        self.plant_loop.step = ts;
+        self
+    }
+
+    /// The controller's sample time in the tracking runs \[s\].
+    pub fn sample_time(&self) -> f64 {
+        self.ts
     }
 
     /// The controller FMU of model `name` (written by `prepare`).
@@ -92,17 +114,19 @@ impl CoSimulation {
         &self,
         config: &ExperimentConfig,
     ) -> Result<(IoData, Vec<f64>), LoopError> {
-        if config.ts != TS {
+        // The controller FMU samples at the experiment's sample time (its `ts` start
+        // value), so the data and the reference are on the experiment's grid.
+        let ts = config.ts;
+        if !(ts > 0.0 && ts.is_finite()) {
             return Err(LoopError::Setting(format!(
-                "the controller FMU samples at {TS} s, the experiment at {} s",
-                config.ts
+                "the experiment's sample time {ts} s is not a number > 0"
             )));
         }
         let step = self.plant_loop.step;
-        let per_step = (step / TS).round();
-        if !(per_step >= 1.0 && (step - per_step * TS).abs() <= 1e-9 * TS) {
+        let per_step = (step / ts).round();
+        if !(per_step >= 1.0 && (step - per_step * ts).abs() <= 1e-9 * ts) {
             return Err(LoopError::Setting(format!(
-                "the communication step {step} s is not a whole number of the controller's samples of {TS} s"
+                "the communication step {step} s is not a whole number of the controller's samples of {ts} s"
             )));
         }
         let integer = |name: &str, value: u64| {
@@ -120,7 +144,7 @@ impl CoSimulation {
         let ahead: Option<Vec<f64>> = if envelope {
             if per_step != 1.0 {
                 return Err(LoopError::Setting(format!(
-                    "the envelope identification feeds the controller its reference sample by sample, so the communication step must be its sample time {TS} s, not {step} s"
+                    "the envelope identification feeds the controller its reference sample by sample, so the communication step must be its sample time {ts} s, not {step} s"
                 )));
             }
             let r = config.reference()?;
@@ -153,6 +177,7 @@ impl CoSimulation {
             ),
             ("fb_gain", Value::Real(config.feedback.gain)),
             ("fb_bandwidth", Value::Real(config.feedback.bandwidth)),
+            ("ts", Value::Real(ts)),
         ]);
         let columns = [
             LoopTopology::controller(LoopTopology::CONTROLLER_OUTPUT).to_string(),
@@ -190,7 +215,13 @@ impl Evaluator for CoSimulation {
     }
 
     fn prepare(&self, name: &str, model: &FeedforwardModel) -> Result<(), LoopError> {
-        export_controller(&self.template, model, &self.feedback, &self.fmu_path(name)?)?;
+        export_controller_at(
+            &self.template,
+            model,
+            &self.feedback,
+            self.ts,
+            &self.fmu_path(name)?,
+        )?;
         Ok(())
     }
 
@@ -228,6 +259,7 @@ impl Evaluator for CoSimulation {
             ),
             ("fb_gain", Value::Real(self.feedback.gain)),
             ("fb_bandwidth", Value::Real(self.feedback.bandwidth)),
+            ("ts", Value::Real(self.ts)),
         ];
         let run = self
             .plant_loop

@@ -14,7 +14,7 @@ use pgnn_physics::feedback::FeedbackSettings;
 use pgnn_physics::feedforward::{FrictionCompensator, MassFeedforward};
 use pgnn_plant_loop::LoopError;
 use pgnn_plant_loop::controller_fmu::{
-    export_controller, exported_contents, read_template, real_start, shipped,
+    export_controller, exported_contents, exported_contents_at, read_template, real_start, shipped,
 };
 
 fn parameter(name: &str, vr: u32, start: f64) -> ScalarVariable {
@@ -101,7 +101,8 @@ fn the_export_ships_the_model_and_the_feedback_and_names_them() {
         values,
         [
             ("fb_gain", &StartValue::Real(MOTOR8.gain)),
-            ("fb_bandwidth", &StartValue::Real(MOTOR8.bandwidth))
+            ("fb_bandwidth", &StartValue::Real(MOTOR8.bandwidth)),
+            ("ts", &StartValue::Real(1e-4))
         ]
     );
     let md = &written.model_description;
@@ -148,24 +149,70 @@ fn the_guid_changes_with_the_model_and_the_feedback_and_only_with_them() {
 }
 
 #[test]
-fn a_model_of_another_sample_time_and_unusable_feedback_are_refused() {
+fn the_export_samples_at_the_model_s_sample_time() {
+    let t = packaged();
+    // 8 kHz, 4 kHz and 20 kHz: the model's ts becomes the controller's, as a shipped start
+    // value and as the DefaultExperiment's step (1.25e-4 is not a whole number of 1e-4 s).
+    for ts in [1.25e-4, 2.5e-4, 5e-5] {
+        let model = FeedforwardModel::Mass(MassFeedforward { m: 8.0, ts });
+        let c = exported_contents(&t, &model, &MOTOR8).unwrap();
+        let md = &c.model_description;
+        assert_eq!(real_start(md, "ts"), Some(ts));
+        assert_eq!(md.default_experiment.as_ref().unwrap().step_size, Some(ts));
+        let defaults = StartValues::from_json(c.resource(DEFAULTS_FILE).unwrap()).unwrap();
+        assert_eq!(defaults.get("ts"), Some(&StartValue::Real(ts)));
+        assert!(
+            md.description
+                .as_deref()
+                .unwrap()
+                .contains(&format!("ts = {ts} s"))
+        );
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("C.fmu");
+        write_fmu(&out, &c).unwrap();
+        let s = shipped(&out).unwrap();
+        assert_eq!((s.model, s.ts), (model, ts));
+    }
+    // No feedforward has no sample time: the template's, or the one asked for.
+    let none = exported_contents(&t, &FeedforwardModel::None, &MOTOR8).unwrap();
+    assert_eq!(real_start(&none.model_description, "ts"), Some(1e-4));
+    let none = exported_contents_at(&t, &FeedforwardModel::None, &MOTOR8, 1.25e-4).unwrap();
+    assert_eq!(real_start(&none.model_description, "ts"), Some(1.25e-4));
+}
+
+#[test]
+fn a_model_of_another_sample_time_than_asked_and_unusable_feedback_are_refused() {
     let t = packaged();
     let slow = FeedforwardModel::Mass(MassFeedforward { m: 8.0, ts: 2e-4 });
-    let err = exported_contents(&t, &slow, &MOTOR8).unwrap_err();
+    let err = exported_contents_at(&t, &slow, &MOTOR8, 1e-4).unwrap_err();
     assert!(matches!(err, LoopError::SampleTime { .. }), "{err}");
     assert_eq!(
         err.to_string(),
         "the model was made for ts = 0.0002 s, but the controller PgnnController samples at ts = 0.0001 s; \
          identify and train at the controller's sample time"
     );
-    // No feedforward has no sample time.
-    assert!(exported_contents(&t, &FeedforwardModel::None, &MOTOR8).is_ok());
     let fast = FeedbackSettings {
         bandwidth: 100.0,
         ..MOTOR8
     };
     let err = exported_contents(&t, &mass(8.0), &fast).unwrap_err();
     assert!(err.to_string().contains("fb_bandwidth"), "{err}");
+    // The bandwidth's bound 1/(120 ts) is the export's sample time's: 30 Hz passes at
+    // 20 kHz and is refused at 4 kHz (bound 33.3 Hz passes, 40 Hz does not).
+    let at = |bandwidth: f64, ts: f64| {
+        let f = FeedbackSettings {
+            bandwidth,
+            ..MOTOR8
+        };
+        exported_contents(
+            &t,
+            &FeedforwardModel::Mass(MassFeedforward { m: 8.0, ts }),
+            &f,
+        )
+    };
+    assert!(at(30.0, 2.5e-4).is_ok());
+    assert!(at(40.0, 2.5e-4).is_err());
+    assert!(at(100.0, 5e-5).is_ok());
 }
 
 #[test]

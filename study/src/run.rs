@@ -11,7 +11,6 @@ use pgnn_physics::feedforward::{
     FrictionCompensator, IdealFeedforward, MassFeedforward, NoFeedforward,
 };
 use pgnn_physics::identification::{IoData, Split, try_fit_friction, try_fit_mass};
-use pgnn_physics::params::TS;
 
 use crate::claims::{self, Claim};
 use crate::config::{Simulation, StudyConfig};
@@ -88,7 +87,8 @@ pub fn run(config: &StudyConfig, progress: &dyn Progress) -> Result<StudyOutcome
             create_dir(&fmu_dir)?;
             Box::new(
                 CoSimulation::new(plant, controller, topology.clone(), &fmu_dir)?
-                    .with_feedback(config.experiment.feedback),
+                    .with_feedback(config.experiment.feedback)
+                    .with_sample_time(config.experiment.ts),
             )
         }
     };
@@ -168,7 +168,7 @@ pub fn run_with(
             "ideal",
             FeedforwardModel::Ideal(IdealFeedforward {
                 plant: plant.clone(),
-                ts: TS,
+                ts: config.experiment.ts,
             }),
         ));
     }
@@ -236,7 +236,13 @@ pub fn run_with(
         .collect();
     let figures = time(&mut timings, "figures", || {
         let mut f = figures_or_warning(out, &models, &traces, &results, &mut warnings);
-        match write_tracking_errors(out, &models, &evaluation.errors, &results, TS) {
+        match write_tracking_errors(
+            out,
+            &models,
+            &evaluation.errors,
+            &results,
+            config.experiment.ts,
+        ) {
             Ok(more) => f.push(more),
             Err(e) => warnings.push(e),
         }

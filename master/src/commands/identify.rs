@@ -14,7 +14,7 @@ use pgnn_physics::params::{PlantParams, Ripple, TS};
 use pgnn_plant_loop::io_csv;
 use pgnn_plant_loop::{CoSimulation, Motion, inspect_plant};
 
-use super::options::{PlantArgs, require_file};
+use super::options::{PlantArgs, positive_sample_time, require_file};
 
 /// Arguments of `pgnn identify`.
 #[derive(Debug, clap::Args)]
@@ -40,19 +40,25 @@ pub struct Args {
     /// How long each dither value is held [s] (with --plant).
     #[arg(long, default_value_t = ExperimentConfig::paper(0).dither_hold_time(), requires = "plant")]
     pub dither_hold: f64,
-    /// Communication step [s]: a whole number of the controller's 1e-4 s samples; the data
-    /// are sampled at it (with --plant).
-    #[arg(long, default_value_t = TS, requires = "plant")]
-    pub step: f64,
+    /// Sample time of the controller FMU [s] (its `ts` parameter; with --plant): the
+    /// reference is planned on its grid, and the data are sampled at it unless --step is
+    /// longer. Any positive time (1.25e-4 for 8 kHz, 5e-5 for 20 kHz).
+    #[arg(long, default_value_t = TS, requires = "plant", value_parser = positive_sample_time)]
+    pub ts: f64,
+    /// Communication step [s]: a whole number of samples of --ts (default one sample); the
+    /// data are sampled at it (with --plant).
+    #[arg(long, requires = "plant")]
+    pub step: Option<f64>,
 }
 
 /// The experiment on the user's plant from the arguments.
 pub fn plant_experiment(args: &Args) -> Result<ExperimentConfig, Box<dyn std::error::Error>> {
     let paper = ExperimentConfig::paper(args.seed);
-    let hold = (args.dither_hold / TS).round();
+    let ts = args.ts;
+    let hold = (args.dither_hold / ts).round();
     if !(hold >= 1.0 && hold <= f64::from(u32::MAX) && args.dither_std >= 0.0) {
         return Err(format!(
-            "--dither-hold {} s must be at least one sample of {TS} s and --dither-std {} N not negative",
+            "--dither-hold {} s must be at least one sample of {ts} s and --dither-std {} N not negative",
             args.dither_hold, args.dither_std
         )
         .into());
@@ -71,7 +77,8 @@ pub fn plant_experiment(args: &Args) -> Result<ExperimentConfig, Box<dyn std::er
             hold_samples: hold as u32,
             ..paper.dither
         },
-        feedback: args.plant.feedback.settings()?,
+        feedback: args.plant.feedback.settings_at(ts)?,
+        ts,
         ..paper
     })
 }
@@ -87,7 +94,7 @@ fn on_plant(args: &Args, plant: &std::path::Path) -> Result<(), Box<dyn std::err
     )?;
     let topology = ports.topology;
     let sim = CoSimulation::identification(plant, &args.plant.controller, topology.clone())?
-        .with_step(args.step);
+        .with_step(args.step.unwrap_or(args.ts));
     let (data, r) = sim.identify_with_reference(&config)?;
     io_csv::write_with_reference(&args.out, &data, &r)?;
     println!(

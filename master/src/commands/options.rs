@@ -90,8 +90,14 @@ pub struct FeedbackArgs {
 
 impl FeedbackArgs {
     /// The settings: from the mass, or the gain, else the paper's; checked against the
-    /// controller's sample time.
+    /// packaged controller's sample time.
     pub fn settings(&self) -> Result<FeedbackSettings, ParameterError> {
+        self.settings_at(TS)
+    }
+
+    /// The settings, checked against the sample time `ts` the controller runs at (the
+    /// bandwidth's bound 1/(120 ts) depends on it).
+    pub fn settings_at(&self, ts: f64) -> Result<FeedbackSettings, ParameterError> {
         let bandwidth = self
             .fb_bandwidth
             .unwrap_or(FeedbackSettings::PAPER.bandwidth);
@@ -102,7 +108,7 @@ impl FeedbackArgs {
                 bandwidth,
             },
         };
-        settings.validate(TS)?;
+        settings.validate(ts)?;
         Ok(settings)
     }
 }
@@ -153,6 +159,15 @@ pub fn positive_seconds(s: &str) -> Result<std::time::Duration, String> {
     match s.parse::<f64>() {
         Ok(x) if x > 0.0 && x.is_finite() && x < 1e9 => Ok(std::time::Duration::from_secs_f64(x)),
         Ok(x) => Err(format!("{x} is not a number of seconds > 0")),
+        Err(e) => Err(e.to_string()),
+    }
+}
+
+/// A sample time in seconds for the command line: a finite number > 0.
+pub fn positive_sample_time(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(x) if x > 0.0 && x.is_finite() => Ok(x),
+        Ok(x) => Err(format!("{x} is not a sample time > 0 s")),
         Err(e) => Err(e.to_string()),
     }
 }

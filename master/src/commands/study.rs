@@ -6,7 +6,9 @@
 
 use std::path::PathBuf;
 
+use pgnn_physics::dither::DitherConfig;
 use pgnn_physics::identification::ExperimentConfig;
+use pgnn_plant_loop::controller_fmu::{controller_ts, read_template};
 use pgnn_plant_loop::inspect_plant;
 use pgnn_study::claims::Claim;
 use pgnn_study::extrapolation::{Extrapolation, Gamma};
@@ -15,7 +17,9 @@ use pgnn_study::{Simulation, StudyConfig, StudyOutcome};
 
 use super::Outcome;
 use super::bars::Bars;
-use super::options::{DEFAULT_CONTROLLER, FeedbackArgs, PortArgs, require_file};
+use super::options::{
+    DEFAULT_CONTROLLER, FeedbackArgs, PortArgs, positive_sample_time, require_file,
+};
 use super::train_compliance::EnvelopeArgs;
 
 /// Arguments of `pgnn study`.
@@ -47,6 +51,11 @@ pub struct Args {
     /// The controller FMU (from `cargo xtask fmu`).
     #[arg(long, default_value = DEFAULT_CONTROLLER)]
     pub controller: PathBuf,
+    /// Sample time of the controller [s] (default: the start of the controller FMU's `ts`,
+    /// 1e-4 for the packaged one): the identification, the models and the loops' step run
+    /// at it, the references are planned on its grid, and the dither is held 0.01 s.
+    #[arg(long, value_parser = positive_sample_time)]
+    pub ts: Option<f64>,
     /// Output folder (report.md, results.json, models/, fmus/, figures).
     #[arg(long)]
     pub out: PathBuf,
@@ -113,7 +122,11 @@ impl StudyOptions {
 pub fn config(args: &Args) -> Result<StudyConfig, Box<dyn std::error::Error>> {
     require_file(&args.plant, "the plant FMU")?;
     require_file(&args.controller, "the controller FMU")?;
-    let feedback = args.feedback.settings()?;
+    let ts = match args.ts {
+        Some(ts) => ts,
+        None => controller_ts(&read_template(&args.controller)?.model_description)?,
+    };
+    let feedback = args.feedback.settings_at(ts)?;
     let ports = inspect_plant(
         &args.plant,
         args.ports.input.as_deref(),
@@ -127,9 +140,15 @@ pub fn config(args: &Args) -> Result<StudyConfig, Box<dyn std::error::Error>> {
     let base = args
         .study
         .rows(StudyConfig::plant(&args.out, simulation, feedback));
+    let paper = ExperimentConfig::paper(args.study.seed);
     let experiment = ExperimentConfig {
         feedback,
-        ..ExperimentConfig::paper(args.study.seed)
+        ts,
+        dither: DitherConfig {
+            hold_samples: held_samples(paper.dither_hold_time(), ts)?,
+            ..paper.dither
+        },
+        ..paper
     };
     let distance = experiment.cycle()?.motion().distance();
     let base = match args
@@ -151,6 +170,18 @@ pub fn config(args: &Args) -> Result<StudyConfig, Box<dyn std::error::Error>> {
         ideal: ports.true_params,
         ..base
     })
+}
+
+/// The samples of `ts` a dither value is held for `hold` seconds (at least one).
+fn held_samples(hold: f64, ts: f64) -> Result<u32, String> {
+    let n = (hold / ts).round();
+    if n >= 1.0 && n <= f64::from(u32::MAX) {
+        Ok(n as u32)
+    } else {
+        Err(format!(
+            "the dither hold {hold} s is not a number of samples of {ts} s"
+        ))
+    }
 }
 
 /// `--compliance-envelope`: a gamma_ZE >= 0, or `auto`.

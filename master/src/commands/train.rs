@@ -8,8 +8,7 @@ use std::path::PathBuf;
 use indicatif::{ProgressBar, ProgressStyle};
 use pgnn_models::FeedforwardModel;
 use pgnn_network::{Activation, Kind};
-use pgnn_physics::identification::{FitError, IoData, Split, try_fit_friction};
-use pgnn_physics::params::TS;
+use pgnn_physics::identification::{FitError, IoData, Split, try_fit_friction, try_fit_mass};
 use pgnn_plant_loop::io_csv;
 use pgnn_training::Regularization;
 use pgnn_training::dataset::check_data;
@@ -23,7 +22,9 @@ use super::train_selection::PlantSelection;
 /// Arguments of `pgnn train`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Network: nnarx, pgnn1 or pgnn2.
+    /// Network: nnarx, pgnn1 or pgnn2; or a least-squares baseline: mass
+    /// (mass-acceleration feedforward) or friction (friction compensator), fitted on the
+    /// training block of the data as `pgnn baseline` and the study fit them.
     #[arg(long)]
     pub kind: String,
     /// Hidden neurons (1 to 64: the paper's are 2 and 4, and J'J grows as their square).
@@ -73,7 +74,7 @@ pub struct Args {
 pub fn config(args: &Args) -> Result<TrainConfig, String> {
     let kind = Kind::from_name(&args.kind).ok_or_else(|| {
         format!(
-            "unknown --kind `{}`; expected nnarx, pgnn1 or pgnn2",
+            "unknown --kind `{}`; expected nnarx, pgnn1, pgnn2, mass or friction",
             args.kind
         )
     })?;
@@ -196,11 +197,75 @@ pub fn summary(t: &Training, config: &TrainConfig, by_validation: usize, verbose
     s
 }
 
+/// The least-squares baseline `kind` (`mass` or `friction`) on the training block of
+/// `data` (the paper's split, as the study fits them), refusing data too poor for it;
+/// `None` for a network's kind.
+pub fn fit_baseline(kind: &str, data: &IoData) -> Option<Result<FeedforwardModel, FitError>> {
+    let train = Split::paper(data.usable()).train;
+    match kind {
+        "mass" => Some(try_fit_mass(data, train).map(FeedforwardModel::Mass)),
+        "friction" => Some(try_fit_friction(data, train).map(FeedforwardModel::Friction)),
+        _ => None,
+    }
+}
+
+/// `pgnn train --kind mass|friction`: the baseline as a model file, with its one-step MSE
+/// on the validation and test blocks (what the networks' summary states).
+fn run_baseline(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
+    let network_only = [
+        (args.plant.plant.is_some(), "--plant"),
+        (args.certify, "--certify"),
+        (
+            args.regularization.regularization != "none"
+                || args.regularization.lambda.is_some()
+                || args.regularization.beta.is_some(),
+            "--regularization",
+        ),
+        (
+            args.compliance.compliance_envelope.is_some()
+                || args.compliance.compliance_data.is_some()
+                || args.compliance.pair_penalty.is_some(),
+            "--compliance-envelope / --compliance-data / --pair-penalty",
+        ),
+    ];
+    if let Some((_, option)) = network_only.iter().find(|(set, _)| *set) {
+        return Err(format!(
+            "{option} applies to the networks' training, not to the least-squares baseline --kind {}",
+            args.kind
+        )
+        .into());
+    }
+    let data = io_csv::read(&args.data)?;
+    check_data(&data).map_err(|e| format!("{}: {e}", args.data.display()))?;
+    let model = fit_baseline(&args.kind, &data)
+        .expect("a baseline kind")
+        .map_err(|e| format!("{}: {e}", args.data.display()))?;
+    let split = Split::paper(data.usable());
+    let (validation, test) = (
+        data.mse(&model, split.validation.clone()),
+        data.mse(&model, split.test.clone()),
+    );
+    model
+        .write(&args.out)
+        .map_err(|e| format!("cannot write {}: {e}", args.out.display()))?;
+    println!(
+        "{} by least squares on {} training samples of {} s\n  one-step MSE: validation {validation:.4}, test {test:.4} N^2\nmodel -> {}",
+        model.describe(),
+        split.train.len(),
+        data.ts,
+        args.out.display()
+    );
+    Ok(())
+}
+
 /// Runs the subcommand.
 pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
+    if matches!(args.kind.as_str(), "mass" | "friction") {
+        return run_baseline(args);
+    }
     let mut config = config(args)?;
     // Before any training: a plant that cannot run is an error now, not after an hour.
-    let plant = PlantSelection::from_args(&args.plant)?;
+    let mut plant = PlantSelection::from_args(&args.plant)?;
     let data = io_csv::read(&args.data)?;
     // Before any fit: data no solver could converge on is an error, not a hang.
     check_data(&data).map_err(|e| format!("{}: {e}", args.data.display()))?;
@@ -214,13 +279,11 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
                 .into(),
         );
     }
-    if plant.is_some() && (data.ts - TS).abs() > 1e-9 * TS {
-        return Err(format!(
-            "{}: the data are sampled at {} s, but the closed-loop selection runs the controller FMU at {TS} s",
-            args.data.display(),
-            data.ts
-        )
-        .into());
+    // The candidates run the controller at the data's sample time.
+    if let Some(plant) = &mut plant {
+        plant
+            .at_sample_time(data.ts)
+            .map_err(|e| format!("{}: {e}", args.data.display()))?;
     }
     let lcurve_first = match config.regularization {
         pgnn_training::Regularization::Physics {

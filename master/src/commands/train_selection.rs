@@ -19,6 +19,7 @@ pub struct PlantSelection {
     sim: CoSimulation,
     motion: Motion,
     plant: PathBuf,
+    feedback: pgnn_physics::feedback::FeedbackSettings,
     /// Holds the candidates' model files while they run; removed on drop.
     _scratch: tempfile::TempDir,
 }
@@ -43,14 +44,26 @@ impl PlantSelection {
             .prefix("pgnn-train-")
             .tempdir()
             .map_err(|e| format!("cannot make a folder for the candidates: {e}"))?;
+        let feedback = args.feedback.settings()?;
         let sim = CoSimulation::new(plant, &args.controller, ports.topology, scratch.path())?
-            .with_feedback(args.feedback.settings()?);
+            .with_feedback(feedback);
         Ok(Some(Self {
             sim,
             motion,
             plant: plant.clone(),
+            feedback,
             _scratch: scratch,
         }))
+    }
+
+    /// Runs the candidates with the controller sampling at `ts` \[s\] (the data's), with
+    /// the feedback checked against it.
+    pub fn at_sample_time(&mut self, ts: f64) -> Result<(), String> {
+        self.feedback
+            .validate(ts)
+            .map_err(|e| format!("at the data's sample time {ts} s: {e}"))?;
+        self.sim = self.sim.clone().with_sample_time(ts);
+        Ok(())
     }
 
     /// Selects the restart of `training` (trained with `config`) by closed-loop tracking
