@@ -119,7 +119,7 @@ def test_export_ships_the_model_and_the_feedback_and_names_them(chain, fmpy_comm
         page = z.read("documentation/index.html").decode()
         assert z.read("resources/feedforward.json") == chain["model"].read_bytes()
         defaults = json.loads(z.read("resources/defaults.json"))
-    assert defaults == {"fb_gain": GAIN, "fb_bandwidth": 20.0}
+    assert defaults == {"fb_gain": GAIN, "fb_bandwidth": 20.0, "ts": 1e-4}
     h = json.loads(chain["model"].read_text())["training"]["data_hash"]
     named = f"PGNN-II (kind pgnn2), 2 hidden neurons, tanh activation, trained on data with SHA-256 {h}"
     assert named in md and named in page
@@ -205,14 +205,9 @@ def test_train_with_the_plant_selects_the_restart_that_tracks_best_as_evaluate_m
     assert mae[chosen] <= mae[validation]
 
 
-def test_train_refuses_plant_options_without_a_plant_and_data_of_another_sample_time(pgnn, fmus, motor8, tmp_path):
+def test_train_refuses_plant_options_without_a_plant(pgnn, fmus, motor8, tmp_path):
     refused(pgnn, "train", "--kind", "pgnn2", "--data", tmp_path / "none.csv", "--out", tmp_path / "m.json", *FEEDBACK,
             expected="--mass, --fb-gain and --fb-bandwidth set the feedback of the closed-loop selection: they need --plant")
-    ident = tmp_path / "slow.csv"
-    run(pgnn, "identify", "--plant", motor8, *FEEDBACK, "--step", "2e-4", "--cycles", 1, "--out", ident)
-    refused(pgnn, "train", "--kind", "pgnn2", "--restarts", 1, "--data", ident, "--out", tmp_path / "m.json",
-            "--plant", motor8, *FEEDBACK,
-            expected="slow.csv: the data are sampled at 0.0002 s, but the closed-loop selection runs the controller FMU at 0.0001 s")
     assert not (tmp_path / "m.json").exists()
 
 
@@ -335,19 +330,18 @@ def test_a_diverging_loop_is_stopped_at_the_named_bound_with_advice(pgnn, fmus, 
     assert not (tmp_path / "x.csv").exists()
 
 
-def test_a_model_of_another_sample_time_is_refused_at_export_and_at_evaluate(pgnn, fmus, motor8, tmp_path):
+def test_a_model_sets_the_export_s_sample_time_and_a_mismatch_is_refused_at_evaluate(pgnn, fmus, motor8, tmp_path):
     # Identified at a 2e-4 s step, the data and the model are at 2e-4 s ...
     ident, model = tmp_path / "slow.csv", tmp_path / "slow.json"
     run(pgnn, "identify", "--plant", motor8, *FEEDBACK, "--step", "2e-4", "--cycles", 1, "--out", ident)
     assert read_csv(ident)["time"][1] == 2e-4
     run(pgnn, "train", "--kind", "pgnn2", "--restarts", 1, "--data", ident, "--out", model)
     assert json.loads(model.read_text())["network"]["ts"] == 2e-4
-    # ... which the 1e-4 s controller cannot run.
-    refused(
-        pgnn, "export", "--model", model, "--out", tmp_path / "C.fmu",
-        expected="slow.json: the model was made for ts = 0.0002 s, but the controller PgnnController samples at ts = 0.0001 s",
-    )
-    # A controller FMU that ships such a model anyway (resources edited by hand).
+    # ... and the export samples at it.
+    run(pgnn, "export", "--model", model, *FEEDBACK, "--out", tmp_path / "C.fmu")
+    with zipfile.ZipFile(tmp_path / "C.fmu") as z:
+        assert json.loads(z.read("resources/defaults.json"))["ts"] == 2e-4
+    # A controller FMU that ships such a model with another ts (resources edited by hand).
     fmu = tmp_path / "Edited.fmu"
     with zipfile.ZipFile(fmus[1]) as src, zipfile.ZipFile(fmu, "w") as dst:
         for item in src.infolist():

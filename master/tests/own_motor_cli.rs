@@ -2,7 +2,8 @@
 //! for the least-squares fits (the regressor named), a time column that is not uniform,
 //! feedback settings the controller refuses, and plant options without a plant. Each is a clear message and a non-zero exit. (The
 //! FMU cases, on the C test plant Motor8, and a model of another sample time are in
-//! tests/test_own_motor.py.)
+//! tests/test_own_motor.py and tests/test_sample_time.py.) And the least-squares baselines
+//! as model files at other sample times than 1e-4 s.
 
 use std::path::Path;
 use std::process::{Command, Output};
@@ -156,4 +157,66 @@ fn feedback_settings_the_controller_refuses_and_plant_options_without_a_plant() 
         &["identify", "--input", "F", "--out", out],
         "--input and --output name the plant FMU's variables: they need --plant",
     );
+}
+
+/// The least-squares baselines as model files, on data at 4 kHz, 8 kHz (not a whole number
+/// of 1e-4 s samples) and 20 kHz from the built-in plant in process: the model records the
+/// data's sample time and the fit finds the plant's mass at each.
+#[test]
+fn the_baselines_are_model_files_at_the_data_s_sample_time() {
+    use pgnn_models::FeedforwardModel;
+    use pgnn_physics::dither::DitherConfig;
+    use pgnn_physics::identification::{ExperimentConfig, run_experiment};
+    use pgnn_physics::params::{PlantParams, Ripple};
+
+    let dir = tempfile::tempdir().unwrap();
+    let plant = PlantParams::with_ripple_amplitude(Ripple::DEFAULT_AMPLITUDE);
+    for ts in [2.5e-4, 1.25e-4, 5e-5] {
+        let paper = ExperimentConfig::paper(0);
+        let config = ExperimentConfig {
+            ts,
+            cycles: 1,
+            dither: DitherConfig {
+                hold_samples: (paper.dither_hold_time() / ts).round() as u32,
+                ..paper.dither
+            },
+            ..paper
+        };
+        let data = run_experiment(&plant, &config).unwrap();
+        let ident = dir.path().join(format!("ident-{ts}.csv"));
+        pgnn_plant_loop::io_csv::write(&ident, &data).unwrap();
+        for kind in ["mass", "friction"] {
+            let out = dir.path().join(format!("{kind}-{ts}.json"));
+            let run = pgnn(&[
+                "train",
+                "--kind",
+                kind,
+                "--data",
+                ident.to_str().unwrap(),
+                "--out",
+                out.to_str().unwrap(),
+            ]);
+            let stdout = String::from_utf8_lossy(&run.stdout);
+            assert!(
+                run.status.success(),
+                "{}",
+                String::from_utf8_lossy(&run.stderr)
+            );
+            assert!(
+                stdout.contains(&format!("training samples of {ts} s")),
+                "{stdout}"
+            );
+            let model = FeedforwardModel::read(&out).unwrap();
+            assert_eq!(model.ts(), Some(ts));
+            let m = match &model {
+                FeedforwardModel::Mass(m) if kind == "mass" => m.m,
+                FeedforwardModel::Friction(f) if kind == "friction" => f.m,
+                other => panic!("{kind}: {other:?}"),
+            };
+            assert!(
+                (m - plant.mass).abs() < 0.05 * plant.mass,
+                "{kind} at {ts}: m = {m}"
+            );
+        }
+    }
 }
