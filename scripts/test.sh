@@ -36,7 +36,10 @@ if compgen -G "tests/test_*.py" >/dev/null; then
     # Every platform, so that tests/test_platforms.py runs the win64 DLLs under Wine and
     # the aarch64 libraries under qemu-user.
     phase cargo xtask fmu --platforms linux64,win64,aarch64
-    phase cargo build --release -p pgnn-master
+    # target/release/pgnn is the one the Rust tests built (cargo builds a package's binary
+    # for its integration tests); `cargo build -p pgnn-master` would build it again with
+    # the package's own feature set.
+    test -x target/release/pgnn
     phase bash scripts/setup.sh --python-package
     phase .venv/bin/python -m pytest -q --durations=15 tests
 fi

@@ -25,9 +25,12 @@ HAND_WRITTEN = sorted((ROOT / "modelDescription" / "tests" / "data" / "fmi3").gl
 def written(tmp_path_factory):
     """The folder with the descriptions `write_fmi3` wrote."""
     out = tmp_path_factory.mktemp("fmi3")
-    subprocess.run(
-        ["cargo", "run", "--release", "--quiet", "-p", "model-description", "--example", "write_fmi3", "--", str(out)],
-        cwd=ROOT, check=True)
+    # The example as `cargo test --workspace --release --all-targets` built it (the test
+    # command does); `cargo run -p` would build it again with the package's own features.
+    built = ROOT / "target" / "release" / "examples" / "write_fmi3"
+    command = [str(built)] if built.is_file() else [
+        "cargo", "run", "--release", "--quiet", "-p", "model-description", "--example", "write_fmi3", "--"]
+    subprocess.run(command + [str(out)], cwd=ROOT, check=True)
     return out
 
 
