@@ -11,10 +11,12 @@
 //! - [`evaluator`]: the identification experiment and the tracking runs behind one trait,
 //!   through the FMUs ([`CoSimulation`]) or in process ([`InProcess`]);
 //! - [`controller_fmu`]: the controller FMU exported with a model as its feedforward;
-//! - [`io_csv`]: the identification data as files; [`plot`]: figures of loop runs.
+//! - [`data`]: the identification data from files of others (CSV, MAT v5/v7, MAT v7.3);
+//!   [`io_csv`]: the identification data as CSV files; [`plot`]: figures of loop runs.
 
 pub mod controller_fmu;
 pub mod cosim_evaluator;
+pub mod data;
 pub mod divergence;
 pub mod error;
 pub mod evaluator;

@@ -25,7 +25,7 @@ fn a_fifo_or_a_huge_data_file_is_refused_before_it_is_read() {
     let err = io_csv::read(&huge).unwrap_err().to_string();
     assert!(
         err.ends_with(&format!(
-            "the file holds {} bytes or more, more than the 256 MiB a data file may hold",
+            "the file holds {} bytes or more, more than the 1 GiB a data file may hold",
             MAX_DATA_FILE_BYTES + 1
         )),
         "{err}"
@@ -50,5 +50,8 @@ fn parsed_bytes_give_the_data_the_file_gives() {
     assert_eq!(parsed.ts, 1e-3);
     assert_eq!(parsed.u[11], 22.0);
     let err = io_csv::parse(b"time,u\n0,1\n", Path::new("d.csv")).unwrap_err();
-    assert_eq!(err.to_string(), "d.csv: no column `y` (expected time,u,y)");
+    assert_eq!(
+        err.to_string(),
+        "d.csv: no column `y` (the columns are time, u; name the data's columns with --output-column)"
+    );
 }

@@ -36,7 +36,7 @@ fn bad_files_are_refused_with_the_row_or_column() {
         (format!("time,u\n{}", rows(20)), "no column `y`"),
         (
             format!("time,u,y\n{}0.02,nan,1\n", rows(20)),
-            "row 22: not a finite number in column 2",
+            "column `u`, row 22: `nan` is not a finite number",
         ),
         (format!("time,u,y\n{}", rows(5)), "only 5 samples"),
     ];

@@ -7,7 +7,7 @@
 //!   special files, no duplicates, and the entry count, the unpacked size and the
 //!   compression ratio within [`Limits`]. Entries are streamed with a cap, never read into
 //!   a buffer sized from what the archive declares.
-//! - [`read_text`] and [`read_regular`]: a file read only if it is a regular file below a
+//! - [`read_text`], [`read_regular`] and [`open_regular`]: a file read only if it is a regular file below a
 //!   size cap (a FIFO would block forever, a device or a huge file would exhaust memory).
 //! - [`excerpt`]: at most a short piece of text an error may quote.
 //! - [`check_file_name`]: a name that must stay one file name (an FMU's `modelIdentifier`).
@@ -28,7 +28,7 @@ pub use error::Error;
 pub use excerpt::{EXCERPT_CHARS, excerpt};
 pub use limits::{Limit, Limits, format_size, parse_size};
 pub use names::{check_entry_name, check_file_name};
-pub use text::{read_regular, read_text};
+pub use text::{open_regular, read_regular, read_text, too_large};
 
 #[cfg(feature = "craft")]
 pub mod craft;

@@ -38,11 +38,12 @@ fn kind(file_type: std::fs::FileType) -> &'static str {
     }
 }
 
-/// The bytes of the regular file `path`, refused if it holds more than `max_bytes`
-/// ([`Limit::TextSize`] in the message). The type is checked before the file is opened,
-/// since opening a FIFO blocks until someone writes to it; the opened file is checked
-/// again, and read through a cap.
-pub fn read_regular(path: &Path, max_bytes: u64) -> Result<Vec<u8>, Error> {
+/// The regular file `path`, opened for reading, and its size, refused if it holds more than
+/// `max_bytes` ([`Limit::TextSize`] in the message). The type is checked before the file is
+/// opened, since opening a FIFO blocks until someone writes to it, and the opened file is
+/// checked again. A reader that streams the file should read it through
+/// `take(max_bytes + 1)`, should it grow.
+pub fn open_regular(path: &Path, max_bytes: u64) -> Result<(File, u64), Error> {
     let io = |source| Error::File {
         path: path.to_owned(),
         source,
@@ -62,15 +63,36 @@ pub fn read_regular(path: &Path, max_bytes: u64) -> Result<Vec<u8>, Error> {
     check(std::fs::metadata(path).map_err(io)?)?;
     let file = File::open(path).map_err(io)?;
     let len = check(file.metadata().map_err(io)?)?;
+    Ok((file, len))
+}
+
+/// The bytes of the regular file `path`, refused if it holds more than `max_bytes`
+/// ([`Limit::TextSize`] in the message): [`open_regular`], then read through a cap.
+pub fn read_regular(path: &Path, max_bytes: u64) -> Result<Vec<u8>, Error> {
+    let (file, len) = open_regular(path, max_bytes)?;
     // The capacity is the size the system reports, already checked against the cap.
     let mut bytes = Vec::with_capacity(len as usize);
     file.take(max_bytes.saturating_add(1))
         .read_to_end(&mut bytes)
-        .map_err(io)?;
+        .map_err(|source| Error::File {
+            path: path.to_owned(),
+            source,
+        })?;
     if bytes.len() as u64 > max_bytes {
         return Err(too_large(path, bytes.len() as u64, max_bytes));
     }
     Ok(bytes)
+}
+
+/// The error of a file past the cap `max_bytes`, of which `size` bytes or more were seen
+/// ([`Limit::TextSize`] in the message).
+pub fn too_large(path: &Path, size: u64, max_bytes: u64) -> Error {
+    Error::Limit {
+        path: path.to_owned(),
+        what: format!("the file holds {size} bytes or more"),
+        limit: Limit::TextSize,
+        value: max_bytes,
+    }
 }
 
 /// [`read_regular`] as UTF-8 text.
@@ -78,15 +100,6 @@ pub fn read_text(path: &Path, max_bytes: u64) -> Result<String, Error> {
     String::from_utf8(read_regular(path, max_bytes)?).map_err(|_| Error::NotUtf8 {
         path: path.to_owned(),
     })
-}
-
-fn too_large(path: &Path, size: u64, max_bytes: u64) -> Error {
-    Error::Limit {
-        path: path.to_owned(),
-        what: format!("the file holds {size} bytes or more"),
-        limit: Limit::TextSize,
-        value: max_bytes,
-    }
 }
 
 #[cfg(test)]

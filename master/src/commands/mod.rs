@@ -4,6 +4,7 @@
 pub mod bars;
 pub mod baseline;
 pub mod batch;
+pub mod data_file;
 pub mod evaluate;
 pub mod export;
 pub mod identify;

@@ -10,11 +10,11 @@ use pgnn_models::FeedforwardModel;
 use pgnn_network::{Activation, Kind};
 use pgnn_physics::identification::{FitError, IoData, Split, try_fit_friction};
 use pgnn_physics::params::TS;
-use pgnn_plant_loop::io_csv;
 use pgnn_training::Regularization;
 use pgnn_training::dataset::check_data;
 use pgnn_training::train::{TrainConfig, Training, train};
 
+use super::data_file::DataFileArgs;
 use super::options::PlantArgs;
 use super::train_compliance::{self, ComplianceArgs};
 use super::train_regularization::{RegularizationArgs, describe, physics_layer};
@@ -38,10 +38,9 @@ pub struct Args {
     /// Seed of the initial weights.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Identification data (time,u,y; other columns ignored) from `pgnn identify`; the
-    /// sample time is taken from the time column.
-    #[arg(long)]
-    pub data: PathBuf,
+    /// Identification data ([`super::data_file`]).
+    #[command(flatten)]
+    pub data_file: DataFileArgs,
     /// Output model file (JSON).
     #[arg(long)]
     pub out: PathBuf,
@@ -201,9 +200,9 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let mut config = config(args)?;
     // Before any training: a plant that cannot run is an error now, not after an hour.
     let plant = PlantSelection::from_args(&args.plant)?;
-    let data = io_csv::read(&args.data)?;
+    let data = args.data_file.read()?;
     // Before any fit: data no solver could converge on is an error, not a hang.
-    check_data(&data).map_err(|e| format!("{}: {e}", args.data.display()))?;
+    check_data(&data).map_err(|e| format!("{}: {e}", args.data_file.data.display()))?;
     config.compliance = args.compliance.compliance(&data)?;
     config.pair_penalty = args.compliance.pair_penalty_for(config.kind)?;
     if (config.compliance.is_some() || config.pair_penalty.is_some())
@@ -217,7 +216,7 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     if plant.is_some() && (data.ts - TS).abs() > 1e-9 * TS {
         return Err(format!(
             "{}: the data are sampled at {} s, but the closed-loop selection runs the controller FMU at {TS} s",
-            args.data.display(),
+            args.data_file.data.display(),
             data.ts
         )
         .into());
@@ -240,7 +239,7 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let name = format!("{}-n{}-{}", args.kind, args.neurons, args.activation);
     let work = || -> Result<_, String> {
         let (mut training, mut model) = train_model(&data, &config, &|| bar.inc(1))
-            .map_err(|e| format!("{}: {e}", args.data.display()))?;
+            .map_err(|e| format!("{}: {e}", args.data_file.data.display()))?;
         let Some(plant) = &plant else {
             return Ok((training, model, None));
         };
