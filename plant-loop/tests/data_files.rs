@@ -35,7 +35,14 @@ fn a_fifo_or_a_huge_data_file_is_refused_before_it_is_read() {
 #[test]
 fn parsed_bytes_give_the_data_the_file_gives() {
     let rows: String = (0..12)
-        .map(|k| format!("{},{},{}\n", k as f64 * 1e-3, 2.0 * k as f64, -(k as f64)))
+        .map(|k| {
+            format!(
+                "{},{},{}\n",
+                k as f64 * 1e-3,
+                2.0 * k as f64,
+                -(k as f64) * 1e-3
+            )
+        })
         .collect();
     let text = format!("time,u,y\n{rows}");
     let dir = tempfile::tempdir().unwrap();

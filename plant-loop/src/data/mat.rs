@@ -240,7 +240,7 @@ fn elements<'a>(bytes: &'a [u8], e: &Endian) -> Result<Vec<Element<'a>>, String>
         at = if typ == MI_COMPRESSED {
             end
         } else {
-            (end + 7) / 8 * 8
+            at + 8 + size.div_ceil(8) * 8
         };
     }
     Ok(out)
