@@ -28,6 +28,7 @@ pub const TARGETS: &[(&str, Target)] = &[
     ("input_csv", targets::input_csv),
     ("training_csv", targets::training_csv),
     ("batch_sets", targets::batch_sets),
+    ("data_file", targets::data_file),
 ];
 
 /// The target called `name`.

@@ -68,3 +68,8 @@ fn training_csv() {
 fn batch_sets() {
     fuzz("batch_sets");
 }
+
+#[test]
+fn data_file() {
+    fuzz("data_file");
+}

@@ -47,6 +47,11 @@ fn every_seed_is_accepted_by_its_parser() {
             name.display()
         );
     }
+    for (name, bytes) in corpus("data_file") {
+        let spec = pgnn_plant_loop::data::DataSpec::default();
+        pgnn_plant_loop::data::parse_identification_data(&bytes, &name, &spec)
+            .unwrap_or_else(|e| panic!("{}: {e}", name.display()));
+    }
     for (name, text) in texts("training_csv") {
         let data = pgnn_plant_loop::io_csv::parse(text.as_bytes(), Path::new(&name)).unwrap();
         assert_eq!((data.u.len(), data.ts), (40, 1e-4), "{name}");

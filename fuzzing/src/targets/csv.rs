@@ -1,7 +1,8 @@
 //! The CSV readers: the fmpy-style input CSV of `pgnn simulate --input`
 //! (`pgnn_cosim::input::InputTable`, against the controller's inputs), the
 //! identification data of `pgnn train --data` (`pgnn_plant_loop::io_csv`) and the parameter
-//! sets of `pgnn batch --sets` (`pgnn_cosim::sets`).
+//! sets of `pgnn batch --sets` (`pgnn_cosim::sets`); and the data files of
+//! `pgnn train --data` in every format (`pgnn_plant_loop::data`).
 
 use std::path::Path;
 
@@ -39,6 +40,24 @@ pub fn input_csv(data: &[u8]) {
 /// Parses identification data (`time,u,y`).
 pub fn training_csv(data: &[u8]) {
     let _ = pgnn_plant_loop::io_csv::parse(data, Path::new("identification.csv"));
+}
+
+/// Parses a data file of any format (`pgnn train --data`: CSV, MAT v5/v7, MAT v7.3), as a
+/// `.mat` file with the default names and as a CSV or MAT file without a time column; data
+/// that parse are finite, of one length and uniformly sampled.
+pub fn data_file(data: &[u8]) {
+    use pgnn_plant_loop::data::{DataSpec, parse_identification_data};
+    let without_time = DataSpec {
+        ts: Some(1.25e-4),
+        ..DataSpec::default()
+    };
+    for (name, spec) in [("data.mat", DataSpec::default()), ("data", without_time)] {
+        if let Ok(d) = parse_identification_data(data, Path::new(name), &spec) {
+            assert!(d.ts > 0.0 && d.ts.is_finite());
+            assert_eq!(d.u.len(), d.y.len());
+            assert!(d.u.iter().chain(&d.y).all(|x| x.is_finite()));
+        }
+    }
 }
 
 /// Parses a sets file; the sets that parse must keep the promises the batch relies on:

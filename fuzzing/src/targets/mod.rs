@@ -6,7 +6,7 @@ mod model_description;
 mod model_file;
 mod ssd;
 
-pub use csv::{batch_sets, input_csv, training_csv};
+pub use csv::{batch_sets, data_file, input_csv, training_csv};
 pub use fmu_state::{controller_state, plant_state};
 pub use model_description::model_description;
 pub use model_file::model_file;
