@@ -122,7 +122,7 @@ fn data_no_solver_converges_on_is_an_error_not_a_hang() {
         stderr.contains("the sample time is 0 s: derivatives of y cannot be formed"),
         "{stderr}"
     );
-    // Positions alternating around 1e300: their differences overflow.
+    // Positions alternating around 1e300: their differences would overflow.
     let huge = data_file(
         dir.path(),
         "huge.csv",
@@ -134,8 +134,10 @@ fn data_no_solver_converges_on_is_an_error_not_a_hang() {
     let o = train_on(&huge, &model);
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(1), "{stderr}");
+    // Refused by the data file's unit check (positions beyond 10 m are not metres), before
+    // training's own bound of 1e100.
     assert!(
-        stderr.contains("beyond the 1e100 training accepts"),
+        stderr.contains("column `y`, row 2: 1e300 is beyond ±10 m"),
         "{stderr}"
     );
     assert!(!model.exists(), "no model written");

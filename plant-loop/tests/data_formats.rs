@@ -64,7 +64,7 @@ fn bad_csv_files_name_the_column_and_the_row() {
         ),
         (
             edit(7, "0.0005,5e7,0"),
-            "column `u`, row 7: 50000000 is beyond ±1000000 N; forces are read in newtons",
+            "column `u`, row 7: 5e7 is beyond ±1e6 N; forces are read in newtons",
         ),
         (
             edit(7, "0.00051,5,0"),

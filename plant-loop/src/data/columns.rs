@@ -22,6 +22,15 @@ pub const MAX_POSITION: f64 = 10.0;
 /// or not a force, since no linear motor pushes a meganewton.
 pub const MAX_FORCE: f64 = 1e6;
 
+/// A value as a message shows it: short, in exponent form when large or small.
+fn shown(x: f64) -> String {
+    if x != 0.0 && !(1e-4..1e6).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
 /// How a file counts its samples, for messages.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Rows {
@@ -150,6 +159,17 @@ pub fn check(
             )));
         }
     }
+    let ts = match &time {
+        Time::Given(ts) => {
+            if !(ts.is_finite() && *ts > 0.0) {
+                return Err(bad(format!(
+                    "the sample time {ts} s is not a positive number"
+                )));
+            }
+            *ts
+        }
+        Time::Column(t) => sample_time(t, rows).map_err(bad)?,
+    };
     for (c, max, unit, hint) in [
         (
             &y,
@@ -166,25 +186,15 @@ pub fn check(
     ] {
         if let Some(k) = c.values.iter().position(|x| x.abs() > max) {
             return Err(bad(format!(
-                "{what} `{}`, {}: {} is beyond ±{max} {unit}; {hint}{}",
+                "{what} `{}`, {}: {} is beyond ±{} {unit}; {hint}{}",
                 c.name,
                 rows.name(k),
-                c.values[k],
+                shown(c.values[k]),
+                shown(max),
                 rows.note()
             )));
         }
     }
-    let ts = match &time {
-        Time::Given(ts) => {
-            if !(ts.is_finite() && *ts > 0.0) {
-                return Err(bad(format!(
-                    "the sample time {ts} s is not a positive number"
-                )));
-            }
-            *ts
-        }
-        Time::Column(t) => sample_time(t, rows).map_err(bad)?,
-    };
     Ok(IoData {
         ts,
         u: u.values,
