@@ -9,11 +9,11 @@ use indicatif::{ProgressBar, ProgressStyle};
 use pgnn_models::FeedforwardModel;
 use pgnn_network::{Activation, Kind};
 use pgnn_physics::identification::{FitError, IoData, Split, try_fit_friction, try_fit_mass};
-use pgnn_plant_loop::io_csv;
 use pgnn_training::Regularization;
 use pgnn_training::dataset::check_data;
 use pgnn_training::train::{TrainConfig, Training, train};
 
+use super::data_file::DataFileArgs;
 use super::options::PlantArgs;
 use super::train_compliance::{self, ComplianceArgs};
 use super::train_regularization::{RegularizationArgs, describe, physics_layer};
@@ -39,10 +39,9 @@ pub struct Args {
     /// Seed of the initial weights.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Identification data (time,u,y; other columns ignored) from `pgnn identify`; the
-    /// sample time is taken from the time column.
-    #[arg(long)]
-    pub data: PathBuf,
+    /// Identification data ([`super::data_file`]).
+    #[command(flatten)]
+    pub data_file: DataFileArgs,
     /// Output model file (JSON).
     #[arg(long)]
     pub out: PathBuf,
@@ -235,11 +234,11 @@ fn run_baseline(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         )
         .into());
     }
-    let data = io_csv::read(&args.data)?;
-    check_data(&data).map_err(|e| format!("{}: {e}", args.data.display()))?;
+    let data = args.data_file.read()?;
+    check_data(&data).map_err(|e| format!("{}: {e}", args.data_file.data.display()))?;
     let model = fit_baseline(&args.kind, &data)
         .expect("a baseline kind")
-        .map_err(|e| format!("{}: {e}", args.data.display()))?;
+        .map_err(|e| format!("{}: {e}", args.data_file.data.display()))?;
     let split = Split::paper(data.usable());
     let (validation, test) = (
         data.mse(&model, split.validation.clone()),
@@ -266,9 +265,9 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let mut config = config(args)?;
     // Before any training: a plant that cannot run is an error now, not after an hour.
     let mut plant = PlantSelection::from_args(&args.plant)?;
-    let data = io_csv::read(&args.data)?;
+    let data = args.data_file.read()?;
     // Before any fit: data no solver could converge on is an error, not a hang.
-    check_data(&data).map_err(|e| format!("{}: {e}", args.data.display()))?;
+    check_data(&data).map_err(|e| format!("{}: {e}", args.data_file.data.display()))?;
     config.compliance = args.compliance.compliance(&data)?;
     config.pair_penalty = args.compliance.pair_penalty_for(config.kind)?;
     if (config.compliance.is_some() || config.pair_penalty.is_some())
@@ -283,7 +282,7 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     if let Some(plant) = &mut plant {
         plant
             .at_sample_time(data.ts)
-            .map_err(|e| format!("{}: {e}", args.data.display()))?;
+            .map_err(|e| format!("{}: {e}", args.data_file.data.display()))?;
     }
     let lcurve_first = match config.regularization {
         pgnn_training::Regularization::Physics {
@@ -303,7 +302,7 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let name = format!("{}-n{}-{}", args.kind, args.neurons, args.activation);
     let work = || -> Result<_, String> {
         let (mut training, mut model) = train_model(&data, &config, &|| bar.inc(1))
-            .map_err(|e| format!("{}: {e}", args.data.display()))?;
+            .map_err(|e| format!("{}: {e}", args.data_file.data.display()))?;
         let Some(plant) = &plant else {
             return Ok((training, model, None));
         };
