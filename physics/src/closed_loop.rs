@@ -12,6 +12,7 @@ use crate::controller::Controller;
 use crate::dither::Dither;
 use crate::feedback::FeedbackController;
 use crate::feedforward::{InverseModel, Window};
+use crate::measurement::Encoder;
 use crate::plant::Plant;
 use crate::trajectory::BackAndForth;
 
@@ -22,7 +23,8 @@ pub struct LoopSample {
     pub t: f64,
     /// Reference `r[k]` \[m\].
     pub r: f64,
-    /// Measured position `y[k]` \[m\].
+    /// Measured position `y[k]` \[m\] (the true position unless the loop has an
+    /// encoder).
     pub y: f64,
     /// Tracking error `e[k] = r[k] - y[k]` \[m\].
     pub e: f64,
@@ -177,6 +179,7 @@ pub struct ClosedLoop<M> {
     plant: Plant,
     controller: Controller<M>,
     reference: Reference,
+    encoder: Option<Encoder>,
     k: i64,
 }
 
@@ -192,8 +195,16 @@ impl<M: InverseModel> ClosedLoop<M> {
             plant,
             controller: Controller::new(feedback, feedforward),
             reference,
+            encoder: None,
             k: 0,
         }
+    }
+
+    /// Measures the position through `encoder` (quantization and noise,
+    /// [`crate::measurement`]): the controller and the trace see the measured position.
+    pub fn with_encoder(mut self, encoder: Encoder) -> Self {
+        self.encoder = Some(encoder);
+        self
     }
 
     /// Adds dither to the plant input.
@@ -219,7 +230,14 @@ impl<M: InverseModel> ClosedLoop<M> {
         let k = self.k;
         let ts = self.plant.ts();
         let w = self.reference.window(k);
-        let y = self.plant.y();
+        let y = match &mut self.encoder {
+            None => self.plant.y(),
+            Some(encoder) => {
+                let y = encoder.measure(self.plant.y());
+                encoder.advance();
+                y
+            }
+        };
         let out = self.controller.output(&w, y);
         self.controller.advance(&out);
         self.plant.step(out.u);

@@ -17,6 +17,7 @@ use crate::feedback::{FeedbackController, FeedbackSettings};
 use crate::feedforward::{
     FrictionCompensator, InverseModel, MassFeedforward, NoFeedforward, Window,
 };
+use crate::measurement::{Encoder, Measurement};
 use crate::params::{PlantParams, TS, sign};
 use crate::plant::{IntegratorConfig, Plant, PlantState};
 use crate::trajectory::{BackAndForth, MotionLimits, Preset};
@@ -44,6 +45,11 @@ pub struct ExperimentConfig {
     /// `preset` or `custom`; empty for the paper's experiment.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub motions: Vec<MotionLimits>,
+    /// The encoder's quantization and noise on the measured position, which both the
+    /// feedback and the recorded `y` see ([`crate::measurement`]); `None` (the paper)
+    /// for the exact position.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub measurement: Option<Measurement>,
 }
 
 impl ExperimentConfig {
@@ -59,6 +65,7 @@ impl ExperimentConfig {
             feedback: FeedbackSettings::PAPER,
             custom: None,
             motions: Vec::new(),
+            measurement: None,
         }
     }
 
@@ -144,8 +151,21 @@ impl ExperimentConfig {
     }
 
     /// The settings in words, for reports: "4 nominal back-and-forth cycles, feedback only,
-    /// 80 N dither held 0.01 s".
+    /// 80 N dither held 0.01 s" (and the measurement's quantization and noise, if any).
     pub fn describe(&self) -> String {
+        match self.measurement {
+            Some(m) if !m.is_exact() => {
+                format!(
+                    "{}, position measured with {}",
+                    self.describe_loop(),
+                    m.describe()
+                )
+            }
+            _ => self.describe_loop(),
+        }
+    }
+
+    fn describe_loop(&self) -> String {
         if !self.motions.is_empty() {
             return format!(
                 "{} rounds of the {} back-and-forth, feedback only, {} N dither held {} s",
@@ -214,7 +234,8 @@ impl IoData {
     }
 }
 
-/// Runs the identification experiment in process.
+/// Runs the identification experiment in process; with a [`Measurement`], `y` is the
+/// measured position.
 pub fn run_experiment(
     plant: &PlantParams,
     config: &ExperimentConfig,
@@ -230,6 +251,9 @@ pub fn run_experiment(
     let feedback = FeedbackController::new(&config.feedback, config.ts)?;
     let mut lp = ClosedLoop::new(plant, feedback, NoFeedforward, reference)
         .with_dither(Dither::new(config.dither)?);
+    if let Some(m) = config.measurement {
+        lp = lp.with_encoder(Encoder::new(m)?);
+    }
     let trace = lp.run(n);
     Ok(IoData {
         ts: config.ts,

@@ -10,6 +10,7 @@
 //! - [`feedforward`]: the recursive inverse-model feedforwards (eq. (7));
 //! - [`closed_loop`]: the sampled-data loop of Fig. 2;
 //! - [`identification`]: the dithered experiment and least-squares baselines;
+//! - [`measurement`]: encoder quantization and position noise;
 //! - [`envelope`]: the operating envelope the user declares (extrapolation grid, motions).
 //!
 //! # Ripple default
@@ -28,6 +29,7 @@ pub mod evaluation;
 pub mod feedback;
 pub mod feedforward;
 pub mod identification;
+pub mod measurement;
 pub mod params;
 pub mod plant;
 pub mod position_force;

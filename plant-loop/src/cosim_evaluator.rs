@@ -17,7 +17,8 @@ use crate::controller_fmu::{export_controller, read_template};
 use crate::error::LoopError;
 use crate::evaluator::{Evaluator, mae_or_diverged};
 use crate::motion::Motion;
-use crate::plant_loop::{PlantLoop, RunSpec};
+use crate::plant_loop::{PlantLoop, RunSpec, SENSOR};
+use crate::sensor::SENSOR_OUTPUT;
 use crate::topology::LoopTopology;
 
 /// Co-simulation of a plant FMU and the controller FMUs by the pgnn master.
@@ -87,7 +88,9 @@ impl CoSimulation {
     }
 
     /// The identification experiment, with the reference `r` the controller followed
-    /// (sampled like `u` and `y`, at the communication step).
+    /// (sampled like `u` and `y`, at the communication step). With a measurement in
+    /// `config`, a sensor between the plant and the controller measures the position
+    /// (one measurement per communication point) and `y` is its output.
     pub fn identify_with_reference(
         &self,
         config: &ExperimentConfig,
@@ -154,9 +157,14 @@ impl CoSimulation {
             ("fb_gain", Value::Real(config.feedback.gain)),
             ("fb_bandwidth", Value::Real(config.feedback.bandwidth)),
         ]);
+        // The data record the measured position where a sensor measures it.
+        let position = match config.measurement {
+            Some(_) => format!("{SENSOR}.{SENSOR_OUTPUT}"),
+            None => self.plant_loop.topology.plant_position().to_string(),
+        };
         let columns = [
             LoopTopology::controller(LoopTopology::CONTROLLER_OUTPUT).to_string(),
-            self.plant_loop.topology.plant_position().to_string(),
+            position,
             LoopTopology::controller("r").to_string(),
         ];
         let samples = config.samples()?;
@@ -169,7 +177,9 @@ impl CoSimulation {
             feedback_only: true,
             reference_ahead: ahead.as_deref(),
         };
-        let mut cols = self.plant_loop.run(&spec)?;
+        let mut cols = self
+            .plant_loop
+            .run_measured(&spec, config.measurement.as_ref())?;
         let r = cols.pop().expect("three columns");
         let y = cols.pop().expect("three columns");
         let u = cols.pop().expect("three columns");

@@ -23,6 +23,7 @@ pub mod motion;
 pub mod plant_fmu;
 pub mod plant_loop;
 pub mod plot;
+pub mod sensor;
 pub mod ssp;
 pub mod topology;
 

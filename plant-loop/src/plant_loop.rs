@@ -13,11 +13,13 @@ use pgnn_cosim::input::{InputTable, SignalSource};
 use pgnn_cosim::observer::RealColumns;
 use pgnn_cosim::system::System;
 use pgnn_physics::closed_loop::Trace;
+use pgnn_physics::measurement::Measurement;
 use pgnn_physics::params::TS;
 
 use crate::divergence::DivergenceGuard;
 use crate::error::{DIVERGENCE_STROKES, LoopError};
 use crate::motion::Motion;
+use crate::sensor::{SENSOR_INPUT, SENSOR_OUTPUT, Sensor};
 use crate::topology::LoopTopology;
 
 /// A plant FMU in the loop of [`LoopTopology`] with some controller FMU.
@@ -60,6 +62,9 @@ pub struct RunSpec<'a> {
 /// The name of the signal source of [`RunSpec::reference_ahead`] in the system.
 pub const REFERENCE_SOURCE: &str = "reference";
 
+/// The name of the position sensor of [`PlantLoop::run_measured`] in the system.
+pub const SENSOR: &str = "sensor";
+
 impl PlantLoop {
     /// The plant `plant` with loop variables `topology`, stepped at the controller's
     /// sample time `TS`.
@@ -84,12 +89,42 @@ impl PlantLoop {
 
     /// Runs plant + controller; returns the recorded columns (points 0..steps).
     pub fn run(&self, spec: &RunSpec<'_>) -> Result<Vec<Vec<f64>>, LoopError> {
+        self.run_measured(spec, None)
+    }
+
+    /// [`Self::run`] with the position measured by a [`Sensor`] named [`SENSOR`] between
+    /// the plant's position output and the controller's input `y` (its output is
+    /// `sensor.y` in `spec.columns`); `None` connects the plant to the controller
+    /// directly.
+    pub fn run_measured(
+        &self,
+        spec: &RunSpec<'_>,
+        measurement: Option<&Measurement>,
+    ) -> Result<Vec<Vec<f64>>, LoopError> {
         let plant = self.fmus.open(&self.plant)?;
         let ctrl = self.fmus.open(spec.controller)?;
         let mut system = System::new();
         system.add_slave(Box::new(plant.instantiate(LoopTopology::PLANT)?))?;
         system.add_slave(Box::new(ctrl.instantiate(LoopTopology::CONTROLLER)?))?;
-        self.topology.connect(&mut system)?;
+        match measurement {
+            None => self.topology.connect(&mut system)?,
+            Some(m) => {
+                system.add_slave(Box::new(Sensor::new(SENSOR, *m)?))?;
+                let sensor = |v: &str| format!("{SENSOR}.{v}");
+                system.connect(
+                    &self.topology.plant_position().to_string(),
+                    &sensor(SENSOR_INPUT),
+                )?;
+                system.connect(
+                    &sensor(SENSOR_OUTPUT),
+                    &LoopTopology::controller(LoopTopology::CONTROLLER_INPUT).to_string(),
+                )?;
+                system.connect(
+                    &LoopTopology::controller(LoopTopology::CONTROLLER_OUTPUT).to_string(),
+                    &format!("{}.{}", LoopTopology::PLANT, self.topology.plant_input),
+                )?;
+            }
+        }
         if let Some(r) = spec.reference_ahead {
             let times = (0..r.len()).map(|k| k as f64 * self.step).collect();
             let table = InputTable::held_real("r_next", times, r.to_vec())?;

@@ -4,12 +4,15 @@
 //! `ExperimentConfig::paper`: four nominal cycles, 80 N dither held 0.01 s, feedback only),
 //! as `time,u,y`. With `--plant PLANT.fmu`, the same experiment on the user's plant FMU:
 //! co-simulated with the controller FMU (feedforward none, dither on) by the master,
-//! Gauss-Seidel, written as `time,u,y,r`.
+//! Gauss-Seidel, written as `time,u,y,r`. `--quantization` and `--position-noise` put an
+//! encoder's counts and noise on the measured position (in process, or through a sensor
+//! between the plant FMU and the controller FMU), docs/measurement.md.
 
 use std::path::PathBuf;
 
 use pgnn_physics::dither::DitherConfig;
 use pgnn_physics::identification::{ExperimentConfig, run_experiment};
+use pgnn_physics::measurement::Measurement;
 use pgnn_physics::params::{PlantParams, Ripple, TS};
 use pgnn_plant_loop::io_csv;
 use pgnn_plant_loop::{CoSimulation, Motion, inspect_plant};
@@ -44,6 +47,47 @@ pub struct Args {
     /// are sampled at it (with --plant).
     #[arg(long, default_value_t = TS, requires = "plant")]
     pub step: f64,
+    #[command(flatten)]
+    pub measurement: MeasurementArgs,
+}
+
+/// The encoder's quantization and noise on the measured position (docs/measurement.md).
+#[derive(Debug, Clone, Default, clap::Args)]
+pub struct MeasurementArgs {
+    /// Encoder count [m]: the measured position (which the feedback sees and the data
+    /// record) is rounded to whole counts, e.g. 1e-9, 1e-8, 1e-7 (default: exact).
+    #[arg(long, value_parser = metres)]
+    pub quantization: Option<f64>,
+    /// Standard deviation of white Gaussian noise on the measured position [m], added
+    /// before the rounding of --quantization (default: none).
+    #[arg(long, value_parser = metres)]
+    pub position_noise: Option<f64>,
+    /// Seed of the position noise.
+    #[arg(long, default_value_t = 0)]
+    pub noise_seed: u64,
+}
+
+impl MeasurementArgs {
+    /// The measurement, `None` without --quantization and --position-noise.
+    pub fn measurement(&self) -> Option<Measurement> {
+        if self.quantization.is_none() && self.position_noise.is_none() {
+            return None;
+        }
+        Some(Measurement {
+            quantization: self.quantization.unwrap_or(0.0),
+            noise_std: self.position_noise.unwrap_or(0.0),
+            seed: self.noise_seed,
+        })
+    }
+}
+
+/// A length in metres for the command line: a finite number >= 0.
+pub fn metres(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(x) if x >= 0.0 && x.is_finite() => Ok(x),
+        Ok(x) => Err(format!("{x} is not a finite number of metres >= 0")),
+        Err(e) => Err(format!("`{s}`: {e}")),
+    }
 }
 
 /// The experiment on the user's plant from the arguments.
@@ -72,6 +116,7 @@ pub fn plant_experiment(args: &Args) -> Result<ExperimentConfig, Box<dyn std::er
             ..paper.dither
         },
         feedback: args.plant.feedback.settings()?,
+        measurement: args.measurement.measurement(),
         ..paper
     })
 }
@@ -116,12 +161,16 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let plant = PlantParams::with_ripple_amplitude(args.ripple_amplitude);
     let config = ExperimentConfig {
         cycles: args.cycles,
+        measurement: args.measurement.measurement(),
         ..ExperimentConfig::paper(args.seed)
     };
     let data = run_experiment(&plant, &config)?;
     io_csv::write(&args.out, &data)?;
+    let measured = config.measurement.map_or(String::new(), |m| {
+        format!(", position measured with {}", m.describe())
+    });
     println!(
-        "{} samples (seed {}) -> {}",
+        "{} samples (seed {}{measured}) -> {}",
         data.u.len(),
         args.seed,
         args.out.display()
