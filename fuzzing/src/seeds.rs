@@ -53,6 +53,7 @@ pub fn learned(kind: Kind, hidden: usize) -> FeedforwardModel {
         compliance: None,
         pair_penalty: None,
         identification: None,
+        prefilter: None,
     };
     FeedforwardModel::learned(LearnedModel::new(network, record))
 }

@@ -49,6 +49,25 @@ pub struct TrainingRecord {
     /// paper's experiment (e.g. the envelope identification); informative.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub identification: Option<String>,
+    /// The zero-phase low-pass filter applied to the identification data before training
+    /// (docs/measurement.md); absent when the data were used as they were.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub prefilter: Option<PrefilterRecord>,
+}
+
+/// The zero-phase filter a model's training data went through. Informative: inference
+/// does not use it (the feedforward sees the reference, not measured data).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PrefilterRecord {
+    /// The filter and the signals it filtered.
+    pub method: String,
+    /// Order of one pass.
+    pub order: u32,
+    /// Cutoff \[Hz\].
+    pub cutoff_hz: f64,
+    /// Why it was applied: set by the user, or the automatic rule and what it saw.
+    pub rule: String,
 }
 
 /// How a model was pulled towards the least-squares physics (PGNN-Toolbox's cost
@@ -113,6 +132,7 @@ impl TrainingRecord {
             compliance: None,
             pair_penalty: None,
             identification: None,
+            prefilter: None,
         }
     }
 }

@@ -20,7 +20,8 @@ pub mod shipped;
 
 pub use certificate::Certificate;
 pub use learned::{
-    ComplianceRecord, LearnedModel, MAX_HIDDEN, RegularizationRecord, TrainingRecord,
+    ComplianceRecord, LearnedModel, MAX_HIDDEN, PrefilterRecord, RegularizationRecord,
+    TrainingRecord,
 };
 
 /// The largest model file read (bytes): a learned model of [`MAX_HIDDEN`] neurons is

@@ -19,6 +19,7 @@ pub mod lm;
 pub mod orthogonal;
 pub mod pair_penalty;
 pub mod physics_penalty;
+pub mod prefilter;
 pub mod prepared;
 pub mod problem;
 pub mod regularization;

@@ -65,6 +65,7 @@ impl Training {
             compliance: config.compliance.map(|c| c.record()),
             pair_penalty: config.pair_penalty,
             identification: None,
+            prefilter: None,
         };
         FeedforwardModel::learned(LearnedModel::new(best.network.clone(), record))
     }

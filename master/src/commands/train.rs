@@ -13,7 +13,8 @@ use pgnn_physics::params::TS;
 use pgnn_plant_loop::io_csv;
 use pgnn_training::Regularization;
 use pgnn_training::dataset::check_data;
-use pgnn_training::train::{TrainConfig, Training, train};
+use pgnn_training::prefilter::{Prefilter, ZeroPhaseLowPass};
+use pgnn_training::train::{TrainConfig, Training, data_hash, train};
 
 use super::options::PlantArgs;
 use super::train_compliance::{self, ComplianceArgs};
@@ -67,6 +68,40 @@ pub struct Args {
     /// Closed-loop selection on a plant FMU ([`super::train_selection`]).
     #[command(flatten)]
     pub plant: PlantArgs,
+    /// Zero-phase low-pass filter of u and y before the regressors are built
+    /// (docs/measurement.md): `auto` filters at 1000 Hz (at most a fifth of the sample
+    /// rate) when the data's estimated position noise exceeds 1e-10 m, as an encoder's
+    /// counts or noise make it, and leaves exact data as they are; `none`; or a cutoff in
+    /// Hz. The model file records the filter applied.
+    #[arg(long, default_value = "auto", value_parser = Prefilter::parse)]
+    pub prefilter: Prefilter,
+}
+
+/// The data `pgnn train` trains on: `data` through the filter `prefilter` chooses, with
+/// what the model file records of it (`None` for data used as they are).
+pub fn prefiltered(
+    data: IoData,
+    prefilter: &Prefilter,
+) -> Result<(IoData, Option<(ZeroPhaseLowPass, String)>), String> {
+    let chosen = prefilter.choose(&data).map_err(|e| e.to_string())?;
+    let data = match &chosen {
+        Some((f, _)) => f.apply(&data),
+        None => data,
+    };
+    Ok((data, chosen))
+}
+
+/// Records in the model file the filter its data went through, and the hash of the data
+/// as read (not as filtered), so that the file names the data it came from.
+pub fn record_prefilter(
+    model: &mut FeedforwardModel,
+    chosen: &Option<(ZeroPhaseLowPass, String)>,
+    raw_hash: &str,
+) {
+    if let (Some(learned), Some((f, rule))) = (model.learned_mut(), chosen) {
+        learned.training.prefilter = Some(f.record(rule.clone()));
+        learned.training.data_hash = raw_hash.to_owned();
+    }
 }
 
 /// Parsed settings.
@@ -204,6 +239,9 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let data = io_csv::read(&args.data)?;
     // Before any fit: data no solver could converge on is an error, not a hang.
     check_data(&data).map_err(|e| format!("{}: {e}", args.data.display()))?;
+    let raw_hash = data_hash(&data);
+    let (data, chosen) = prefiltered(data, &args.prefilter)
+        .map_err(|e| format!("{}: --prefilter: {e}", args.data.display()))?;
     config.compliance = args.compliance.compliance(&data)?;
     config.pair_penalty = args.compliance.pair_penalty_for(config.kind)?;
     if (config.compliance.is_some() || config.pair_penalty.is_some())
@@ -251,7 +289,7 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         model = training.model_file(&config);
         Ok((training, model, Some(selection)))
     };
-    let (training, model, selection) = match args.threads {
+    let (training, mut model, selection) = match args.threads {
         Some(n) => rayon::ThreadPoolBuilder::new()
             .num_threads(n)
             .build()?
@@ -275,6 +313,7 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             .into());
         }
     }
+    record_prefilter(&mut model, &chosen, &raw_hash);
     model
         .write(&args.out)
         .map_err(|e| format!("cannot write {}: {e}", args.out.display()))?;
@@ -291,6 +330,13 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     );
     if let (Some(plant), Some(selection)) = (&plant, &selection) {
         print!("{}", plant.describe(selection, args.verbose));
+    }
+    match &chosen {
+        Some((f, rule)) => println!(
+            "prefilter: {} Hz, order {} forward and backward, on u and y ({rule})",
+            f.cutoff, f.order
+        ),
+        None => println!("prefilter: none (the data as they are)"),
     }
     // The stability certificate: whether the model's recursion on its own u(t-1) is proven stable.
     println!("certificate: {}", model.certificate().describe());
