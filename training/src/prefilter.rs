@@ -183,8 +183,9 @@ pub const METHOD: &str = "butterworth low-pass of u and y, forward and backward"
 /// The cutoff of the automatic rule \[Hz\] (at most a fifth of the sample rate).
 pub const AUTO_CUTOFF: f64 = 1000.0;
 
-/// The position noise above which the automatic rule filters \[m\]: five times the
-/// estimate on the paper's exact data (2e-11 m), a third of a 1 nm encoder's `Q / sqrt(12)`.
+/// The position noise above which the automatic rule filters \[m\]: about 40 times the
+/// [`position_noise`] of exact data (the paper's motor: 9e-14 m; Motor8 under 20 Hz
+/// feedback: 2.7e-12 m), a third of a 1 nm encoder's `Q / sqrt(12)` (2.9e-10 m).
 pub const AUTO_NOISE_THRESHOLD: f64 = 1e-10;
 
 /// How `pgnn train` prefilters the data.
@@ -241,22 +242,22 @@ impl Prefilter {
 }
 
 /// An estimate of the position noise of the data \[m\]: the robust standard deviation of
-/// the third difference `y(t+1) - 3 y(t) + 3 y(t-1) - y(t-2)` (1.4826 times its median
-/// absolute value), over `sqrt(20)`, which is the third difference's gain for white noise.
-/// For a motion sampled at 10 kHz the third difference itself is `jerk Ts^3`, far below a
-/// nanometre; an encoder count `Q` shows as noise of about `Q / sqrt(12)` when the mover
-/// crosses counts, 0 while it rests on one.
+/// the fourth difference `y(t+2) - 4 y(t+1) + 6 y(t) - 4 y(t-1) + y(t-2)` (1.4826 times its
+/// median absolute value) over `sqrt(70)`, the fourth difference's gain for white noise.
+/// Of a motion sampled at 10 kHz the fourth difference is `snap Ts^4`, of order 1e-11 m
+/// for the paper's motor and for Motor8 under its 20 Hz feedback; an encoder count `Q`
+/// shows as noise of about `Q / sqrt(12)` while the mover crosses counts.
 pub fn position_noise(y: &[f64]) -> f64 {
-    if y.len() < 4 {
+    if y.len() < 5 {
         return 0.0;
     }
     let mut d: Vec<f64> = y
-        .windows(4)
-        .map(|w| (w[3] - 3.0 * w[2] + 3.0 * w[1] - w[0]).abs())
+        .windows(5)
+        .map(|w| (w[4] - 4.0 * w[3] + 6.0 * w[2] - 4.0 * w[1] + w[0]).abs())
         .collect();
     let mid = d.len() / 2;
     let (_, median, _) = d.select_nth_unstable_by(mid, f64::total_cmp);
-    1.4826 * *median / 20f64.sqrt()
+    1.4826 * *median / 70f64.sqrt()
 }
 
 #[cfg(test)]
