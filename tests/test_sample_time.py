@@ -82,6 +82,14 @@ def test_an_8_khz_controller_validates_and_runs_in_fmpy_at_its_step(pgnn, fmus, 
     res = simulate_fmu(str(c["fmu"]), step_size=ts, output_interval=ts, stop_time=0.05, output=["r", "u"])
     assert len(res) == round(0.05 / ts) + 1
     assert np.all(np.isfinite(res["u"]))
+    # `pgnn simulate` without --step runs it at the step its DefaultExperiment declares, and
+    # gives fmpy's reference r on that grid.
+    csv = tmp_path / "alone.csv"
+    run(pgnn, "simulate", c["fmu"], "--stop-time", "0.05", "--record", "r", "--out", csv)
+    ours = np.genfromtxt(csv, delimiter=",", names=True)
+    assert len(ours) == len(res)
+    assert np.allclose(np.diff(ours["time"]), ts, rtol=0, atol=1e-12)
+    assert np.array_equal(ours["r"], res["r"])
     # In closed loop with Motor8 on our master's grid of 1.25e-4 s steps: the MAE and the
     # largest error `pgnn evaluate` measured, bit for bit.
     ev = c["eval"]

@@ -19,10 +19,32 @@ use crate::system::{System, VarRef};
 use crate::value::Value;
 use model_description::Causality;
 
+/// The communication step when neither the user nor an FMU's DefaultExperiment gives one:
+/// the paper's sample time.
+pub const DEFAULT_STEP: f64 = 1e-4;
+
+/// The step of a run: the user's, else the smallest step size the FMUs' DefaultExperiments
+/// declare (so no FMU is stepped coarser than it asks), else [`DEFAULT_STEP`].
+pub fn run_step<'a>(
+    given: Option<f64>,
+    descriptions: impl IntoIterator<Item = &'a model_description::ModelDescription>,
+) -> f64 {
+    given.unwrap_or_else(|| {
+        descriptions
+            .into_iter()
+            .filter_map(|md| md.default_experiment.as_ref()?.step_size)
+            .filter(|h| *h > 0.0 && h.is_finite())
+            .reduce(f64::min)
+            .unwrap_or(DEFAULT_STEP)
+    })
+}
+
 /// Options of a simulation run.
 #[derive(Debug, Clone)]
 pub struct SimulateOptions {
-    pub step: f64,
+    /// The communication step \[s\]. Default: the smallest DefaultExperiment stepSize of the
+    /// FMUs (a controller sampling at 8 kHz says 1.25e-4), else [`DEFAULT_STEP`].
+    pub step: Option<f64>,
     /// Default: the SSD's DefaultExperiment startTime, else 0.
     pub start_time: Option<f64>,
     /// Default: the SSD's DefaultExperiment stopTime (required from one or the other).
@@ -43,7 +65,7 @@ pub struct SimulateOptions {
 impl Default for SimulateOptions {
     fn default() -> Self {
         SimulateOptions {
-            step: 1e-4,
+            step: None,
             start_time: None,
             stop_time: None,
             algorithm: AlgorithmKind::GaussSeidel,
@@ -136,11 +158,12 @@ pub fn check_experiment(experiment: &Experiment) -> Result<u64> {
 
 /// The options a user gives, checked before anything is loaded.
 pub(crate) fn check_options(options: &SimulateOptions) -> Result<()> {
-    if !(options.step > 0.0 && options.step.is_finite()) {
-        return Err(Error::Experiment(format!(
-            "the step must be positive and finite, got {}",
-            options.step
-        )));
+    if let Some(step) = options.step {
+        if !(step > 0.0 && step.is_finite()) {
+            return Err(Error::Experiment(format!(
+                "the step must be positive and finite, got {step}"
+            )));
+        }
     }
     for (name, t) in [("start", options.start_time), ("stop", options.stop_time)] {
         if let Some(t) = t {
@@ -220,7 +243,14 @@ pub fn simulate_ssp_observed(
                 system_path.display()
             ))
         })?,
-        step: options.step,
+        step: run_step(
+            options.step,
+            loaded
+                .fmus
+                .iter()
+                .map(|(_, f)| f.model_description())
+                .chain(loaded.isolated.iter().map(|(_, f)| f.model_description())),
+        ),
     };
     check_experiment(&experiment)?;
     let mut start_values = loaded.parameters.clone();

@@ -15,7 +15,9 @@ use crate::import::{Fmu, OpenOptions};
 use crate::input::{InputTable, SignalSource};
 use crate::isolate::{IsolatedSlave, UnpackedFmu};
 use crate::observer::Observer;
-use crate::simulate::{Run, SimulateOptions, check_experiment, check_options, run_to_csv};
+use crate::simulate::{
+    Run, SimulateOptions, check_experiment, check_options, run_step, run_to_csv,
+};
 use crate::slave::Slave;
 use crate::system::{System, VarRef};
 
@@ -67,20 +69,23 @@ pub fn simulate_fmu_observed(
         limits: options.load.source.limits,
     };
     let name = instance_name(fmu_path);
-    let (defaults, slave): (_, Box<dyn Slave>) = match &options.load.isolate {
+    let (defaults, step, slave): (_, _, Box<dyn Slave>) = match &options.load.isolate {
         None => {
             let fmu = Fmu::open_with(fmu_path, &open)?;
             let instance = fmu.instantiate_with(&name, options.load.instantiate)?;
+            let md = fmu.model_description();
             (
-                fmu.model_description().default_experiment.clone(),
+                md.default_experiment.clone(),
+                run_step(options.step, [md]),
                 Box::new(instance),
             )
         }
         Some(host) => {
             let fmu = Arc::new(UnpackedFmu::open_with(fmu_path, &open)?);
             let defaults = fmu.model_description().default_experiment.clone();
+            let step = run_step(options.step, [fmu.model_description()]);
             let slave = IsolatedSlave::start(fmu, &name, options.load.instantiate, host)?;
-            (defaults, Box::new(slave))
+            (defaults, step, Box::new(slave))
         }
     };
     let mut system = System::new();
@@ -99,7 +104,7 @@ pub fn simulate_fmu_observed(
                     fmu_path.display()
                 ))
             })?,
-        step: options.step,
+        step,
     };
     check_experiment(&experiment)?;
     let mut inputs = vec![fmu_path.to_owned()];

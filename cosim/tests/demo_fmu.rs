@@ -99,7 +99,7 @@ fn the_demo_and_the_c_fmu_run_in_a_loop_from_an_ssp() {
     .unwrap();
     let out = dir.path().join("mixed.csv");
     let options = SimulateOptions {
-        step: 1e-2,
+        step: Some(1e-2),
         sets: vec![
             ("demo.x0".into(), "1".into()),
             ("demo.T".into(), "0.2".into()),

@@ -31,7 +31,7 @@ fn a_single_fmu_takes_bare_names_and_its_inputs_from_a_csv() {
     std::fs::write(&input, "time,u\n0,0\n0.01,1\n0.02,1\n0.02,3\n").unwrap();
     let out = dir.path().join("out.csv");
     let options = SimulateOptions {
-        step: 0.001,
+        step: Some(0.001),
         stop_time: Some(0.03),
         sets: vec![("k".into(), "2".into()), ("T".into(), "0.05".into())],
         record: vec!["z".into(), "y".into()],

@@ -467,7 +467,8 @@ def simulate(
         system: an ``.ssp`` archive, an ``.ssd`` file, an unpacked SSP folder, or an
             ``.fmu`` (then ``set`` and ``record`` take bare variable names).
         stop_time, start_time: [s]; default the DefaultExperiment's.
-        step: communication step [s] (default 1e-4).
+        step: communication step [s]; default: the smallest DefaultExperiment stepSize of
+            the FMUs, else 1e-4 (as `pgnn simulate`).
         set: start values ``{"component.variable": value}``, after the SSP's parameter
             bindings.
         record: variables to record (default every output).
@@ -489,7 +490,7 @@ def simulate(
         _native.simulate,
         os.fspath(system),
         _path(input),
-        1e-4 if step is None else float(step),
+        None if step is None else float(step),
         start_time,
         stop_time,
         algorithm,

@@ -23,7 +23,8 @@ use crate::job::Reporter;
 pub struct Simulate {
     pub system: PathBuf,
     pub input: Option<PathBuf>,
-    pub step: f64,
+    /// `None`: the FMUs' DefaultExperiment step, as `pgnn simulate`.
+    pub step: Option<f64>,
     pub start_time: Option<f64>,
     pub stop_time: Option<f64>,
     pub algorithm: String,
@@ -134,11 +135,12 @@ fn is_fmu(path: &std::path::Path) -> bool {
 
 /// Runs the system and returns what it recorded.
 pub fn simulate(a: Simulate, rep: &Reporter) -> Result<Recorded, Failure> {
-    if !(a.step > 0.0 && a.step.is_finite()) {
-        return Err(Failure::setting(format!(
-            "{} is not a positive finite number",
-            a.step
-        )));
+    if let Some(step) = a.step {
+        if !(step > 0.0 && step.is_finite()) {
+            return Err(Failure::setting(format!(
+                "{step} is not a positive finite number"
+            )));
+        }
     }
     if a.decimation == 0 {
         return Err(Failure::setting("decimation must be at least 1"));

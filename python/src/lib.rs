@@ -271,7 +271,7 @@ fn simulate<'py>(
     py: Python<'py>,
     system: PathBuf,
     input: Option<PathBuf>,
-    step: f64,
+    step: Option<f64>,
     start_time: Option<f64>,
     stop_time: Option<f64>,
     algorithm: String,

@@ -23,9 +23,10 @@ use super::{Exit, Outcome};
 /// and its Slurm tasks serialized).
 #[derive(Debug, Clone, clap::Args, Serialize, Deserialize)]
 pub struct RunArgs {
-    /// Communication step [s].
-    #[arg(long, default_value_t = 1e-4, value_parser = positive_finite)]
-    pub step: f64,
+    /// Communication step [s]; default: the smallest DefaultExperiment stepSize of the FMUs
+    /// (an exported 8 kHz controller says 1.25e-4), else 1e-4.
+    #[arg(long, value_parser = positive_finite)]
+    pub step: Option<f64>,
     /// Start time [s]; default: the SSD's DefaultExperiment, else 0.
     #[arg(long, value_parser = finite)]
     pub start_time: Option<f64>,
