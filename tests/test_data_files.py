@@ -1,16 +1,21 @@
-"""`pgnn train --data` reads the lab's data files: the same samples saved by independent
-tools (scipy.io.savemat as MAT v5, compressed or not, row or column vectors, double or
+"""`pgnn train --data` reads the lab's data files: the samples `pgnn identify --plant
+Motor8.fmu --ts 1.25e-4` measured at 8 kHz, saved by independent tools (scipy.io.savemat as MAT v5, compressed or not, row or column vectors, double or
 single; h5py as a MATLAB v7.3 file: HDF5 after a 512-byte MATLAB header, datasets t, u, y
 with MATLAB_class attributes; CSV with other column names, or without a time column and
---ts) give the same model file bit for bit. Bad files are refused with a message naming the
+--ts) give the same model file bit for bit, which `pgnn export` and `pgnn evaluate` run on
+Motor8. Bad files are refused with a message naming the
 file, the variable and what is wrong."""
 
+import json
+import shutil
 import subprocess
 
 import h5py
 import numpy as np
 import pytest
 import scipy.io
+
+from cosim_tools import build_motor8
 
 TS = 1.25e-4  # 8 kHz, not a whole number of 1e-4 s samples
 TRAIN = ["train", "--kind", "pgnn2", "--neurons", "2", "--restarts", "2", "--seed", "3"]
@@ -24,15 +29,24 @@ def run(pgnn, *args, ok=True):
     return p
 
 
+FEEDBACK = ["--mass", "8", "--fb-bandwidth", "20"]
+
+
 @pytest.fixture(scope="module")
-def samples(pgnn, tmp_path_factory):
-    """u, y identified on the built-in plant (`pgnn identify`), on an 8 kHz time grid."""
+def motor8(tmp_path_factory):
+    if shutil.which("cc") is None:
+        pytest.fail("no C compiler `cc` (scripts/setup.sh installs gcc)")
+    return build_motor8(tmp_path_factory.mktemp("motor8"))
+
+
+@pytest.fixture(scope="module")
+def samples(pgnn, fmus, motor8, tmp_path_factory):
+    """t, u, y identified on the test plant Motor8 at 8 kHz (`pgnn identify --plant
+    Motor8.fmu --ts 1.25e-4`), as `pgnn identify` wrote them."""
     ident = tmp_path_factory.mktemp("ident") / "ident.csv"
-    run(pgnn, "identify", "--out", ident)
-    data = np.loadtxt(ident, delimiter=",", skiprows=1)
-    u, y = data[:, 1].copy(), data[:, 2].copy()
-    t = np.arange(len(u)) * TS
-    return t, u, y
+    run(pgnn, "identify", "--plant", motor8, *FEEDBACK, "--ts", TS, "--cycles", "2", "--out", ident)
+    data = np.genfromtxt(ident, delimiter=",", names=True)
+    return data["time"].copy(), data["u"].copy(), data["y"].copy()
 
 
 def write_csv(path, header, columns):
@@ -62,7 +76,7 @@ def train(pgnn, data, out, *options):
     return out.read_bytes()
 
 
-def test_every_format_gives_the_same_model_bit_for_bit(pgnn, samples, tmp_path):
+def test_every_format_gives_the_same_model_bit_for_bit(pgnn, motor8, samples, tmp_path):
     t, u, y = samples
     ref_csv = tmp_path / "ref.csv"
     write_csv(ref_csv, ["time", "u", "y"], [t, u, y])
@@ -92,6 +106,14 @@ def test_every_format_gives_the_same_model_bit_for_bit(pgnn, samples, tmp_path):
     for what, (path, options) in files.items():
         model = train(pgnn, path, tmp_path / f"{path.stem}.json", *options)
         assert model == reference, f"{what}: the model differs from the CSV's"
+
+    # The model trained from the v7.3 file, exported and evaluated on the plant it came from.
+    fmu = tmp_path / "Controller.fmu"
+    run(pgnn, "export", "--model", tmp_path / "v73.json", *FEEDBACK, "--out", fmu)
+    ev = tmp_path / "eval.json"
+    run(pgnn, "evaluate", "--plant", motor8, "--controller", fmu, "--trajectory", "nominal", "--json", ev)
+    mae = json.loads(ev.read_text())["mae_um"]["nominal"]
+    assert 0 < mae < 50, mae
 
     # Single precision changes the values: the same model as the CSV of the rounded values.
     u32, y32 = u.astype(np.float32), y.astype(np.float32)
