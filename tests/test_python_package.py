@@ -115,6 +115,22 @@ def test_train_on_a_dataframe_equals_pgnn_train_on_the_csv(pgnn, tmp_path):
     assert all(np.array_equal(data[c].to_numpy(), cols[c]) for c in data.columns)
 
 
+def test_train_prefilters_measured_data_as_pgnn_train_does(pgnn, tmp_path):
+    """An encoder's 10 nm counts: `pf.train` filters the data by default (`auto`) exactly as
+    `pgnn train` does, records it, and `prefilter="none"` trains on the raw counts."""
+    ident, model_file = tmp_path / "ident.csv", tmp_path / "model.json"
+    cli(pgnn, "identify", "--cycles", 1, "--seed", 2, "--quantization", 1e-8, "--out", ident)
+    cli(pgnn, "train", "--kind", "pgnn2", "--restarts", 2, "--seed", 3, "--data", ident, "--out", model_file)
+    filtered = pf.train(ident, restarts=2, seed=3)
+    assert filtered.to_json() == model_file.read_text()
+    assert json.loads(filtered.to_json())["training"]["prefilter"]["cutoff_hz"] == 1000.0
+    raw = pf.train(ident, restarts=2, seed=3, prefilter="none")
+    assert "prefilter" not in json.loads(raw.to_json())["training"]
+    assert raw.to_json() != filtered.to_json()
+    with pytest.raises(pf.SettingError, match="prefilter"):
+        pf.train(ident, restarts=1, prefilter="-5")
+
+
 def test_simulate_equals_pgnn_simulate_and_plots_with_fmpy(pgnn, clm_loop, tmp_path, capsys):
     out = tmp_path / "loop.csv"
     sets = {"controller.feedforward": "mass", "plant.m": 21.5}

@@ -317,6 +317,7 @@ def train(
     seed: int = 0,
     certify: bool = False,
     threads: Optional[int] = None,
+    prefilter: Union[str, float] = "auto",
     progress: Progress = None,
 ) -> Model:
     """Trains a learned feedforward on identification data and returns the :class:`Model`.
@@ -337,6 +338,9 @@ def train(
         seed: seed of the initial weights.
         certify: impose the stability certificate (Lipschitz bound in u(t-1) <= 0.99).
         threads: worker threads (default all cores); the result does not depend on it.
+        prefilter: ``"auto"`` (the default, as ``pgnn train``: a zero-phase 1 kHz low-pass of
+            u and y when the position looks measured, i.e. quantized or noisy), ``"none"``, or
+            a cutoff in Hz; the model file records it.
         progress: a callable ``progress(stage, done, total)`` called per restart, or True
             for tqdm.
 
@@ -360,6 +364,7 @@ def train(
         int(seed),
         bool(certify),
         threads,
+        str(prefilter),
         progress=progress,
     )
     return Model(model, restarts=json.loads(record))

@@ -80,6 +80,7 @@ def train(
     seed: int = 0,
     certify: bool = False,
     threads: Optional[int] = None,
+    prefilter: Union[str, float] = "auto",
     progress: Progress = None,
 ) -> Model: ...
 def evaluate(

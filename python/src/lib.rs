@@ -113,7 +113,7 @@ fn identify<'py>(
 
 #[allow(clippy::too_many_arguments)]
 #[pyfunction]
-#[pyo3(signature = (path, name, time, u, y, kind, neurons, activation, restarts, seed, certify, threads, progress))]
+#[pyo3(signature = (path, name, time, u, y, kind, neurons, activation, restarts, seed, certify, threads, prefilter, progress))]
 fn train<'py>(
     py: Python<'py>,
     path: Option<PathBuf>,
@@ -128,6 +128,7 @@ fn train<'py>(
     seed: u64,
     certify: bool,
     threads: Option<usize>,
+    prefilter: String,
     progress: Option<Bound<'py, PyAny>>,
 ) -> PyResult<(String, String)> {
     let data = match (path, time, u, y) {
@@ -151,6 +152,7 @@ fn train<'py>(
         seed,
         certify,
         threads,
+        prefilter,
     };
     let trained = job::run(py, progress.as_ref(), move |rep| {
         workflow::train_model(args, rep)

@@ -15,7 +15,8 @@ use pgnn_physics::params::{PlantParams, Ripple, TS};
 use pgnn_plant_loop::controller_fmu::{export_controller, read_template, shipped};
 use pgnn_plant_loop::{CoSimulation, Motion, PlantLoop, inspect_plant, io_csv};
 use pgnn_training::dataset::check_data;
-use pgnn_training::train::{TrainConfig, Training, train};
+use pgnn_training::prefilter::{Prefilter, prefiltered, record_prefilter};
+use pgnn_training::train::{TrainConfig, Training, data_hash, train};
 use serde_json::{Value, json};
 
 use crate::errors::Failure;
@@ -199,6 +200,8 @@ pub struct Train {
     pub seed: u64,
     pub certify: bool,
     pub threads: Option<usize>,
+    /// `auto`, `none` or a cutoff in Hz, as `pgnn train --prefilter`.
+    pub prefilter: String,
 }
 
 /// A trained model: the model file's text and the training's record.
@@ -255,9 +258,14 @@ pub fn train_model(a: Train, rep: &Reporter) -> Result<Trained, Failure> {
             .then_some(pgnn_training::certify::CERTIFY_MAX_LIPSCHITZ),
         ..TrainConfig::paper(kind, activation, a.neurons, a.seed)
     };
+    let prefilter =
+        Prefilter::parse(&a.prefilter).map_err(|e| Failure::setting(format!("prefilter: {e}")))?;
     let name = a.data.name();
     let data = a.data.read()?;
     check_data(&data).map_err(|e| Failure::input(format!("{name}: {e}")))?;
+    let raw_hash = data_hash(&data);
+    let (data, chosen) = prefiltered(data, &prefilter)
+        .map_err(|e| Failure::input(format!("{name}: prefilter: {e}")))?;
     let stage = format!("{}-n{}-{}", a.kind, a.neurons, a.activation);
     let total = config.restarts as u64;
     let done = std::sync::atomic::AtomicU64::new(0);
@@ -271,7 +279,8 @@ pub fn train_model(a: Train, rep: &Reporter) -> Result<Trained, Failure> {
             rep.report(&stage, n, total);
         };
         let training = train(&data, &split, &config, &friction, &progress);
-        let model = training.model_file(&config);
+        let mut model = training.model_file(&config);
+        record_prefilter(&mut model, &chosen, &raw_hash);
         Ok((training, model))
     };
     let (training, model) = match a.threads {

@@ -22,7 +22,7 @@
 //! both ends, each pass started in the steady state of its first value), so that the
 //! result can be checked against scipy (tests/test_measurement.py).
 
-use pgnn_models::PrefilterRecord;
+use pgnn_models::{FeedforwardModel, PrefilterRecord};
 use pgnn_physics::identification::IoData;
 
 /// A second-order section `(b0 + b1 z^-1 + b2 z^-2) / (1 + a1 z^-1 + a2 z^-2)`.
@@ -258,6 +258,33 @@ pub fn position_noise(y: &[f64]) -> f64 {
     let mid = d.len() / 2;
     let (_, median, _) = d.select_nth_unstable_by(mid, f64::total_cmp);
     1.4826 * *median / 70f64.sqrt()
+}
+
+/// The data a training runs on (`pgnn train`'s and the Python package's): `data` through the filter `prefilter` chooses, with
+/// what the model file records of it (`None` for data used as they are).
+pub fn prefiltered(
+    data: IoData,
+    prefilter: &Prefilter,
+) -> Result<(IoData, Option<(ZeroPhaseLowPass, String)>), String> {
+    let chosen = prefilter.choose(&data).map_err(|e| e.to_string())?;
+    let data = match &chosen {
+        Some((f, _)) => f.apply(&data),
+        None => data,
+    };
+    Ok((data, chosen))
+}
+
+/// Records in the model file the filter its data went through, and the hash of the data
+/// as read (not as filtered), so that the file names the data it came from.
+pub fn record_prefilter(
+    model: &mut FeedforwardModel,
+    chosen: &Option<(ZeroPhaseLowPass, String)>,
+    raw_hash: &str,
+) {
+    if let (Some(learned), Some((f, rule))) = (model.learned_mut(), chosen) {
+        learned.training.prefilter = Some(f.record(rule.clone()));
+        learned.training.data_hash = raw_hash.to_owned();
+    }
 }
 
 #[cfg(test)]

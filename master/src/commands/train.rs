@@ -11,7 +11,7 @@ use pgnn_network::{Activation, Kind};
 use pgnn_physics::identification::{FitError, IoData, Split, try_fit_friction, try_fit_mass};
 use pgnn_training::Regularization;
 use pgnn_training::dataset::check_data;
-use pgnn_training::prefilter::{Prefilter, ZeroPhaseLowPass};
+use pgnn_training::prefilter::{Prefilter, prefiltered, record_prefilter};
 use pgnn_training::train::{TrainConfig, Training, data_hash, train};
 
 use super::data_file::DataFileArgs;
@@ -75,33 +75,6 @@ pub struct Args {
     /// Hz. The model file records the filter applied.
     #[arg(long, default_value = "auto", value_parser = Prefilter::parse)]
     pub prefilter: Prefilter,
-}
-
-/// The data `pgnn train` trains on: `data` through the filter `prefilter` chooses, with
-/// what the model file records of it (`None` for data used as they are).
-pub fn prefiltered(
-    data: IoData,
-    prefilter: &Prefilter,
-) -> Result<(IoData, Option<(ZeroPhaseLowPass, String)>), String> {
-    let chosen = prefilter.choose(&data).map_err(|e| e.to_string())?;
-    let data = match &chosen {
-        Some((f, _)) => f.apply(&data),
-        None => data,
-    };
-    Ok((data, chosen))
-}
-
-/// Records in the model file the filter its data went through, and the hash of the data
-/// as read (not as filtered), so that the file names the data it came from.
-pub fn record_prefilter(
-    model: &mut FeedforwardModel,
-    chosen: &Option<(ZeroPhaseLowPass, String)>,
-    raw_hash: &str,
-) {
-    if let (Some(learned), Some((f, rule))) = (model.learned_mut(), chosen) {
-        learned.training.prefilter = Some(f.record(rule.clone()));
-        learned.training.data_hash = raw_hash.to_owned();
-    }
 }
 
 /// Parsed settings.
