@@ -291,21 +291,11 @@ pub fn train_model(a: Train, rep: &Reporter) -> Result<Trained, Failure> {
             .install(work),
         None => work(),
     }?;
-    let best = training.best();
-    for (what, x) in [
-        ("training", best.train_mse),
-        ("validation", best.validation_mse),
-        ("test", best.test_mse),
-    ] {
-        if !x.is_finite() {
-            return Err(Failure::new(
-                crate::errors::Kind::Diverged,
-                format!(
-                    "the selected restart {} has a non-finite {what} MSE ({x}): no model made",
-                    best.restart
-                ),
-            ));
-        }
+    if let Some(why) = training.non_finite_loss() {
+        return Err(Failure::new(
+            crate::errors::Kind::Diverged,
+            format!("{why}: no model made"),
+        ));
     }
     Ok(Trained {
         model: model.to_json(),

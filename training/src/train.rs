@@ -79,6 +79,26 @@ impl Training {
     pub fn rejected(&self) -> usize {
         self.candidates.iter().filter(|c| !c.guard.passed()).count()
     }
+
+    /// Why the selected candidate must not become a model file, if it must not: a
+    /// non-finite training, validation or test MSE (JSON has no NaN: it would be written
+    /// as null and never load again).
+    pub fn non_finite_loss(&self) -> Option<String> {
+        let best = self.best();
+        [
+            ("training", best.train_mse),
+            ("validation", best.validation_mse),
+            ("test", best.test_mse),
+        ]
+        .into_iter()
+        .find(|(_, x)| !x.is_finite())
+        .map(|(what, x)| {
+            format!(
+                "the selected restart {} has a non-finite {what} MSE ({x})",
+                best.restart
+            )
+        })
+    }
 }
 
 /// Hash of the data a model was trained on, for its model file.

@@ -113,3 +113,20 @@ fn candidates_are_identical_with_serial_and_parallel_passes() {
     assert_eq!(one, run(2));
     assert_eq!(one, run(3));
 }
+
+#[test]
+fn a_non_finite_loss_of_the_selected_restart_is_named() {
+    let data = data();
+    let split = Split::paper(data.usable());
+    let friction = fit_friction(&data, split.train.clone());
+    let cfg = config(Kind::Pgnn2, Activation::Tanh, 1);
+    let mut training = train(&data, &split, &cfg, &friction, &|| {});
+    assert_eq!(training.non_finite_loss(), None);
+    let selected = training.selected;
+    training.candidates[selected].validation_mse = f64::INFINITY;
+    training.candidates[selected].test_mse = f64::NAN;
+    assert_eq!(
+        training.non_finite_loss().as_deref(),
+        Some("the selected restart 0 has a non-finite validation MSE (inf)")
+    );
+}

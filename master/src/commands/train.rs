@@ -332,21 +332,8 @@ pub fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         None => work(),
     }?;
     bar.finish_and_clear();
-    // JSON has no NaN: a non-finite loss would be written as null and never load again.
-    let best = training.best();
-    for (what, x) in [
-        ("training", best.train_mse),
-        ("validation", best.validation_mse),
-        ("test", best.test_mse),
-    ] {
-        if !x.is_finite() {
-            return Err(format!(
-                "the selected restart {} has a non-finite {what} MSE ({x}): no model written to {}",
-                best.restart,
-                args.out.display()
-            )
-            .into());
-        }
+    if let Some(why) = training.non_finite_loss() {
+        return Err(format!("{why}: no model written to {}", args.out.display()).into());
     }
     record_prefilter(&mut model, &chosen, &raw_hash);
     model
